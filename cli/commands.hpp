@@ -3,15 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
+#include "io/errors.hpp"
+
 namespace hardpoint::cli {
 
 void add_simulate_commands(CLI::App& app);  // simulate, check
 void add_optimize_command(CLI::App& app);
 
-// Thrown by a command that ran but could not finish its work (a sweep that stopped early):
-// what it did finish is written, and hardpoint exits with status 2.
-struct Incomplete : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A command that ran but could not finish (a sweep that stopped early) throws Incomplete
+// (io/errors.hpp) after writing what it did finish: exit status 2.
+using hardpoint::Incomplete;
 
 }  // namespace hardpoint::cli

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
 #include "report/html.hpp"
 #include "report/svg.hpp"
@@ -160,8 +161,8 @@ void run_tire(const TireArgs& a) {
                  t.fz_min, t.fz_max);
   if (a.csv.empty() && a.plot.empty()) return;
   const tire::Curves c = tire::curves(t, wheel, a.loads, a.cambers);
-  if (!a.csv.empty()) report::html::write_file_atomically(a.csv, curves_csv(c));
-  if (!a.plot.empty()) report::html::write_file_atomically(a.plot, curves_page(t, wheel, c, s));
+  if (!a.csv.empty()) io::write_file(a.csv, curves_csv(c));
+  if (!a.plot.empty()) io::write_file(a.plot, curves_page(t, wheel, c, s));
 }
 
 struct LoadsArgs {

@@ -6,14 +6,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/errors.hpp"
 #include "kinematics/model.hpp"
 
 namespace hardpoint::io {
 
-// Bad input: the message starts with "file:line:" where the line is known.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Bad input (io/errors.hpp): the message starts with "file:line:" where the line is known.
+using hardpoint::InputError;
 
 ModelSpec read_model_spec(const std::filesystem::path& file);
 Model load_model(const std::filesystem::path& file);  // read_model_spec + build_model

@@ -77,14 +77,14 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   return {{"links", base.links}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions}};
 }
 
+}  // namespace
+
 std::string curve_file_name(const std::string& objective) {
   std::string n = objective;
   for (char& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
   return n + ".csv";
 }
-
-}  // namespace
 
 std::size_t best_individual(const genetic::Population<3>& pop) {
   std::size_t best = 0;

@@ -1,10 +1,15 @@
 #pragma once
-// The files of an optimization run directory (docs/study.md lists them): the record of what
-// was run, the GA's log and populations, the best design as a model file, the tables of the
-// thesis (Tables 21, 22) and every objective's curves. All written atomically.
+// The optimization run directory (docs/study.md lists its files), written and read here only:
+// the record of what was run, the GA's log and populations, the best design as a model file,
+// the tables of the thesis (Tables 21, 22) and every objective's curves. All written through
+// io/atomic_file; every reader error is an InputError naming the file and the line or key.
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
 
+#include "report/views.hpp"  // Geometry, Region: plain data the drawings take
 #include "study/study.hpp"
 
 namespace hardpoint::io {
@@ -25,5 +30,59 @@ RunRecord read_record(const std::filesystem::path& dir);
 
 // The index of the feasible individual with the lowest overall fitness.
 std::size_t best_individual(const genetic::Population<3>& pop);
+
+// curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
+std::string curve_file_name(const std::string& objective);
+
+// What `hardpoint report` reads back.
+struct Summary {
+  std::string study, stop_reason, hardpoint_version;
+  std::uint64_t seed = 0;
+  long long threads = 0, population = 0, generations = 0, evaluations = 0, failed_evaluations = 0,
+            convergence_generation = 0;
+  double evaluations_per_second = 0, wall_seconds = 0, best_overall_fitness = 0, baseline_overall_fitness = 0;
+  bool complete = false;
+};
+
+struct Convergence {
+  std::vector<double> generation, failed_evaluations, best, mean, selection_pressure;
+};
+
+struct Curve {
+  std::string input;   // the input column, e.g. "heave_mm"
+  std::vector<double> x, baseline, best, target, weight;
+};
+
+struct Objective {
+  std::string name, motion, channel, input, unit;
+  double scaling, baseline_fitness, baseline_share, best_fitness, best_share;
+  Curve curve;
+};
+
+// A row of points.csv (thesis Table 22).
+struct PickupPoint {
+  std::string point, axle;
+  report::Vec3 baseline, best, delta;
+  double distance;
+};
+
+// population.csv or pareto.csv: the fitness f_i of every objective per individual.
+struct Individuals {
+  std::vector<long long> rank;
+  std::vector<bool> feasible;
+  std::map<std::string, std::vector<double>> fitness;   // by objective name
+};
+
+struct RunDir {
+  Summary summary;
+  Convergence convergence;
+  std::vector<Objective> objectives;   // in the order of objectives.csv
+  std::vector<PickupPoint> points;
+  Individuals population, pareto;
+  std::vector<report::Geometry> designs;       // baseline, best
+  std::vector<report::Region> regions;
+};
+
+RunDir read_run_dir(const std::filesystem::path& dir);
 
 }  // namespace hardpoint::io

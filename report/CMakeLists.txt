@@ -1,11 +1,10 @@
-# hp_report: SVG plots, the three-view drawing, run-directory readers and the HTML pages.
+# hp_report: SVG plots, the three-view drawing and the HTML pages; files through hp_io.
 add_library(hp_report
   channels.cpp
   html.cpp
-  run_dir.cpp
   run_report.cpp
   simulation_page.cpp
   svg.cpp
   views.cpp)
 target_include_directories(hp_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hp_report PUBLIC fmt::fmt PRIVATE hp_kinematics nlohmann_json::nlohmann_json)
+target_link_libraries(hp_report PUBLIC fmt::fmt hp_io PRIVATE hp_kinematics nlohmann_json::nlohmann_json)

@@ -71,22 +71,4 @@ std::string facts(const std::vector<std::pair<std::string, std::string>>& items)
   return out + "</div>\n";
 }
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  std::ofstream out(temp, std::ios::binary);
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  std::error_code ec;
-  if (!out) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot write", temp.string()));
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error(fmt::format("cannot rename {} to {}", temp.string(), path.string()));
-  }
-}
-
 }  // namespace hardpoint::report::html

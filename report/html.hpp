@@ -21,7 +21,4 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 // A row of "name: value" facts, as in a page header.
 std::string facts(const std::vector<std::pair<std::string, std::string>>& items);
 
-// Writes next to path and renames over it, so a half-written file never has the final name.
-void write_file_atomically(const std::filesystem::path& path, std::string_view content);
-
 }  // namespace hardpoint::report::html

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.hpp"
 #include "report/channels.hpp"
 #include "report/html.hpp"
 #include "report/style.hpp"
@@ -13,6 +14,8 @@
 
 namespace hardpoint::report {
 namespace {
+
+using io::Convergence, io::Curve, io::Individuals, io::Objective, io::RunDir, io::Summary;
 
 std::string duration(double seconds) {
   if (seconds < 60) return fmt::format("{:.1f} s", seconds);
@@ -204,7 +207,7 @@ std::string run_report_html(const RunDir& run) {
 }
 
 void write_run_report(const std::filesystem::path& run_dir, const std::filesystem::path& out) {
-  html::write_file_atomically(out, run_report_html(read_run_dir(run_dir)));
+  io::write_file(out, run_report_html(io::read_run_dir(run_dir)));
 }
 
 }  // namespace hardpoint::report

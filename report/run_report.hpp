@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <string>
 
-#include "report/run_dir.hpp"
+#include "io/run_dir.hpp"
 
 namespace hardpoint::report {
 
-std::string run_report_html(const RunDir& run);
+std::string run_report_html(const io::RunDir& run);
 
 // Reads run_dir (throws naming the file that is missing or malformed) and writes the page
 // to out atomically.

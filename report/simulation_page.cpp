@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.hpp"
 #include "kinematics/channels.hpp"
 #include "report/channels.hpp"
 #include "report/html.hpp"
@@ -97,7 +98,7 @@ std::string simulation_page_html(const SimulationPage& page) {
 }
 
 void write_simulation_page(const SimulationPage& page, const std::filesystem::path& out) {
-  html::write_file_atomically(out, simulation_page_html(page));
+  io::write_file(out, simulation_page_html(page));
 }
 
 }  // namespace hardpoint::report

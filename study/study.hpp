@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "genetic/fitness.hpp"
+#include "io/errors.hpp"
 #include "genetic/ga.hpp"
 #include "kinematics/sweep.hpp"
 
@@ -80,8 +81,8 @@ struct Study {
 };
 
 // A study that cannot be prepared; the message names the objective, point or evaluation.
-struct StudyError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct StudyError : InputError {
+  using InputError::InputError;
 };
 
 // A design that cannot be assembled or swept: the genetic library makes it infeasible.

@@ -13,11 +13,13 @@
 #include <string_view>
 #include <utility>
 
+#include "io/errors.hpp"
+
 namespace hardpoint::tire {
 
 // A malformed or incomplete tire file; the message starts with `file:line: [SECTION] KEY`.
-struct TireFileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct TireFileError : InputError {
+  using InputError::InputError;
 };
 
 // Section and key names, and the text values the readers compare, are case-insensitive.

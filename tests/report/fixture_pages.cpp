@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   }
   try {
     hp::write_run_report(argv[1], argv[2]);
-    const hp::RunDir run = hp::read_run_dir(argv[1]);
+    const hardpoint::io::RunDir run = hardpoint::io::read_run_dir(argv[1]);
     hp::write_simulation_page({"Simulation: heave", "0.1.0", {sweep("baseline.yaml", 1), sweep("best.yaml", 0.4)},
                                run.designs},
                               argv[3]);

@@ -45,7 +45,7 @@ class BrokenRun : public ::testing::Test {
 
   std::string error() {
     try {
-      hp::read_run_dir(dir);
+      hardpoint::io::read_run_dir(dir);
     } catch (const std::exception& e) {
       return e.what();
     }
@@ -63,7 +63,7 @@ class BrokenRun : public ::testing::Test {
 }  // namespace
 
 TEST(RunDir, ReadsTheFixture) {
-  const hp::RunDir run = hp::read_run_dir(fixture);
+  const hardpoint::io::RunDir run = hardpoint::io::read_run_dir(fixture);
   EXPECT_EQ(run.summary.study, "gt3-fixture");
   EXPECT_EQ(run.summary.seed, 42);
   EXPECT_TRUE(run.summary.complete);
@@ -94,7 +94,7 @@ TEST_F(BrokenRun, CurveFileNameIsTheObjectiveMadeSafe) {
   replace("objectives.csv", "\ntoe_fl,heave", "\ntoe:fl,heave");
   replace("population.csv", "f_toe_fl", "f_toe:fl");
   replace("pareto.csv", "f_toe_fl", "f_toe:fl");
-  const hp::RunDir run = hp::read_run_dir(dir);   // reads curves/toe_fl.csv
+  const hardpoint::io::RunDir run = hardpoint::io::read_run_dir(dir);   // reads curves/toe_fl.csv
   EXPECT_EQ(run.objectives[1].name, "toe:fl");
   EXPECT_EQ(run.objectives[1].curve.x.size(), 21u);
 }
@@ -151,7 +151,7 @@ TEST_F(BrokenRun, FailedReportLeavesTheOldFile) {
 TEST_F(BrokenRun, InterruptedRunSaysSo) {
   replace("summary.json", "\"complete\": true", "\"complete\": false");
   replace("summary.json", "\"stop_reason\": \"generations\"", "\"stop_reason\": \"signal\"");
-  const std::string page = hp::run_report_html(hp::read_run_dir(dir));
+  const std::string page = hp::run_report_html(hardpoint::io::read_run_dir(dir));
   EXPECT_THAT(page, HasSubstr("Interrupted run"));
   EXPECT_THAT(page, HasSubstr("stop reason: signal"));
 }

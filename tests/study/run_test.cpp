@@ -15,7 +15,7 @@
 
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
-#include "report/run_dir.hpp"
+#include "io/run_dir.hpp"
 
 namespace hardpoint {
 namespace {
@@ -54,8 +54,8 @@ class Run01 : public ::testing::Test {
 fs::path Run01::dir_;
 
 TEST_F(Run01, OptimizedToeCurveIsFlatterThanTheBaseline) {
-  const report::RunDir r = report::read_run_dir(dir_);
-  const report::Curve& c = r.objectives.at(0).curve;
+  const io::RunDir r = io::read_run_dir(dir_);
+  const io::Curve& c = r.objectives.at(0).curve;
   double base = 0, best = 0;
   for (double v : c.baseline) base = std::max(base, std::abs(v));
   for (double v : c.best) best = std::max(best, std::abs(v));
@@ -75,7 +75,7 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   auto ws = problem.make_workspace();
   std::vector<double> f(problem.objective_count());
   problem.evaluate(genome, ws, f);
-  const report::RunDir r = report::read_run_dir(dir_);
+  const io::RunDir r = io::read_run_dir(dir_);
   ASSERT_EQ(r.objectives.size(), f.size());
   double mean = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -107,13 +107,13 @@ TEST(Resume, InterruptedAndResumedEndsIdenticalToUninterrupted) {
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 2) << "the run should have been interrupted, not finished";
-  EXPECT_FALSE(report::read_run_dir(parts).summary.complete);
+  EXPECT_FALSE(io::read_run_dir(parts).summary.complete);
 
   ASSERT_EQ(run(fmt::format("optimize --resume {} --threads 2 --quiet", parts.string())), 0);
   for (const char* file : {"population.csv", "pareto.csv", "points.csv", "objectives.csv", "best.yaml"})
     EXPECT_EQ(slurp(whole / file), slurp(parts / file)) << file;
   // The log too, but for the elapsed-time column.
-  const report::Convergence a = report::read_run_dir(whole).convergence, b = report::read_run_dir(parts).convergence;
+  const io::Convergence a = io::read_run_dir(whole).convergence, b = io::read_run_dir(parts).convergence;
   EXPECT_EQ(a.generation, b.generation);
   EXPECT_EQ(a.best, b.best);
   EXPECT_EQ(a.mean, b.mean);

@@ -1,4 +1,4 @@
-#include "report/run_dir.hpp"
+#include "io/run_dir.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -10,13 +10,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-namespace hardpoint::report {
+namespace hardpoint::io {
 namespace {
 
 using nlohmann::json;
 
-std::runtime_error error(std::string_view where, std::string_view what) {
-  return std::runtime_error(fmt::format("{}: {}", where, what));
+InputError error(std::string_view where, std::string_view what) {
+  return InputError(fmt::format("{}: {}", where, what));
 }
 
 std::vector<std::string> split(const std::string& line) {
@@ -147,14 +147,6 @@ Curve read_curve(const std::filesystem::path& file, const std::string& input) {
   return {input, t.numbers(input), t.numbers("baseline"), t.numbers("best"), t.numbers("target"), t.numbers("weight")};
 }
 
-// The objective's name with anything but letters, digits, '_' and '-' made '_', as
-// `hardpoint optimize` names the file (io/run_dir.cpp).
-std::string curve_file(std::string name) {
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  return name + ".csv";
-}
-
 std::vector<Objective> read_objectives(const std::filesystem::path& dir) {
   const CsvTable t = CsvTable::read(dir / "objectives.csv");
   std::vector<Objective> out;
@@ -164,7 +156,7 @@ std::vector<Objective> read_objectives(const std::filesystem::path& dir) {
     Objective o{text("objective"), text("motion"), text("channel"), text("input"), text("unit"),
                 number("scaling"), number("baseline_fitness"), number("baseline_share"), number("best_fitness"),
                 number("best_share"), {}};
-    o.curve = read_curve(dir / "curves" / curve_file(o.name), o.input);
+    o.curve = read_curve(dir / "curves" / curve_file_name(o.name), o.input);
     out.push_back(std::move(o));
   }
   return out;
@@ -173,7 +165,7 @@ std::vector<Objective> read_objectives(const std::filesystem::path& dir) {
 std::vector<PickupPoint> read_points(const std::filesystem::path& file) {
   const CsvTable t = CsvTable::read(file);
   auto vec = [&](size_t r, const std::string& prefix) {
-    return Vec3{t.number(r, t.column(prefix + "_x")), t.number(r, t.column(prefix + "_y")),
+    return report::Vec3{t.number(r, t.column(prefix + "_x")), t.number(r, t.column(prefix + "_y")),
                 t.number(r, t.column(prefix + "_z"))};
   };
   std::vector<PickupPoint> out;
@@ -192,7 +184,7 @@ Individuals read_individuals(const std::filesystem::path& file, const std::vecto
   return out;
 }
 
-Vec3 vec3(const json& j, const char* key, const std::string& where) { return get<Vec3>(j, key, where); }
+report::Vec3 vec3(const json& j, const char* key, const std::string& where) { return get<report::Vec3>(j, key, where); }
 
 void read_geometry(const std::filesystem::path& file, RunDir& run) {
   const json j = read_json(file);
@@ -202,13 +194,13 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
   if (!designs.is_array()) throw error(w, "\"designs\" must be an array");
   for (size_t d = 0; d < designs.size(); ++d) {
     const std::string where = fmt::format("{} designs[{}]", w, d);
-    Geometry g;
+    report::Geometry g;
     g.label = get<std::string>(designs[d], "label", where);
-    g.points = get<std::map<std::string, Vec3>>(designs[d], "points", where);
+    g.points = get<std::map<std::string, report::Vec3>>(designs[d], "points", where);
     g.links = links;
     for (const auto& [corner, wheel] : member(designs[d], "wheels", where).items()) {
       const std::string at = where + " wheels." + corner;
-      g.wheels[corner] = Wheel{vec3(wheel, "centre", at), vec3(wheel, "axis", at), get<double>(wheel, "diameter", at),
+      g.wheels[corner] = report::Wheel{vec3(wheel, "centre", at), vec3(wheel, "axis", at), get<double>(wheel, "diameter", at),
                                get<double>(wheel, "width", at)};
     }
     run.designs.push_back(std::move(g));
@@ -218,14 +210,14 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
   for (size_t i = 0; i < regions.size(); ++i) {
     const json& r = regions[i];
     const std::string where = fmt::format("{} regions[{}]", w, i);
-    Region region{get<std::string>(r, "point", where), get<std::string>(r, "axle", where),
-                  get<std::string>(r, "corner", where), Region::Shape::box};
+    report::Region region{get<std::string>(r, "point", where), get<std::string>(r, "axle", where),
+                  get<std::string>(r, "corner", where), report::Region::Shape::box};
     const auto type = get<std::string>(r, "type", where);
     if (type == "box") {
       region.min = vec3(r, "min", where);
       region.max = vec3(r, "max", where);
     } else if (type == "sphere") {
-      region.shape = Region::Shape::sphere;
+      region.shape = report::Region::Shape::sphere;
       region.centre = vec3(r, "centre", where);
       region.radius = get<double>(r, "radius", where);
     } else {
@@ -250,4 +242,4 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   return run;
 }
 
-}  // namespace hardpoint::report
+}  // namespace hardpoint::io

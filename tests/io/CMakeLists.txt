@@ -1,0 +1,4 @@
+hardpoint_add_test(io_tests atomic_file_test.cpp)
+target_link_libraries(io_tests PRIVATE hp_io)
+hardpoint_add_test(cli_exit_status_tests exit_status_test.cpp)
+add_dependencies(cli_exit_status_tests hardpoint)
