@@ -6,11 +6,9 @@
 //     return genetic::Action::proceed;     // or Action::stop (Ctrl-C)
 //   });
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <concepts>
 #include <cstddef>
-#include <exception>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -18,10 +16,10 @@
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "genetic/checkpoint.hpp"
+#include "genetic/evaluator.hpp"
 #include "genetic/fitness.hpp"
 #include "genetic/log.hpp"
 #include "genetic/operators.hpp"
@@ -87,7 +85,8 @@ class Engine {
  public:
   static constexpr std::size_t D = P::dimension;
 
-  Engine(const P& problem, const Options& options)
+  // Evaluations go to `evaluator`, or to options.threads threads when it is null.
+  Engine(const P& problem, const Options& options, Evaluator<P>* evaluator = nullptr)
       : problem_(problem),
         options_(options),
         loci_(problem.loci()),
@@ -103,7 +102,8 @@ class Engine {
         throw std::invalid_argument("genetic: duplicate locus key '" + loci_[l].key + "'");
     }
     for (auto* pop : {&offspring_, &merged_}) *pop = empty_population();
-    for (std::size_t t = 0; t < options.threads; ++t) workspaces_.push_back(problem.make_workspace());
+    if (!evaluator) evaluator = &threads_.emplace(problem, options.threads);
+    evaluator_ = evaluator;
   }
 
   State<D> initial(const std::vector<std::vector<Gene<D>>>& genomes) {
@@ -209,41 +209,10 @@ class Engine {
     return pop;
   }
 
-  // Evaluates every individual of pop on options.threads threads; returns how many failed.
+  // Evaluates every individual of pop; returns how many failed.
   std::size_t evaluate(Population<D>& pop) {
-    std::atomic<std::size_t> next{0};
-    const std::size_t n = pop.size();
-    std::vector<std::exception_ptr> errors(workspaces_.size());
-    const auto work = [&](std::size_t thread) {
-      try {
-        for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;)
-          evaluate_one(pop, i, workspaces_[thread]);
-      } catch (...) {
-        errors[thread] = std::current_exception();
-        next = n;  // the others finish their current individual and stop
-      }
-    };
-    {
-      std::vector<std::jthread> helpers;
-      for (std::size_t t = 1; t < std::min(workspaces_.size(), n); ++t) helpers.emplace_back(work, t);
-      work(0);
-    }
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    evaluator_->evaluate(batch_of(pop));
     return static_cast<std::size_t>(std::count(pop.feasible.begin(), pop.feasible.end(), 0));
-  }
-
-  void evaluate_one(Population<D>& pop, std::size_t i, typename P::Workspace& workspace) const {
-    const auto objectives = pop.objectives_of(i);
-    bool ok = true;
-    try {
-      problem_.evaluate(std::span<const Gene<D>>(pop.genome(i)), workspace, objectives);
-    } catch (const typename P::EvaluationError&) {
-      ok = false;
-    }
-    ok = ok && std::all_of(objectives.begin(), objectives.end(), [](double f) { return std::isfinite(f); });
-    if (!ok) std::fill(objectives.begin(), objectives.end(), infinity);
-    pop.feasible[i] = ok;
   }
 
   // Offspring take the places of the worst parents: all of them (generational), the n worst
@@ -305,7 +274,8 @@ class Engine {
   const P& problem_;
   const Options& options_;
   const std::vector<Locus<D>>& loci_;
-  std::vector<typename P::Workspace> workspaces_;  // one per thread
+  std::optional<ThreadEvaluator<P>> threads_;
+  Evaluator<P>* evaluator_;
   Ranker rank_;
   Population<D> offspring_, merged_;
   std::vector<std::size_t> order_, group_, front_;
@@ -316,13 +286,14 @@ class Engine {
 }  // namespace detail
 
 // Runs the genetic algorithm until a stop rule of `options` (or the callback) ends it.
-// One seed fixes the run: any thread count, and any checkpoint/resume, give identical
-// populations and logs (elapsed seconds aside).
+// One seed fixes the run: any thread count or evaluator, and any checkpoint/resume, give
+// identical populations and logs (elapsed seconds aside). Evaluations go to `evaluator` when
+// given (genetic/evaluator.hpp), else to options.threads threads.
 template <Problem P>
 Result<P::dimension> optimize(const P& problem, const Options& options,
                               const GenerationCallback& on_generation = {},
-                              const Start<P::dimension>& start = {}) {
-  detail::Engine<P> engine(problem, options);
+                              const Start<P::dimension>& start = {}, Evaluator<P>* evaluator = nullptr) {
+  detail::Engine<P> engine(problem, options, evaluator);
   const bool resumed = !start.resume_from.empty();
   State<P::dimension> state =
       resumed ? engine.resume(start.resume_from) : engine.initial(start.initial_genomes);

@@ -97,6 +97,31 @@ TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
   expect_same_run(genetic::optimize(problem, o), genetic::optimize(problem, three));
 }
 
+// A batch evaluator that splits each generation as processes would (uneven slices, the last
+// first, each on its own ThreadEvaluator) changes nothing, and sees every evaluation.
+TEST(Run, BatchEvaluatorSplittingTheBatchIsBitIdentical) {
+  struct Sliced final : genetic::Evaluator<PointsProblem> {
+    explicit Sliced(const PointsProblem& p) : a(p, 1), b(p, 2) {}
+    void evaluate(const genetic::Batch<3>& batch) override {
+      const std::size_t cut = batch.size() / 3;
+      b.evaluate(batch.slice(cut, batch.size() - cut));
+      a.evaluate(batch.slice(0, cut));
+      evaluations += batch.size();
+    }
+    genetic::ThreadEvaluator<PointsProblem> a, b;
+    std::size_t evaluations = 0;
+  };
+  PointsProblem problem;
+  Options o;
+  o.max_generations = 12;
+  o.population_size = 31;
+  Sliced sliced(problem);
+  const auto split = genetic::optimize(problem, o, {}, {}, &sliced);
+  expect_same_run(genetic::optimize(problem, o), split);
+  EXPECT_EQ(sliced.evaluations, split.summary.evaluations);
+  EXPECT_GT(split.summary.failed_evaluations, 0u);  // infeasible ones cross the split too
+}
+
 TEST(Run, ResumedRunEqualsUninterrupted) {
   const genetic::problems::Benchmark zdt1("zdt1");
   const auto path = std::filesystem::path(HARDPOINT_BINARY_DIR) / "genetic_resume_test.checkpoint";

@@ -1,0 +1,109 @@
+#pragma once
+// Batch evaluation (like pagmo's bfe): every generation the engine hands all its new genomes
+// to an Evaluator at once. ThreadEvaluator, the default, spreads them over threads; another
+// implementation may spread them over processes or machines (the MPI one lives outside this
+// library, which stays free of MPI). An individual's result depends only on its genome, so
+// how a batch is split never changes a run.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "genetic/population.hpp"
+
+namespace genetic {
+
+// n genomes of `loci` genes in; n * objectives values and n feasibility flags out
+// (individual-major, as in Population).
+template <std::size_t D>
+struct Batch {
+  std::size_t loci = 0, objectives = 0;
+  std::span<const Gene<D>> genes;
+  std::span<double> objective_values;
+  std::span<std::uint8_t> feasible;
+
+  std::size_t size() const { return feasible.size(); }
+  std::span<const Gene<D>> genome(std::size_t i) const { return genes.subspan(i * loci, loci); }
+  std::span<double> objectives_of(std::size_t i) const {
+    return objective_values.subspan(i * objectives, objectives);
+  }
+  // Individuals [first, first + count).
+  Batch slice(std::size_t first, std::size_t count) const {
+    return {loci, objectives, genes.subspan(first * loci, count * loci),
+            objective_values.subspan(first * objectives, count * objectives), feasible.subspan(first, count)};
+  }
+};
+
+template <std::size_t D>
+Batch<D> batch_of(Population<D>& pop) {
+  return {pop.loci, pop.objectives, pop.genes, pop.objective_values, pop.feasible};
+}
+
+template <class P>
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Fills the objectives and feasibility of every individual of the batch; rethrows any
+  // exception of the problem other than its EvaluationError.
+  virtual void evaluate(const Batch<P::dimension>& batch) = 0;
+};
+
+// One individual. The problem's EvaluationError, or a non-finite objective, makes it
+// infeasible with infinite objectives; returns its feasibility.
+template <class P>
+bool evaluate_one(const P& problem, std::span<const Gene<P::dimension>> genome, typename P::Workspace& workspace,
+                  std::span<double> objectives) {
+  bool ok = true;
+  try {
+    problem.evaluate(genome, workspace, objectives);
+  } catch (const typename P::EvaluationError&) {
+    ok = false;
+  }
+  ok = ok && std::all_of(objectives.begin(), objectives.end(), [](double f) { return std::isfinite(f); });
+  if (!ok) std::fill(objectives.begin(), objectives.end(), infinity);
+  return ok;
+}
+
+// The batch over `threads` threads (the calling one included), each with its own workspace;
+// individuals are handed out one at a time, so slow ones do not hold the others up.
+template <class P>
+class ThreadEvaluator final : public Evaluator<P> {
+ public:
+  ThreadEvaluator(const P& problem, std::size_t threads) : problem_(problem) {
+    for (std::size_t t = 0; t < std::max<std::size_t>(threads, 1); ++t)
+      workspaces_.push_back(problem.make_workspace());
+  }
+
+  void evaluate(const Batch<P::dimension>& batch) override {
+    std::atomic<std::size_t> next{0};
+    const std::size_t n = batch.size();
+    std::vector<std::exception_ptr> errors(workspaces_.size());
+    const auto work = [&](std::size_t thread) {
+      try {
+        for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;)
+          batch.feasible[i] = evaluate_one(problem_, batch.genome(i), workspaces_[thread], batch.objectives_of(i));
+      } catch (...) {
+        errors[thread] = std::current_exception();
+        next = n;  // the others finish their current individual and stop
+      }
+    };
+    {
+      std::vector<std::jthread> helpers;
+      for (std::size_t t = 1; t < std::min(workspaces_.size(), n); ++t) helpers.emplace_back(work, t);
+      work(0);
+    }
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
+ private:
+  const P& problem_;
+  std::vector<typename P::Workspace> workspaces_;  // one per thread
+};
+
+}  // namespace genetic
