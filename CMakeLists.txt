@@ -17,8 +17,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+
+# A consumer building hardpoint needs neither GoogleTest nor Google Benchmark.
+option(HARDPOINT_BUILD_TESTS "Build the test suite (needs GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
+option(HARDPOINT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 
 # Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
 add_subdirectory(kinematics)   # compiled kinematics core
@@ -30,6 +32,36 @@ add_subdirectory(report)       # SVG plots and HTML reports
 add_subdirectory(cli)          # the hardpoint command
 add_subdirectory(tools)        # ga-problems: the GA library on standard test problems
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+# The same names inside the build as from find_package(hardpoint).
+foreach(lib kinematics genetic tire io study report)
+  add_library(hardpoint::${lib} ALIAS hp_${lib})
+endforeach()
+
+# Install: the CLI and the libraries a C++ consumer builds on (kinematics, genetic, tire),
+# their headers under include/<library>/, and a CMake package (find_package(hardpoint)).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(hp_kinematics PROPERTIES EXPORT_NAME kinematics)
+set_target_properties(hp_genetic PROPERTIES EXPORT_NAME genetic)
+set_target_properties(hp_tire PROPERTIES EXPORT_NAME tire)
+install(TARGETS hardpoint)
+install(TARGETS hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
+foreach(dir kinematics genetic tire)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hardpoint)
+install(EXPORT hardpointTargets NAMESPACE hardpoint:: DESTINATION ${package_dir})
+configure_package_config_file(cmake/hardpointConfig.cmake.in hardpointConfig.cmake INSTALL_DESTINATION ${package_dir})
+write_basic_package_version_file(hardpointConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hardpointConfig.cmake ${PROJECT_BINARY_DIR}/hardpointConfigVersion.cmake
+        DESTINATION ${package_dir})
+
+if(HARDPOINT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HARDPOINT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,4 +1,4 @@
 # Header-only genetic algorithm library: std and Threads only.
 add_library(hp_genetic INTERFACE)
-target_include_directories(hp_genetic INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(hp_genetic INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hp_genetic INTERFACE Threads::Threads)

@@ -13,3 +13,9 @@ add_subdirectory(genetic)
 add_subdirectory(tire)
 add_subdirectory(report)
 add_subdirectory(study)
+
+# The installed package, used by a project of its own (tests/consumer).
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${PROJECT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)

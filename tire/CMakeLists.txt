@@ -5,5 +5,5 @@ add_library(hp_tire
   magic_formula.cpp
   peaks.cpp
   load_transfer.cpp)
-target_include_directories(hp_tire PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hp_tire PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hp_tire PRIVATE fmt::fmt)
