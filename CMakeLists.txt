@@ -18,9 +18,14 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# A consumer building hardpoint needs neither GoogleTest nor Google Benchmark.
+# A consumer building hardpoint needs neither GoogleTest nor Google Benchmark. MPI is on by
+# default (scripts/setup installs OpenMPI) and can be turned off: hardpoint itself never links it.
 option(HARDPOINT_BUILD_TESTS "Build the test suite (needs GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
 option(HARDPOINT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+option(HARDPOINT_WITH_MPI "Build hardpoint-mpi, the optimizer over MPI ranks (needs an MPI, e.g. OpenMPI)" ON)
+if(HARDPOINT_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
 add_subdirectory(kinematics)   # compiled kinematics core
@@ -31,6 +36,9 @@ add_subdirectory(study)        # suspension optimization: kinematics + genetic
 add_subdirectory(report)       # SVG plots and HTML reports
 add_subdirectory(cli)          # the hardpoint command
 add_subdirectory(tools)        # ga-problems: the GA library on standard test problems
+if(HARDPOINT_WITH_MPI)
+  add_subdirectory(mpi)        # hardpoint-mpi: optimize with evaluations over MPI ranks
+endif()
 
 # The same names inside the build as from find_package(hardpoint).
 foreach(lib kinematics genetic tire io study report)

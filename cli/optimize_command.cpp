@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cli/commands.hpp"
+#include "cli/evaluation.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
 
@@ -102,6 +103,8 @@ void optimize(const OptimizeArgs& a) {
   } catch (const study::StudyError& e) {
     throw std::invalid_argument(fmt::format("{}: {}", study_file.string(), e.what()));
   }
+  Evaluation evaluation = start_evaluation(*problem, problem->study().ga.threads);
+  if (!evaluation.leader) return;  // an MPI worker rank: rank 0 wrote the run
   for (const std::string& w : problem->warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   fs::create_directories(dir);
@@ -124,7 +127,7 @@ void optimize(const OptimizeArgs& a) {
     return genetic::optimize(*problem, opts, [&](const genetic::GenerationLog& row) {
       progress(row);
       return g_stop ? genetic::Action::stop : genetic::Action::proceed;
-    }, start);
+    }, start, evaluation.evaluator.get());
   }();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -132,10 +135,10 @@ void optimize(const OptimizeArgs& a) {
   record.complete = result.summary.stop_reason != genetic::StopReason::callback;
   io::write_run(dir, *problem, result, record);
   const auto& s = result.summary;
-  fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} threads ({:.0f} eval/s)\n"
+  fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} ({:.0f} eval/s)\n"
              "best overall fitness {:.6g}, converged at generation {}; results in {}\n",
              problem->study().name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds),
-             opts.threads, double(s.evaluations) / std::max(s.wall_seconds, 1e-9),
+             evaluation.where, double(s.evaluations) / std::max(s.wall_seconds, 1e-9),
              result.population.fitness[io::best_individual(result.population)], result.convergence_generation,
              dir.string());
   if (!record.complete)

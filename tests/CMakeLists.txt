@@ -13,6 +13,9 @@ add_subdirectory(genetic)
 add_subdirectory(tire)
 add_subdirectory(report)
 add_subdirectory(study)
+if(HARDPOINT_WITH_MPI)
+  add_subdirectory(mpi)
+endif()
 
 # The installed package, used by a project of its own (tests/consumer).
 add_test(NAME install_consumer

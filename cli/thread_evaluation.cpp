@@ -1,0 +1,11 @@
+#include <fmt/format.h>
+
+#include "cli/evaluation.hpp"
+
+namespace hardpoint::cli {
+
+Evaluation start_evaluation(const study::StudyProblem&, std::size_t threads) {
+  return {nullptr, true, fmt::format("{} threads", threads)};
+}
+
+}  // namespace hardpoint::cli

@@ -1,0 +1,157 @@
+#pragma once
+// The MPI batch evaluator: rank 0 runs the genetic algorithm; each generation's batch is cut
+// into one contiguous slice per rank, every rank evaluates its slice on its own threads
+// (genetic::ThreadEvaluator) and the results come back to rank 0 in slice order. A result
+// depends only on its genome, so the run is bit-identical to the threaded one whatever the
+// number of ranks and threads.
+//
+// Messages (MPI_COMM_WORLD, rank 0 <-> worker): kSlice: uint64 count (0 ends the run) then,
+// when count > 0, kGenes: count * loci * D doubles. Back, kResult: one status byte (0 ok,
+// 1 the problem threw: the message follows) then count * objectives doubles and count
+// feasibility bytes. Errors are MPI's default (fatal): a rank that dies makes mpirun end every
+// rank, and the run directory keeps its last checkpoint (docs/scaling.md).
+#include <mpi.h>
+
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "genetic/evaluator.hpp"
+
+namespace hardpoint::mpi {
+
+enum Tag : int { kSlice = 1, kGenes = 2, kResult = 3 };
+
+inline int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+inline int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+// Individuals [first, first + count) of a batch of n for `rank` of `ranks`: contiguous slices
+// whose sizes differ by at most one.
+struct Slice {
+  std::size_t first, count;
+};
+inline Slice slice_of(std::size_t n, int rank, int ranks) {
+  const std::size_t r = static_cast<std::size_t>(rank), k = static_cast<std::size_t>(ranks);
+  const std::size_t base = n / k, extra = n % k;
+  return {r * base + std::min(r, extra), base + (r < extra ? 1 : 0)};
+}
+
+// Rank 0's evaluator. Its destructor ends the workers' serve() loops, so every way out of
+// the run (done, stopped, an exception) releases them.
+template <class P>
+class Evaluator final : public genetic::Evaluator<P> {
+  static constexpr std::size_t D = P::dimension;
+
+ public:
+  Evaluator(const P& problem, std::size_t threads) : local_(problem, threads), ranks_(world_size()) {}
+  ~Evaluator() override {
+    std::uint64_t stop = 0;
+    for (int r = 1; r < ranks_; ++r) MPI_Send(&stop, 1, MPI_UINT64_T, r, kSlice, MPI_COMM_WORLD);
+  }
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  void evaluate(const genetic::Batch<D>& batch) override {
+    const std::size_t n = batch.size();
+    std::vector<MPI_Request> sent;
+    counts_.assign(static_cast<std::size_t>(ranks_), 0);
+    for (int r = 1; r < ranks_; ++r) {
+      const Slice s = slice_of(n, r, ranks_);
+      counts_[r] = s.count;
+      sent.emplace_back();
+      MPI_Isend(&counts_[r], 1, MPI_UINT64_T, r, kSlice, MPI_COMM_WORLD, &sent.back());
+      if (s.count == 0) continue;
+      const auto genes = batch.genes.subspan(s.first * batch.loci, s.count * batch.loci);
+      sent.emplace_back();
+      MPI_Isend(genes.data(), static_cast<int>(genes.size() * D), MPI_DOUBLE, r, kGenes, MPI_COMM_WORLD,
+                &sent.back());
+    }
+    // Every result is received even after an error, so no rank is left blocked in a send.
+    std::exception_ptr error;
+    try {
+      local_.evaluate(batch.slice(0, slice_of(n, 0, ranks_).count));
+    } catch (...) {
+      error = std::current_exception();
+    }
+    MPI_Waitall(static_cast<int>(sent.size()), sent.data(), MPI_STATUSES_IGNORE);
+    for (int r = 1; r < ranks_; ++r) {
+      const Slice s = slice_of(n, r, ranks_);
+      if (s.count == 0) continue;
+      MPI_Status status;
+      MPI_Probe(r, kResult, MPI_COMM_WORLD, &status);
+      int bytes = 0;
+      MPI_Get_count(&status, MPI_BYTE, &bytes);
+      buffer_.resize(static_cast<std::size_t>(bytes));
+      MPI_Recv(buffer_.data(), bytes, MPI_BYTE, r, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      const std::string problem = unpack(batch.slice(s.first, s.count));
+      if (!problem.empty() && !error)
+        error = std::make_exception_ptr(std::runtime_error("MPI rank " + std::to_string(r) + ": " + problem));
+    }
+    if (error) std::rethrow_exception(error);
+  }
+
+ private:
+  // Copies a worker's reply in buffer_ into its slice; returns what went wrong, if anything.
+  std::string unpack(const genetic::Batch<D>& out) const {
+    if (!buffer_.empty() && buffer_[0] == 1) return std::string(buffer_.begin() + 1, buffer_.end());
+    const std::size_t values = out.objective_values.size() * sizeof(double);
+    if (buffer_.size() != 1 + values + out.size() || buffer_[0] != 0)
+      return "a reply of " + std::to_string(buffer_.size()) + " bytes, expected " +
+             std::to_string(1 + values + out.size());
+    std::memcpy(out.objective_values.data(), buffer_.data() + 1, values);
+    std::memcpy(out.feasible.data(), buffer_.data() + 1 + values, out.size());
+    return {};
+  }
+
+  genetic::ThreadEvaluator<P> local_;
+  int ranks_;
+  std::vector<std::uint64_t> counts_;  // kept alive until the sends complete
+  std::vector<char> buffer_;
+};
+
+// A worker rank: evaluates the slices rank 0 sends, on `threads` threads, until rank 0 ends
+// the run. An exception of the problem (other than its EvaluationError) goes back to rank 0.
+template <class P>
+void serve(const P& problem, std::size_t threads) {
+  constexpr std::size_t D = P::dimension;
+  genetic::ThreadEvaluator<P> local(problem, threads);
+  const std::size_t loci = problem.loci().size(), objectives = problem.objective_count();
+  std::vector<genetic::Gene<D>> genes;
+  std::vector<double> values;
+  std::vector<std::uint8_t> feasible;
+  std::vector<char> reply;
+  for (;;) {
+    std::uint64_t count = 0;
+    MPI_Recv(&count, 1, MPI_UINT64_T, 0, kSlice, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (count == 0) return;
+    genes.resize(count * loci);
+    MPI_Recv(genes.data(), static_cast<int>(genes.size() * D), MPI_DOUBLE, 0, kGenes, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    values.resize(count * objectives);
+    feasible.resize(count);
+    try {
+      local.evaluate({loci, objectives, genes, values, feasible});
+      reply.assign(1 + values.size() * sizeof(double) + count, 0);
+      std::memcpy(reply.data() + 1, values.data(), values.size() * sizeof(double));
+      std::memcpy(reply.data() + 1 + values.size() * sizeof(double), feasible.data(), count);
+    } catch (const std::exception& e) {
+      const std::string message = e.what();
+      reply.assign(1, 1);
+      reply.insert(reply.end(), message.begin(), message.end());
+    }
+    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
+  }
+}
+
+}  // namespace hardpoint::mpi
