@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "genetic/checkpoint.hpp"
@@ -102,7 +103,7 @@ class Engine {
       if (!keys.insert(loci_[l].key).second)
         throw std::invalid_argument("genetic: duplicate locus key '" + loci_[l].key + "'");
     }
-    for (auto* pop : {&offspring_, &merged_}) *pop = empty_population();
+    offspring_ = empty_population();
     for (std::size_t t = 0; t < options.threads; ++t) workspaces_.push_back(problem.make_workspace());
   }
 
@@ -149,13 +150,13 @@ class Engine {
     const std::size_t generation = last.generation + 1;
     sort_best_first(pop, options_.ordering, order_);
     Random selection(options_.seed, generation, 0, Stream::selection);
-    select_parents(pop, options_, order_, selection, group_);
+    select_parents(pop, options_.selection, options_.ordering, order_, selection, group_);
 
-    const std::size_t count = offspring_count(pop, options_);
+    const std::size_t count = offspring_count(pop, options_.replacement);
     offspring_.resize(count);
     // Tournament winners come in random order, so consecutive ones mate, each once (NSGA-II's
     // mating); beyond them, and for the sorted truncation and ranked groups, mates are drawn.
-    const bool tournament = options_.selection == Selection::tournament;
+    const bool tournament = std::holds_alternative<Tournament>(options_.selection);
     const std::size_t g = group_.size();
     for (std::size_t i = 0; i < count; ++i) {
       Random random(options_.seed, generation, i, Stream::variation);
@@ -165,7 +166,7 @@ class Engine {
       breed(pop.genome(group_[a]), pop.genome(group_[b]), random, offspring_.genome(i));
     }
     const std::size_t failed = evaluate(offspring_);
-    replace(pop);
+    replace(pop, offspring_, options_.replacement, options_.ordering, rank_, scratch_);
     rank_(pop);
     state.log.push_back(row(pop, generation, last.evaluations + count, last.failed_evaluations + failed));
   }
@@ -188,7 +189,7 @@ class Engine {
     if (options_.max_generations > 0 && last.generation >= options_.max_generations)
       return StopReason::generations;
     if (options_.max_evaluations > 0 &&
-        last.evaluations + offspring_count(state.population, options_) > options_.max_evaluations)
+        last.evaluations + offspring_count(state.population, options_.replacement) > options_.max_evaluations)
       return StopReason::evaluations;
     if (options_.max_seconds > 0.0 && last.elapsed_seconds >= options_.max_seconds)
       return StopReason::wall_time;
@@ -246,33 +247,6 @@ class Engine {
     pop.feasible[i] = ok;
   }
 
-  // Offspring take the places of the worst parents: all of them (generational), the n worst
-  // (steady state), all but the k best (elitist) or all but the first ranks (ranked). nsga2
-  // instead keeps the best of parents and offspring together.
-  void replace(Population<D>& pop) {
-    const std::size_t n = pop.size(), count = offspring_.size();
-    if (options_.replacement == Replacement::nsga2) {
-      merged_.resize(n + count);
-      for (std::size_t i = 0; i < n; ++i) merged_.copy_from(pop, i, i);
-      for (std::size_t i = 0; i < count; ++i) merged_.copy_from(offspring_, i, n + i);
-      rank_(merged_);
-      sort_best_first(merged_, Ordering::pareto, order_);
-      // The front that does not fit whole is pruned to the places left.
-      const std::size_t last_rank = merged_.rank[order_[n - 1]];
-      std::size_t first = n - 1, end = n;
-      while (first > 0 && merged_.rank[order_[first - 1]] == last_rank) --first;
-      while (end < order_.size() && merged_.rank[order_[end]] == last_rank) ++end;
-      front_.assign(order_.begin() + first, order_.begin() + end);
-      rank_.prune(merged_, front_, n - first);
-      std::copy(front_.begin(), front_.end(), order_.begin() + first);
-      for (std::size_t i = 0; i < n; ++i) pop.copy_from(merged_, order_[i], i);
-      return;
-    }
-    sort_best_first(pop, options_.replacement == Replacement::ranked ? Ordering::pareto : options_.ordering,
-                    order_);
-    for (std::size_t k = 0; k < count; ++k) pop.copy_from(offspring_, k, order_[n - count + k]);
-  }
-
   GenerationLog row(const Population<D>& pop, std::size_t generation, std::size_t evaluations,
                     std::size_t failed) const {
     GenerationLog r;
@@ -307,8 +281,9 @@ class Engine {
   const std::vector<Locus<D>>& loci_;
   std::vector<typename P::Workspace> workspaces_;  // one per thread
   Ranker rank_;
-  Population<D> offspring_, merged_;
-  std::vector<std::size_t> order_, group_, front_;
+  Population<D> offspring_;
+  ReplacementScratch<D> scratch_;
+  std::vector<std::size_t> order_, group_;
   std::chrono::steady_clock::time_point start_;
   double elapsed_before_ = 0.0;  // elapsed seconds of the run before a resume
 };

@@ -2,20 +2,31 @@
 // Flat population storage, overall fitness (thesis eq. 31), Pareto ranks by fast
 // non-dominated sorting and crowding distance (Deb et al. 2002).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <span>
+#include <string_view>
+#include <utility>
 #include <vector>
 
-#include "genetic/options.hpp"
 #include "genetic/region.hpp"
 
 namespace genetic {
 
 inline constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// How individuals are compared by truncation, tournament, steady-state and elitist operators.
+// overall: the mean of the objectives (thesis eq. 31). pareto: Pareto rank, ties broken by
+// crowding distance (NSGA-II's crowded comparison).
+enum class Ordering { overall, pareto };
+constexpr auto names(Ordering) {
+  return std::to_array<std::pair<std::string_view, Ordering>>(
+      {{"overall", Ordering::overall}, {"pareto", Ordering::pareto}});
+}
 
 // Individual-major flat arrays: individual i owns genes [i * loci, (i + 1) * loci) and
 // objective values [i * objectives, (i + 1) * objectives).

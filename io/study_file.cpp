@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
+#include <type_traits>
+#include <variant>
 
 #include "tire/peaks.hpp"
 
@@ -228,14 +231,40 @@ std::size_t count(const YamlContext& ctx, const YAML::Node& map, std::string_vie
   return std::size_t(v);
 }
 
-template <class Enum>
-Enum op(const YamlContext& ctx, const YAML::Node& map, std::string_view path) {
-  const YAML::Node n = ctx.child(map, "type", path);
+// An operator value: {type: NAME, <its parameters>...}, plus `rate` for crossover and mutation.
+// Keys of another operator are refused, naming the type's own.
+template <class Family>
+Family op(const YamlContext& ctx, const YAML::Node& map, const std::string& path, double* rate = nullptr) {
+  if (!map.IsMap()) ctx.fail(map, fmt::format("{}: expected {{type: NAME, ...}}", path));
+  const YAML::Node type = ctx.child(map, "type", path);
+  Family family;
   try {
-    return genetic::parse<Enum>(n.IsScalar() ? n.Scalar() : "", fmt::format("{}.type", path));
+    family = genetic::parse<Family>(type.IsScalar() ? type.Scalar() : "", path + ".type");
   } catch (const std::invalid_argument& e) {
-    ctx.fail(n, e.what());
+    ctx.fail(type, e.what());
   }
+  std::vector<std::string> keys{"type"};
+  if (rate) {
+    keys.push_back("rate");
+    *rate = ctx.number_or(map, "rate", path, *rate);
+  }
+  std::visit([&](auto& o) {
+    genetic::for_each_parameter(o, [&](std::string_view key, auto& value) {
+      keys.emplace_back(key);
+      if (!map[std::string(key)]) return;
+      if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+        value = ctx.number(map, key, path);
+      else
+        value = count(ctx, map, key, path);
+    });
+  }, family);
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      ctx.fail(kv.first, fmt::format("{}.{}: not a key of {} {} (its keys: {})", path, key, path.substr(3),
+                                     genetic::name(family), fmt::join(keys, ", ")));
+  }
+  return family;
 }
 
 genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
@@ -256,33 +285,10 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
       ctx.fail(n["ordering"], e.what());
     }
   }
-  if (const YAML::Node s = n["selection"]) {
-    ctx.check_keys(s, "ga.selection", {"type", "size", "tournament", "ranks"});
-    o.selection = op<genetic::Selection>(ctx, s, "ga.selection");
-    if (s["size"]) o.selection_size = count(ctx, s, "size", "ga.selection");
-    if (s["tournament"]) o.tournament_size = count(ctx, s, "tournament", "ga.selection");
-    if (s["ranks"]) o.selection_ranks = count(ctx, s, "ranks", "ga.selection");
-  }
-  if (const YAML::Node r = n["replacement"]) {
-    ctx.check_keys(r, "ga.replacement", {"type", "size"});
-    o.replacement = op<genetic::Replacement>(ctx, r, "ga.replacement");
-    if (r["size"]) o.replacement_size = count(ctx, r, "size", "ga.replacement");
-  }
-  if (const YAML::Node c = n["crossover"]) {
-    ctx.check_keys(c, "ga.crossover", {"type", "alpha", "rate", "eta"});
-    o.crossover = op<genetic::Crossover>(ctx, c, "ga.crossover");
-    o.blx_alpha = ctx.number_or(c, "alpha", "ga.crossover", o.blx_alpha);
-    o.crossover_rate = ctx.number_or(c, "rate", "ga.crossover", o.crossover_rate);
-    o.sbx_eta = ctx.number_or(c, "eta", "ga.crossover", o.sbx_eta);
-  }
-  if (const YAML::Node m = n["mutation"]) {
-    ctx.check_keys(m, "ga.mutation", {"type", "rate", "sigma", "half_width", "eta"});
-    o.mutation = op<genetic::Mutation>(ctx, m, "ga.mutation");
-    o.mutation_rate = ctx.number_or(m, "rate", "ga.mutation", o.mutation_rate);
-    o.gaussian_sigma = ctx.number_or(m, "sigma", "ga.mutation", o.gaussian_sigma);
-    o.uniform_half_width = ctx.number_or(m, "half_width", "ga.mutation", o.uniform_half_width);
-    o.polynomial_eta = ctx.number_or(m, "eta", "ga.mutation", o.polynomial_eta);
-  }
+  if (n["selection"]) o.selection = op<genetic::Selection>(ctx, n["selection"], "ga.selection");
+  if (n["replacement"]) o.replacement = op<genetic::Replacement>(ctx, n["replacement"], "ga.replacement");
+  if (n["crossover"]) o.crossover = op<genetic::Crossover>(ctx, n["crossover"], "ga.crossover", &o.crossover_rate);
+  if (n["mutation"]) o.mutation = op<genetic::Mutation>(ctx, n["mutation"], "ga.mutation", &o.mutation_rate);
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {

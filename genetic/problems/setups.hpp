@@ -30,14 +30,11 @@ inline Options setup(std::string_view name, const Benchmark& problem) {
   o.max_evaluations = default_evaluations(problem);
   if (name == "nsga2") {
     o.ordering = Ordering::pareto;
-    o.selection = Selection::tournament;
-    o.selection_size = 2 * o.population_size;
-    o.tournament_size = 2;
-    o.replacement = Replacement::nsga2;
-    o.crossover = Crossover::sbx;
+    o.selection = Tournament{.size = 2 * o.population_size, .tournament = 2};
+    o.replacement = Nsga2{};
+    o.crossover = Sbx{.eta = 20.0};
     o.crossover_rate = 1.0;
-    o.sbx_eta = 20.0;
-    o.mutation = Mutation::polynomial;
+    o.mutation = PolynomialMutation{.eta = 20.0};
     o.mutation_rate = 1.0 / static_cast<double>(problem.loci().size());
     return o;
   }
@@ -46,15 +43,11 @@ inline Options setup(std::string_view name, const Benchmark& problem) {
     for (const auto& locus : problem.loci())
       widest = std::max(widest, locus.region.upper()[0] - locus.region.lower()[0]);
     o.ordering = name == "thesis" ? Ordering::overall : Ordering::pareto;
-    o.selection = Selection::ranked;
-    o.selection_ranks = 1;
-    o.replacement = Replacement::steady_state;
-    o.replacement_size = o.population_size / 2;
-    o.crossover = Crossover::blx_voluminal;
-    o.blx_alpha = 2.0;
-    o.mutation = Mutation::gaussian;
+    o.selection = RankedSelection{.ranks = 1};
+    o.replacement = SteadyState{.size = o.population_size / 2};
+    o.crossover = BlxVoluminal{.alpha = 2.0};
+    o.mutation = GaussianMutation{.sigma = 0.02 * widest};
     o.mutation_rate = 0.05;
-    o.gaussian_sigma = 0.02 * widest;
     return o;
   }
   throw std::invalid_argument("unknown setup '" + std::string(name) +

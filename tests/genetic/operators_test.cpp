@@ -18,9 +18,7 @@ Random stream(std::uint64_t i) { return Random(11, 1, i, genetic::Stream::variat
 const auto wide = Region<3>::box({-100, -100, -100}, {100, 100, 100});
 
 TEST(Crossover, VoluminalBlxStaysInTheAlphaExtendedBoxAndFillsIt) {
-  Options o;
-  o.crossover = genetic::Crossover::blx_voluminal;
-  o.blx_alpha = 2.0;
+  const genetic::Crossover o = genetic::BlxVoluminal{.alpha = 2.0};
   const Gene<3> a{0, 0, 0}, b{2, 4, -6};
   // Eq. 28 per axis: midpoint (1, 2, -3) +/- alpha * |v| / 2 = +/- (2, 4, 6).
   const Gene<3> lo{-1, -2, -9}, hi{3, 6, 3};
@@ -42,9 +40,7 @@ TEST(Crossover, VoluminalBlxStaysInTheAlphaExtendedBoxAndFillsIt) {
 }
 
 TEST(Crossover, LinearBlxStaysOnTheParentsLine) {
-  Options o;
-  o.crossover = genetic::Crossover::blx_linear;
-  o.blx_alpha = 1.0;  // alpha 1: exactly the segment between the parents
+  const genetic::Crossover o = genetic::BlxLinear{.alpha = 1.0};  // exactly the segment between the parents
   const Gene<3> a{1, 1, 1}, b{3, 5, -1};
   for (std::uint64_t i = 0; i < 1000; ++i) {
     Random r = stream(i);
@@ -58,8 +54,7 @@ TEST(Crossover, LinearBlxStaysOnTheParentsLine) {
 }
 
 TEST(Crossover, UniformTakesEachGeneFromAParent) {
-  Options o;
-  o.crossover = genetic::Crossover::uniform;
+  const genetic::Crossover o = genetic::UniformCrossover{};
   const Gene<3> a{1, 2, 3}, b{4, 5, 6};
   int from_a = 0;
   for (std::uint64_t i = 0; i < 1000; ++i) {
@@ -72,8 +67,7 @@ TEST(Crossover, UniformTakesEachGeneFromAParent) {
 }
 
 TEST(Crossover, SbxIsSymmetricAboutTheParentsAndBounded) {
-  Options o;
-  o.crossover = genetic::Crossover::sbx;
+  const genetic::Crossover o = genetic::Sbx{};
   const auto region = Region<1>::box({0}, {1});
   const Gene<1> a{0.45}, b{0.55};
   double sum = 0;
@@ -95,9 +89,8 @@ TEST(Crossover, SbxIsSymmetricAboutTheParentsAndBounded) {
 
 TEST(Mutation, GaussianHasTheRequestedRateAndSigma) {
   Options o;
-  o.mutation = genetic::Mutation::gaussian;
+  o.mutation = genetic::GaussianMutation{.sigma = 2.0};
   o.mutation_rate = 0.3;
-  o.gaussian_sigma = 2.0;
   const int n = 20000;
   int mutated = 0;
   double sum = 0, squares = 0;
@@ -120,9 +113,8 @@ TEST(Mutation, GaussianHasTheRequestedRateAndSigma) {
 
 TEST(Mutation, UniformStaysInTheHyperCube) {
   Options o;
-  o.mutation = genetic::Mutation::uniform;
+  o.mutation = genetic::UniformMutation{.half_width = 0.5};
   o.mutation_rate = 1.0;
-  o.uniform_half_width = 0.5;
   for (std::uint64_t i = 0; i < 1000; ++i) {
     Random r = stream(i);
     Gene<3> g{1, 1, 1};
@@ -133,9 +125,8 @@ TEST(Mutation, UniformStaysInTheHyperCube) {
 
 TEST(Mutation, PolynomialStaysInTheBounds) {
   Options o;
-  o.mutation = genetic::Mutation::polynomial;
+  o.mutation = genetic::PolynomialMutation{.eta = 1.0};  // a wide distribution that often reaches the bounds
   o.mutation_rate = 1.0;
-  o.polynomial_eta = 1.0;  // a wide distribution that often reaches the bounds
   const auto region = Region<1>::box({-1}, {2});
   double lo = 2, hi = -1;
   for (std::uint64_t i = 0; i < 5000; ++i) {
@@ -152,10 +143,9 @@ TEST(Mutation, PolynomialStaysInTheBounds) {
 
 TEST(Variation, HardRegionsReturnOffspringToTheNearestPoint) {
   Options o;
-  o.crossover = genetic::Crossover::blx_voluminal;
-  o.blx_alpha = 10.0;
+  o.crossover = genetic::BlxVoluminal{.alpha = 10.0};
   o.mutation_rate = 1.0;
-  o.gaussian_sigma = 5.0;
+  o.mutation = genetic::GaussianMutation{.sigma = 5.0};
   const std::vector<genetic::Locus<3>> loci{
       {"box", Region<3>::box({0, 0, 0}, {1, 1, 1})},
       {"ball", Region<3>::sphere({0, 0, 0}, 1)},

@@ -9,7 +9,6 @@
 
 namespace {
 
-using genetic::Options;
 using genetic::Population;
 
 // Hand-made 2-objective set, indices 0..6:
@@ -63,24 +62,20 @@ TEST(Ranking, OrderingsPutInfeasibleLast) {
 
 TEST(Selection, TruncationReturnsExactlyTheNBest) {
   const auto pop = hand_made();
-  Options o;
-  o.selection = genetic::Selection::truncation;
-  o.selection_size = 3;
+  const genetic::Selection s = genetic::Truncation{.size = 3};
   std::vector<std::size_t> order, group;
-  genetic::sort_best_first(pop, o.ordering, order);
+  genetic::sort_best_first(pop, genetic::Ordering::overall, order);
   genetic::Random r(1, 1, 0, genetic::Stream::selection);
-  genetic::select_parents(pop, o, order, r, group);
+  genetic::select_parents(pop, s, genetic::Ordering::overall, order, r, group);
   EXPECT_EQ(group, (std::vector<std::size_t>{B, C, A}));
 }
 
 TEST(Selection, RankedTakesTheFirstRanks) {
   const auto pop = hand_made();
-  Options o;
-  o.selection = genetic::Selection::ranked;
-  o.selection_ranks = 2;
+  const genetic::Selection s = genetic::RankedSelection{.ranks = 2};
   std::vector<std::size_t> order, group;
   genetic::Random r(1, 1, 0, genetic::Stream::selection);
-  genetic::select_parents(pop, o, order, r, group);
+  genetic::select_parents(pop, s, genetic::Ordering::overall, order, r, group);
   EXPECT_EQ(group, (std::vector<std::size_t>{A, B, C, D, F}));
 }
 
@@ -88,13 +83,10 @@ TEST(Selection, RankedTakesTheFirstRanks) {
 // N, the best wins with probability 1 - (1 - 1/N)^k; k = 1 is a uniform draw.
 std::vector<double> winner_frequencies(std::size_t k) {
   const auto pop = hand_made();
-  Options o;
-  o.population_size = 7;
-  o.selection_size = 7000;
-  o.tournament_size = k;
+  const genetic::Selection s = genetic::Tournament{.size = 7000, .tournament = k};
   std::vector<std::size_t> order, group;
   genetic::Random r(5, 1, 0, genetic::Stream::selection);
-  genetic::select_parents(pop, o, order, r, group);
+  genetic::select_parents(pop, s, genetic::Ordering::overall, order, r, group);
   std::vector<double> frequency(7, 0.0);
   for (std::size_t w : group) frequency[w] += 1.0 / 7000;
   return frequency;
@@ -115,19 +107,13 @@ TEST(Selection, TournamentOfSizeTwoFavoursTheBest) {
 
 TEST(Replacement, OffspringCounts) {
   const auto pop = hand_made();  // 7 individuals, ranks 1,1,1,2,3,2,4
-  Options o;
-  o.population_size = 7;
-  o.replacement = genetic::Replacement::generational;
-  EXPECT_EQ(genetic::offspring_count(pop, o), 7u);
-  o.replacement = genetic::Replacement::steady_state;
-  o.replacement_size = 2;
-  EXPECT_EQ(genetic::offspring_count(pop, o), 2u);
-  o.replacement = genetic::Replacement::elitist;
-  EXPECT_EQ(genetic::offspring_count(pop, o), 5u);  // keeps the 2 best
-  o.replacement = genetic::Replacement::ranked;     // keeps ranks 1-2: A B C D F
-  EXPECT_EQ(genetic::offspring_count(pop, o), 2u);
-  o.replacement_size = 4;  // all 7 in ranks 1-4: one is still replaced
-  EXPECT_EQ(genetic::offspring_count(pop, o), 1u);
+  using genetic::offspring_count;
+  EXPECT_EQ(offspring_count(pop, genetic::Generational{}), 7u);
+  EXPECT_EQ(offspring_count(pop, genetic::SteadyState{.size = 2}), 2u);
+  EXPECT_EQ(offspring_count(pop, genetic::Elitist{.size = 2}), 5u);             // keeps the 2 best
+  EXPECT_EQ(offspring_count(pop, genetic::RankedReplacement{.size = 2}), 2u);  // keeps ranks 1-2: A B C D F
+  // All 7 in ranks 1-4: one is still replaced.
+  EXPECT_EQ(offspring_count(pop, genetic::RankedReplacement{.size = 4}), 1u);
 }
 
 }  // namespace

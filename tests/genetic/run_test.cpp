@@ -86,10 +86,9 @@ TEST(Run, OneAndThreeThreadsAreBitIdentical) {
 TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
   PointsProblem problem;
   Options o;  // defaults: tournament, generational, voluminal BLX, Gaussian
-  o.selection = genetic::Selection::ranked;
-  o.replacement = genetic::Replacement::steady_state;
-  o.replacement_size = 10;
-  o.gaussian_sigma = 0.05;
+  o.selection = genetic::RankedSelection{};
+  o.replacement = genetic::SteadyState{.size = 10};
+  o.mutation = genetic::GaussianMutation{.sigma = 0.05};
   o.max_generations = 20;
   o.population_size = 30;
   Options three = o;
@@ -155,7 +154,7 @@ TEST(Run, InfeasibleIndividualsAreCountedAndRankedLast) {
   Options o;
   o.population_size = 40;
   o.max_generations = 5;
-  o.gaussian_sigma = 0.05;
+  o.mutation = genetic::GaussianMutation{.sigma = 0.05};
   const auto result = genetic::optimize(problem, o);
   const auto& pop = result.population;
   std::size_t infeasible = 0;
@@ -196,8 +195,7 @@ TEST(Run, EvaluationBudgetIsNeverExceeded) {
   problem.fail_high = false;
   Options o;
   o.population_size = 20;
-  o.replacement = genetic::Replacement::steady_state;
-  o.replacement_size = 6;
+  o.replacement = genetic::SteadyState{.size = 6};
   o.max_generations = 0;
   o.max_evaluations = 100;
   const auto result = genetic::optimize(problem, o);
@@ -209,12 +207,12 @@ TEST(Run, EvaluationBudgetIsNeverExceeded) {
 
 TEST(Run, ElitistReplacementsNeverLoseTheBest) {
   PointsProblem problem;
-  for (auto replacement : {genetic::Replacement::steady_state, genetic::Replacement::elitist}) {
+  for (const genetic::Replacement replacement : {genetic::Replacement{genetic::SteadyState{.size = 5}},
+                                                 genetic::Replacement{genetic::Elitist{.size = 5}}}) {
     Options o;
     o.population_size = 20;
     o.replacement = replacement;
-    o.replacement_size = 5;
-    o.gaussian_sigma = 0.05;
+    o.mutation = genetic::GaussianMutation{.sigma = 0.05};
     o.max_generations = 30;
     const auto result = genetic::optimize(problem, o);
     // Both keep the best parents by overall fitness, so the best can only improve.
@@ -229,9 +227,9 @@ TEST(Run, StallAndGenerationRules) {
   problem.fail_high = false;
   Options o;
   o.population_size = 10;
-  o.replacement = genetic::Replacement::elitist;
+  o.replacement = genetic::Elitist{};
   o.mutation_rate = 0.0;
-  o.crossover = genetic::Crossover::uniform;  // recombines existing genes only
+  o.crossover = genetic::UniformCrossover{};  // recombines existing genes only
   o.max_generations = 1000;
   o.stall_generations = 5;
   const auto result = genetic::optimize(problem, o);
@@ -282,13 +280,19 @@ TEST(Run, ConvergenceIsTheFirstGenerationWithinOnePercentOfTheFinalBest) {
 
 TEST(Options, ValidateNamesTheBadField) {
   Options o;
-  o.tournament_size = 0;
+  o.selection = genetic::Tournament{.tournament = 0};
   try {
     o.validate();
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tournament_size"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("selection.tournament"), std::string::npos) << e.what();
   }
+  o = Options{};
+  o.replacement = genetic::Elitist{.size = o.population_size};  // would keep every parent
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = Options{};
+  o.crossover = genetic::Sbx{.eta = -1};
+  EXPECT_THROW(o.validate(), std::invalid_argument);
   o = Options{};
   o.mutation_rate = NAN;
   EXPECT_THROW(o.validate(), std::invalid_argument);
@@ -299,12 +303,12 @@ TEST(Options, ValidateNamesTheBadField) {
 }
 
 TEST(Options, OperatorsByName) {
-  EXPECT_EQ(genetic::parse<genetic::Crossover>("blx_voluminal", "crossover"),
-            genetic::Crossover::blx_voluminal);
-  EXPECT_EQ(genetic::parse<genetic::Replacement>("steady_state", "replacement"),
-            genetic::Replacement::steady_state);
-  for (auto s : genetic::names(genetic::Selection{}))
-    EXPECT_EQ(genetic::parse<genetic::Selection>(genetic::name(s.second), "selection"), s.second);
+  EXPECT_TRUE(std::holds_alternative<genetic::BlxVoluminal>(
+      genetic::parse<genetic::Crossover>("blx_voluminal", "crossover")));
+  EXPECT_TRUE(std::holds_alternative<genetic::SteadyState>(
+      genetic::parse<genetic::Replacement>("steady_state", "replacement")));
+  for (std::string_view n : genetic::operator_names<genetic::Selection>())
+    EXPECT_EQ(genetic::name(genetic::parse<genetic::Selection>(n, "selection")), n);
   try {
     genetic::parse<genetic::Mutation>("gauss", "mutation");
     ADD_FAILURE();

@@ -142,6 +142,11 @@ TEST(StudyFileErrors, NameTheFileLineAndKey) {
   };
   expect(write_with("point: CHAS_TiePnt", "point: CHAS_TiePoint"), "study.yaml:8: design[0].point: unknown point 'CHAS_TiePoint'");
   expect(write_with("type: truncation", "type: truncate"), "unknown ga.selection.type 'truncate'; valid: truncation, tournament, ranked");
+  // Each operator reads its own parameters: truncation has a size, not a tournament.
+  expect(write_with("type: truncation, size: 10", "type: truncation, tournament: 10"),
+         "ga.selection.tournament: not a key of selection truncation (its keys: type, size)");
+  expect(write_with("type: blx_voluminal, alpha: 2", "type: sbx, alpha: 2"),
+         "ga.crossover.alpha: not a key of crossover sbx (its keys: type, rate, eta)");
   expect(write_with("evaluation: heave", "evaluation: bump"), "objectives[0].evaluation: no evaluation named 'bump'");
   expect(write_with("range: [-50, 50, 5]", "range: [-50, 50, 0]"), "evaluations.heave: sweep range: step must be positive");
 }
