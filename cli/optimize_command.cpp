@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation.hpp"
+#include "io/atomic_file.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
 
@@ -64,77 +65,107 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// With --resume the run continues from its checkpoint with the settings it started with:
+// --threads, --generations, --evaluations and --time-limit apply (they do not change the
+// path of the run, only where it stops), --seed and --population must not differ.
+void apply_resume_options(const OptimizeArgs& a, const io::RunRecord& record, genetic::Options& ga) {
+  const auto refuse = [&](const char* option, auto given, auto recorded) {
+    if (given != recorded)
+      throw InputError(fmt::format("optimize --resume: {} {} differs from the run's {}; a resumed run keeps its "
+                                   "seed and population (start a new run instead)", option, given, recorded));
+  };
+  if (a.seed) refuse("--seed", *a.seed, record.ga.seed);
+  if (a.population) refuse("--population", *a.population, record.ga.population_size);
+  ga.seed = record.ga.seed;
+  ga.population_size = record.ga.population_size;
+  ga.max_generations = a.generations.value_or(record.ga.max_generations);
+  ga.max_evaluations = a.evaluations.value_or(record.ga.max_evaluations);
+  ga.max_seconds = a.time_limit.value_or(record.ga.max_seconds);
+  ga.threads = a.threads.value_or(record.ga.threads);
+}
+
 void optimize(const OptimizeArgs& a) {
   const bool resuming = !a.resume.empty();
   if (resuming == !a.study.empty() || (!resuming && a.out.empty()))
-    throw std::invalid_argument("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR");
+    throw InputError("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR");
   const fs::path dir = resuming ? fs::path(a.resume) : fs::path(a.out);
   io::RunRecord record;
   if (resuming) {
     record = io::read_record(dir);
-    if (record.complete) throw std::invalid_argument(fmt::format("{}: this run is complete; nothing to resume", dir.string()));
+    if (record.complete) throw InputError(fmt::format("{}: this run is complete; nothing to resume", dir.string()));
   }
   const fs::path study_file = resuming ? fs::path(record.study_file) : fs::absolute(a.study);
   study::Study study = io::read_study(study_file);
   genetic::Options& ga = study.ga;
-  if (resuming) {  // the settings the run started with, so the resumed run ends identical
-    ga.seed = record.ga.seed;
-    ga.population_size = record.ga.population_size;
-    ga.max_generations = record.ga.max_generations;
-    ga.max_evaluations = record.ga.max_evaluations;
-    ga.max_seconds = record.ga.max_seconds;
-    ga.threads = record.ga.threads;
-  }
-  if (a.threads) ga.threads = *a.threads;
-  if (!resuming) {
+  if (resuming) {
+    apply_resume_options(a, record, ga);
+  } else {
+    if (a.threads) ga.threads = *a.threads;
     if (a.seed) ga.seed = *a.seed;
     if (a.population) ga.population_size = *a.population;
     if (a.generations) ga.max_generations = *a.generations;
     if (a.evaluations) ga.max_evaluations = *a.evaluations;
     if (a.time_limit) ga.max_seconds = *a.time_limit;
   }
-  ga.checkpoint_path = (dir / "checkpoint.ga").string();
+  const fs::path checkpoint = dir / "checkpoint.ga";
+  ga.checkpoint_path = checkpoint.string();
   ga.checkpoint_every = 25;
   ga.validate();
+  const std::uint64_t fingerprint = io::study_fingerprint(study_file, study);
 
   std::optional<study::StudyProblem> problem;
   try {
     problem.emplace(std::move(study));
   } catch (const study::StudyError& e) {
-    throw std::invalid_argument(fmt::format("{}: {}", study_file.string(), e.what()));
+    throw InputError(fmt::format("{}: {}", study_file.string(), e.what()));
   }
   Evaluation evaluation = start_evaluation(*problem, problem->study().ga.threads);
   if (!evaluation.leader) return;  // an MPI worker rank: rank 0 wrote the run
   for (const std::string& w : problem->warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   fs::create_directories(dir);
+  const io::RunLock lock(dir);  // held until the run is written: a second run here is refused
+  if (resuming && !fs::exists(checkpoint))
+    throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",
+                                 checkpoint.string()));
+  if (!resuming) io::clear_run(dir);  // a finished run's files, curves/ included, do not linger
   record.study_file = study_file.string();
   record.hardpoint_version = HARDPOINT_VERSION;
   record.ga = problem->study().ga;
   record.complete = false;
-  if (!resuming) fs::copy_file(study_file, dir / "study.yaml", fs::copy_options::overwrite_existing);
+  if (!resuming && !(fs::exists(dir / "study.yaml") && fs::equivalent(study_file, dir / "study.yaml")))
+    fs::copy_file(study_file, dir / "study.yaml", fs::copy_options::overwrite_existing);
   io::write_record(dir, record);
 
   g_stop = false;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   genetic::Start<3> start;
-  if (resuming) start.resume_from = ga.checkpoint_path;
+  start.fingerprint = fingerprint;
+  start.write_checkpoint = [](const fs::path& file, const std::string& text) { io::write_file(file, text); };
+  if (resuming) start.resume_from = checkpoint;
   else if (problem->study().include_baseline) start.initial_genomes.push_back(problem->baseline_genome());
   const genetic::Options& opts = problem->study().ga;
   const genetic::Result<3> result = [&] {
     Progress progress(opts, a.quiet);
-    return genetic::optimize(*problem, opts, [&](const genetic::GenerationLog& row) {
-      progress(row);
-      return g_stop ? genetic::Action::stop : genetic::Action::proceed;
-    }, start, evaluation.evaluator.get());
+    try {
+      return genetic::optimize(*problem, opts, [&](const genetic::GenerationLog& row) {
+        progress(row);
+        return g_stop ? genetic::Action::stop : genetic::Action::proceed;
+      }, start, evaluation.evaluator.get());
+    } catch (const genetic::CheckpointError& e) {
+      throw InputError(fmt::format("{}; {} cannot be resumed", e.what(), dir.string()));
+    }
   }();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
   record.complete = result.summary.stop_reason != genetic::StopReason::callback;
-  io::write_run(dir, *problem, result, record);
+  const bool feasible = io::write_run(dir, *problem, result, record);
   const auto& s = result.summary;
+  if (resuming)  // the log has a row per generation, from 0
+    fmt::print("resumed at generation {}: {} evaluations in this run\n", result.first_generation,
+               s.evaluations - result.log.at(result.first_generation).evaluations);
   fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} ({:.0f} eval/s)\n"
              "best overall fitness {:.6g}, converged at generation {}; results in {}\n",
              problem->study().name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds),
@@ -144,6 +175,9 @@ void optimize(const OptimizeArgs& a) {
   if (!record.complete)
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  dir.string()));
+  if (!feasible)
+    throw Incomplete(fmt::format("no feasible design in the final population; the run is written with the baseline "
+                                 "as its best design and no best.yaml ({})", dir.string()));
 }
 
 }  // namespace

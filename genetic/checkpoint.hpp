@@ -2,10 +2,14 @@
 // Checkpoint files: the whole run state as text, doubles as hexfloats so they round-trip
 // exactly. Random streams are derived from (seed, generation, individual), so the seed and the
 // last logged generation are the generator state; ranks and fitness are recomputed on load.
+// The caller's fingerprint of its problem is written in and checked on load (a checkpoint of
+// another problem of the same shape is refused), and a checksum of the whole text ends the
+// file (a truncated or altered file is refused).
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -22,10 +26,42 @@ struct State {
   std::vector<GenerationLog> log;
 };
 
+// A checkpoint that cannot be read, is corrupt or belongs to another run.
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes text to path whole or not at all (the caller may pass its own file writer).
+using FileWriter = std::function<void(const std::filesystem::path&, const std::string&)>;
+
 namespace detail {
 
 inline constexpr std::string_view checkpoint_magic = "hardpoint-genetic-checkpoint";
-inline constexpr std::uint64_t checkpoint_version = 1;
+inline constexpr std::uint64_t checkpoint_version = 2;
+
+// FNV-1a, 64 bits: enough to tell a damaged file, not a defence against a forged one.
+inline std::uint64_t checksum(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// A temporary beside path, renamed over it.
+inline void write_replacing(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc | std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary);
+      throw CheckpointError("checkpoint " + path.string() + ": write failed");
+    }
+  }
+  std::filesystem::rename(temporary, path);
+}
 
 inline void put(std::ostream& out, double x) {
   char buffer[64];
@@ -37,19 +73,39 @@ inline void put(std::ostream& out, std::uint64_t x) { out << ' ' << x; }
 // Reads the checkpoint line by line, reporting the file, line and expectation on any error.
 class CheckpointReader {
  public:
-  explicit CheckpointReader(const std::filesystem::path& path) : path_(path), in_(path) {
-    if (!in_) throw std::runtime_error("checkpoint " + path.string() + ": cannot open for reading");
+  explicit CheckpointReader(const std::filesystem::path& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw CheckpointError("checkpoint " + path.string() + ": cannot open for reading");
+    std::ostringstream text;
+    text << in.rdbuf();
+    text_ = text.str();
+    in_.str(text_);
   }
   // Starts the next line, which must begin with `keyword` (nothing to check when empty).
   void line(std::string_view keyword, std::string_view expected) {
     std::string text;
     ++number_;
+    start_ = in_.tellg();
     if (!std::getline(in_, text)) fail(expected, "end of file");
     fields_.clear();
     fields_.str(text);
     what_ = expected;
     if (!keyword.empty() && word() != keyword) fail(expected, text);
   }
+  // The last line: the checksum of everything before it, then nothing.
+  void verify_checksum() {
+    line("checksum", "'checksum <16 hex digits>'");
+    const std::string w = word();
+    std::uint64_t stored = 0;
+    const auto r = std::from_chars(w.data(), w.data() + w.size(), stored, 16);
+    if (r.ec != std::errc{} || r.ptr != w.data() + w.size()) fail(what_, "'" + w + "'");
+    if (stored != checksum(std::string_view(text_).substr(0, static_cast<std::size_t>(start_))))
+      throw CheckpointError("checkpoint " + path_.string() +
+                            ": the checksum does not match the content; the file is damaged");
+    std::string rest;
+    if (fields_ >> rest || in_ >> rest) fail("the end of the file after the checksum", "'" + rest + "'");
+  }
+  std::size_t size() const { return text_.size(); }
   std::string word() {
     std::string w;
     if (!(fields_ >> w)) fail(what_, "a missing field");
@@ -68,68 +124,77 @@ class CheckpointReader {
     return value;
   }
   [[noreturn]] void fail(std::string_view expected, std::string_view got) const {
-    throw std::runtime_error("checkpoint " + path_.string() + " line " + std::to_string(number_) +
+    throw CheckpointError("checkpoint " + path_.string() + " line " + std::to_string(number_) +
                              ": expected " + std::string(expected) + ", got " + std::string(got));
   }
 
  private:
   std::filesystem::path path_;
-  std::ifstream in_;
-  std::istringstream fields_;
+  std::string text_;
+  std::istringstream in_, fields_;
+  std::streampos start_ = 0;
   std::string what_;
   std::size_t number_ = 0;
 };
 
 }  // namespace detail
 
-// Writes the state atomically: a temporary file beside `path`, renamed over it.
+// The checkpoint text of a state.
 template <std::size_t D>
-void save_checkpoint(const std::filesystem::path& path, std::uint64_t seed, const State<D>& state) {
+std::string checkpoint_text(std::uint64_t seed, std::uint64_t fingerprint, const State<D>& state) {
   const auto& pop = state.population;
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << detail::checkpoint_magic << ' ' << detail::checkpoint_version << "\nseed " << seed << "\nshape "
-        << D << ' ' << pop.loci << ' ' << pop.objectives << ' ' << pop.size() << "\nlog " << state.log.size()
-        << '\n';
-    for (const auto& r : state.log) {
-      out << "row";
-      for (std::uint64_t v :
-           {r.generation, r.evaluations, r.failed_evaluations, r.feasible, r.ranks, r.rank1_size})
-        detail::put(out, v);
-      for (double v :
-           {r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure, r.elapsed_seconds})
-        detail::put(out, v);
-      out << '\n';
-    }
-    for (std::size_t i = 0; i < pop.size(); ++i) {
-      out << "individual " << int{pop.feasible[i]};
-      for (const auto& gene : pop.genome(i))
-        for (double x : gene) detail::put(out, x);
-      for (double f : pop.objectives_of(i)) detail::put(out, f);
-      out << '\n';
-    }
-    out.flush();
-    if (!out) throw std::runtime_error("checkpoint " + temporary.string() + ": write failed");
+  std::ostringstream out;
+  out << detail::checkpoint_magic << ' ' << detail::checkpoint_version << "\nseed " << seed << "\nproblem "
+      << fingerprint << "\nshape " << D << ' ' << pop.loci << ' ' << pop.objectives << ' ' << pop.size()
+      << "\nlog " << state.log.size() << '\n';
+  for (const auto& r : state.log) {
+    out << "row";
+    for (std::uint64_t v : {r.generation, r.evaluations, r.failed_evaluations, r.feasible, r.ranks, r.rank1_size})
+      detail::put(out, v);
+    for (double v : {r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure, r.elapsed_seconds})
+      detail::put(out, v);
+    out << '\n';
   }
-  std::filesystem::rename(temporary, path);
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    out << "individual " << int{pop.feasible[i]};
+    for (const auto& gene : pop.genome(i))
+      for (double x : gene) detail::put(out, x);
+    for (double f : pop.objectives_of(i)) detail::put(out, f);
+    out << '\n';
+  }
+  std::string text = out.str();
+  char hex[17];
+  const auto end = std::to_chars(hex, hex + 16, detail::checksum(text), 16).ptr;
+  return text + "checksum " + std::string(hex, end) + '\n';
 }
 
-// Reads a checkpoint written for the same seed and problem shape; throws naming the file,
-// line and what was expected otherwise.
+// Writes the state whole or not at all, with `write` or else to a temporary renamed over path.
 template <std::size_t D>
-State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::size_t loci,
-                         std::size_t objectives, std::size_t population_size) {
+void save_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
+                     const State<D>& state, const FileWriter& write = {}) {
+  const std::string text = checkpoint_text(seed, fingerprint, state);
+  write ? write(path, text) : detail::write_replacing(path, text);
+}
+
+// Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
+// CheckpointError naming the file, line and what was expected otherwise.
+template <std::size_t D>
+State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
+                         std::size_t loci, std::size_t objectives, std::size_t population_size) {
   detail::CheckpointReader in(path);
   const auto expect = [&](std::string_view field, std::uint64_t wanted) {
     const auto got = in.number<std::uint64_t>();
     if (got != wanted) in.fail(std::string(field) + " " + std::to_string(wanted), std::to_string(got));
   };
-  in.line(detail::checkpoint_magic, "'hardpoint-genetic-checkpoint 1'");
+  in.line(detail::checkpoint_magic, "'hardpoint-genetic-checkpoint 2'");
   expect("version", detail::checkpoint_version);
   in.line("seed", "'seed <the options' seed>'");
   expect("seed", seed);
+  in.line("problem", "'problem <fingerprint>'");
+  const auto got = in.number<std::uint64_t>();
+  if (got != fingerprint)
+    throw CheckpointError("checkpoint " + path.string() +
+                          " was written for another problem (another study, other design variables)");
   in.line("shape", "'shape <dimension> <loci> <objectives> <population_size>'");
   expect("dimension", D);
   expect("loci", loci);
@@ -137,7 +202,9 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   expect("population_size", population_size);
   in.line("log", "'log <rows>'");
   State<D> state;
-  state.log.resize(in.number<std::size_t>());
+  const auto rows = in.number<std::size_t>();
+  if (rows > in.size()) in.fail("a row count the file can hold", std::to_string(rows));
+  state.log.resize(rows);
   if (state.log.empty()) in.fail("at least one log row", "0");
   for (auto& r : state.log) {
     in.line("row", "'row' and 6 integers and 5 hexfloats");
@@ -159,6 +226,7 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
       for (double& x : gene) x = in.number<double>();
     for (double& f : pop.objectives_of(i)) f = in.number<double>();
   }
+  in.verify_checksum();
   return state;
 }
 

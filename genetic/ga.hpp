@@ -59,6 +59,8 @@ template <std::size_t D>
 struct Start {
   std::vector<std::vector<Gene<D>>> initial_genomes;  // at most population_size, one gene per locus
   std::filesystem::path resume_from;
+  std::uint64_t fingerprint = 0;  // the caller's identity of its problem, kept in checkpoints
+  FileWriter write_checkpoint;    // how checkpoints are written (default: temporary and rename)
 };
 
 struct Summary {
@@ -74,6 +76,7 @@ struct Result {
   Population<D> population;             // final population with fitness, rank, feasibility
   std::vector<std::size_t> pareto_set;  // indices of its feasible rank-1 individuals
   std::vector<GenerationLog> log;
+  std::size_t first_generation = 0;     // where this call began: 0, or the checkpoint's generation
   std::size_t convergence_generation = 0;
   double convergence_seconds = 0.0;
   Summary summary;
@@ -135,8 +138,8 @@ class Engine {
     return state;
   }
 
-  State<D> resume(const std::filesystem::path& path) {
-    State<D> state = load_checkpoint<D>(path, options_.seed, loci_.size(), problem_.objective_count(),
+  State<D> resume(const std::filesystem::path& path, std::uint64_t fingerprint) {
+    State<D> state = load_checkpoint<D>(path, options_.seed, fingerprint, loci_.size(), problem_.objective_count(),
                                         options_.population_size);
     rank_(state.population);
     elapsed_before_ = state.log.back().elapsed_seconds;
@@ -271,12 +274,15 @@ Result<P::dimension> optimize(const P& problem, const Options& options,
   detail::Engine<P> engine(problem, options, evaluator);
   const bool resumed = !start.resume_from.empty();
   State<P::dimension> state =
-      resumed ? engine.resume(start.resume_from) : engine.initial(start.initial_genomes);
+      resumed ? engine.resume(start.resume_from, start.fingerprint) : engine.initial(start.initial_genomes);
+  const std::size_t first_generation = state.log.back().generation;
+  const auto checkpoint = [&] {
+    save_checkpoint(options.checkpoint_path, options.seed, start.fingerprint, state, start.write_checkpoint);
+  };
 
   const auto after_generation = [&]() -> std::optional<StopReason> {
     const GenerationLog& row = state.log.back();
-    if (options.checkpoint_every > 0 && row.generation % options.checkpoint_every == 0)
-      save_checkpoint(options.checkpoint_path, options.seed, state);
+    if (options.checkpoint_every > 0 && row.generation % options.checkpoint_every == 0) checkpoint();
     if (on_generation && on_generation(row) == Action::stop) return StopReason::callback;
     return engine.stop_reason(state);
   };
@@ -285,9 +291,10 @@ Result<P::dimension> optimize(const P& problem, const Options& options,
     engine.step(state);
     reason = after_generation();
   }
-  if (!options.checkpoint_path.empty()) save_checkpoint(options.checkpoint_path, options.seed, state);
+  if (!options.checkpoint_path.empty()) checkpoint();
 
   Result<P::dimension> result;
+  result.first_generation = first_generation;
   const GenerationLog& converged = convergence(state.log);
   result.convergence_generation = converged.generation;
   result.convergence_seconds = converged.elapsed_seconds;

@@ -66,9 +66,32 @@ double YamlContext::number_or(const YAML::Node& map, std::string_view key, std::
   return map[std::string(key)] ? number(map, key, path) : fallback;
 }
 
+namespace {
+// Well-formed UTF-8 (RFC 3629): no stray continuation bytes, overlong forms or surrogates.
+bool valid_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    char32_t cp = n == 1 ? c : c & (0x7F >> n);
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    const char32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n;
+  }
+  return true;
+}
+}  // namespace
+
 std::string YamlContext::text(const YAML::Node& map, std::string_view key, std::string_view path) const {
   const YAML::Node n = child(map, key, path);
   if (!n.IsScalar()) fail(n, fmt::format("{}.{}: expected a name", path, key));
+  // Names end up in JSON and HTML, which take UTF-8 only.
+  if (!valid_utf8(n.Scalar())) fail(n, fmt::format("{}.{}: not valid UTF-8", path, key));
   return n.Scalar();
 }
 

@@ -2,9 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <numeric>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "io/atomic_file.hpp"
 #include "io/geometry.hpp"
@@ -86,6 +92,42 @@ std::string curve_file_name(const std::string& objective) {
   return n + ".csv";
 }
 
+RunLock::RunLock(const fs::path& dir) : fd_(::open((dir / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+  if (fd_ < 0)
+    throw IoError(fmt::format("{}: cannot create the lock file: {}", (dir / ".lock").string(), std::strerror(errno)));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw InputError(fmt::format("{}: another hardpoint optimize is writing this run directory; wait for it to "
+                                 "end or give another --out", dir.string()));
+  }
+}
+
+RunLock::~RunLock() { ::close(fd_); }
+
+void clear_run(const fs::path& dir) {
+  for (const char* f : {"run.json", "summary.json", "convergence.csv", "population.csv", "pareto.csv", "best.yaml",
+                        "objectives.csv", "points.csv", "geometry.json", "checkpoint.ga"})
+    fs::remove(dir / f);
+  if (fs::is_directory(dir / "curves"))
+    for (const auto& e : fs::directory_iterator(dir / "curves"))
+      if (e.path().extension() == ".csv") fs::remove(e.path());
+}
+
+std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& study) {
+  std::ifstream in(study_file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  for (const auto& v : study.design) {
+    const auto& r = v.region;
+    text << '\n' << v.key() << (r.is_sphere() ? " sphere" : " box");
+    for (double x : r.is_sphere() ? std::vector<double>{r.centre()[0], r.centre()[1], r.centre()[2], r.radius()}
+                                  : std::vector<double>{r.lower()[0], r.lower()[1], r.lower()[2], r.upper()[0],
+                                                        r.upper()[1], r.upper()[2]})
+      text << ' ' << fmt::format("{:a}", x);
+  }
+  return genetic::detail::checksum(text.str());
+}
+
 std::size_t best_individual(const genetic::Population<3>& pop) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < pop.size(); ++i)
@@ -129,7 +171,7 @@ RunRecord read_record(const fs::path& dir) {
   }
 }
 
-void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
+bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
                const RunRecord& record) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
@@ -148,10 +190,12 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   write_population(dir / "pareto.csv", s, pop, result.pareto_set);
 
   const std::size_t best = best_individual(pop);
-  const Genome best_genome = genome_of(pop, best), base_genome = p.baseline_genome();
+  const bool feasible = pop.feasible[best];
+  const Genome base_genome = p.baseline_genome(), best_genome = feasible ? genome_of(pop, best) : base_genome;
   ModelSpec best_spec = p.design(best_genome);
   best_spec.name = s.baseline.name + " — optimized by " + s.name;
-  write_model_spec(best_spec, dir / "best.yaml");
+  if (feasible) write_model_spec(best_spec, dir / "best.yaml");
+  else fs::remove(dir / "best.yaml");
 
   const auto base_curves = p.curves(base_genome), best_curves = p.curves(best_genome);
   double base_sum = 0, best_sum = 0;
@@ -204,13 +248,15 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"wall_seconds", sum.wall_seconds},
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
-      {"best_overall_fitness", pop.fitness[best]},
+      {"best_overall_fitness", feasible ? pop.fitness[best] : base_sum / double(s.objectives.size())},
+      {"feasible", feasible},
       {"baseline_overall_fitness", base_sum / double(s.objectives.size())},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},
       {"hardpoint_version", record.hardpoint_version}};
   write_json(summary, dir / "summary.json");
   write_record(dir, record);
+  return feasible;
 }
 
 }  // namespace hardpoint::io

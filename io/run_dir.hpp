@@ -21,8 +21,30 @@ struct RunRecord {
   bool complete = false;      // false: stopped by a signal; resumable with --resume
 };
 
-void write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
+// Writes every file of the run. Without a feasible individual in the final population the
+// baseline stands in as the best design, best.yaml is not written and false is returned.
+bool write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
                const genetic::Result<3>& result, const RunRecord& record);
+
+// Removes the files a previous run left in dir (curves/ included), before a new run is written.
+void clear_run(const std::filesystem::path& dir);
+
+// Held while a run writes dir (dir/.lock, flock): a second run into dir is refused while the
+// first lives; the lock goes with the process, however it ends.
+class RunLock {
+ public:
+  explicit RunLock(const std::filesystem::path& dir);
+  ~RunLock();
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// Identifies what a checkpoint belongs to: the study file's text and the design variables
+// (keys and regions), so a resume with another study, or an edited one, is refused.
+std::uint64_t study_fingerprint(const std::filesystem::path& study_file, const study::Study& study);
 
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);

@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <type_traits>
 #include <variant>
+
+#include "io/run_dir.hpp"
 
 #include "tire/peaks.hpp"
 
@@ -323,10 +326,16 @@ study::Study read_study(const std::filesystem::path& file) {
   const YAML::Node objs = ctx.child(root, "objectives", "study");
   if (!objs.IsSequence()) ctx.fail(objs, "objectives: expected a list");
   names.clear();
+  std::map<std::string, std::size_t> curve_files;  // each objective's curves/ file, by name
   for (std::size_t i = 0; i < objs.size(); ++i) {
     s.objectives.push_back(objective(ctx, objs[i], i, s.evaluations, s.warnings));
-    if (!names.insert(s.objectives.back().name).second)
-      ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' is used twice", i, s.objectives.back().name));
+    const std::string& name = s.objectives.back().name;
+    if (!names.insert(name).second)
+      ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' is used twice", i, name));
+    const auto [it, added] = curve_files.emplace(curve_file_name(name), i);
+    if (!added)
+      ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' and objectives[{}]'s '{}' both write curves/{}", i,
+                                    name, it->second, s.objectives[it->second].name, it->first));
   }
   s.ga = ga_options(ctx, ctx.child(root, "ga", "study"));
   return s;

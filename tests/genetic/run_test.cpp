@@ -163,12 +163,12 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
         << e.what();
   }
 
-  std::ofstream(path) << "hardpoint-genetic-checkpoint 1\nseed 42\nshape 1 30 2 100\nlog 1\nrow 0 x\n";
+  std::ofstream(path) << "hardpoint-genetic-checkpoint 2\nseed 42\nproblem 0\nshape 1 30 2 100\nlog 1\nrow 0 x\n";
   try {
     genetic::optimize(zdt1, zdt_options(1), {}, start);
     ADD_FAILURE() << "a truncated checkpoint was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("line 5: expected 'row' and 6 integers"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("line 6: expected 'row' and 6 integers"), std::string::npos)
         << e.what();
   }
   std::filesystem::remove(path);

@@ -1,16 +1,12 @@
 // `hardpoint optimize` end to end on the thesis's parametric run 1 (bump steer), as a user
-// runs it: the optimized toe curve is flatter, best.yaml reproduces objectives.csv, and an
-// interrupted run resumed ends identical to an uninterrupted one.
+// runs it: the optimized toe curve is flatter and best.yaml reproduces objectives.csv
+// (resuming is tested in tests/io/run_dir_test.cpp).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 #include "io/model_file.hpp"
@@ -84,41 +80,6 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   }
   EXPECT_DOUBLE_EQ(mean, r.summary.best_overall_fitness);  // eq. 31
   EXPECT_TRUE(r.summary.complete);
-}
-
-TEST(Resume, InterruptedAndResumedEndsIdenticalToUninterrupted) {
-  const fs::path whole = scratch("whole"), parts = scratch("parts");
-  const std::string common = fmt::format("optimize {} --generations 1500 --quiet", kRun01);
-  ASSERT_EQ(run(fmt::format("{} --out {} --threads 2", common, whole.string())), 0);
-
-  // Start the same run on one thread and stop it with SIGTERM part way.
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const std::string out = parts.string();
-    ::execl(kHardpoint.c_str(), "hardpoint", "optimize", kRun01.c_str(), "--generations", "1500", "--quiet",
-            "--threads", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Wait for the first checkpoint (every 25 generations), then interrupt.
-  for (int i = 0; i < 600 && !fs::exists(parts / "checkpoint.ga"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(child, SIGTERM);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 2) << "the run should have been interrupted, not finished";
-  EXPECT_FALSE(io::read_run_dir(parts).summary.complete);
-
-  ASSERT_EQ(run(fmt::format("optimize --resume {} --threads 2 --quiet", parts.string())), 0);
-  for (const char* file : {"population.csv", "pareto.csv", "points.csv", "objectives.csv", "best.yaml"})
-    EXPECT_EQ(slurp(whole / file), slurp(parts / file)) << file;
-  // The log too, but for the elapsed-time column.
-  const io::Convergence a = io::read_run_dir(whole).convergence, b = io::read_run_dir(parts).convergence;
-  EXPECT_EQ(a.generation, b.generation);
-  EXPECT_EQ(a.best, b.best);
-  EXPECT_EQ(a.mean, b.mean);
-  EXPECT_EQ(a.selection_pressure, b.selection_pressure);
-  EXPECT_EQ(a.failed_evaluations, b.failed_evaluations);
 }
 
 TEST(StudyFileErrors, NameTheFileLineAndKey) {

@@ -1,0 +1,223 @@
+// The run directory as `hardpoint optimize` writes and resumes it: a resume continues from its
+// checkpoint (and refuses a missing, damaged or foreign one), a second run into the same
+// directory is refused, a reused directory keeps nothing of the old run, a run without a
+// feasible design is written whole. The study includes its baseline design, so a run that
+// restarted instead of resuming would end differently.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "io/run_dir.hpp"
+
+namespace hardpoint {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kHardpoint = std::string(HARDPOINT_BINARY_DIR) + "/hardpoint";
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+class RunDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("hp_run_dir_{}_{}", ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir_ / "model.yaml");
+    run01_ = slurp(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/run01.yaml");
+    study("study.yaml", {{"include_baseline: false", "include_baseline: true"}});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // run01 with replacements, written into the scratch directory.
+  fs::path study(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
+    std::string t = run01_;
+    for (const auto& [from, to] : edits) {
+      const auto at = t.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      t.replace(at, from.size(), to);
+    }
+    spit(dir_ / name, t);
+    return dir_ / name;
+  }
+
+  Outcome hardpoint(const std::string& args) {
+    const std::string quiet = args.starts_with("optimize") ? " --quiet" : "";
+    const std::string cmd = "cd " + dir_.string() + " && " + kHardpoint + " " + args + quiet + " >out 2>err";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
+  }
+
+  // Starts `optimize study.yaml --out run` and stops it with SIGTERM after its first checkpoint.
+  void interrupted(const std::string& run, const char* generations) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::chdir(dir_.c_str());
+      ::execl(kHardpoint.c_str(), "hardpoint", "optimize", "study.yaml", "--generations", generations, "--quiet",
+              "--threads", "1", "--out", run.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    for (int i = 0; i < 1200 && !fs::exists(dir_ / run / "checkpoint.ga"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 2) << "the run should have been interrupted, not finished";
+  }
+
+  fs::path dir_;
+  std::string run01_;
+};
+
+TEST_F(RunDirTest, ResumeContinuesFromTheCheckpointAndEndsAsAnUninterruptedRun) {
+  ASSERT_EQ(hardpoint("optimize study.yaml --generations 100 --threads 2 --out whole").status, 0);
+  interrupted("parts", "100");
+  const io::RunDir stopped = io::read_run_dir(dir_ / "parts");
+  EXPECT_FALSE(stopped.summary.complete);
+  const long long at = stopped.summary.generations, done = stopped.summary.evaluations;
+  ASSERT_GE(at, 1);
+  ASSERT_LT(at, 100);
+
+  const Outcome r = hardpoint("optimize --resume parts --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Only the generations after the checkpoint were evaluated: 40 offspring each (population
+  // 50, truncation to 10 parents, generational replacement).
+  const io::RunDir resumed = io::read_run_dir(dir_ / "parts");
+  EXPECT_EQ(resumed.summary.evaluations, 50 + 100 * 50);
+  EXPECT_THAT(r.out, HasSubstr(fmt::format("resumed at generation {}: {} evaluations in this run", at,
+                                           resumed.summary.evaluations - done)));
+  for (const char* file : {"population.csv", "pareto.csv", "points.csv", "objectives.csv", "best.yaml"})
+    EXPECT_EQ(slurp(dir_ / "whole" / file), slurp(dir_ / "parts" / file)) << file;
+  const io::Convergence a = io::read_run_dir(dir_ / "whole").convergence, b = resumed.convergence;
+  EXPECT_EQ(a.generation, b.generation);
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.mean, b.mean);
+}
+
+TEST_F(RunDirTest, ResumeRefusesAMissingDamagedOrForeignCheckpoint) {
+  interrupted("run", "400");
+  const std::string good = slurp(dir_ / "run" / "checkpoint.ga");
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const Outcome r = hardpoint(args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  };
+  refused("optimize --resume run --seed 7", "--seed 7 differs from the run's 1");
+  refused("optimize --resume run --population 20", "--population 20 differs from the run's 50");
+
+  fs::remove(dir_ / "run" / "checkpoint.ga");
+  refused("optimize --resume run", "run/checkpoint.ga: missing; the run cannot be resumed");
+
+  spit(dir_ / "run" / "checkpoint.ga", good.substr(0, good.size() / 2));
+  refused("optimize --resume run", "cannot be resumed");
+
+  // One digit of a gene changed: still readable, but not what was written.
+  std::string damaged = good;
+  const auto gene = damaged.find("\nindividual 1 ") + 14;
+  damaged[gene] = damaged[gene] == '0' ? '1' : '0';
+  spit(dir_ / "run" / "checkpoint.ga", damaged);
+  refused("optimize --resume run", "the checksum does not match the content; the file is damaged");
+
+  // The checkpoint of a run of another study of the same shape (another region).
+  study("other.yaml", {{"include_baseline: false", "include_baseline: true"}, {"radius: 50", "radius: 40"}});
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::chdir(dir_.c_str());
+    ::execl(kHardpoint.c_str(), "hardpoint", "optimize", "other.yaml", "--generations", "1", "--quiet", "--out",
+            "other", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::waitpid(child, nullptr, 0);
+  fs::copy_file(dir_ / "other" / "checkpoint.ga", dir_ / "run" / "checkpoint.ga", fs::copy_options::overwrite_existing);
+  refused("optimize --resume run", "was written for another problem");
+
+  // With the good checkpoint back, --generations applies: the run ends there.
+  spit(dir_ / "run" / "checkpoint.ga", good);
+  const io::RunDir before = io::read_run_dir(dir_ / "run");
+  const Outcome r = hardpoint(fmt::format("optimize --resume run --generations {}", before.summary.generations + 3));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(io::read_run_dir(dir_ / "run").summary.generations, before.summary.generations + 3);
+}
+
+TEST_F(RunDirTest, ASecondRunIntoALockedDirectoryIsRefused) {
+  fs::create_directories(dir_ / "run");
+  const int fd = ::open((dir_ / "run" / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a running optimize holds it
+  const Outcome r = hardpoint("optimize study.yaml --generations 2 --out run");
+  ::close(fd);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("another hardpoint optimize is writing this run directory"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "run.json"));
+  EXPECT_EQ(hardpoint("optimize study.yaml --generations 2 --out run").status, 0);  // once it is released
+}
+
+TEST_F(RunDirTest, AReusedDirectoryKeepsNothingOfTheOldRun) {
+  ASSERT_EQ(hardpoint("optimize study.yaml --generations 2 --out run").status, 0);
+  ASSERT_TRUE(fs::exists(dir_ / "run" / "curves" / "bump_steer.csv"));
+  study("renamed.yaml", {{"name: bump_steer", "name: toe"}});
+  ASSERT_EQ(hardpoint("optimize renamed.yaml --generations 2 --out run").status, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "curves" / "bump_steer.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "curves" / "toe.csv"));
+  // The run's own copy of its study can be run again into the same directory.
+  fs::copy_file(dir_ / "model.yaml", dir_ / "run" / "model.yaml");
+  EXPECT_EQ(hardpoint("optimize run/study.yaml --generations 2 --out run").status, 0);
+}
+
+TEST_F(RunDirTest, ARunWithoutAFeasibleDesignIsWrittenWholeAndSaysSo) {
+  // Every tie-rod point within 1 micrometre of the lower ball joint: no design assembles.
+  study("infeasible.yaml", {{"sphere: {centre: [133.8, 750.0, 191.2], radius: 50}",
+                             "sphere: {centre: [47.0, 780.0, 150.0], radius: 0.001}"}});
+  const Outcome r = hardpoint("optimize infeasible.yaml --generations 2 --out run");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("no feasible design in the final population"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "best.yaml"));
+  const io::RunDir run = io::read_run_dir(dir_ / "run");  // summary, objectives, points, geometry
+  EXPECT_DOUBLE_EQ(run.objectives.at(0).best_fitness, run.objectives.at(0).baseline_fitness);
+  EXPECT_EQ(hardpoint("report run -o run/report.html").status, 0);
+}
+
+TEST_F(RunDirTest, StudyTextAndNamesAreCheckedWhenRead) {
+  study("utf8.yaml", {{"name: Parametric study run 1", "name: run \xff"}});
+  Outcome r = hardpoint("optimize utf8.yaml --generations 2 --out run");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("utf8.yaml:4: study.name: not valid UTF-8"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "run.json"));
+
+  study("clash.yaml", {{"  - {name: bump_steer, evaluation: heave, channel: toe_fl, target: 0}",
+                        "  - {name: 'toe?', evaluation: heave, channel: toe_fl, target: 0}\n"
+                        "  - {name: 'toe!', evaluation: heave, channel: toe_fl, target: 1}"}});
+  r = hardpoint("optimize clash.yaml --generations 2 --out run");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("objectives[1]: the name 'toe!' and objectives[0]'s 'toe?' both write curves/toe_.csv"));
+}
+
+}  // namespace
+}  // namespace hardpoint
