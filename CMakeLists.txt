@@ -16,6 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(NLopt REQUIRED)   # the polish stage (study/polish.hpp), its C API
 find_package(Threads REQUIRED)
 
 # A consumer building hardpoint needs neither GoogleTest nor Google Benchmark. MPI is on by

@@ -1,6 +1,7 @@
 // `hardpoint optimize STUDY --out RUN_DIR` and `hardpoint optimize --resume RUN_DIR`.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -25,7 +26,7 @@ struct OptimizeArgs {
   std::optional<std::size_t> threads, population, generations, evaluations;
   std::optional<std::uint64_t> seed;
   std::optional<double> time_limit;
-  bool quiet = false;
+  bool quiet = false, no_polish = false;
 };
 
 std::string duration(double s) {
@@ -129,11 +130,31 @@ void optimize(const OptimizeArgs& a) {
       return g_stop ? genetic::Action::stop : genetic::Action::proceed;
     }, start, evaluation.evaluator.get());
   }();
+  record.complete = result.summary.stop_reason != genetic::StopReason::callback;
+  // The polish stage runs after a complete GA; a resumed run redoes it from the same start, so
+  // an interrupted polish resumes to the same result.
+  std::optional<study::PolishResult<3>> polished;
+  const study::PolishOptions& polish = problem->study().polish;
+  if (record.complete && polish.enabled && !a.no_polish) {
+    const auto& pop = result.population;
+    std::vector<std::size_t> from{io::best_individual(pop)};
+    if (polish.from == study::PolishOptions::From::rank1) {
+      from = result.pareto_set;
+      std::sort(from.begin(), from.end(), [&](std::size_t i, std::size_t j) {
+        return pop.fitness[i] < pop.fitness[j] || (pop.fitness[i] == pop.fitness[j] && i < j);
+      });
+    }
+    std::vector<std::vector<genetic::Gene<3>>> starts;
+    for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
+    if (!a.quiet) fmt::print(stderr, "polish: BOBYQA from {} design{}, up to {} evaluations each\n", starts.size(),
+                             starts.size() == 1 ? "" : "s", polish.evaluations);
+    polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); });
+    record.complete = !polished->stopped;
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  record.complete = result.summary.stop_reason != genetic::StopReason::callback;
-  io::write_run(dir, *problem, result, record);
+  io::write_run(dir, *problem, result, record, polished ? &*polished : nullptr);
   const auto& s = result.summary;
   fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} ({:.0f} eval/s)\n"
              "best overall fitness {:.6g}, converged at generation {}; results in {}\n",
@@ -141,6 +162,10 @@ void optimize(const OptimizeArgs& a) {
              evaluation.where, double(s.evaluations) / std::max(s.wall_seconds, 1e-9),
              result.population.fitness[io::best_individual(result.population)], result.convergence_generation,
              dir.string());
+  if (polished)
+    fmt::print("polish: {} evaluations ({} failed) in {}: best overall fitness {:.6g} -> {:.6g}\n",
+               polished->evaluations, polished->failed, duration(polished->wall_seconds),
+               polished->starts.front().before, polished->starts[polished->best].after);
   if (!record.complete)
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  dir.string()));
@@ -160,6 +185,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--generations", a->generations, "Stop after this many generations");
   cmd->add_option("--evaluations", a->evaluations, "Stop before exceeding this many evaluations");
   cmd->add_option("--time-limit", a->time_limit, "Stop after this many seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-polish", a->no_polish, "Skip the study's polish stage");
   cmd->add_flag("--quiet", a->quiet, "No progress line");
   cmd->callback([a] { optimize(*a); });
 }

@@ -130,7 +130,7 @@ RunRecord read_record(const fs::path& dir) {
 }
 
 void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
-               const RunRecord& record) {
+               const RunRecord& record, const study::PolishResult<3>* polish) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
   fs::create_directories(dir / "curves");
@@ -148,7 +148,31 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   write_population(dir / "pareto.csv", s, pop, result.pareto_set);
 
   const std::size_t best = best_individual(pop);
-  const Genome best_genome = genome_of(pop, best), base_genome = p.baseline_genome();
+  const double ga_best = pop.fitness[best];
+  const study::PolishStart<3>* polished =
+      polish && !polish->starts.empty() && polish->starts[polish->best].after < ga_best ? &polish->starts[polish->best]
+                                                                                         : nullptr;
+  const Genome best_genome = polished ? polished->genome : genome_of(pop, best), base_genome = p.baseline_genome();
+  json polish_json = nullptr;
+  if (polish) {
+    std::string rows = "start,evaluation,fitness,best,feasible,elapsed_s\n";
+    for (const auto& r : polish->rows)
+      rows += fmt::format("{},{},{:.10g},{:.10g},{},{:.4f}\n", r.start, r.evaluation, r.fitness, r.best, int(r.feasible),
+                          r.elapsed_seconds);
+    write_text(dir / "polish.csv", rows);
+    json starts = json::array();
+    for (const auto& st : polish->starts)
+      starts.push_back({{"before", st.before}, {"after", st.after}, {"evaluations", st.evaluations},
+                        {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
+    polish_json = {{"algorithm", "BOBYQA (NLopt)"},
+                   {"ga_best_overall_fitness", ga_best},
+                   {"best_overall_fitness", polished ? polished->after : ga_best},
+                   {"evaluations", polish->evaluations},
+                   {"failed_evaluations", polish->failed},
+                   {"wall_seconds", polish->wall_seconds},
+                   {"stopped", polish->stopped},
+                   {"starts", starts}};
+  }
   ModelSpec best_spec = p.design(best_genome);
   best_spec.name = s.baseline.name + " — optimized by " + s.name;
   write_model_spec(best_spec, dir / "best.yaml");
@@ -204,7 +228,8 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"wall_seconds", sum.wall_seconds},
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
-      {"best_overall_fitness", pop.fitness[best]},
+      {"best_overall_fitness", polished ? polished->after : ga_best},
+      {"polish", polish_json},
       {"baseline_overall_fitness", base_sum / double(s.objectives.size())},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},

@@ -16,8 +16,11 @@ struct RunRecord {
   bool complete = false;      // false: stopped by a signal; resumable with --resume
 };
 
+// With a polish stage, its best design (when better than the GA's) is the run's best design,
+// and polish.csv and summary.json's "polish" record the stage.
 void write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
-               const genetic::Result<3>& result, const RunRecord& record);
+               const genetic::Result<3>& result, const RunRecord& record,
+               const study::PolishResult<3>* polish = nullptr);
 
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);

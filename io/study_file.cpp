@@ -297,12 +297,37 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   return o;
 }
 
+// polish: true | false | {evaluations: N, from: best | rank1, initial_step: mm, tolerance: mm}
+study::PolishOptions polish_options(const YamlContext& ctx, const YAML::Node& n) {
+  study::PolishOptions o;
+  if (n.IsScalar()) {
+    if (!YAML::convert<bool>::decode(n, o.enabled)) ctx.fail(n, "polish: expected true, false or {evaluations: N, ...}");
+    return o;
+  }
+  ctx.check_keys(n, "polish", {"evaluations", "from", "initial_step", "tolerance"});
+  o.enabled = true;
+  if (n["evaluations"]) o.evaluations = count(ctx, n, "evaluations", "polish");
+  if (n["from"]) {
+    const std::string from = ctx.text(n, "from", "polish");
+    if (from != "best" && from != "rank1") ctx.fail(n["from"], fmt::format("polish.from: expected best or rank1, got '{}'", from));
+    o.from = from == "best" ? study::PolishOptions::From::best : study::PolishOptions::From::rank1;
+  }
+  o.initial_step = ctx.number_or(n, "initial_step", "polish", o.initial_step);
+  o.tolerance = ctx.number_or(n, "tolerance", "polish", o.tolerance);
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(n, e.what());
+  }
+  return o;
+}
+
 }  // namespace
 
 study::Study read_study(const std::filesystem::path& file) {
   const YamlContext ctx{file.string()};
   const YAML::Node root = ctx.load();
-  ctx.check_keys(root, "study", {"name", "model", "include_baseline", "design", "evaluations", "objectives", "ga"});
+  ctx.check_keys(root, "study", {"name", "model", "include_baseline", "design", "evaluations", "objectives", "ga", "polish"});
   study::Study s;
   s.name = root["name"] ? ctx.text(root, "name", "study") : file.stem().string();
   const std::filesystem::path model = file.parent_path() / ctx.text(root, "model", "study");
@@ -329,6 +354,7 @@ study::Study read_study(const std::filesystem::path& file) {
       ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' is used twice", i, s.objectives.back().name));
   }
   s.ga = ga_options(ctx, ctx.child(root, "ga", "study"));
+  if (root["polish"]) s.polish = polish_options(ctx, root["polish"]);
   return s;
 }
 

@@ -142,6 +142,26 @@ Convergence read_convergence(const std::filesystem::path& file) {
           t.numbers("selection_pressure")};
 }
 
+Polish read_polish(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "summary.json";
+  const json j = read_json(file);
+  Polish p;
+  if (!j.contains("polish") || j["polish"].is_null()) return p;
+  const std::string w = file.string() + " polish";
+  const json& s = j["polish"];
+  p.present = true;
+  p.evaluations = get<long long>(s, "evaluations", w);
+  p.failed_evaluations = get<long long>(s, "failed_evaluations", w);
+  p.ga_best_overall_fitness = get<double>(s, "ga_best_overall_fitness", w);
+  p.best_overall_fitness = get<double>(s, "best_overall_fitness", w);
+  p.wall_seconds = get<double>(s, "wall_seconds", w);
+  p.starts = static_cast<long long>(member(s, "starts", w).size());
+  const CsvTable t = CsvTable::read(dir / "polish.csv");
+  p.best = t.numbers("best");
+  for (std::size_t i = 0; i < p.best.size(); ++i) p.evaluation.push_back(double(i + 1));
+  return p;
+}
+
 Curve read_curve(const std::filesystem::path& file, const std::string& input) {
   const CsvTable t = CsvTable::read(file);
   return {input, t.numbers(input), t.numbers("baseline"), t.numbers("best"), t.numbers("target"), t.numbers("weight")};
@@ -242,6 +262,7 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   RunDir run;
   run.summary = read_summary(dir / "summary.json");
   run.convergence = read_convergence(dir / "convergence.csv");
+  run.polish = read_polish(dir);
   run.objectives = read_objectives(dir);
   run.points = read_points(dir / "points.csv");
   run.population = read_individuals(dir / "population.csv", run.objectives);

@@ -22,6 +22,14 @@ struct Summary {
   bool complete = false;
 };
 
+// The polish stage (summary.json's "polish", polish.csv), when the run had one.
+struct Polish {
+  bool present = false;
+  long long evaluations = 0, failed_evaluations = 0, starts = 0;
+  double ga_best_overall_fitness = 0, best_overall_fitness = 0, wall_seconds = 0;
+  std::vector<double> evaluation, best;  // polish.csv: evaluations so far (all starts), best so far of its start
+};
+
 struct Convergence {
   std::vector<double> generation, failed_evaluations, best, mean, selection_pressure;
 };
@@ -54,6 +62,7 @@ struct Individuals {
 struct RunDir {
   Summary summary;
   Convergence convergence;
+  Polish polish;
   std::vector<Objective> objectives;   // in the order of objectives.csv
   std::vector<PickupPoint> points;
   Individuals population, pareto;

@@ -70,6 +70,24 @@ std::string convergence_section(const RunDir& run) {
   return "<h2>Convergence</h2>\n" + html::figures({render(fitness), render(pressure), render(failed)});
 }
 
+// The polish stage: how far the local refinement took the GA's best, and how fast.
+std::string polish_section(const Polish& p) {
+  if (!p.present) return "";
+  std::string out = "<h2>Polish (local refinement)</h2>\n";
+  const double change = p.ga_best_overall_fitness != 0 ? 100 * (p.best_overall_fitness / p.ga_best_overall_fitness - 1) : 0;
+  out += html::facts({
+      {"algorithm", "BOBYQA (NLopt) on the overall fitness, hard regions respected"},
+      {"starts", std::to_string(p.starts)},
+      {"evaluations", fmt::format("{} ({} failed)", p.evaluations, p.failed_evaluations)},
+      {"wall time", duration(p.wall_seconds)},
+      {"overall fitness", fmt::format("GA best {:.4g}, polished {:.4g} ({:+.1f} %)", p.ga_best_overall_fitness,
+                                      p.best_overall_fitness, change)},
+  });
+  Plot best{"Polish: best overall fitness", Axis{"polish evaluation [-]"}, Axis{"overall fitness [-]", Scale::log}};
+  best.series = {Series{"best of its start", p.evaluation, p.best, Style{style::optimized}}};
+  return out + html::figures({render(best)});
+}
+
 std::string objective_title(const Objective& o) { return o.motion + ": " + o.name; }
 
 std::string objectives_section(const std::vector<Objective>& objectives) {
@@ -198,7 +216,7 @@ std::string geometry_section(const RunDir& run) {
 }  // namespace
 
 std::string run_report_html(const RunDir& run) {
-  const std::string body = header(run.summary) + convergence_section(run) + objectives_section(run.objectives) +
+  const std::string body = header(run.summary) + convergence_section(run) + polish_section(run.polish) + objectives_section(run.objectives) +
                            curves_section(run.objectives) + pareto_section(run) + geometry_section(run);
   return html::document("hardpoint report: " + run.summary.study, body);
 }

@@ -11,6 +11,7 @@
 #include "genetic/fitness.hpp"
 #include "genetic/ga.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/polish.hpp"
 
 namespace hardpoint::study {
 
@@ -75,6 +76,7 @@ struct Study {
   std::vector<Evaluation> evaluations;
   std::vector<Objective> objectives;
   genetic::Options ga;
+  PolishOptions polish;  // local refinement after the GA (off unless the study file asks)
   bool include_baseline = true;  // the baseline design is one of the initial individuals
   std::vector<std::string> warnings;  // found while reading the study (see StudyProblem::warnings)
 };

@@ -79,3 +79,5 @@ ga:   # Table 19
   mutation: {type: gaussian, rate: 0.05, sigma: 2}
   seed: 1
   threads: 2
+
+polish: {evaluations: 3000}   # BOBYQA from the GA's best (docs/study.md, "Polish")

@@ -86,6 +86,42 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   EXPECT_TRUE(r.summary.complete);
 }
 
+// Run 1 with a polish stage: the polished design is the run's best, is no worse than the GA's,
+// lies inside every hard region, and best.yaml reproduces its fitness.
+TEST(Polish, PolishedDesignIsTheBestAndStaysInItsRegions) {
+  const fs::path dir = scratch("polish");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir / "model.yaml");
+  std::ofstream(dir / "study.yaml") << slurp(kRun01) << "polish: {evaluations: 150}\n";
+  ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 10 --quiet", (dir / "study.yaml").string(),
+                            (dir / "run").string())), 0);
+  const report::RunDir r = report::read_run_dir(dir / "run");
+  ASSERT_TRUE(r.polish.present);
+  EXPECT_LE(r.polish.evaluations, 150);
+  EXPECT_EQ(r.polish.best.size(), std::size_t(r.polish.evaluations));
+  EXPECT_LE(r.polish.best_overall_fitness, r.polish.ga_best_overall_fitness);
+  EXPECT_EQ(r.summary.best_overall_fitness, r.polish.best_overall_fitness);
+
+  const study::StudyProblem problem(io::read_study(dir / "study.yaml"));
+  const ModelSpec best = io::read_model_spec(dir / "run" / "best.yaml");
+  std::vector<genetic::Gene<3>> genome;
+  for (std::size_t i = 0; i < problem.study().design.size(); ++i) {
+    const auto& v = problem.study().design[i];
+    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    genome.push_back({p.x(), p.y(), p.z()});
+    const auto& region = problem.loci()[i].region;
+    ASSERT_TRUE(region.hard());
+    const auto inside = region.nearest(genome.back());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(inside[k], genome.back()[k], 1e-9) << v.key();
+  }
+  auto ws = problem.make_workspace();
+  std::vector<double> f(problem.objective_count());
+  problem.evaluate(genome, ws, f);
+  double mean = 0;
+  for (double x : f) mean += x / double(f.size());
+  EXPECT_NEAR(mean, r.summary.best_overall_fitness, 1e-9 * mean);
+}
+
 TEST(Resume, InterruptedAndResumedEndsIdenticalToUninterrupted) {
   const fs::path whole = scratch("whole"), parts = scratch("parts");
   const std::string common = fmt::format("optimize {} --generations 1500 --quiet", kRun01);

@@ -1,0 +1,96 @@
+// The polish stage (study/polish.hpp) on a hand-made quadratic whose optimum is known.
+#include "study/polish.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace hardpoint::study {
+namespace {
+
+using genetic::Gene;
+using genetic::Region;
+
+// Three points, one objective each:
+//   f1 = (a0 - 2)^2 + (a1 - 0.5)^2 + (a2 - 0.5)^2, a in the hard box [0, 1]^3: the unconstrained
+//        optimum (2, 0.5, 0.5) lies outside, the constrained one is (1, 0.5, 0.5), f1 = 1;
+//   f2 = (b0 - 3)^2 + b1^2 + b2^2, b in the hard unit sphere: optimum (1, 0, 0), f2 = 4;
+//   f3 = (c0 - c1 - 1)^2 + (c1 - 2)^2 + (c2 + 1)^2, c in a soft box [0, 1]^3 (only seeds):
+//        optimum c = (3, 2, -1), f3 = 0 (coupled coordinates).
+// Overall fitness at the optimum: (1 + 4 + 0) / 3 = 5 / 3.
+struct Quadratic {
+  static constexpr std::size_t dimension = 3;
+  struct Workspace {};
+  struct EvaluationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  std::vector<genetic::Locus<3>> loci_{{"a", Region<3>::box({0, 0, 0}, {1, 1, 1})},
+                                       {"b", Region<3>::sphere({0, 0, 0}, 1)},
+                                       {"c", Region<3>::box({0, 0, 0}, {1, 1, 1}, genetic::Boundary::soft)}};
+  mutable double worst_box_violation = 0, worst_sphere_radius = 0;
+  mutable std::size_t calls = 0;
+
+  std::size_t objective_count() const { return 3; }
+  const std::vector<genetic::Locus<3>>& loci() const { return loci_; }
+  Workspace make_workspace() const { return {}; }
+  void evaluate(std::span<const Gene<3>> g, Workspace&, std::span<double> f) const {
+    ++calls;
+    const auto& [a, b, c] = std::tie(g[0], g[1], g[2]);
+    for (double x : a) worst_box_violation = std::max({worst_box_violation, -x, x - 1});
+    worst_sphere_radius = std::max(worst_sphere_radius, std::hypot(b[0], b[1], b[2]));
+    f[0] = std::pow(a[0] - 2, 2) + std::pow(a[1] - 0.5, 2) + std::pow(a[2] - 0.5, 2);
+    f[1] = std::pow(b[0] - 3, 2) + b[1] * b[1] + b[2] * b[2];
+    f[2] = std::pow(c[0] - c[1] - 1, 2) + std::pow(c[1] - 2, 2) + std::pow(c[2] + 1, 2);
+  }
+};
+
+TEST(Polish, ReachesTheOptimumOfAQuadraticInsideTheHardRegions) {
+  const Quadratic problem;
+  PolishOptions o;
+  o.enabled = true;
+  o.evaluations = 2000;
+  o.initial_step = 0.2;
+  o.tolerance = 1e-7;
+  const std::vector<std::vector<Gene<3>>> starts{{{0.2, 0.9, 0.1}, {0, 0.6, -0.3}, {0.5, 0.5, 0.5}}};
+  const auto r = polish(problem, starts, o);
+  ASSERT_EQ(r.starts.size(), 1u);
+  const auto& s = r.starts[0];
+  EXPECT_LT(s.after, s.before);
+  EXPECT_NEAR(s.after, 5.0 / 3.0, 1e-6);
+  const Gene<3> a{1, 0.5, 0.5}, b{1, 0, 0}, c{3, 2, -1};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(s.genome[0][k], a[k], 1e-4);
+    EXPECT_NEAR(s.genome[1][k], b[k], 1e-3);
+    EXPECT_NEAR(s.genome[2][k], c[k], 1e-3);
+  }
+  // No evaluated design ever left a hard region (the soft box was left: c0 = 3).
+  EXPECT_LE(problem.worst_box_violation, 0.0);
+  EXPECT_LE(problem.worst_sphere_radius, 1 + 1e-12);
+  EXPECT_EQ(problem.calls, s.evaluations);
+  EXPECT_EQ(r.rows.size(), s.evaluations);
+  EXPECT_LE(s.evaluations, o.evaluations);
+  for (std::size_t i = 1; i < r.rows.size(); ++i) EXPECT_LE(r.rows[i].best, r.rows[i - 1].best);
+}
+
+TEST(Polish, StartsOutsideAHardRegionAreProjectedFirstAndTheBudgetHolds) {
+  const Quadratic problem;
+  PolishOptions o;
+  o.evaluations = 30;
+  const std::vector<std::vector<Gene<3>>> starts{{{5, 5, 5}, {0, 4, 0}, {0, 0, 0}}, {{1, 0.5, 0.5}, {1, 0, 0}, {3, 2, -1}}};
+  const auto r = polish(problem, starts, o);
+  EXPECT_LE(problem.worst_box_violation, 0.0);
+  EXPECT_LE(problem.worst_sphere_radius, 1 + 1e-12);
+  ASSERT_EQ(r.starts.size(), 2u);
+  for (const auto& s : r.starts) EXPECT_LE(s.evaluations, 30u);
+  EXPECT_EQ(r.best, 1u);  // the second start is the optimum itself
+  EXPECT_DOUBLE_EQ(r.starts[1].before, 5.0 / 3.0);
+  int stops = 0;
+  const auto stopped = polish(problem, starts, o, [&] { return ++stops > 5; });
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_EQ(stopped.starts.size(), 1u);
+}
+
+}  // namespace
+}  // namespace hardpoint::study
