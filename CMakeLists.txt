@@ -58,6 +58,8 @@ install(TARGETS hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
 foreach(dir kinematics genetic tire)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+# The error vocabulary the tire library throws (header-only).
+install(FILES io/errors.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/io)
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hardpoint)
 install(EXPORT hardpointTargets NAMESPACE hardpoint:: DESTINATION ${package_dir})
 configure_package_config_file(cmake/hardpointConfig.cmake.in hardpointConfig.cmake INSTALL_DESTINATION ${package_dir})
