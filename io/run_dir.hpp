@@ -21,10 +21,13 @@ struct RunRecord {
   bool complete = false;      // false: stopped by a signal; resumable with --resume
 };
 
-// Writes every file of the run. Without a feasible individual in the final population the
-// baseline stands in as the best design, best.yaml is not written and false is returned.
+// Writes every file of the run. With a polish stage, its best design (when better than the
+// GA's) is the run's best design, and polish.csv and summary.json's "polish" record the stage.
+// Without a feasible individual in the final population the baseline stands in as the best
+// design, best.yaml is not written and false is returned.
 bool write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
-               const genetic::Result<3>& result, const RunRecord& record);
+               const genetic::Result<3>& result, const RunRecord& record,
+               const study::PolishResult<3>* polish = nullptr);
 
 // Removes the files a previous run left in dir (curves/ included), before a new run is written.
 void clear_run(const std::filesystem::path& dir);
@@ -66,6 +69,14 @@ struct Summary {
   bool complete = false;
 };
 
+// The polish stage (summary.json's "polish", polish.csv), when the run had one.
+struct Polish {
+  bool present = false;
+  long long evaluations = 0, failed_evaluations = 0, starts = 0;
+  double ga_best_overall_fitness = 0, best_overall_fitness = 0, wall_seconds = 0;
+  std::vector<double> evaluation, best;  // polish.csv: evaluations so far (all starts), best so far of its start
+};
+
 struct Convergence {
   std::vector<double> generation, failed_evaluations, best, mean, selection_pressure;
 };
@@ -98,6 +109,7 @@ struct Individuals {
 struct RunDir {
   Summary summary;
   Convergence convergence;
+  Polish polish;
   std::vector<Objective> objectives;   // in the order of objectives.csv
   std::vector<PickupPoint> points;
   Individuals population, pareto;
