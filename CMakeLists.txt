@@ -27,6 +27,13 @@ option(HARDPOINT_WITH_MPI "Build hardpoint-mpi, the optimizer over MPI ranks (ne
 if(HARDPOINT_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
+# Fuzzing (scripts/fuzz, clang): every library instrumented for libFuzzer, ASan and UBSan; the
+# fuzz/ targets then link libFuzzer. Without it they are built with a replay main (fuzz/).
+option(HARDPOINT_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
+if(HARDPOINT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
 add_subdirectory(kinematics)   # compiled kinematics core
@@ -72,6 +79,7 @@ if(HARDPOINT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)   # fuzz targets for the model, study, .tir and run-directory readers
 if(HARDPOINT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
+#include <limits>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -208,17 +210,33 @@ void optimize(const OptimizeArgs& a) {
 
 }  // namespace
 
+// A whole number from min to max in plain digits: CLI11's own conversion would let "-1" or
+// "18446744073709551616" through as some other number.
+CLI::Validator whole(std::uint64_t min, std::uint64_t max) {
+  return CLI::Validator(
+      [=](const std::string& text) {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || end != text.data() + text.size() || v < min || v > max)
+          return fmt::format("expected a whole number from {} to {}, got '{}'", min, max, text);
+        return std::string();
+      },
+      fmt::format("{}..{}", min, max));
+}
+
 void add_optimize_command(CLI::App& app) {
   auto a = std::make_shared<OptimizeArgs>();
   CLI::App* cmd = app.add_subcommand("optimize", "Run an optimization study (docs/study.md)");
   cmd->add_option("study", a->study, "Study file (YAML)");
   cmd->add_option("--out", a->out, "Run directory to write");
   cmd->add_option("--resume", a->resume, "Continue an interrupted run from its directory");
-  cmd->add_option("--threads", a->threads, "Evaluation threads (results do not depend on it)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "Random seed: one seed fixes the run");
-  cmd->add_option("--population", a->population, "Population size")->check(CLI::Range(2, 1000000));
-  cmd->add_option("--generations", a->generations, "Stop after this many generations");
-  cmd->add_option("--evaluations", a->evaluations, "Stop before exceeding this many evaluations");
+  cmd->add_option("--threads", a->threads, "Evaluation threads (results do not depend on it)")->check(whole(1, 1024));
+  cmd->add_option("--seed", a->seed, "Random seed: one seed fixes the run")
+      ->check(whole(0, std::numeric_limits<std::uint64_t>::max()));
+  cmd->add_option("--population", a->population, "Population size")->check(whole(2, 1000000));
+  cmd->add_option("--generations", a->generations, "Stop after this many generations")->check(whole(0, 1000000000));
+  cmd->add_option("--evaluations", a->evaluations, "Stop before exceeding this many evaluations (0: no limit)")
+      ->check(whole(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--time-limit", a->time_limit, "Stop after this many seconds")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-polish", a->no_polish, "Skip the study's polish stage");
   cmd->add_flag("--quiet", a->quiet, "No progress line");

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <map>
+#include <set>
 
 #include "cli/commands.hpp"
 #include "io/geometry.hpp"
@@ -39,6 +40,7 @@ double parse_number(const std::string& text, const std::string& what) {
 SweepSpec sweep_from_args(const SimulateArgs& a) {
   SweepSpec spec;
   std::optional<Motion> swept;
+  std::set<Motion> named;
   for (const std::string& m : a.motions) {
     const auto eq = m.find('=');
     const std::string name = m.substr(0, eq);
@@ -46,6 +48,8 @@ SweepSpec sweep_from_args(const SimulateArgs& a) {
     if (!motion)
       throw std::invalid_argument(
           fmt::format("--motion {}: unknown motion '{}' (expected heave, roll, pitch or steer)", m, name));
+    if (!named.insert(*motion).second)
+      throw std::invalid_argument(fmt::format("--motion {}: {} is given twice", m, name));
     if (eq == std::string::npos) {
       if (swept) throw std::invalid_argument("--motion: only one motion can be swept; hold the others with NAME=VALUE");
       swept = motion;
@@ -74,6 +78,20 @@ SweepSpec sweep_from_args(const SimulateArgs& a) {
   if (!a.pitch_axis.empty()) spec.pitch_axis = axis(a.pitch_axis);
   spec.validate();
   return spec;
+}
+
+std::string failures(const SweepResult& r) {
+  std::vector<std::string> msgs;
+  for (const auto& f : r.failures) msgs.push_back(f.message());
+  return fmt::format("{}", fmt::join(msgs, "; "));
+}
+
+// The static position with every corner assembled; a model that cannot be is bad input.
+SweepResult solved_static(const Model& model, const std::string& file) {
+  SweepResult r = static_position(model);
+  if (!r.complete() || r.rows == 0)
+    throw InputError(fmt::format("{}: the static position cannot be solved: {}", file, failures(r)));
+  return r;
 }
 
 // Static values as three small tables: corners, axles, vehicle.
@@ -119,16 +137,10 @@ report::ChannelTable channel_table(const std::string& label, const SweepResult& 
   return t;
 }
 
-std::string failures(const SweepResult& r) {
-  std::vector<std::string> msgs;
-  for (const auto& f : r.failures) msgs.push_back(f.message());
-  return fmt::format("{}", fmt::join(msgs, "; "));
-}
-
 void simulate(const SimulateArgs& a) {
   const SweepSpec spec = sweep_from_args(a);
   const Model model = io::load_model(a.model);
-  print_static(model, static_position(model));
+  print_static(model, solved_static(model, a.model));
   SweepOptions opt;
   opt.positions = a.positions;
   const SweepResult r = run_sweep(model, spec, opt);
@@ -180,7 +192,7 @@ void add_simulate_commands(CLI::App& app) {
   check->add_option("model", *model, "Model file (YAML)")->required();
   check->callback([model] {
     const Model m = io::load_model(*model);
-    print_static(m, static_position(m));
+    print_static(m, solved_static(m, *model));
   });
 }
 

@@ -42,8 +42,9 @@ struct Options {
   void validate() const {
     const std::size_t n = population_size;
     const auto between = [](double x, double lo, double hi) { return x >= lo && x <= hi; };  // false for NaN
-    require(n >= 2, "population_size", "at least 2", n);
-    require(threads >= 1, "threads", "at least 1", threads);
+    // The upper bounds keep a typo (1e12) from becoming an allocation that cannot succeed.
+    require(n >= 2 && n <= 1000000, "population_size", "2 to 1000000", n);
+    require(threads >= 1 && threads <= 1024, "threads", "1 to 1024", threads);
     const auto check = [&](const auto& op) { op.validate(n); };
     std::visit(check, selection);
     std::visit(check, replacement);

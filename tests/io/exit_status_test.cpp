@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,6 +65,34 @@ TEST(ExitStatus, DashIsStandardOutput) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("\nheave_mm,"));
   EXPECT_FALSE(fs::exists("-"));
+}
+
+TEST(ExitStatus, CheckFailsOnAModelItCannotSolve) {
+  // A rack that moves 1e12 mm per turn of the steering wheel: no corner assembles.
+  std::ifstream in(kGt3);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string gt3 = text.str();
+  const std::string edited = std::regex_replace(gt3, std::regex("c_factor: [0-9.]+"), "c_factor: 1e12");
+  ASSERT_NE(edited, gt3);
+  const fs::path model = fs::temp_directory_path() / ("hp_exit_cfactor_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(model) << edited;
+  const Outcome r = hardpoint("check " + model.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr(model.string() + ": the static position cannot be solved: heave +0 mm: corner fl"));
+}
+
+TEST(ExitStatus, NumbersOnTheCommandLineAreNotSaturated) {
+  const std::string study = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/run01.yaml --out /nonexistent/x";
+  for (const char* bad : {"--seed -1", "--seed 18446744073709551616", "--evaluations -1", "--threads 0",
+                          "--threads 100000", "--population 1e12"}) {
+    const Outcome r = hardpoint("optimize " + study + " " + bad);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_THAT(r.err, HasSubstr("expected a whole number from")) << bad;
+  }
+  const Outcome twice = hardpoint("simulate " + kGt3 + " --motion heave=10 --motion heave --range -10:10:5");
+  EXPECT_EQ(twice.status, 1);
+  EXPECT_THAT(twice.err, HasSubstr("--motion heave: heave is given twice"));
 }
 
 }  // namespace

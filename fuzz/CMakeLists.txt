@@ -1,0 +1,26 @@
+# Fuzz targets for the readers of every file that comes in: model, study, .tir, run directory.
+# With HARDPOINT_FUZZ (clang; scripts/fuzz) they are libFuzzer binaries. Otherwise each gets a
+# replay main and a test that runs the seed corpus (the shipped files) through it once, so the
+# targets stay built and clean in the ordinary suite.
+set(seeds_model ${PROJECT_SOURCE_DIR}/examples/gt3/gt3.yaml ${PROJECT_SOURCE_DIR}/examples/parametric/model.yaml)
+set(seeds_study ${PROJECT_SOURCE_DIR}/examples/parametric/run01.yaml ${PROJECT_SOURCE_DIR}/examples/gt3/case-study.yaml)
+set(seeds_tir ${PROJECT_SOURCE_DIR}/examples/tires ${PROJECT_SOURCE_DIR}/tests/tire/data)
+set(seeds_run_dir ${PROJECT_SOURCE_DIR}/tests/report/fixtures/run)
+set(libs_model hp_io)
+set(libs_study hp_io hp_study)
+set(libs_tir hp_tire)
+set(libs_run_dir hp_io)
+foreach(target model study tir run_dir)
+  add_executable(fuzz_${target} ${target}_fuzz.cpp)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fuzz_${target} PRIVATE HARDPOINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(fuzz_${target} PRIVATE ${libs_${target}})
+  if(HARDPOINT_FUZZ)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_sources(fuzz_${target} PRIVATE replay_main.cpp)
+    if(HARDPOINT_BUILD_TESTS)
+      add_test(NAME fuzz_replay_${target} COMMAND fuzz_${target} ${seeds_${target}})
+    endif()
+  endif()
+endforeach()
