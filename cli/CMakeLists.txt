@@ -1,5 +1,5 @@
 # The thin command line: each subcommand parses its options and calls the libraries.
-add_executable(hardpoint main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp)
+add_executable(hardpoint main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp exchange_commands.cpp)
 target_include_directories(hardpoint PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hardpoint PRIVATE HARDPOINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hardpoint PRIVATE hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)

@@ -7,6 +7,7 @@ namespace hardpoint::cli {
 
 void add_simulate_commands(CLI::App& app);  // simulate, check
 void add_optimize_command(CLI::App& app);
+void add_exchange_commands(CLI::App& app);  // import, export
 
 // Thrown by a command that ran but could not finish its work (a sweep that stopped early):
 // what it did finish is written, and hardpoint exits with status 2.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   hardpoint::cli::add_optimize_command(app);
   hardpoint::cli::add_report_command(app);
   hardpoint::cli::add_tire_commands(app);
+  hardpoint::cli::add_exchange_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,244 @@
+#include "io/adams_file.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "io/atomic_file.hpp"
+#include "io/model_file.hpp"
+
+namespace hardpoint::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Adams/Car double-wishbone hardpoint names (without the hpl_/hpr_ prefix) and the model's.
+// spring_lower is on the lower control arm in Adams' template; in the model it moves with the
+// upright (docs/import.md).
+constexpr std::pair<std::string_view, std::string_view> kNames[] = {
+    {"lca_front", "CHAS_LowFor"},    {"lca_rear", "CHAS_LowAft"},     {"lca_outer", "UPRI_LowPnt"},
+    {"uca_front", "CHAS_UppFor"},    {"uca_rear", "CHAS_UppAft"},     {"uca_outer", "UPRI_UppPnt"},
+    {"tierod_inner", "CHAS_TiePnt"}, {"tierod_outer", "UPRI_TiePnt"}, {"spring_lower", "NSMA_AttPnt"},
+    {"spring_upper", "CHAS_AttPnt"}, {"wheel_center", kWheelCentre},
+};
+
+// Adams' default axes (X rearward, Y right, Z up) to ISO 8855 and back: a half turn about Z.
+Vec3 iso(const Vec3& adams) { return {-adams.x(), -adams.y(), adams.z()}; }
+
+// One line of a TeimOrbit file split into words; quoted strings are one word, unquoted.
+struct Line {
+  int number;
+  std::vector<std::string> words;
+};
+
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '=') {
+      ++i;
+    } else if (text[i] == '\'') {
+      const std::size_t end = text.find('\'', i + 1);
+      if (end == std::string::npos) return {};  // caller reports the unbalanced quote
+      std::string w = text.substr(i + 1, end - i - 1);
+      while (!w.empty() && w.back() == ' ') w.pop_back();  // Adams pads names inside the quotes
+      out.push_back(w);
+      i = end + 1;
+    } else {
+      const std::size_t end = text.find_first_of(" \t='", i);
+      out.push_back(text.substr(i, end - i));
+      i = end == std::string::npos ? text.size() : end;
+    }
+  }
+  return out;
+}
+
+// The blocks of a TeimOrbit file: "[NAME]" starts one; "$" lines are comments; a "{a b c}"
+// line names the columns of the table rows that follow.
+struct Block {
+  std::string name;
+  std::vector<std::string> columns;
+  std::vector<Line> lines;  // "KEY = value" lines and table rows
+};
+
+struct TeimOrbit {
+  std::string file;
+  std::vector<Block> blocks;
+  [[noreturn]] void fail(int line, const std::string& what) const {
+    throw InputError(fmt::format("{}:{}: {}", file, line, what));
+  }
+  const Block* block(std::string_view name) const {
+    for (const auto& b : blocks)
+      if (b.name == name) return &b;
+    return nullptr;
+  }
+  // KEY = value in a block, as text.
+  std::optional<std::string> value(const Block* b, std::string_view key) const {
+    if (b)
+      for (const auto& l : b->lines)
+        if (l.words.size() == 2 && to_upper(l.words[0]) == key) return l.words[1];
+    return std::nullopt;
+  }
+  double number(const Line& l, std::size_t i, const std::string& what) const {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(l.words.at(i), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (i >= l.words.size() || used != l.words[i].size() || !std::isfinite(v))
+      fail(l.number, fmt::format("{}: expected a number, got '{}'", what, i < l.words.size() ? l.words[i] : ""));
+    return v;
+  }
+  static std::string to_upper(std::string s) {
+    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+  }
+};
+
+TeimOrbit read_teim_orbit(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
+  TeimOrbit t{file.string(), {}};
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const auto first = text.find_first_not_of(" \t");
+    if (first == std::string::npos || text[first] == '$' || text[first] == '!') continue;
+    if (text[first] == '[') {
+      const auto close = text.find(']', first);
+      if (close == std::string::npos) t.fail(n, "a block title needs a closing ']'");
+      t.blocks.push_back({TeimOrbit::to_upper(text.substr(first + 1, close - first - 1)), {}, {}});
+      continue;
+    }
+    if (t.blocks.empty()) t.fail(n, "expected a [BLOCK] title before any data");
+    Block& b = t.blocks.back();
+    if (text[first] == '(') continue;  // a sub-block title, e.g. (COMMENTS)
+    if (text[first] == '{') {
+      const auto close = text.find('}', first);
+      if (close == std::string::npos) t.fail(n, "a column header needs a closing '}'");
+      b.columns = words(text.substr(first + 1, close - first - 1));
+      for (auto& c : b.columns) c = TeimOrbit::to_upper(c);
+      continue;
+    }
+    Line l{n, words(text)};
+    if (l.words.empty()) t.fail(n, "unbalanced quote");
+    b.lines.push_back(std::move(l));
+  }
+  return t;
+}
+
+double length_unit(const TeimOrbit& t) {
+  const Block* units = t.block("UNITS");
+  const std::string unit = TeimOrbit::to_upper(t.value(units, "LENGTH").value_or("MM"));
+  for (auto [name, mm] : {std::pair{"MM", 1.0}, {"MILLIMETER", 1.0}, {"CM", 10.0}, {"CENTIMETER", 10.0},
+                          {"METER", 1000.0}, {"M", 1000.0}, {"KM", 1e6}, {"INCH", 25.4}, {"FOOT", 304.8}})
+    if (unit == name) return mm;
+  throw InputError(fmt::format("{}: [UNITS] LENGTH = '{}': expected mm, cm, meter, km, inch or foot", t.file, unit));
+}
+
+std::size_t column(const TeimOrbit& t, const Block& b, std::string_view name, int line) {
+  const auto it = std::ranges::find(b.columns, name);
+  if (it == b.columns.end())
+    t.fail(line, fmt::format("[{}] needs a column {} (columns: {})", b.name, name, fmt::join(b.columns, " ")));
+  return std::size_t(it - b.columns.begin());
+}
+
+void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::string>& unknown) {
+  const double mm = length_unit(t);
+  const Block* hp = t.block("HARDPOINT");
+  if (!hp || hp->lines.empty()) throw InputError(fmt::format("{}: no [HARDPOINT] table", t.file));
+  const int header = hp->lines.front().number - 1;
+  const std::size_t name_col = column(t, *hp, "HARDPOINT_NAME", header);
+  const auto sym = std::ranges::find(hp->columns, "SYMMETRY");
+  const std::size_t xyz[3] = {column(t, *hp, "X_VALUE", header), column(t, *hp, "Y_VALUE", header),
+                              column(t, *hp, "Z_VALUE", header)};
+  for (const Line& l : hp->lines) {
+    if (l.words.size() != hp->columns.size())
+      t.fail(l.number, fmt::format("expected {} values ({}), got {}", hp->columns.size(), fmt::join(hp->columns, " "),
+                                   l.words.size()));
+    std::string name = l.words[name_col];
+    // The side: the symmetry column, else the name's prefix (hpl_ left, hpr_ right, hps_ single).
+    std::string side = sym != hp->columns.end() ? l.words[std::size_t(sym - hp->columns.begin())] : "";
+    if (sym == hp->columns.end())
+      for (auto [prefix, s] : {std::pair{"hpl_", "left/right"}, {"hpr_", "right"}, {"hps_", "single"}})
+        if (name.starts_with(prefix)) name = name.substr(4), side = s;
+    const Vec3 p = mm * iso({t.number(l, xyz[0], name + " x"), t.number(l, xyz[1], name + " y"),
+                             t.number(l, xyz[2], name + " z")});
+    const auto mapped = std::ranges::find(kNames, name, &std::pair<std::string_view, std::string_view>::first);
+    if (mapped == std::end(kNames) || side == "single") {
+      unknown.push_back(fmt::format("{}:{}: {} ({})", t.file, l.number, name, side.empty() ? "no side" : side));
+      continue;
+    }
+    if (side == "left/right" || side == "left") axle.left[std::string(mapped->second)] = p;
+    else if (side == "right") axle.right[std::string(mapped->second)] = p;
+    else t.fail(l.number, fmt::format("{}: symmetry '{}': expected left/right, left, right or single", name, side));
+  }
+  // Camber and toe from the parameter table (deg; positive toe is toe-in, as in the model).
+  if (const Block* par = t.block("PARAMETER"); par && !par->columns.empty()) {
+    const int line = par->lines.empty() ? 0 : par->lines.front().number - 1;
+    const std::size_t name_col_p = column(t, *par, "PARAMETER_NAME", line), value_col = column(t, *par, "VALUE", line);
+    const bool radians = TeimOrbit::to_upper(t.value(t.block("UNITS"), "ANGLE").value_or("DEG")).starts_with("RAD");
+    for (const Line& l : par->lines)
+      for (auto [key, field] : {std::pair{"camber_angle", &ExchangeAxle::static_camber},
+                                {"toe_angle", &ExchangeAxle::static_toe}})
+        if (l.words.size() == par->columns.size() && l.words[name_col_p] == key)
+          axle.*field = t.number(l, value_col, key) * (radians ? 180 / kPi : 1.0);
+  }
+}
+
+}  // namespace
+
+Exchange read_adams(const std::vector<fs::path>& files) {
+  if (files.empty() || files.size() > 2)
+    throw InputError("Adams import: give one subsystem file per axle (front, then rear)");
+  Exchange ex;
+  std::array<bool, 2> seen{};
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const TeimOrbit t = read_teim_orbit(files[i]);
+    const std::string role = TeimOrbit::to_upper(t.value(t.block("SUBSYSTEM_HEADER"), "MINOR_ROLE").value_or(""));
+    const Axle a = role == "FRONT" ? Axle::Front : role == "REAR" ? Axle::Rear : Axle(i);
+    if (seen[int(a)]) throw InputError(fmt::format("{}: a second {} suspension", t.file, axle_name(a)));
+    seen[int(a)] = true;
+    read_subsystem(t, ex.axle(a), ex.unknown);
+    if (ex.name.empty()) ex.name = files[i].stem().string();
+  }
+  return ex;
+}
+
+std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
+  std::vector<fs::path> written;
+  for (Axle a : kAxles) {
+    const ExchangeAxle& x = ex.axle(a);
+    const fs::path out = file.parent_path() / fmt::format("{}_{}.sub", file.stem().string(), axle_name(a));
+    write_atomically(out, [&](std::ostream& os) {
+      auto title = [&](std::string_view name) {
+        os << fmt::format("${:->79}\n[{}]\n", name, name);
+      };
+      title("MDI_HEADER");
+      os << " FILE_TYPE  =  'sub'\n FILE_VERSION  =  4.0\n FILE_FORMAT  =  'ASCII'\n(COMMENTS)\n{comment_string}\n"
+         << fmt::format("'{} {} suspension, written by hardpoint'\n", ex.name, axle_name(a));
+      title("SUBSYSTEM_HEADER");
+      os << " TEMPLATE_NAME  =  '<shared>/templates.tbl/_double_wishbone.tpl'\n MAJOR_ROLE  =  'suspension'\n"
+         << fmt::format(" MINOR_ROLE  =  '{}'\n", axle_name(a));
+      title("UNITS");
+      os << " LENGTH  =  'mm'\n ANGLE  =  'deg'\n FORCE  =  'newton'\n MASS  =  'kg'\n TIME  =  'sec'\n";
+      title("HARDPOINT");
+      os << "{hardpoint_name  symmetry  x_value  y_value  z_value}\n";
+      for (const auto& [sides, side] : {std::pair{&x.left, x.right.empty() ? "left/right" : "left"}, {&x.right, "right"}})
+        for (auto [adams, point] : kNames)
+          if (const auto it = sides->find(std::string(point)); it != sides->end()) {
+            const Vec3 p = iso(it->second);  // its own inverse
+            os << fmt::format("'{}'  '{}'  {:.17g}  {:.17g}  {:.17g}\n", adams, side, p.x(), p.y(), p.z());
+          }
+      title("PARAMETER");
+      os << "{parameter_name  symmetry  type  value}\n"
+         << fmt::format("'camber_angle'  'left/right'  'real'  {:.17g}\n", x.static_camber.value_or(0))
+         << fmt::format("'toe_angle'  'left/right'  'real'  {:.17g}\n", x.static_toe.value_or(0));
+    });
+    written.push_back(out);
+  }
+  return written;
+}
+
+}  // namespace hardpoint::io

@@ -1,0 +1,247 @@
+#include "io/exchange.hpp"
+
+#include <fmt/format.h>
+
+#include "io/model_file.hpp"
+
+namespace hardpoint::io {
+namespace {
+
+// Vehicle data no exchange format carries; reported whenever used.
+constexpr VehicleSpec kDefaultVehicle{1000, 0.5, 400, 0.6, 0.0};
+// The drawings' rim and tyre width when neither file nor options give them, as tyre fractions.
+constexpr double kRimFraction = 0.7, kWidthFraction = 0.35;
+// Two contact patches closer than this in height are on the same ground plane (mm).
+constexpr double kGroundTolerance = 1e-6;
+
+std::string where(Axle a, Side s) {
+  return fmt::format("{} axle, {} side", axle_name(a), s == Side::Left ? "left" : "right");
+}
+
+Hardpoints points_of(const std::map<std::string, Vec3>& given, const std::string& source, Axle a, Side s) {
+  Hardpoints h{};
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < kPointCount; ++i) {
+    const auto it = given.find(std::string(point_name(Point(i))));
+    if (it == given.end()) missing.emplace_back(point_name(Point(i)));
+    else h[i] = it->second;
+  }
+  if (!given.count(std::string(kWheelCentre))) missing.emplace_back(kWheelCentre);
+  if (!missing.empty())
+    throw InputError(fmt::format("{}: {}: missing points {} (the model needs {})", source, where(a, s),
+                                 fmt::join(missing, ", "), fmt::join(exchange_point_names(), ", ")));
+  return h;
+}
+
+bool mirrors(const std::map<std::string, Vec3>& left, const std::map<std::string, Vec3>& right) {
+  if (left.size() != right.size()) return false;
+  for (const auto& [name, p] : left) {
+    const auto it = right.find(name);
+    if (it == right.end() || (mirror(p) - it->second).norm() > 1e-9) return false;
+  }
+  return true;
+}
+
+// 1000 or 25.4 times off the range of real cars: the unit mistake that gives the value.
+std::string unit_hint(double v, double lo, double hi) {
+  for (auto [factor, hint] : {std::pair{1000.0, "metres read as mm"}, {0.001, "mm read as metres"},
+                              {25.4, "inches read as mm"}, {1 / 25.4, "mm read as inches"}})
+    if (v * factor >= lo && v * factor <= hi) return fmt::format(": a file in {}?", hint);
+  return "";
+}
+
+void plausible(double v, double lo, double hi, const std::string& source, const std::string& what) {
+  if (!(v >= lo && v <= hi))
+    throw InputError(fmt::format("{}: implausible car: {} is {:.6g} mm, expected {:g}-{:g} mm{}", source, what, v,
+                                 lo, hi, unit_hint(v, lo, hi)));
+}
+
+}  // namespace
+
+std::vector<std::string> exchange_point_names() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < kPointCount; ++i) names.emplace_back(point_name(Point(i)));
+  names.emplace_back(kWheelCentre);
+  return names;
+}
+
+void ImportOptions::validate() const {
+  for (Axle a : kAxles) {
+    const ExchangeAxle& o = overrides[int(a)];
+    for (auto [v, name] : {std::pair{o.tire_diameter, "tire_diameter"}, {o.rim_diameter, "rim_diameter"},
+                           {o.tire_width, "tire_width"}, {o.c_factor, "c_factor"}})
+      if (v && !(*v > 0))
+        throw std::invalid_argument(fmt::format("{} axle: {} must be positive, got {}", axle_name(a), name, *v));
+  }
+}
+
+void check_plausible(const ModelSpec& spec, const std::string& source) {
+  for (Axle a : kAxles) {
+    const AxleSpec& ax = spec.axle(a);
+    const std::string name(axle_name(a));
+    double track = 0;
+    for (Side s : {Side::Left, Side::Right}) track += ax.wheel(s).half_track + ax.wheel(s).lateral_offset;
+    plausible(track, 500, 3500, source, name + " track");
+    plausible(ax.wheel_left.tire_diameter, 200, 2500, source, name + " tyre diameter");
+  }
+  auto x = [&](Axle a) {
+    return 0.5 * (spec.axle(a).wheel(Side::Left).longitudinal_offset + spec.axle(a).wheel(Side::Right).longitudinal_offset);
+  };
+  const double wheelbase = x(Axle::Front) - x(Axle::Rear);
+  if (wheelbase <= 0)
+    throw InputError(fmt::format(
+        "{}: implausible car: the front wheels (x = {:.6g} mm) are not ahead of the rear ones (x = {:.6g} mm): does "
+        "the file's X axis point rearward? (ISO 8855: X forward)",
+        source, x(Axle::Front), x(Axle::Rear)));
+  plausible(wheelbase, 500, 8000, source, "the wheelbase");
+}
+
+ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std::string& source,
+                        std::vector<std::string>& notes) {
+  ModelSpec spec;
+  spec.name = ex.name;
+  spec.vehicle = opt.base ? opt.base->vehicle : kDefaultVehicle;
+  if (!opt.base)
+    notes.push_back(fmt::format("vehicle data are not in the file: mass {} kg, front_mass_fraction {}, cg_height {} mm, "
+                                "brake_front_fraction {}, drive_front_fraction {} assumed (--template takes them from a model)",
+                                kDefaultVehicle.mass, kDefaultVehicle.front_mass_fraction, kDefaultVehicle.cg_height,
+                                kDefaultVehicle.brake_front_fraction, kDefaultVehicle.drive_front_fraction));
+  std::array<std::array<Vec3, 2>, 2> centre;  // [axle][side], file coordinates
+  for (Axle a : kAxles) {
+    const ExchangeAxle& x = ex.axle(a);
+    const ExchangeAxle& o = opt.overrides[int(a)];
+    const AxleSpec* b = opt.base ? &opt.base->axle(a) : nullptr;
+    const std::string name(axle_name(a));
+    AxleSpec& ax = spec.axle(a);
+    ax.left = points_of(x.left, source, a, Side::Left);
+    centre[int(a)][0] = x.left.at(std::string(kWheelCentre));
+    const bool asymmetric = !x.right.empty() && !mirrors(x.left, x.right);
+    if (asymmetric) ax.right = points_of(x.right, source, a, Side::Right);
+    centre[int(a)][1] = asymmetric ? x.right.at(std::string(kWheelCentre)) : mirror(centre[int(a)][0]);
+    if (centre[int(a)][0].y() <= 0)
+      throw InputError(fmt::format("{}: {} axle: the left wheel centre is at y = {:.6g} mm: does the file's Y axis point "
+                                   "right? (ISO 8855: Y left)",
+                                   source, name, centre[int(a)][0].y()));
+
+    // Options, then the file, then the base model, then a default (reported) or an error.
+    auto value = [&](std::optional<double> ExchangeAxle::*field, double WheelSpec::*base_field, const char* key,
+                     std::optional<double> fallback, const char* how) {
+      if (o.*field) return *(o.*field);
+      if (x.*field) return *(x.*field);
+      if (b) return b->wheel_left.*base_field;
+      if (!fallback)
+        throw InputError(fmt::format("{}: {} axle: the file gives no {}: {}", source, name, key, how));
+      notes.push_back(fmt::format("{} axle: {} not in the file, {:g} assumed", name, key, *fallback));
+      return *fallback;
+    };
+    WheelSpec& w = ax.wheel_left;
+    w.tire_diameter = value(&ExchangeAxle::tire_diameter, &WheelSpec::tire_diameter, "tyre diameter", std::nullopt,
+                            "give --tire-diameter, --tire or --template");
+    w.rim_diameter = value(&ExchangeAxle::rim_diameter, &WheelSpec::rim_diameter, "rim_diameter (drawings only)",
+                           kRimFraction * w.tire_diameter, "");
+    w.tire_width = value(&ExchangeAxle::tire_width, &WheelSpec::tire_width, "tire_width (drawings only)",
+                         kWidthFraction * w.tire_diameter, "");
+    w.static_camber = value(&ExchangeAxle::static_camber, &WheelSpec::static_camber, "static_camber", 0.0, "");
+    w.static_toe = value(&ExchangeAxle::static_toe, &WheelSpec::static_toe, "static_toe", 0.0, "");
+    if (asymmetric) ax.wheel_right = w;
+
+    const bool rack = o.rack   ? *o.rack
+                      : x.rack ? *x.rack
+                      : b      ? b->steering.type == SteeringSpec::Type::Rack
+                               : a == Axle::Front;
+    if (!o.rack && !x.rack && !b)
+      notes.push_back(fmt::format("{} axle: the file does not say whether it steers: {} assumed", name,
+                                  rack ? "a rack" : "a fixed toe link"));
+    ax.steering.type = rack ? SteeringSpec::Type::Rack : SteeringSpec::Type::Fixed;
+    if (rack) {
+      if (o.c_factor) ax.steering.c_factor = *o.c_factor;
+      else if (x.c_factor) ax.steering.c_factor = *x.c_factor;
+      else if (b && b->steering.type == SteeringSpec::Type::Rack) ax.steering.c_factor = b->steering.c_factor;
+      else throw InputError(fmt::format("{}: {} axle steers with a rack but the file gives no c-factor: give --c-factor "
+                                        "(mm of rack travel per steering-wheel revolution) or --template", source, name));
+    }
+  }
+
+  // The contact patch is one tyre radius below the centre inside the wheel plane; that offset
+  // is build_model's, measured on a model whose contact patches sit under the centres.
+  for (Corner c : kCorners) {
+    WheelSpec& w = spec.axle(axle_of(c)).wheel_right && side_of(c) == Side::Right ? *spec.axle(axle_of(c)).wheel_right
+                                                                                   : spec.axle(axle_of(c)).wheel_left;
+    const Vec3& p = centre[int(axle_of(c))][int(side_of(c))];
+    if (side_of(c) == Side::Left || spec.axle(axle_of(c)).wheel_right) w.half_track = std::abs(p.y()), w.longitudinal_offset = p.x();
+  }
+  Model provisional;
+  try {
+    provisional = build_model(spec);
+  } catch (const ModelError& e) {
+    throw InputError(fmt::format("{}: {}", source, e.what()));
+  }
+  std::array<Vec3, 4> contact;
+  for (Corner c : kCorners) {
+    const CornerModel& m = provisional.corner(c);
+    const WheelSpec& w = spec.axle(axle_of(c)).wheel(side_of(c));
+    const Vec3 below_centre(w.longitudinal_offset, m.side * w.half_track, 0);
+    contact[int(c)] = centre[int(axle_of(c))][int(side_of(c))] - (m.wheel_centre - below_centre);
+  }
+  const double ground = contact[int(Corner::FL)].z();
+  const double x0 = 0.5 * (contact[int(Corner::FL)].x() + contact[int(Corner::FR)].x());
+  for (Corner c : kCorners)
+    if (std::abs(contact[int(c)].z() - ground) > kGroundTolerance)
+      throw InputError(fmt::format("{}: the static contact patches are not on one ground plane: {} at z = {:.6g} mm, "
+                                   "{} at z = {:.6g} mm (wheel centre height minus tyre radius, with camber); check the "
+                                   "tyre diameters and the wheel centres",
+                                   source, corner_name(Corner::FL), ground, corner_name(c), contact[int(c)].z()));
+  const Vec3 shift(x0, 0, ground);
+  for (Axle a : kAxles) {
+    AxleSpec& ax = spec.axle(a);
+    for (auto& p : ax.left) p -= shift;
+    if (ax.right)
+      for (auto& p : *ax.right) p -= shift;
+    for (Side s : {Side::Left, Side::Right}) {
+      if (s == Side::Right && !ax.wheel_right) continue;
+      WheelSpec& w = s == Side::Left ? ax.wheel_left : *ax.wheel_right;
+      const Vec3& cp = contact[int(corner_of(a, s))];
+      w.half_track = side_sign(s) * cp.y();
+      w.longitudinal_offset = cp.x() - x0;
+      w.vertical_offset = 0;
+      w.lateral_offset = 0;
+    }
+  }
+  check_plausible(spec, source);
+  return spec;
+}
+
+Exchange from_model_spec(const ModelSpec& spec) {
+  const Model model = build_model(spec);
+  const double ground = spec.axle(Axle::Front).wheel(Side::Left).vertical_offset;
+  Exchange ex;
+  ex.name = spec.name;
+  for (Axle a : kAxles) {
+    const AxleSpec& ax = spec.axle(a);
+    ExchangeAxle& x = ex.axle(a);
+    const bool asymmetric = ax.right || ax.wheel_right;
+    for (Side s : {Side::Left, Side::Right}) {
+      if (s == Side::Right && !asymmetric) continue;
+      auto& points = s == Side::Left ? x.left : x.right;
+      const Hardpoints h = ax.hardpoints(s);
+      for (std::size_t i = 0; i < kPointCount; ++i) points[std::string(point_name(Point(i)))] = h[i];
+      points[std::string(kWheelCentre)] = model.corner(corner_of(a, s)).wheel_centre + Vec3(0, 0, ground);
+    }
+    const WheelSpec& w = ax.wheel_left;
+    if (ax.wheel_right && (ax.wheel_right->tire_diameter != w.tire_diameter || ax.wheel_right->rim_diameter != w.rim_diameter ||
+                           ax.wheel_right->tire_width != w.tire_width || ax.wheel_right->static_camber != w.static_camber ||
+                           ax.wheel_right->static_toe != w.static_toe))
+      throw ModelError(fmt::format("{} axle: the right wheel's size, camber or toe differ from the left's: exchange "
+                                   "files carry one set per axle", axle_name(a)));
+    x.tire_diameter = w.tire_diameter;
+    x.rim_diameter = w.rim_diameter;
+    x.tire_width = w.tire_width;
+    x.static_camber = w.static_camber;
+    x.static_toe = w.static_toe;
+    x.rack = ax.steering.type == SteeringSpec::Type::Rack;
+    if (*x.rack) x.c_factor = ax.steering.c_factor;
+  }
+  return ex;
+}
+
+}  // namespace hardpoint::io

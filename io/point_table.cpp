@@ -1,0 +1,114 @@
+#include "io/point_table.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "io/atomic_file.hpp"
+#include "io/model_file.hpp"
+
+namespace hardpoint::io {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> cells(const std::string& line, char sep) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == sep && !quoted) out.emplace_back();
+    else if (c != '\r') out.back() += c;
+  }
+  for (auto& cell : out) {
+    const auto a = cell.find_first_not_of(" \t"), b = cell.find_last_not_of(" \t");
+    cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
+Exchange read_point_table(const std::filesystem::path& file, Axle axle) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
+  const std::string f = file.string();
+  std::string line;
+  int n = 1;
+  if (!std::getline(in, line)) throw InputError(fmt::format("{}:1: empty file; expected a header row name,x,y,z", f));
+  const char sep = line.find(';') != std::string::npos && line.find(',') == std::string::npos ? ';' : ',';
+  std::vector<std::string> header = cells(line, sep);
+  for (auto& h : header) h = lower(h);
+  auto col = [&](const char* name) -> std::optional<std::size_t> {
+    const auto it = std::ranges::find(header, name);
+    return it == header.end() ? std::nullopt : std::optional(std::size_t(it - header.begin()));
+  };
+  const auto name = col("name"), x = col("x"), y = col("y"), z = col("z"), side = col("side"), axle_col = col("axle");
+  if (!name || !x || !y || !z)
+    throw InputError(fmt::format("{}:1: the header row must name the columns name, x, y, z (and optionally side, axle); "
+                                 "got {}", f, fmt::join(header, ", ")));
+  const std::vector<std::string> known = exchange_point_names();
+  Exchange ex;
+  ex.name = file.stem().string();
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.find_first_not_of(" \t\r,;") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> c = cells(line, sep);
+    if (c.size() != header.size())
+      throw InputError(fmt::format("{}:{}: {} cells for {} columns", f, n, c.size(), header.size()));
+    auto number = [&](std::size_t i, const char* what) {
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(c[i], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != c[i].size() || !std::isfinite(v))
+        throw InputError(fmt::format("{}:{}: {}: expected a number in mm, got '{}'", f, n, what, c[i]));
+      return v;
+    };
+    const Vec3 p(number(*x, "x"), number(*y, "y"), number(*z, "z"));
+    Axle a = axle;
+    if (axle_col) {
+      const std::string v = lower(c[*axle_col]);
+      if (v == "front" || v == "f") a = Axle::Front;
+      else if (v == "rear" || v == "r") a = Axle::Rear;
+      else throw InputError(fmt::format("{}:{}: axle '{}': expected front or rear", f, n, c[*axle_col]));
+    }
+    bool right = false;
+    if (side) {
+      const std::string v = lower(c[*side]);
+      if (v == "right" || v == "r") right = true;
+      else if (v != "left" && v != "l")
+        throw InputError(fmt::format("{}:{}: side '{}': expected left or right", f, n, c[*side]));
+    }
+    if (std::ranges::find(known, c[*name]) == known.end()) {
+      ex.unknown.push_back(fmt::format("{}:{}: {}", f, n, c[*name]));
+      continue;
+    }
+    auto& points = right ? ex.axle(a).right : ex.axle(a).left;
+    if (!points.emplace(c[*name], p).second)
+      throw InputError(fmt::format("{}:{}: {} ({} axle, {}) is given twice", f, n, c[*name], axle_name(a),
+                                   right ? "right" : "left"));
+  }
+  return ex;
+}
+
+void write_point_table(const Exchange& ex, const std::filesystem::path& file) {
+  const std::vector<std::string> names = exchange_point_names();
+  write_atomically(file, [&](std::ostream& os) {
+    os << "name,axle,side,x,y,z\n";
+    for (Axle a : kAxles)
+      for (const auto& [points, side] : {std::pair{&ex.axle(a).left, "left"}, {&ex.axle(a).right, "right"}})
+        for (const auto& name : names)
+          if (const auto it = points->find(name); it != points->end())
+            os << fmt::format("{},{},{},{:.17g},{:.17g},{:.17g}\n", name, axle_name(a), side, it->second.x(),
+                              it->second.y(), it->second.z());
+  });
+}
+
+}  // namespace hardpoint::io
