@@ -1,17 +1,10 @@
-<<<<<<< HEAD
-# The thin command line: each subcommand parses its options and calls the libraries.
-add_executable(hardpoint main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp exchange_commands.cpp)
-target_include_directories(hardpoint PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(hardpoint PRIVATE HARDPOINT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hardpoint PRIVATE hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)
-=======
 # The thin command line: each subcommand parses its options and calls the libraries. The
 # commands are one object library; hardpoint evaluates on threads, hardpoint-mpi (mpi/) over
 # MPI ranks (cli/evaluation.hpp).
-add_library(hp_cli OBJECT main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp)
+add_library(hp_cli OBJECT main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp
+            exchange_commands.cpp)
 target_include_directories(hp_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hp_cli PRIVATE HARDPOINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hp_cli PUBLIC hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)
 add_executable(hardpoint thread_evaluation.cpp)
 target_link_libraries(hardpoint PRIVATE hp_cli)
->>>>>>> main
