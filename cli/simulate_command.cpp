@@ -136,11 +136,16 @@ void simulate(const SimulateArgs& a) {
   if (!a.json.empty()) io::write_json(io::to_json(r), a.json);
   std::string incomplete = r.complete() ? "" : failures(r);
   if (!a.plot.empty()) {
+    // The page's 3-D view needs every point at every step.
+    SweepOptions with_positions = opt;
+    with_positions.positions = true;
     report::SimulationPage page{fmt::format("{}: {} sweep", model.spec.name, motion_name(spec.swept)),
-                                HARDPOINT_VERSION, {channel_table(a.model, r)}, {io::static_geometry(model, a.model)}};
+                                HARDPOINT_VERSION,
+                                {channel_table(a.model, a.positions ? r : run_sweep(model, spec, with_positions))},
+                                {io::static_geometry(model, a.model)}};
     if (!a.compare.empty()) {
       const Model other = io::load_model(a.compare);
-      const SweepResult o = run_sweep(other, spec, opt);
+      const SweepResult o = run_sweep(other, spec, with_positions);
       if (!o.complete()) incomplete += (incomplete.empty() ? "" : "; ") + a.compare + ": " + failures(o);
       page.designs.push_back(channel_table(a.compare, o));
       page.geometry.push_back(io::static_geometry(other, a.compare));

@@ -49,6 +49,33 @@ void write_population(const fs::path& file, const study::Study& s, const genetic
   write_text(file, out);
 }
 
+// Every point at every step of each evaluation's sweep, baseline then best, for the report's
+// 3-D view: the input column and the position columns, to 0.001 mm.
+json sweep_positions(const study::StudyProblem& p, const Model& base, const Model& best) {
+  SweepOptions opt;
+  opt.positions = true;
+  opt.steering_ratio = false;
+  json out = json::array();
+  for (const auto& e : p.study().evaluations) {
+    json designs = json::array(), columns = json::array();
+    for (const Model* m : {&base, &best}) {
+      const SweepResult r = run_sweep(*m, e.sweep, opt);
+      const std::size_t first = ChannelLayout::make(*m, e.sweep.swept, false).columns.size();
+      columns = {r.layout.columns[0]};
+      for (std::size_t c = first; c < r.layout.columns.size(); ++c) columns.push_back(r.layout.columns[c]);
+      json rows = json::array();
+      for (std::size_t i = 0; i < r.rows; ++i) {
+        json row = {r.at(i, 0)};
+        for (std::size_t c = first; c < r.layout.columns.size(); ++c) row.push_back(std::round(r.at(i, c) * 1000) / 1000);
+        rows.push_back(std::move(row));
+      }
+      designs.push_back(std::move(rows));
+    }
+    out.push_back({{"name", e.name}, {"columns", columns}, {"designs", designs}});
+  }
+  return out;
+}
+
 json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   const report::Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
   const report::Geometry opt = static_geometry(build_model(best), "best");
@@ -74,7 +101,8 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
     }
     regions.push_back(r);
   }
-  return {{"links", base.links}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions}};
+  return {{"links", base.links}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
+          {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
 }
 
 std::string curve_file_name(const std::string& objective) {

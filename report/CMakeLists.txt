@@ -6,6 +6,7 @@ add_library(hp_report
   run_report.cpp
   simulation_page.cpp
   svg.cpp
-  views.cpp)
+  views.cpp
+  view3d.cpp)
 target_include_directories(hp_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hp_report PUBLIC fmt::fmt PRIVATE hp_kinematics nlohmann_json::nlohmann_json)

@@ -213,6 +213,23 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
     }
     run.designs.push_back(std::move(g));
   }
+  if (j.contains("sweeps")) {
+    const json& sweeps = j.at("sweeps");
+    if (!sweeps.is_array()) throw error(w, "\"sweeps\" must be an array");
+    for (size_t i = 0; i < sweeps.size(); ++i) {
+      const std::string where = fmt::format("{} sweeps[{}]", w, i);
+      SweepPositions s{get<std::string>(sweeps[i], "name", where), {}};
+      const auto columns = get<std::vector<std::string>>(sweeps[i], "columns", where);
+      const auto designs = get<std::vector<std::vector<std::vector<double>>>>(sweeps[i], "designs", where);
+      for (size_t d = 0; d < designs.size(); ++d) {
+        for (const auto& row : designs[d])
+          if (row.size() != columns.size())
+            throw error(where, fmt::format("designs[{}]: a row has {} values for {} columns", d, row.size(), columns.size()));
+        s.designs.push_back({d < run.designs.size() ? run.designs[d].label : "", columns, designs[d]});
+      }
+      run.sweeps.push_back(std::move(s));
+    }
+  }
   const json& regions = member(j, "regions", w);
   if (!regions.is_array()) throw error(w, "\"regions\" must be an array");
   for (size_t i = 0; i < regions.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "report/simulation_page.hpp"   // ChannelTable
 #include "report/views.hpp"
 
 namespace hardpoint::report {
@@ -51,6 +52,12 @@ struct Individuals {
   std::map<std::string, std::vector<double>> fitness;   // by objective name
 };
 
+// Positions per step of one of the study's sweeps (geometry.json "sweeps"), baseline then best.
+struct SweepPositions {
+  std::string name;                    // the evaluation's name
+  std::vector<ChannelTable> designs;   // columns: the input, then "<POINT>_<corner>_x|y|z"
+};
+
 struct RunDir {
   Summary summary;
   Convergence convergence;
@@ -59,6 +66,7 @@ struct RunDir {
   Individuals population, pareto;
   std::vector<Geometry> designs;       // baseline, best
   std::vector<Region> regions;
+  std::vector<SweepPositions> sweeps;  // empty for run directories written before them
 };
 
 RunDir read_run_dir(const std::filesystem::path& dir);

@@ -10,6 +10,7 @@
 #include "report/html.hpp"
 #include "report/style.hpp"
 #include "report/svg.hpp"
+#include "report/view3d.hpp"
 
 namespace hardpoint::report {
 namespace {
@@ -187,9 +188,23 @@ std::string geometry_section(const RunDir& run) {
     row.push_back(fmt::format("{:.1f}", p.distance));
     rows.push_back(std::move(row));
   }
+  // The 3-D view: each sweep of the study, baseline and optimized overlaid; without recorded
+  // positions the static designs.
+  std::vector<SweepScene> scenes;
+  for (const auto& s : run.sweeps) {
+    SweepScene scene{s.name + ": " + input_label(s.designs.empty() ? "" : s.designs[0].columns[0]), {}};
+    for (size_t d = 0; d < designs.size() && d < s.designs.size(); ++d)
+      scene.designs.push_back(animation(designs[d], s.designs[d]));
+    if (!scene.designs.empty() && !scene.designs[0].input.empty()) scenes.push_back(std::move(scene));
+  }
+  if (scenes.empty() && !designs.empty()) {
+    scenes.push_back({"static position", {}});
+    for (const auto& g : designs) scenes[0].designs.push_back(animation(g, {}));
+  }
   return "<h2>Suspension geometry</h2>\n<p class=\"note\">ISO 8855 axes (X forward, Y left, Z up), mm. "
          "Design regions are drawn on the left corners.</p>\n" +
-         html::figures(svgs, 600) + "<h3>Pickup points (mm)</h3>\n" +
+         html::figures(svgs, 600) + (scenes.empty() ? "" : "<h3>3-D view</h3>\n" + view3d_html(scenes)) +
+         "<h3>Pickup points (mm)</h3>\n" +
          html::table({"point", "axle", "baseline X", "baseline Y", "baseline Z", "optimized X", "optimized Y",
                       "optimized Z", "ΔX", "ΔY", "ΔZ", "distance"},
                      rows);

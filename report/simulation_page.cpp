@@ -10,6 +10,7 @@
 #include "report/html.hpp"
 #include "report/style.hpp"
 #include "report/svg.hpp"
+#include "report/view3d.hpp"
 
 namespace hardpoint::report {
 namespace {
@@ -92,6 +93,11 @@ std::string simulation_page_html(const SimulationPage& page) {
     for (const auto& plot : three_views(page.geometry, {})) svgs.push_back(render(plot));
     body += "<h2>Suspension geometry</h2>\n<p class=\"note\">Static position; ISO 8855 axes (X forward, Y left, "
             "Z up), mm.</p>\n" + html::figures(svgs, 600);
+    SweepScene scene{input_label(page.designs[0].columns[0]), {}};
+    for (size_t d = 0; d < page.geometry.size() && d < page.designs.size(); ++d)
+      scene.designs.push_back(animation(page.geometry[d], page.designs[d]));
+    body += "<h2>3-D view</h2>\n<p class=\"note\">The whole linkage at each step of the sweep (with position columns; "
+            "otherwise at the static position).</p>\n" + view3d_html({scene});
   }
   return html::document(page.title, body);
 }

@@ -73,7 +73,7 @@ constexpr std::string_view kScript = R"JS(
     const s = sweeps[sweep], w = canvas.width, h = canvas.height;
     const e = [Math.cos(elev * rad) * Math.cos(yaw * rad), Math.cos(elev * rad) * Math.sin(yaw * rad), Math.sin(elev * rad)];
     const right = [-Math.sin(yaw * rad), Math.cos(yaw * rad), 0], up = cross(e, right);
-    const px = Math.min(w, h) / (2.1 * box.radius) * zoom;
+    const px = Math.min(w, h) / (1.6 * box.radius) * zoom;
     const project = p => { const q = sub(p, box.centre); return [w / 2 + px * dot(q, right), h / 2 - px * dot(q, up)]; };
     ctx.fillStyle = '#ffffff';
     ctx.fillRect(0, 0, w, h);

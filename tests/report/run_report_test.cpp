@@ -169,7 +169,8 @@ TEST(RunReport, HoldsEveryPart) {
                            "steering wheel angle [deg]", "anti_dive_fl [%]", "f ackerman_front [-]",
                            "Top view", "CHAS_TiePnt_l", "design region"})
     EXPECT_THAT(page, HasSubstr(text));
-  // self-contained: nothing to fetch
+  // self-contained: nothing to fetch; the one script is the 3-D view's, inline
   EXPECT_FALSE(std::regex_search(page, std::regex(R"((src|href)\s*=)")));
-  EXPECT_EQ(page.find("<script"), std::string::npos);
+  EXPECT_EQ(count(page, "<script>"), 1u);
+  EXPECT_THAT(page, HasSubstr("id=\"hp3d\""));
 }
