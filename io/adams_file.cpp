@@ -23,7 +23,7 @@ constexpr std::pair<std::string_view, std::string_view> kNames[] = {
 };
 
 // Adams' default axes (X rearward, Y right, Z up) to ISO 8855 and back: a half turn about Z.
-Vec3 iso(const Vec3& adams) { return {-adams.x(), -adams.y(), adams.z()}; }
+Vec3 iso(const Vec3& adams) { return {0.0 - adams.x(), 0.0 - adams.y(), adams.z()}; }
 
 // One line of a TeimOrbit file split into words; quoted strings are one word, unquoted.
 struct Line {
@@ -229,12 +229,12 @@ std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
         for (auto [adams, point] : kNames)
           if (const auto it = sides->find(std::string(point)); it != sides->end()) {
             const Vec3 p = iso(it->second);  // its own inverse
-            os << fmt::format("'{}'  '{}'  {:.17g}  {:.17g}  {:.17g}\n", adams, side, p.x(), p.y(), p.z());
+            os << fmt::format("'{}'  '{}'  {}  {}  {}\n", adams, side, p.x(), p.y(), p.z());
           }
       title("PARAMETER");
       os << "{parameter_name  symmetry  type  value}\n"
-         << fmt::format("'camber_angle'  'left/right'  'real'  {:.17g}\n", x.static_camber.value_or(0))
-         << fmt::format("'toe_angle'  'left/right'  'real'  {:.17g}\n", x.static_toe.value_or(0));
+         << fmt::format("'camber_angle'  'left/right'  'real'  {}\n", x.static_camber.value_or(0))
+         << fmt::format("'toe_angle'  'left/right'  'real'  {}\n", x.static_toe.value_or(0));
     });
     written.push_back(out);
   }

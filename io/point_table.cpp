@@ -106,7 +106,7 @@ void write_point_table(const Exchange& ex, const std::filesystem::path& file) {
       for (const auto& [points, side] : {std::pair{&ex.axle(a).left, "left"}, {&ex.axle(a).right, "right"}})
         for (const auto& name : names)
           if (const auto it = points->find(name); it != points->end())
-            os << fmt::format("{},{},{},{:.17g},{:.17g},{:.17g}\n", name, axle_name(a), side, it->second.x(),
+            os << fmt::format("{},{},{},{},{},{}\n", name, axle_name(a), side, it->second.x(),
                               it->second.y(), it->second.z());
   });
 }

@@ -105,14 +105,14 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
           {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
 }
 
+}  // namespace
+
 std::string curve_file_name(const std::string& objective) {
   std::string n = objective;
   for (char& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
   return n + ".csv";
 }
-
-}  // namespace
 
 std::size_t best_individual(const genetic::Population<3>& pop) {
   std::size_t best = 0;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.hpp"
 #include "report/channels.hpp"
 #include "report/html.hpp"
 #include "report/style.hpp"
@@ -14,6 +15,8 @@
 
 namespace hardpoint::report {
 namespace {
+
+using io::Convergence, io::Curve, io::Individuals, io::Objective, io::RunDir, io::Summary;
 
 std::string duration(double seconds) {
   if (seconds < 60) return fmt::format("{:.1f} s", seconds);
@@ -192,9 +195,9 @@ std::string geometry_section(const RunDir& run) {
   // positions the static designs.
   std::vector<SweepScene> scenes;
   for (const auto& s : run.sweeps) {
-    SweepScene scene{s.name + ": " + input_label(s.designs.empty() ? "" : s.designs[0].columns[0]), {}};
+    SweepScene scene{s.name + ": " + input_label(s.columns.empty() ? "" : s.columns[0]), {}};
     for (size_t d = 0; d < designs.size() && d < s.designs.size(); ++d)
-      scene.designs.push_back(animation(designs[d], s.designs[d]));
+      scene.designs.push_back(animation(designs[d], ChannelTable{designs[d].label, s.columns, s.designs[d]}));
     if (!scene.designs.empty() && !scene.designs[0].input.empty()) scenes.push_back(std::move(scene));
   }
   if (scenes.empty() && !designs.empty()) {
@@ -219,7 +222,7 @@ std::string run_report_html(const RunDir& run) {
 }
 
 void write_run_report(const std::filesystem::path& run_dir, const std::filesystem::path& out) {
-  html::write_file_atomically(out, run_report_html(read_run_dir(run_dir)));
+  io::write_file(out, run_report_html(io::read_run_dir(run_dir)));
 }
 
 }  // namespace hardpoint::report

@@ -5,11 +5,7 @@
 # Usage: view3d_check.sh HARDPOINT SOURCE_DIR OUT_DIR
 set -euo pipefail
 hardpoint=$1 src=$2 out=$3
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [[ -z $browser ]]; then
-  echo "chromium is not installed (scripts/setup --tests installs it)"
-  exit 77   # ctest: skipped
-fi
+source "$(dirname "$0")/chromium.sh"
 mkdir -p "$out"
 "$hardpoint" simulate "$src/examples/gt3/gt3.yaml" --motion heave --range -30:30:10 --positions \
   --csv "$out/heave.csv" --plot "$out/heave.html" >/dev/null
@@ -48,8 +44,7 @@ document.getElementById('f').addEventListener('load', () => {
 </script></body></html>
 EOF
 
-flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
-       --disable-component-update --disable-sync --allow-file-access-from-files --virtual-time-budget=5000)
+flags=("${headless[@]}" --allow-file-access-from-files --virtual-time-budget=5000)
 run() {  # run NAME ARGS...: one Chromium run with its own profile, its log in OUT/NAME.log
   local name=$1 profile status=0
   shift
