@@ -21,8 +21,11 @@ struct RunRecord {
   bool complete = false;      // false: stopped by a signal; resumable with --resume
 };
 
+// With a polish stage, its best design (when better than the GA's) is the run's best design,
+// and polish.csv and summary.json's "polish" record the stage.
 void write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
-               const genetic::Result<3>& result, const RunRecord& record);
+               const genetic::Result<3>& result, const RunRecord& record,
+               const study::PolishResult<3>* polish = nullptr);
 
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);
@@ -42,6 +45,14 @@ struct Summary {
             convergence_generation = 0;
   double evaluations_per_second = 0, wall_seconds = 0, best_overall_fitness = 0, baseline_overall_fitness = 0;
   bool complete = false;
+};
+
+// The polish stage (summary.json's "polish", polish.csv), when the run had one.
+struct Polish {
+  bool present = false;
+  long long evaluations = 0, failed_evaluations = 0, starts = 0;
+  double ga_best_overall_fitness = 0, best_overall_fitness = 0, wall_seconds = 0;
+  std::vector<double> evaluation, best;  // polish.csv: evaluations so far (all starts), best so far of its start
 };
 
 struct Convergence {
@@ -83,6 +94,7 @@ struct SweepPositions {
 struct RunDir {
   Summary summary;
   Convergence convergence;
+  Polish polish;
   std::vector<Objective> objectives;   // in the order of objectives.csv
   std::vector<PickupPoint> points;
   Individuals population, pareto;
