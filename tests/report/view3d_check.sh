@@ -54,10 +54,14 @@ run() {  # run NAME ARGS...: one Chromium run with its own profile, its log in O
   if ((status)); then echo "$name: chromium failed ($status)"; cat "$out/$name.log"; exit 1; fi
   if grep -F 'CONSOLE' "$out/$name.log"; then echo "$name: console messages (above)"; exit 1; fi
 }
-run dom --dump-dom "file://$out/wrapper.html" >"$out/view3d.dom"
-last=$(awk '/^steps /{print $2 - 1}' "$out/view3d.dom")
-run shot0 --hide-scrollbars --window-size=1000,700 --screenshot="$out/view3d-step0.png" "file://$out/wrapper.html?step=0"
-run shot1 --hide-scrollbars --window-size=1000,700 --screenshot="$out/view3d-last.png" "file://$out/wrapper.html?step=$last"
+# The three runs at once (each mostly waits for Chromium to start); step 6 is the last of 7.
+pids=()
+run dom --dump-dom "file://$out/wrapper.html" >"$out/view3d.dom" & pids+=($!)
+run shot0 --hide-scrollbars --window-size=1000,700 --screenshot="$out/view3d-step0.png" "file://$out/wrapper.html?step=0" &
+pids+=($!)
+run shot1 --hide-scrollbars --window-size=1000,700 --screenshot="$out/view3d-last.png" "file://$out/wrapper.html?step=6" &
+pids+=($!)
+for pid in "${pids[@]}"; do wait "$pid" || exit 1; done
 
 fail() { echo "view3d: $*"; exit 1; }
 grep -q '^steps 7$' "$out/view3d.dom" || fail "expected 7 steps (heave -30:30:10): $(grep -m1 -E '^(steps|pending)' "$out/view3d.dom")"
