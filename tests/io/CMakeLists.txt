@@ -5,3 +5,4 @@ add_dependencies(cli_exit_status_tests hardpoint)
 hardpoint_add_test(run_dir_tests run_dir_test.cpp)
 target_link_libraries(run_dir_tests PRIVATE hp_io)
 add_dependencies(run_dir_tests hardpoint)
+add_dependencies(io_tests hardpoint)  # exchange_test runs `hardpoint import`

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <sys/wait.h>
 
 #include "io/adams_file.hpp"
 #include "io/chrono_file.hpp"
@@ -275,6 +276,37 @@ TEST(CsvImport, WrongUnitsAndAxesAreCaught) {
   EXPECT_THAT(metres, HasSubstr("front track is 2.2 mm, expected 500-3500 mm: a file in metres read as mm?"));
   EXPECT_THAT(error(table(1, 1, -1)), HasSubstr("does the file's Y axis point right?"));
   EXPECT_THAT(error(table(1, -1, 1)), HasSubstr("does the file's X axis point rearward?"));
+}
+
+// The commands as a user meets them: what is not imported is listed, bad input exits 1 naming
+// the file and the option that is missing.
+int run(const std::string& args, std::string& out) {
+  const fs::path log = temp("cli.log");
+  const int raw = std::system((std::string(HARDPOINT_BINARY_DIR) + "/hardpoint " + args + " >" + log.string() + " 2>&1").c_str());
+  std::ifstream in(log);
+  out.assign(std::istreambuf_iterator<char>(in), {});
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+TEST(ImportCommand, ListsWhatIsNotImportedAndNamesWhatIsMissing) {
+  std::string out;
+  const std::string vehicle = (kData / "chrono/hardpoint_vehicle.json").string();
+  const std::string model = temp("cli.yaml").string();
+  ASSERT_EQ(run("import " + vehicle + " --tire " + (kData / "chrono/hardpoint_tire.json").string() + " -o " + model, out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("not imported (no counterpart in the model): "));
+  EXPECT_THAT(out, HasSubstr("Shock.Location Arm"));
+  EXPECT_THAT(out, HasSubstr("note: vehicle data are not in the file"));
+  EXPECT_THAT(out, HasSubstr("track 2200.0 / 2200.0 mm, wheelbase 2500.0 mm"));
+  expect_same(read_model_spec(model), [] {
+    ModelSpec m = chrono_car();
+    for (auto& a : m.axles) a.wheel_left.tire_width = 220;
+    return m;
+  }());
+  EXPECT_EQ(run("import " + vehicle + " -o " + model, out), 1);
+  EXPECT_THAT(out, HasSubstr("front axle: the file gives no tyre diameter: give --tire-diameter, --tire or --template"));
+  const std::string alone = (kData / "chrono/DoubleWishbone.json").string();
+  EXPECT_EQ(run("import " + alone + " --tire-diameter 620 -o " + model, out), 1);
+  EXPECT_THAT(out, HasSubstr(alone + ": a suspension template describes one axle: give --wheelbase MM"));
 }
 
 }  // namespace

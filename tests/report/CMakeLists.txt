@@ -1,4 +1,4 @@
-hardpoint_add_test(report_tests svg_test.cpp run_report_test.cpp simulation_page_test.cpp)
+hardpoint_add_test(report_tests svg_test.cpp run_report_test.cpp simulation_page_test.cpp view3d_test.cpp)
 target_link_libraries(report_tests PRIVATE hp_report)
 
 # The browser check: the fixture pages opened in headless Chromium; screenshots land in
