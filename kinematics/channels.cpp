@@ -7,19 +7,21 @@
 namespace hardpoint {
 
 CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, const Pose& pose,
-                               const BodyPose& body, const Mat6& jacobian) {
+                               const BodyPose& body, const SolveReport& solved) {
   CornerGeometry g;
-  const Eigen::Matrix3d R = pose.rotation.toRotationMatrix();
-  auto carrier = [&](const Vec3& p) { return R * p + pose.translation; };
+  const RigidPose& upright = pose.upright();
+  const Eigen::Matrix3d R = upright.rotation.toRotationMatrix();
+  auto carrier = [&](const Vec3& p) { return R * p + upright.translation; };
   const Vec3 centre = carrier(m.wheel_centre);
   const Vec3 axis = R * m.spin_axis;
   const Vec3& n = in.ground_normal;
   const Vec3 contact = centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized();
 
   // Bump: the ground offset rises by 1 mm; only the ground residual depends on it, with
-  // derivative -1, so J * delta = e5.
-  const Vec6 rate = jacobian.partialPivLu().solve(Vec6::Unit(5));
-  const Vec3 omega = rate.head<3>(), v = rate.tail<3>();
+  // derivative -1, so J * delta = e_ground.
+  const Linkage& l = m.linkage;
+  const VecN rate = solved.solve(VecN::Unit(l.rows, l.ground_row));
+  const Vec3 omega = rate.head<3>(), v = rate.segment<3>(3);
   auto velocity = [&](const Vec3& p) -> Vec3 { return omega.cross(p - centre) + v; };
 
   const std::array<Vec3, kPointCount> body_points{
@@ -34,14 +36,15 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   g.body_forward = body.rotation.col(0);
   g.contact_rate = body.rotation * velocity(contact);
   g.centre_rate = body.rotation * v;
-  const Vec3 coil = body_points[std::size_t(Point::NSMA_AttPnt)] - m.coil_chassis;
-  g.coil_rate = coil.normalized().dot(velocity(body_points[std::size_t(Point::NSMA_AttPnt)]));
+  const Vec3 coil = pose.apply(m.coil_end) - pose.apply(m.coil_chassis_end);
+  g.coil_rate = coil.normalized().dot(point_velocity(l, pose, rate, m.coil_end) -
+                                      point_velocity(l, pose, rate, m.coil_chassis_end));
   g.centre_rise_rate = v.z();
   return g;
 }
 
 double toe_deg(const CornerModel& m, const Pose& pose) {
-  const Vec3 a = pose.rotation * m.spin_axis;
+  const Vec3 a = pose.upright().rotation * m.spin_axis;
   return deg(std::atan2(a.x(), m.side * a.y()));
 }
 

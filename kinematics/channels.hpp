@@ -21,8 +21,9 @@ struct CornerGeometry {
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
 
+// `solved` is the solve's report at `pose` (its Jacobian factors give the rates).
 CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, const Pose& pose,
-                               const BodyPose& body, const Mat6& jacobian_at_pose);
+                               const BodyPose& body, const SolveReport& solved);
 
 // Toe in the body frame, deg, positive toe-in on both sides (needs only the pose).
 double toe_deg(const CornerModel& m, const Pose& pose);

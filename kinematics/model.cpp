@@ -96,9 +96,6 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.upp = at(h, Point::UPRI_UppPnt);
   m.tie = at(h, Point::UPRI_TiePnt);
   m.coil_upright = at(h, Point::NSMA_AttPnt);
-  m.length = {(m.low - m.low_for).norm(), (m.low - m.low_aft).norm(),
-              (m.upp - m.upp_for).norm(), (m.upp - m.upp_aft).norm(),
-              (m.tie - m.tie_chassis).norm()};
 
   // Spin axis from static camber (top out, +) and toe (toe-in, +), mirrored by the side sign;
   // the wheel centre sits one tyre radius above the contact patch inside the wheel plane.
@@ -113,6 +110,25 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
   return m;
+}
+
+// The double A-arm's linkage: the upright held by the arms' four links, the tie rod (its
+// chassis end on the rack, if any) and the tyre on the ground.
+Linkage double_wishbone_linkage(const CornerModel& m) {
+  Linkage l;
+  l.bodies = 1;
+  l.reference[0] = m.wheel_centre;
+  for (auto [upright, chassis] : {std::pair{m.low, m.low_for}, {m.low, m.low_aft},
+                                  {m.upp, m.upp_for}, {m.upp, m.upp_aft}})
+    l.add(distance({0, upright}, {kChassis, chassis}));
+  Constraint tie = distance({0, m.tie}, {kChassis, m.tie_chassis});
+  tie.direction = m.rack_direction;
+  l.add(tie);
+  Constraint ground{Constraint::Kind::Ground, {0, m.wheel_centre}, {}};
+  ground.length = m.wheel_radius;
+  ground.direction = m.spin_axis;
+  l.add(ground);
+  return l;
 }
 
 }  // namespace
@@ -166,6 +182,11 @@ Model build_model(const ModelSpec& spec) {
       cm->rack_direction = dir;
       cm->rack_per_steer_deg = sign * st.c_factor / 360.0;
     }
+  }
+  for (CornerModel& m : model.corners) {
+    m.linkage = double_wishbone_linkage(m);
+    m.coil_end = {0, m.coil_upright};
+    m.coil_chassis_end = {kChassis, m.coil_chassis};
   }
   return model;
 }

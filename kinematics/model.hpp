@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinematics/types.hpp"
+#include "kinematics/linkage.hpp"
 
 namespace hardpoint {
 
@@ -70,12 +70,13 @@ struct CornerModel {
   // Wheel-carrier points at static.
   Vec3 low, upp, tie, coil_upright, wheel_centre, spin_axis;  // spin_axis: unit, outward
   double wheel_radius = 0;
-  // Link lengths: lower fore, lower aft, upper fore, upper aft, tie rod.
-  std::array<double, 5> length{};
   // Rack travel (mm) moves tie_chassis along rack_direction; zero for a fixed toe link.
   Vec3 rack_direction = Vec3::Zero();
   double rack_per_steer_deg = 0;  // signed so that positive steering turns the wheels left
   double tire_width = 0, rim_diameter = 0;
+  // The solver's bodies and constraints: body 0 is the upright, turned about the wheel centre.
+  Linkage linkage;
+  BodyPoint coil_end, coil_chassis_end;  // the coil-over's two ends
 };
 
 // Coordinates are shifted so that the ground is z = 0 (see WheelSpec::vertical_offset).

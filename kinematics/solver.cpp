@@ -1,68 +1,29 @@
 #include "kinematics/solver.hpp"
 
-#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
 namespace hardpoint {
 
-namespace {
-// Link k joins upright point upright(k) to chassis point chassis(k).
-const Vec3& upright_end(const CornerModel& m, int k) {
-  return k < 2 ? m.low : k < 4 ? m.upp : m.tie;
-}
-Vec3 chassis_end(const CornerModel& m, const CornerInput& in, int k) {
-  switch (k) {
-    case 0: return m.low_for;
-    case 1: return m.low_aft;
-    case 2: return m.upp_for;
-    case 3: return m.upp_aft;
-    default: return m.tie_chassis + in.rack * m.rack_direction;
-  }
-}
-}  // namespace
-
-Vec6 residual(const CornerModel& m, const CornerInput& in, const Pose& pose, Mat6* jacobian) {
-  const Eigen::Matrix3d R = pose.rotation.toRotationMatrix();
-  const Vec3 centre = R * m.wheel_centre + pose.translation;
-  Vec6 f;
-  for (int k = 0; k < 5; ++k) {
-    const Vec3 w = R * upright_end(m, k) + pose.translation;
-    const Vec3 d = w - chassis_end(m, in, k);
-    const double len = d.norm();
-    f[k] = len - m.length[k];
-    if (jacobian) {
-      // A point w moves by omega x (w - centre) + v.
-      const Vec3 e = d / len;
-      jacobian->block<1, 3>(k, 0) = (w - centre).cross(e).transpose();
-      jacobian->block<1, 3>(k, 3) = e.transpose();
-    }
-  }
-  // Lowest point of the wheel disc: centre - r * (n projected on the wheel plane, unit);
-  // its height is n.centre - r sqrt(1 - (n.a)^2).
-  const Vec3& n = in.ground_normal;
-  const Vec3 a = R * m.spin_axis;
-  const double na = n.dot(a);
-  const double root = std::sqrt(std::max(1.0 - na * na, 1e-300));
-  f[5] = n.dot(centre) - m.wheel_radius * root - in.ground_offset;
-  if (jacobian) {
-    jacobian->block<1, 3>(5, 0) = (m.wheel_radius * na / root) * a.cross(n).transpose();
-    jacobian->block<1, 3>(5, 3) = n.transpose();
-  }
+VecN residual(const CornerModel& m, const CornerInput& in, const Pose& pose, MatN* jacobian) {
+  VecN f;
+  linkage_residual(m.linkage, in, pose, f, jacobian);
   return f;
 }
 
-Pose perturbed(const CornerModel& m, const Pose& pose, const Vec6& delta) {
-  const Vec3 omega = delta.head<3>();
-  const double angle = omega.norm();
-  const Eigen::Quaterniond dq =
-      angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle))
-                : Eigen::Quaterniond::Identity();
-  const Vec3 centre = pose.apply(m.wheel_centre);
-  Pose p;
-  p.rotation = (dq * pose.rotation).normalized();
-  p.translation = centre + dq * (pose.translation - centre) + delta.tail<3>();
-  return p;
+Pose perturbed(const CornerModel& m, const Pose& pose, const VecN& delta) {
+  return perturbed(m.linkage, pose, delta);
+}
+
+VecN SolveReport::solve(const VecN& rhs) const {
+  return std::visit(
+      [&](const auto& lu) -> VecN {
+        if constexpr (std::is_same_v<std::decay_t<decltype(lu)>, std::monostate>)
+          throw std::logic_error("SolveReport::solve: no factors (the solve did not converge)");
+        else
+          return lu.solve(rhs.head(lu.rows()));
+      },
+      factors);
 }
 
 void SolverOptions::validate() const {
@@ -86,31 +47,64 @@ std::string_view describe(SolveStatus s) {
   }
 }
 
-SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
-                         const SolverOptions& opt) {
+namespace {
+
+// Newton on the linkage's exact size: 6 unknowns per body.
+template <int bodies>
+SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, const SolverOptions& opt,
+                   const SolveReport* previous) {
+  using Vec = VecB<bodies>;
+  using Mat = MatB<bodies>;
+  using LU = Eigen::PartialPivLU<Mat>;
+  const Linkage& l = m.linkage;
   SolveReport rep;
-  const Eigen::Quaterniond start = pose.rotation;
+  const Pose start = pose;
+  const LU* predictor = previous && previous->ok() ? std::get_if<LU>(&previous->factors) : nullptr;
+  LU& lu = rep.factors.template emplace<LU>();
+  Vec f;
+  Mat J;
   for (rep.iterations = 0;; ++rep.iterations) {
-    const Vec6 f = residual(m, in, pose, &rep.jacobian);
+    linkage_residual(l, in, pose, f, predictor ? nullptr : &J);
     rep.residual = f.cwiseAbs().maxCoeff();
     if (!std::isfinite(rep.residual)) return rep;
-    if (rep.residual < opt.tolerance) {
-      rep.status = start.angularDistance(pose.rotation) > opt.max_branch_rotation ? SolveStatus::BranchJump
-                                                                                  : SolveStatus::Converged;
+    const bool converged = rep.residual < opt.tolerance;
+    if (converged && predictor) linkage_residual(l, in, pose, f, &J);
+    if (converged || !predictor) {
+      lu.compute(J);
+      // Pivots of partial-pivoting LU: a vanishing one means the constraints are dependent.
+      const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+      if (pivots.minCoeff() < 1e-12 * pivots.maxCoeff()) {
+        rep.status = SolveStatus::Singular;
+        return rep;
+      }
+    }
+    if (converged) {
+      rep.status = SolveStatus::Converged;
+      for (int i = 0; i < bodies; ++i)
+        if (start.body[std::size_t(i)].rotation.angularDistance(pose.body[std::size_t(i)].rotation) >
+            opt.max_branch_rotation)
+          rep.status = SolveStatus::BranchJump;
       return rep;
     }
     if (rep.iterations == opt.max_iterations) return rep;
-    const Eigen::PartialPivLU<Mat6> lu(rep.jacobian);
-    // Pivots of partial-pivoting LU: a vanishing one means the constraints are dependent.
-    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-    if (pivots.minCoeff() < 1e-12 * pivots.maxCoeff()) {
-      rep.status = SolveStatus::Singular;
-      return rep;
-    }
-    Vec6 step = -lu.solve(f);
-    const double rot = step.head<3>().norm();
+    Vec step = -(predictor ? *predictor : lu).solve(f);
+    predictor = nullptr;
+    double rot = 0;
+    for (int i = 0; i < bodies; ++i) rot = std::max(rot, step.template segment<3>(6 * i).norm());
     if (rot > opt.max_rotation_step) step *= opt.max_rotation_step / rot;
-    pose = perturbed(m, pose, step);
+    pose = perturbed(l, pose, step);
+  }
+}
+
+}  // namespace
+
+SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
+                         const SolverOptions& opt, const SolveReport* previous) {
+  switch (m.linkage.bodies) {
+    case 1: return newton<1>(m, in, pose, opt, previous);
+    case 2: return newton<2>(m, in, pose, opt, previous);
+    case 3: return newton<3>(m, in, pose, opt, previous);
+    default: throw std::logic_error("solve_corner: a linkage has 1 to kMaxBodies moving bodies");
   }
 }
 

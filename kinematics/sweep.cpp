@@ -66,18 +66,20 @@ MotionState lerp(const MotionState& a, const MotionState& b, double t) {
   return s;
 }
 
-// Moves one corner from its solved state s0 to s1, halving the step when Newton fails.
+// Moves one corner from its solved state s0 (`solved` the report at `pose`) to s1, halving
+// the step when Newton fails. Each solve starts with the tangent predictor of the last one.
 SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionState& s0,
-                    const MotionState& s1, Pose& pose, const SweepOptions& opt, int depth) {
+                    const MotionState& s1, Pose& pose, const SolveReport& solved,
+                    const SweepOptions& opt, int depth) {
   Pose trial = pose;
-  SolveReport r = solve_corner(m, corner_input(m, body_pose(s1, axes), s1), trial, opt.solver);
+  SolveReport r = solve_corner(m, corner_input(m, body_pose(s1, axes), s1), trial, opt.solver, &solved);
   if (r.ok() || depth == opt.max_bisections) {
     if (r.ok()) pose = trial;
     return r;
   }
   const MotionState mid = lerp(s0, s1, 0.5);
-  const SolveReport first = advance(m, axes, s0, mid, pose, opt, depth + 1);
-  return first.ok() ? advance(m, axes, mid, s1, pose, opt, depth + 1) : first;
+  const SolveReport first = advance(m, axes, s0, mid, pose, solved, opt, depth + 1);
+  return first.ok() ? advance(m, axes, mid, s1, pose, first, opt, depth + 1) : first;
 }
 
 struct Car {
@@ -97,7 +99,7 @@ std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const 
     MotionState from = car.state;
     for (int k = 1; k <= int(pieces); ++k) {
       const MotionState to = lerp(car.state, target, k / pieces);
-      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], opt, 0);
+      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
       if (!car.report[int(c)].ok()) return std::pair{c, car.report[int(c)]};
       from = to;
     }
@@ -120,7 +122,8 @@ std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model,
     for (Side side : {Side::Left, Side::Right}) {
       const Corner c = corner_of(a, side);
       Pose p = car.pose[int(c)];
-      const SolveReport r = solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver);
+      const SolveReport r =
+          solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver, &car.report[int(c)]);
       if (!r.ok()) return std::pair{c, r};
       toe[int(side)] = toe_deg(model.corner(c), p);
     }
@@ -142,7 +145,7 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
     const CornerModel& m = model.corner(c);
     const int i = int(c);
     geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body,
-                             car.report[i].jacobian);
+                             car.report[i]);
     toe[i] = toe_deg(m, car.pose[i]);
     ch.corner[i] = corner_channels(model, m, geo[i], toe[i]);
   }
@@ -187,7 +190,6 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   const std::size_t start = spec.static_step();
 
   Car car;
-  for (auto& r : car.report) r.status = SolveStatus::Converged;
   std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
   auto fail = [&](double value, const std::pair<Corner, SolveReport>& f) {
     out.failures.push_back({spec.swept, value, f.first, f.second.status, f.second.residual});

@@ -19,13 +19,15 @@ void corner_step(benchmark::State& state) {
   const CornerModel& m = model.corner(Corner::FL);
   Pose pose;
   const BodyPose body;
+  SolveReport rep;
   double offset = 0;
   for (auto _ : state) {
-    // Alternate between two heave steps 5 mm apart, so every solve starts one step away.
+    // Alternate between two heave steps 5 mm apart, so every solve starts one step away,
+    // from the previous solve's tangent as in a sweep.
     offset = offset == 0 ? 5 : 0;
     const CornerInput in{Vec3::UnitZ(), offset, 0};
-    const SolveReport rep = solve_corner(m, in, pose);
-    const CornerGeometry g = corner_geometry(m, in, pose, body, rep.jacobian);
+    rep = solve_corner(m, in, pose, {}, &rep);
+    const CornerGeometry g = corner_geometry(m, in, pose, body, rep);
     CornerChannels ch = corner_channels(model, m, g, toe_deg(m, pose));
     benchmark::DoNotOptimize(ch);
   }

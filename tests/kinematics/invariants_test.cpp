@@ -75,16 +75,16 @@ TEST(Gt3Invariants, AnalyticJacobianEqualsFiniteDifferences) {
     const CornerModel& m = model.corner(c);
     for (int trial = 0; trial < 20; ++trial) {
       // A pose away from the solution, a tilted ground and some rack travel.
-      Vec6 d;
+      VecN d(6);
       for (int k = 0; k < 6; ++k) d[k] = k < 3 ? 0.05 * u(rng) : 20 * u(rng);
       const Pose pose = perturbed(m, Pose{}, d);
       const CornerInput in{Vec3(0.02 * u(rng), 0.03 * u(rng), 1).normalized(), 10 * u(rng), 15 * u(rng)};
-      Mat6 J;
+      MatN J;
       residual(m, in, pose, &J);
       for (int k = 0; k < 6; ++k) {
         const double h = k < 3 ? 1e-6 : 1e-4;
-        const Vec6 e = Vec6::Unit(k) * h;
-        const Vec6 fd = (residual(m, in, perturbed(m, pose, e)) - residual(m, in, perturbed(m, pose, -e))) / (2 * h);
+        const VecN e = VecN::Unit(6, k) * h;
+        const VecN fd = (residual(m, in, perturbed(m, pose, e)) - residual(m, in, perturbed(m, pose, -e))) / (2 * h);
         for (int row = 0; row < 6; ++row)
           EXPECT_NEAR(J(row, k), fd[row], 1e-6 * (1 + std::abs(fd[row])))
               << corner_name(c) << " row " << row << " column " << k;
