@@ -1,6 +1,10 @@
 #include "kinematics/channels.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -202,32 +206,42 @@ constexpr AxleField kAxleFields[] = {
 
 constexpr std::array<std::string_view, 3> kXyz{"x", "y", "z"};
 
-// The single definition of the column order: emit(name parts..., value) once per column.
-// With ch == nullptr only the names are wanted.
+// The single definition of the column order: emit(name, where, xyz, value) once per column,
+// `where` a corner or axle name or empty for a vehicle channel; value() reads the channel
+// from ch and geo, and is called only when writing a row.
 template <class Emit>
 void for_each_column(const ChannelLayout& layout, const StepChannels* ch,
                      const std::array<CornerGeometry, 4>* geo, Emit&& emit) {
   for (const CornerField& f : kCornerFields)
     for (Corner c : kCorners)
       if (axle_of(c) == Axle::Front ? f.front : f.rear)
-        emit(f.name, corner_name(c), "", ch ? ch->corner[int(c)].*f.field : 0.0);
+        emit(f.name, corner_name(c), "", [&] { return ch->corner[int(c)].*f.field; });
   for (const AxleField& f : kAxleFields)
     for (Axle a : kAxles)
       if (!f.steering || layout.steering[int(a)])
-        emit(f.name, axle_name(a), "", ch ? ch->axle[int(a)].*f.field : 0.0);
-  emit("wheelbase_left", "", "", ch ? ch->wheelbase_left : 0.0);
-  emit("wheelbase_right", "", "", ch ? ch->wheelbase_right : 0.0);
+        emit(f.name, axle_name(a), "", [&] { return ch->axle[int(a)].*f.field; });
+  emit("wheelbase_left", "", "", [&] { return ch->wheelbase_left; });
+  emit("wheelbase_right", "", "", [&] { return ch->wheelbase_right; });
   if (!layout.positions) return;
   for (Corner c : kCorners) {
-    const CornerGeometry* g = geo ? &(*geo)[int(c)] : nullptr;
-    auto point = [&](std::string_view name, const Vec3* p) {
-      for (int i = 0; i < 3; ++i) emit(name, corner_name(c), kXyz[i], p ? (*p)[i] : 0.0);
+    auto point = [&](std::string_view name, auto get) {
+      for (int i = 0; i < 3; ++i) emit(name, corner_name(c), kXyz[i], [&] { return get()[i]; });
     };
+    const CornerGeometry& g = (*geo)[int(c)];
     for (std::size_t i = 0; i < kPointCount; ++i)
-      point(point_name(Point(i)), g ? &g->point[i] : nullptr);
-    point("TIRE_WheelCentre", g ? &g->wheel_centre : nullptr);
-    point("TIRE_ContactPatch", g ? &g->contact : nullptr);
+      point(point_name(Point(i)), [&]() -> const Vec3& { return g.point[i]; });
+    point("TIRE_WheelCentre", [&]() -> const Vec3& { return g.wheel_centre; });
+    point("TIRE_ContactPatch", [&]() -> const Vec3& { return g.contact; });
   }
+}
+
+// The corners a column reads: its own, both of its axle, or the side's two for a wheelbase.
+std::array<bool, 4> corners_read(std::string_view name, std::string_view where) {
+  std::array<bool, 4> need{};
+  for (Corner c : kCorners)
+    need[int(c)] = where == corner_name(c) || where == axle_name(axle_of(c)) ||
+                   (where.empty() && name.ends_with(side_of(c) == Side::Left ? "_left" : "_right"));
+  return need;
 }
 
 }  // namespace
@@ -241,18 +255,39 @@ std::string_view channel_unit(std::string_view c) {
   return "mm";
 }
 
-ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions) {
+ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions,
+                                  const std::vector<std::string>& selection) {
   ChannelLayout layout;
   layout.positions = positions;
+  layout.selection = selection;
   for (Axle a : kAxles) layout.steering[int(a)] = model.has_rack(a);
-  layout.columns.emplace_back(motion_column(swept));
-  for_each_column(layout, nullptr, nullptr,
-                  [&](std::string_view name, std::string_view where, std::string_view xyz, double) {
+  std::vector<std::string> all;
+  std::vector<std::array<bool, 4>> reads;
+  const std::array<CornerGeometry, 4>* no_geometry = nullptr;
+  for_each_column(layout, nullptr, no_geometry,
+                  [&](std::string_view name, std::string_view where, std::string_view xyz, auto&&) {
                     std::string col(name);
                     for (std::string_view part : {where, xyz})
                       if (!part.empty()) (col += '_') += part;
-                    layout.columns.push_back(std::move(col));
+                    all.push_back(std::move(col));
+                    reads.push_back(corners_read(name, where));
                   });
+  layout.kept.assign(all.size(), selection.empty());
+  for (const std::string& name : selection) {
+    const auto it = std::find(all.begin(), all.end(), name);
+    if (it == all.end())
+      throw std::invalid_argument(fmt::format("unknown channel '{}' in the selection (valid: {})", name,
+                                              fmt::join(all, ", ")));
+    layout.kept[std::size_t(it - all.begin())] = true;
+  }
+  layout.columns.emplace_back(motion_column(swept));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!layout.kept[i]) continue;
+    layout.columns.push_back(all[i]);
+    for (Corner c : kCorners) layout.corner_needed[int(c)] |= reads[i][int(c)];
+    for (Axle a : kAxles)
+      if (all[i] == fmt::format("steering_ratio_{}", axle_name(a))) layout.secants[int(a)] = true;
+  }
   return layout;
 }
 
@@ -265,9 +300,10 @@ std::optional<std::size_t> ChannelLayout::find(std::string_view column) const {
 void write_row(const ChannelLayout& layout, double input, const StepChannels& ch,
                const std::array<CornerGeometry, 4>& geometry, double* values) {
   *values++ = input;
+  std::size_t k = 0;
   for_each_column(layout, &ch, &geometry,
-                  [&](std::string_view, std::string_view, std::string_view, double v) {
-                    *values++ = v;
+                  [&](std::string_view, std::string_view, std::string_view, auto&& value) {
+                    if (layout.kept[k++]) *values++ = value();
                   });
 }
 

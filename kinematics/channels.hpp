@@ -58,12 +58,19 @@ struct StepChannels {
 std::string_view channel_unit(std::string_view column);
 
 // The column layout of a sweep: the first column is the swept input, then every channel,
-// then (with positions) every point's coordinates.
+// then (with positions) every point's coordinates. With a selection, only the selected
+// columns, and only the corners (and steering-ratio secants) they need are computed.
 struct ChannelLayout {
   std::vector<std::string> columns;
   bool positions = false;
-  std::array<bool, 2> steering{};  // axles whose steering columns are present
-  static ChannelLayout make(const Model& model, Motion swept, bool positions);
+  std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
+  std::vector<std::string> selection;  // as given to make(); empty: every column
+  std::vector<char> kept;              // per column of the full layout (input excluded)
+  std::array<bool, 4> corner_needed{};  // corners some kept column reads
+  std::array<bool, 2> secants{};        // axles whose steering_ratio column is kept
+  // Throws std::invalid_argument for a selected name that is not a column of this layout.
+  static ChannelLayout make(const Model& model, Motion swept, bool positions,
+                            const std::vector<std::string>& selection = {});
   std::optional<std::size_t> find(std::string_view column) const;
 };
 // Writes one row in the layout's order (values.size() == layout.columns.size()).

@@ -90,12 +90,14 @@ struct Car {
 
 // Moves the whole car to `target`; on failure names the corner.
 std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const MotionAxes& axes,
-                                                       const SweepOptions& opt, Car& car,
+                                                       const SweepOptions& opt,
+                                                       const ChannelLayout& layout, Car& car,
                                                        const MotionState& target) {
   double pieces = 1;
   for (Motion m : kMotions)
     pieces = std::max(pieces, std::ceil(std::abs(target[m] - car.state[m]) / opt.max_increment[m]));
   for (Corner c : kCorners) {
+    if (!layout.corner_needed[int(c)]) continue;
     MotionState from = car.state;
     for (int k = 1; k <= int(pieces); ++k) {
       const MotionState to = lerp(car.state, target, k / pieces);
@@ -140,27 +142,32 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
   const BodyPose body = body_pose(car.state, axes);
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
-  StepChannels ch;
+  StepChannels ch{};
   for (Corner c : kCorners) {
     const CornerModel& m = model.corner(c);
     const int i = int(c);
+    if (!layout.corner_needed[std::size_t(i)]) continue;
     geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body,
                              car.report[i]);
     toe[i] = toe_deg(m, car.pose[i]);
     ch.corner[i] = corner_channels(model, m, geo[i], toe[i]);
   }
+  const auto& need = layout.corner_needed;
   for (Axle a : kAxles) {
     const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+    if (!need[std::size_t(l)] || !need[std::size_t(r)]) continue;
     AxleChannels& ax = ch.axle[int(a)];
     ax = axle_channels(geo[l], geo[r], toe[l], toe[r]);
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
-    if (layout.steering[int(a)] && opt.steering_ratio)
+    if (layout.secants[int(a)] && opt.steering_ratio)
       if (auto fail = steering_ratio(model, a, body, opt, car, ax.steering_ratio)) return fail;
   }
-  ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
-  ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
+  if (need[int(Corner::FL)] && need[int(Corner::RL)])
+    ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
+  if (need[int(Corner::FR)] && need[int(Corner::RR)])
+    ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -175,8 +182,8 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   if (spec.roll_axis) axes.roll = *spec.roll_axis;
   if (spec.pitch_axis) axes.pitch = *spec.pitch_axis;
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
-      out.layout.columns[0] != motion_column(spec.swept))
-    out.layout = ChannelLayout::make(model, spec.swept, opt.positions);
+      out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns)
+    out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns);
   const std::size_t n = spec.count(), width = out.layout.columns.size();
   out.values.resize(n * width);
   out.failures.clear();
@@ -196,7 +203,7 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   };
   auto step_to = [&](std::size_t i) {
     const double v = spec.value(i);
-    auto f = move_to(model, axes, opt, car, state_at(v));
+    auto f = move_to(model, axes, opt, out.layout, car, state_at(v));
     if (!f) f = record(model, axes, opt, out.layout, car, v, &out.values[i * width]);
     if (f) fail(v, *f);
     return !f;

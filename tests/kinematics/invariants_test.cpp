@@ -123,3 +123,27 @@ TEST(Solver, ReportsAJumpToAnotherAssemblyInsteadOfReturningIt) {
 
 }  // namespace
 }  // namespace hardpoint
+
+namespace hardpoint {
+namespace {
+
+TEST(ChannelSelection, SelectedColumnsEqualTheFullSweepsAndUnknownNamesAreRejected) {
+  const Model model = test::gt3();
+  const SweepSpec steer{Motion::Steer, -90, 90, 30, {}, {}, {}};
+  const SweepResult full = run_sweep(model, steer);
+  SweepOptions opt;
+  // Front only: the rear corners are not solved; steering ratio needs its secants.
+  opt.columns = {"toe_fl", "steering_ratio_front", "roll_centre_z_front", "camber_fr"};
+  const SweepResult some = run_sweep(model, steer, opt);
+  ASSERT_TRUE(some.complete());
+  ASSERT_EQ(some.layout.columns.size(), 5u);
+  EXPECT_FALSE(some.layout.corner_needed[int(Corner::RL)]);
+  for (std::size_t i = 0; i < full.rows; ++i)
+    for (const std::string& c : opt.columns)
+      EXPECT_EQ(some.at(i, *some.layout.find(c)), full.at(i, *full.layout.find(c))) << c;
+  opt.columns = {"toe_fl", "camber_front"};
+  EXPECT_THROW(run_sweep(model, steer, opt), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hardpoint
