@@ -66,18 +66,20 @@ MotionState lerp(const MotionState& a, const MotionState& b, double t) {
   return s;
 }
 
-// Moves one corner from its solved state s0 to s1, halving the step when Newton fails.
+// Moves one corner from its solved state s0 (`solved` the report at `pose`) to s1, halving
+// the step when Newton fails. Each solve starts with the tangent predictor of the last one.
 SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionState& s0,
-                    const MotionState& s1, Pose& pose, const SweepOptions& opt, int depth) {
+                    const MotionState& s1, Pose& pose, const SolveReport& solved,
+                    const SweepOptions& opt, int depth) {
   Pose trial = pose;
-  SolveReport r = solve_corner(m, corner_input(m, body_pose(s1, axes), s1), trial, opt.solver);
+  SolveReport r = solve_corner(m, corner_input(m, body_pose(s1, axes), s1), trial, opt.solver, &solved);
   if (r.ok() || depth == opt.max_bisections) {
     if (r.ok()) pose = trial;
     return r;
   }
   const MotionState mid = lerp(s0, s1, 0.5);
-  const SolveReport first = advance(m, axes, s0, mid, pose, opt, depth + 1);
-  return first.ok() ? advance(m, axes, mid, s1, pose, opt, depth + 1) : first;
+  const SolveReport first = advance(m, axes, s0, mid, pose, solved, opt, depth + 1);
+  return first.ok() ? advance(m, axes, mid, s1, pose, first, opt, depth + 1) : first;
 }
 
 struct Car {
@@ -88,16 +90,18 @@ struct Car {
 
 // Moves the whole car to `target`; on failure names the corner.
 std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const MotionAxes& axes,
-                                                       const SweepOptions& opt, Car& car,
+                                                       const SweepOptions& opt,
+                                                       const ChannelLayout& layout, Car& car,
                                                        const MotionState& target) {
   double pieces = 1;
   for (Motion m : kMotions)
     pieces = std::max(pieces, std::ceil(std::abs(target[m] - car.state[m]) / opt.max_increment[m]));
   for (Corner c : kCorners) {
+    if (!layout.corner_needed[int(c)]) continue;
     MotionState from = car.state;
     for (int k = 1; k <= int(pieces); ++k) {
       const MotionState to = lerp(car.state, target, k / pieces);
-      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], opt, 0);
+      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
       if (!car.report[int(c)].ok()) return std::pair{c, car.report[int(c)]};
       from = to;
     }
@@ -120,7 +124,8 @@ std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model,
     for (Side side : {Side::Left, Side::Right}) {
       const Corner c = corner_of(a, side);
       Pose p = car.pose[int(c)];
-      const SolveReport r = solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver);
+      const SolveReport r =
+          solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver, &car.report[int(c)]);
       if (!r.ok()) return std::pair{c, r};
       toe[int(side)] = toe_deg(model.corner(c), p);
     }
@@ -137,27 +142,32 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
   const BodyPose body = body_pose(car.state, axes);
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
-  StepChannels ch;
+  StepChannels ch{};
   for (Corner c : kCorners) {
     const CornerModel& m = model.corner(c);
     const int i = int(c);
+    if (!layout.corner_needed[std::size_t(i)]) continue;
     geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body,
-                             car.report[i].jacobian);
+                             car.report[i]);
     toe[i] = toe_deg(m, car.pose[i]);
     ch.corner[i] = corner_channels(model, m, geo[i], toe[i]);
   }
+  const auto& need = layout.corner_needed;
   for (Axle a : kAxles) {
     const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+    if (!need[std::size_t(l)] || !need[std::size_t(r)]) continue;
     AxleChannels& ax = ch.axle[int(a)];
     ax = axle_channels(geo[l], geo[r], toe[l], toe[r]);
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
-    if (layout.steering[int(a)] && opt.steering_ratio)
+    if (layout.secants[int(a)] && opt.steering_ratio)
       if (auto fail = steering_ratio(model, a, body, opt, car, ax.steering_ratio)) return fail;
   }
-  ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
-  ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
+  if (need[int(Corner::FL)] && need[int(Corner::RL)])
+    ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
+  if (need[int(Corner::FR)] && need[int(Corner::RR)])
+    ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -172,8 +182,8 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   if (spec.roll_axis) axes.roll = *spec.roll_axis;
   if (spec.pitch_axis) axes.pitch = *spec.pitch_axis;
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
-      out.layout.columns[0] != motion_column(spec.swept))
-    out.layout = ChannelLayout::make(model, spec.swept, opt.positions);
+      out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns)
+    out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns);
   const std::size_t n = spec.count(), width = out.layout.columns.size();
   out.values.resize(n * width);
   out.failures.clear();
@@ -187,14 +197,13 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   const std::size_t start = spec.static_step();
 
   Car car;
-  for (auto& r : car.report) r.status = SolveStatus::Converged;
   std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
   auto fail = [&](double value, const std::pair<Corner, SolveReport>& f) {
     out.failures.push_back({spec.swept, value, f.first, f.second.status, f.second.residual});
   };
   auto step_to = [&](std::size_t i) {
     const double v = spec.value(i);
-    auto f = move_to(model, axes, opt, car, state_at(v));
+    auto f = move_to(model, axes, opt, out.layout, car, state_at(v));
     if (!f) f = record(model, axes, opt, out.layout, car, v, &out.values[i * width]);
     if (f) fail(v, *f);
     return !f;
