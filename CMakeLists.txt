@@ -18,13 +18,26 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# A consumer building hardpoint needs neither GoogleTest nor Google Benchmark. MPI is on by
-# default (scripts/setup installs OpenMPI) and can be turned off: hardpoint itself never links it.
+# A consumer building hardpoint needs neither GoogleTest nor Google Benchmark. MPI and Python
+# are on by default (scripts/setup installs them) and can be turned off; the hardpoint binary
+# itself never links either.
 option(HARDPOINT_BUILD_TESTS "Build the test suite (needs GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
 option(HARDPOINT_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(HARDPOINT_WITH_MPI "Build hardpoint-mpi, the optimizer over MPI ranks (needs an MPI, e.g. OpenMPI)" ON)
+option(HARDPOINT_WITH_PYTHON "Build the hardpoint Python module (needs pybind11, Python 3 and numpy)" ON)
 if(HARDPOINT_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+if(HARDPOINT_WITH_PYTHON)
+  # Debian's interpreter, which has numpy and matches pybind11-dev, unless one is named: a
+  # python3 earlier on PATH (pyenv, a venv) may have neither.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module
 endif()
 
 # Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
@@ -38,6 +51,9 @@ add_subdirectory(cli)          # the hardpoint command
 add_subdirectory(tools)        # ga-problems: the GA library on standard test problems
 if(HARDPOINT_WITH_MPI)
   add_subdirectory(mpi)        # hardpoint-mpi: optimize with evaluations over MPI ranks
+endif()
+if(HARDPOINT_WITH_PYTHON)
+  add_subdirectory(python)     # the hardpoint Python module: build/python/hardpoint*.so
 endif()
 
 # The same names inside the build as from find_package(hardpoint).

@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation.hpp"
+#include "cli/optimize.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
 
@@ -19,14 +20,6 @@ namespace fs = std::filesystem;
 
 std::atomic<bool> g_stop{false};
 extern "C" void request_stop(int) { g_stop = true; }
-
-struct OptimizeArgs {
-  std::string study, out, resume;
-  std::optional<std::size_t> threads, population, generations, evaluations;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> time_limit;
-  bool quiet = false;
-};
 
 std::string duration(double s) {
   if (!std::isfinite(s)) return "?";
@@ -64,7 +57,9 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
-void optimize(const OptimizeArgs& a) {
+}  // namespace
+
+OptimizeOutcome run_optimize(const OptimizeArgs& a) {
   const bool resuming = !a.resume.empty();
   if (resuming == !a.study.empty() || (!resuming && a.out.empty()))
     throw std::invalid_argument("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR");
@@ -104,7 +99,7 @@ void optimize(const OptimizeArgs& a) {
     throw std::invalid_argument(fmt::format("{}: {}", study_file.string(), e.what()));
   }
   Evaluation evaluation = start_evaluation(*problem, problem->study().ga.threads);
-  if (!evaluation.leader) return;  // an MPI worker rank: rank 0 wrote the run
+  if (!evaluation.leader) return OptimizeOutcome{false, {}, {}, {}, {}, 0, 0, false};  // an MPI worker: rank 0 wrote the run
   for (const std::string& w : problem->warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   fs::create_directories(dir);
@@ -116,8 +111,10 @@ void optimize(const OptimizeArgs& a) {
   io::write_record(dir, record);
 
   g_stop = false;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  if (a.handle_signals) {
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+  }
   genetic::Start<3> start;
   if (resuming) start.resume_from = ga.checkpoint_path;
   else if (problem->study().include_baseline) start.initial_genomes.push_back(problem->baseline_genome());
@@ -126,24 +123,41 @@ void optimize(const OptimizeArgs& a) {
     Progress progress(opts, a.quiet);
     return genetic::optimize(*problem, opts, [&](const genetic::GenerationLog& row) {
       progress(row);
-      return g_stop ? genetic::Action::stop : genetic::Action::proceed;
+      const bool more = !a.on_generation || a.on_generation(row);
+      return g_stop || !more ? genetic::Action::stop : genetic::Action::proceed;
     }, start, evaluation.evaluator.get());
   }();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  if (a.handle_signals) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
 
   record.complete = result.summary.stop_reason != genetic::StopReason::callback;
   io::write_run(dir, *problem, result, record);
-  const auto& s = result.summary;
+  return {true,
+          problem->study().name,
+          evaluation.where,
+          dir,
+          result.summary,
+          result.population.fitness[io::best_individual(result.population)],
+          result.convergence_generation,
+          record.complete};
+}
+
+namespace {
+
+void optimize(const OptimizeArgs& a) {
+  const OptimizeOutcome o = run_optimize(a);
+  if (!o.leader) return;
+  const auto& s = o.summary;
   fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} ({:.0f} eval/s)\n"
              "best overall fitness {:.6g}, converged at generation {}; results in {}\n",
-             problem->study().name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds),
-             evaluation.where, double(s.evaluations) / std::max(s.wall_seconds, 1e-9),
-             result.population.fitness[io::best_individual(result.population)], result.convergence_generation,
-             dir.string());
-  if (!record.complete)
+             o.study_name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds), o.where,
+             double(s.evaluations) / std::max(s.wall_seconds, 1e-9), o.best_fitness, o.convergence_generation,
+             o.dir.string());
+  if (!o.complete)
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
-                                 dir.string()));
+                                 o.dir.string()));
 }
 
 }  // namespace

@@ -154,9 +154,11 @@ StudyProblem::Workspace StudyProblem::make_workspace() const {
   return {study_.baseline, std::vector<SweepResult>(study_.evaluations.size()), {}, {}, {}};
 }
 
-std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const {
+std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const { return genome_of(study_.baseline); }
+
+std::vector<StudyProblem::Gene> StudyProblem::genome_of(const ModelSpec& spec) const {
   std::vector<Gene> g;
-  for (const DesignVariable& v : study_.design) g.push_back(to_gene(baseline_point(v, study_.baseline)));
+  for (const DesignVariable& v : study_.design) g.push_back(to_gene(baseline_point(v, spec)));
   return g;
 }
 

@@ -117,6 +117,7 @@ class StudyProblem {
 
   const Study& study() const { return study_; }
   std::vector<Gene> baseline_genome() const;
+  std::vector<Gene> genome_of(const ModelSpec& spec) const;  // the design variables' points in spec
   ModelSpec design(std::span<const Gene> genome) const;  // the baseline with the genes applied
   // Every objective's curves for a design (throws Infeasible like evaluate()).
   std::vector<ObjectiveCurve> curves(std::span<const Gene> genome) const;

@@ -16,6 +16,9 @@ add_subdirectory(study)
 if(HARDPOINT_WITH_MPI)
   add_subdirectory(mpi)
 endif()
+if(HARDPOINT_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The installed package, used by a project of its own (tests/consumer).
 add_test(NAME install_consumer

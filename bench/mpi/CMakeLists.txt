@@ -1,0 +1,2 @@
+hardpoint_add_benchmark(mpi_bench mpi_bench.cpp)
+target_link_libraries(mpi_bench PRIVATE hp_io hp_study MPI::MPI_CXX)

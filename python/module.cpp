@@ -1,0 +1,324 @@
+// The hardpoint Python module (docs/python.md). Bound at the level of files, sweeps and column
+// tables (io/, kinematics/sweep.hpp, the optimize command), not of the solver's internals:
+//   m = hardpoint.Model.load("examples/gt3/gt3.yaml"); m.check(); m.simulate("heave", -50, 50, 5)
+//   hardpoint.optimize("study.yaml", out="runs/x", progress=print); hardpoint.evaluate("study.yaml")
+// The GIL is released while C++ runs; C++ errors become Python exceptions with the same message.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/optimize.hpp"
+#include "io/model_file.hpp"
+#include "io/study_file.hpp"
+#include "kinematics/sweep.hpp"
+#include "study/study.hpp"
+
+namespace py = pybind11;
+
+namespace hardpoint::python {
+namespace {
+
+py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(py::ssize_t(v.size()), v.data()); }
+
+// A sweep as named columns: the CSV's header names, one numpy array (one value per solved
+// step) each, and the unit of each.
+struct Table {
+  std::string motion;
+  std::vector<std::string> columns;
+  std::size_t rows = 0;
+  std::vector<double> values;  // row-major, as SweepResult
+  std::vector<std::string> failures;
+
+  explicit Table(const SweepResult& r, std::string motion_name)
+      : motion(std::move(motion_name)), columns(r.layout.columns), rows(r.rows), values(r.values) {
+    for (const SweepFailure& f : r.failures) failures.push_back(f.message());
+  }
+  py::array_t<double> column(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw py::key_error("no column '" + name + "' in this " + motion + " sweep");
+    const std::size_t c = static_cast<std::size_t>(it - columns.begin()), width = columns.size();
+    py::array_t<double> out(static_cast<py::ssize_t>(rows));
+    auto view = out.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < rows; ++i) view(py::ssize_t(i)) = values[i * width + c];
+    return out;
+  }
+  py::dict units() const {
+    py::dict d;
+    for (const auto& c : columns) d[py::str(c)] = std::string(channel_unit(c));
+    return d;
+  }
+  py::dict arrays() const {
+    py::dict d;
+    for (const auto& c : columns) d[py::str(c)] = column(c);
+    return d;
+  }
+};
+
+// An immutable model; assigning `points` builds a new one from the edited description.
+class PyModel {
+ public:
+  static PyModel load(const std::filesystem::path& file) {
+    py::gil_scoped_release unlocked;
+    return PyModel(std::make_shared<const Model>(io::load_model(file)));
+  }
+
+  std::string name() const { return model_->spec.name; }
+
+  py::dict check() const {
+    SweepResult r;
+    {
+      py::gil_scoped_release unlocked;
+      r = static_position(*model_);
+    }
+    py::dict d;
+    for (std::size_t c = 1; c < r.layout.columns.size(); ++c) d[py::str(r.layout.columns[c])] = r.at(0, c);
+    return d;
+  }
+
+  Table simulate(const std::string& motion, double from, double to, double step, const py::dict& hold,
+                 bool positions) const {
+    SweepSpec spec;
+    spec.swept = motion_of(motion);
+    spec.from = from;
+    spec.to = to;
+    spec.step = step;
+    for (const auto& [key, value] : hold) {
+      const std::string held = py::str(key);
+      const Motion m = motion_of(held);
+      if (m == spec.swept) throw py::value_error("hold: '" + held + "' is the swept motion");
+      spec.held[m] = value.cast<double>();
+    }
+    SweepOptions options;
+    options.positions = positions;
+    py::gil_scoped_release unlocked;
+    spec.validate();
+    const SweepResult r = run_sweep(*model_, spec, options);
+    return Table(r, motion);
+  }
+
+  // Keys as the study's design variables: CHAS_LowFor_front for a symmetric axle (the right
+  // side mirrors the left); CHAS_LowFor_front_left and _right on an asymmetric one.
+  py::dict points() const {
+    py::dict d;
+    for (Axle a : {Axle::Front, Axle::Rear}) {
+      const AxleSpec& axle = model_->spec.axle(a);
+      for (std::size_t i = 0; i < kPointCount; ++i) {
+        const Point p = Point(i);
+        const std::string key = std::string(point_name(p)) + "_" + std::string(axle_name(a));
+        const auto put = [&](const std::string& k, const Vec3& v) { d[py::str(k)] = py::make_tuple(v.x(), v.y(), v.z()); };
+        if (!axle.right) {
+          put(key, at(axle.left, p));
+        } else {
+          put(key + "_left", at(axle.left, p));
+          put(key + "_right", at(*axle.right, p));
+        }
+      }
+    }
+    return d;
+  }
+
+  // Updates the points named in `changes` (keys as points()); the others stay.
+  void set_points(const py::dict& changes) {
+    ModelSpec spec = model_->spec;
+    for (const auto& [key, value] : changes) {
+      const std::string k = py::str(key);
+      const auto xyz = value.cast<std::vector<double>>();
+      if (xyz.size() != 3) throw py::value_error("points['" + k + "']: expected (x, y, z), got " + std::to_string(xyz.size()) + " values");
+      at(target(spec, k), point_of(k)) = Vec3(xyz[0], xyz[1], xyz[2]);
+    }
+    py::gil_scoped_release unlocked;
+    model_ = std::make_shared<const Model>(build_model(spec));
+  }
+
+  void save(const std::filesystem::path& file) const {
+    py::gil_scoped_release unlocked;
+    io::write_model_spec(model_->spec, file);
+  }
+
+ private:
+  explicit PyModel(std::shared_ptr<const Model> m) : model_(std::move(m)) {}
+
+  static Motion motion_of(const std::string& name) {
+    const auto m = motion_from_name(name);
+    if (!m) throw py::value_error("unknown motion '" + name + "' (expected heave, roll, pitch or steer)");
+    return *m;
+  }
+  // "CHAS_LowFor_front[_left|_right]" -> the Hardpoints it names in spec.
+  Hardpoints& target(ModelSpec& spec, const std::string& key) const {
+    for (Axle a : {Axle::Front, Axle::Rear}) {
+      AxleSpec& axle = spec.axle(a);
+      const std::string tail = "_" + std::string(axle_name(a));
+      if (!axle.right && key.ends_with(tail)) return axle.left;
+      if (axle.right && key.ends_with(tail + "_left")) return axle.left;
+      if (axle.right && key.ends_with(tail + "_right")) return *axle.right;
+    }
+    throw py::key_error("points: no point '" + key + "'; the keys are those of Model.points");
+  }
+  static Point point_of(const std::string& key) {
+    for (std::size_t i = 0; i < kPointCount; ++i)
+      if (key.starts_with(std::string(point_name(Point(i))) + "_")) return Point(i);
+    throw py::key_error("points: no point '" + key + "'; the keys are those of Model.points");
+  }
+
+  std::shared_ptr<const Model> model_;
+};
+
+py::dict log_row(const genetic::GenerationLog& r) {
+  py::dict d;
+  d["generation"] = r.generation;
+  d["evaluations"] = r.evaluations;
+  d["failed_evaluations"] = r.failed_evaluations;
+  d["feasible"] = r.feasible;
+  d["rank1_size"] = r.rank1_size;
+  d["best_fitness"] = r.best_fitness;
+  d["mean_fitness"] = r.mean_fitness;
+  d["fitness_std"] = r.fitness_std;
+  d["selection_pressure"] = r.selection_pressure;
+  d["elapsed_seconds"] = r.elapsed_seconds;
+  return d;
+}
+
+// hardpoint optimize, without the progress line or signal handlers: progress(row) is called
+// after every generation and returning False stops the run (written, resumable), as does
+// Ctrl-C, which then raises KeyboardInterrupt.
+py::dict optimize(const std::string& study, const std::string& out, const std::string& resume,
+                  const py::object& progress, std::optional<std::size_t> threads,
+                  std::optional<std::size_t> generations, std::optional<std::size_t> population,
+                  std::optional<std::size_t> evaluations, std::optional<std::uint64_t> seed,
+                  std::optional<double> time_limit) {
+  cli::OptimizeArgs a;
+  a.study = study;
+  a.out = out;
+  a.resume = resume;
+  a.threads = threads;
+  a.generations = generations;
+  a.population = population;
+  a.evaluations = evaluations;
+  a.seed = seed;
+  a.time_limit = time_limit;
+  a.quiet = true;
+  a.handle_signals = false;
+  std::optional<py::error_already_set> raised;
+  a.on_generation = [&](const genetic::GenerationLog& row) {
+    py::gil_scoped_acquire locked;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (progress.is_none()) return true;
+      const py::object more = progress(log_row(row));
+      return more.is_none() || more.cast<bool>();
+    } catch (py::error_already_set& e) {
+      raised = std::move(e);
+      return false;
+    }
+  };
+  cli::OptimizeOutcome o;
+  {
+    py::gil_scoped_release unlocked;
+    o = cli::run_optimize(a);
+  }
+  if (raised) throw std::move(*raised);
+  py::dict d;
+  d["study"] = o.study_name;
+  d["dir"] = o.dir.string();
+  d["generations"] = o.summary.generations;
+  d["evaluations"] = o.summary.evaluations;
+  d["failed_evaluations"] = o.summary.failed_evaluations;
+  d["wall_seconds"] = o.summary.wall_seconds;
+  d["best_fitness"] = o.best_fitness;
+  d["convergence_generation"] = o.convergence_generation;
+  d["complete"] = o.complete;
+  return d;
+}
+
+// A design (the study's baseline, or the points of `model`) scored by the study's
+// objectives: each objective's fitness and curves, and the overall fitness (their mean).
+py::dict evaluate(const std::filesystem::path& study_file, const std::optional<std::filesystem::path>& model) {
+  std::vector<study::ObjectiveCurve> curves;
+  std::vector<std::string> names;
+  {
+    py::gil_scoped_release unlocked;
+    study::StudyProblem problem = [&] {
+      try {
+        return study::StudyProblem(io::read_study(study_file));
+      } catch (const study::StudyError& e) {
+        throw std::invalid_argument(study_file.string() + ": " + e.what());
+      }
+    }();
+    const auto genome = model ? problem.genome_of(io::read_model_spec(*model)) : problem.baseline_genome();
+    curves = problem.curves(genome);
+    for (const auto& o : problem.study().objectives) names.push_back(o.name);
+  }
+  py::dict objectives, curve_dict;
+  double sum = 0;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const auto& c = curves[i];
+    objectives[py::str(names[i])] = c.fitness;
+    sum += c.fitness;
+    py::dict cd;
+    cd["input"] = array(c.input);
+    cd["output"] = array(c.output);
+    cd["target"] = array(c.target);
+    cd["weight"] = array(c.weight);
+    curve_dict[py::str(names[i])] = cd;
+  }
+  py::dict d;
+  d["objectives"] = objectives;
+  d["overall"] = sum / double(std::max<std::size_t>(curves.size(), 1));
+  d["curves"] = curve_dict;
+  return d;
+}
+
+}  // namespace
+}  // namespace hardpoint::python
+
+PYBIND11_MODULE(hardpoint, m) {
+  using namespace hardpoint;
+  using namespace hardpoint::python;
+  m.doc() = "hardpoint: suspension kinematics and optimization (docs/python.md)";
+  m.attr("__version__") = HARDPOINT_VERSION;
+  py::register_exception<io::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
+  py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
+
+  py::class_<Table>(m, "SweepResult", "A sweep: one numpy array per column (the CSV's names), units in `units`")
+      .def_readonly("motion", &Table::motion)
+      .def_readonly("columns", &Table::columns)
+      .def_readonly("failures", &Table::failures, "why the sweep stopped early, if it did")
+      .def_property_readonly("complete", [](const Table& t) { return t.failures.empty(); })
+      .def_property_readonly("units", &Table::units, "column -> unit (mm, deg, %, -)")
+      .def("__getitem__", &Table::column)
+      .def("__contains__", [](const Table& t, const std::string& c) {
+        return std::find(t.columns.begin(), t.columns.end(), c) != t.columns.end();
+      })
+      .def("__len__", [](const Table& t) { return t.rows; })
+      .def("keys", [](const Table& t) { return t.columns; })
+      .def("to_dict", &Table::arrays, "column -> numpy array")
+      .def("to_pandas", [](const Table& t) {
+        return py::module_::import("pandas").attr("DataFrame")(t.arrays(), py::arg("columns") = t.columns);
+      }, "a pandas DataFrame (needs pandas)");
+
+  py::class_<PyModel>(m, "Model", "A vehicle model read from a model file (docs/model.md)")
+      .def_static("load", &PyModel::load, py::arg("path"))
+      .def_property_readonly("name", &PyModel::name)
+      .def("check", &PyModel::check, "the static position's channels: column -> value")
+      .def("simulate", &PyModel::simulate, py::arg("motion"), py::arg("start"), py::arg("stop"), py::arg("step"),
+           py::arg("hold") = py::dict(), py::arg("positions") = false,
+           "sweep `motion` from start to stop (inclusive) by step, holding the others, e.g. hold={'steer': 90}")
+      .def_property("points", &PyModel::points, &PyModel::set_points,
+                    "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")
+      .def("save", &PyModel::save, py::arg("path"), "write the model file");
+
+  m.def("optimize", &optimize, py::arg("study") = "", py::kw_only(), py::arg("out") = "", py::arg("resume") = "",
+        py::arg("progress") = py::none(), py::arg("threads") = py::none(), py::arg("generations") = py::none(),
+        py::arg("population") = py::none(), py::arg("evaluations") = py::none(), py::arg("seed") = py::none(),
+        py::arg("time_limit") = py::none(),
+        "hardpoint optimize STUDY --out DIR (or resume=DIR); returns the summary");
+  m.def("evaluate", &evaluate, py::arg("study"), py::arg("model") = py::none(),
+        "the study's objectives on its baseline or on a model file's points");
+}

@@ -1,0 +1,199 @@
+"""The hardpoint Python module against the hardpoint command line (CTest python_module).
+Needs HARDPOINT_BINARY_DIR and HARDPOINT_SOURCE_DIR, and PYTHONPATH=<build>/python."""
+import csv
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import hardpoint
+
+BUILD = os.environ["HARDPOINT_BINARY_DIR"]
+SOURCE = os.environ["HARDPOINT_SOURCE_DIR"]
+CLI = os.path.join(BUILD, "hardpoint")
+GT3 = os.path.join(SOURCE, "examples", "gt3", "gt3.yaml")
+RUN01 = os.path.join(SOURCE, "examples", "parametric", "run01.yaml")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+def read_csv(path):
+    """The CLI's CSV as (header, rows of floats)."""
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+def cli_error(*args):
+    """The message the CLI prints for bad input (after 'error: '), and its exit status."""
+    done = cli(*args)
+    lines = [l for l in done.stderr.splitlines() if l.startswith("error: ")]
+    return lines[0][len("error: "):] if lines else done.stderr, done.returncode
+
+
+class Scratch(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="hp_python_")
+        self.addCleanup(shutil.rmtree, self.dir)
+
+
+class Sweeps(Scratch):
+    def test_heave_with_steer_held_equals_the_cli_csv(self):
+        path = os.path.join(self.dir, "heave.csv")
+        done = cli("simulate", GT3, "--motion", "heave", "--range", "-50:50:5", "--motion", "steer=90", "--csv", path)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        header, values = read_csv(path)
+        r = hardpoint.Model.load(GT3).simulate("heave", -50, 50, 5, hold={"steer": 90})
+        self.assertTrue(r.complete)
+        self.assertEqual(r.columns, header)
+        # The CSV prints 10 significant digits.
+        for c, name in enumerate(header):
+            np.testing.assert_allclose(r[name], values[:, c], rtol=1e-9, atol=1e-9, err_msg=name)
+
+    def test_shapes_and_units(self):
+        r = hardpoint.Model.load(GT3).simulate("roll", -1.5, 1.5, 0.25)
+        self.assertEqual(len(r), 13)  # -1.5 .. 1.5 by 0.25
+        self.assertEqual(r.columns[0], "roll_deg")
+        np.testing.assert_allclose(r["roll_deg"], np.linspace(-1.5, 1.5, 13), atol=1e-12)
+        for name in r.columns:
+            self.assertEqual(r[name].shape, (13,), name)
+            self.assertEqual(r[name].dtype, np.float64, name)
+        self.assertEqual(r.units["camber_fl"], "deg")
+        self.assertEqual(r.units["scrub_radius_fl"], "mm")
+        self.assertEqual(r.units["roll_deg"], "deg")
+        self.assertEqual(set(r.to_dict()), set(r.columns))
+
+    def test_check_is_the_static_step_of_a_sweep(self):
+        m = hardpoint.Model.load(GT3)
+        static = m.check()
+        r = m.simulate("heave", -10, 10, 5)
+        zero = list(r["heave_mm"]).index(0.0)
+        self.assertIn("camber_fl", static)
+        self.assertNotIn("heave_mm", static)
+        for name, value in static.items():
+            self.assertAlmostEqual(r[name][zero], value, places=9, msg=name)
+
+    def test_to_pandas_when_pandas_is_there(self):
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            self.skipTest("pandas is not installed")
+        frame = hardpoint.Model.load(GT3).simulate("heave", -5, 5, 5).to_pandas()
+        self.assertEqual(list(frame.columns)[0], "heave_mm")
+
+
+class Points(Scratch):
+    def test_moving_a_tie_rod_point_equals_the_cli_on_the_saved_model(self):
+        m = hardpoint.Model.load(GT3)
+        points = m.points
+        x, y, z = points["CHAS_TiePnt_front"]
+        before = m.simulate("heave", -20, 20, 10)["toe_fl"]
+        m.points = {"CHAS_TiePnt_front": (x, y, z + 5)}
+        self.assertEqual(m.points["CHAS_TiePnt_front"], (x, y, z + 5))
+        self.assertEqual(m.points["UPRI_TiePnt_front"], points["UPRI_TiePnt_front"])
+        after = m.simulate("heave", -20, 20, 10)
+        self.assertGreater(np.max(np.abs(after["toe_fl"] - before)), 1e-3)  # bump steer changed
+        saved = os.path.join(self.dir, "moved.yaml")
+        m.save(saved)
+        path = os.path.join(self.dir, "moved.csv")
+        self.assertEqual(cli("simulate", saved, "--motion", "heave", "--range", "-20:20:10", "--csv", path).returncode, 0)
+        header, values = read_csv(path)
+        for c, name in enumerate(header):
+            np.testing.assert_allclose(after[name], values[:, c], rtol=1e-9, atol=1e-9, err_msg=name)
+
+    def test_bad_point_keys_and_values_raise(self):
+        m = hardpoint.Model.load(GT3)
+        with self.assertRaises(KeyError):
+            m.points = {"CHAS_Nowhere_front": (0, 0, 0)}
+        with self.assertRaises(ValueError):
+            m.points = {"CHAS_TiePnt_front": (0, 0)}
+
+
+class Errors(Scratch):
+    def test_missing_model_file_raises_the_cli_message(self):
+        missing = os.path.join(self.dir, "missing.yaml")
+        message, status = cli_error("check", missing)
+        self.assertEqual(status, 1)
+        with self.assertRaises(Exception) as e:
+            hardpoint.Model.load(missing)
+        self.assertEqual(str(e.exception), message)
+
+    def test_model_file_with_a_typo_raises_the_cli_message(self):
+        bad = os.path.join(self.dir, "typo.yaml")
+        with open(GT3) as f:
+            text = f.read()
+        self.assertIn("vehicle:", text)
+        with open(bad, "w") as f:
+            f.write(text.replace("vehicle:", "vehicel:", 1))
+        message, status = cli_error("check", bad)
+        self.assertEqual(status, 1)
+        with self.assertRaises(ValueError) as e:
+            hardpoint.Model.load(bad)
+        self.assertEqual(str(e.exception), message)
+        self.assertIn("typo.yaml", message)
+
+    def test_bad_sweeps_raise(self):
+        m = hardpoint.Model.load(GT3)
+        with self.assertRaisesRegex(ValueError, "unknown motion 'bounce'"):
+            m.simulate("bounce", -10, 10, 5)
+        with self.assertRaisesRegex(ValueError, "unknown motion 'yaw'"):
+            m.simulate("heave", -10, 10, 5, hold={"yaw": 1})
+        with self.assertRaises(ValueError):
+            m.simulate("heave", -10, 10, 0)  # a zero step: SweepSpec::validate
+
+
+class Optimize(Scratch):
+    def test_run_progress_stop_and_resume_equal_the_cli_run(self):
+        whole = os.path.join(self.dir, "cli")
+        self.assertEqual(cli("optimize", RUN01, "--out", whole, "--generations", "6", "--quiet").returncode, 0)
+        rows = []
+        out = os.path.join(self.dir, "py")
+
+        def progress(row):
+            rows.append(row["generation"])
+            return row["generation"] < 3  # stop after generation 3
+
+        first = hardpoint.optimize(RUN01, out=out, generations=6, progress=progress)
+        self.assertEqual(rows, [0, 1, 2, 3])
+        self.assertFalse(first["complete"])
+        done = hardpoint.optimize(resume=out)
+        self.assertTrue(done["complete"])
+        self.assertEqual(done["generations"], 6)
+        self.assertEqual(done["evaluations"], 50 * 7)  # population 50, initial + 6 generations
+        for name in ("population.csv", "pareto.csv", "best.yaml"):
+            with open(os.path.join(whole, name)) as a, open(os.path.join(out, name)) as b:
+                self.assertEqual(a.read(), b.read(), name)
+
+        # evaluate: the study's objectives on the baseline and on best.yaml, as objectives.csv has them.
+        with open(os.path.join(whole, "objectives.csv"), newline="") as f:
+            row = next(csv.DictReader(f))
+        baseline = hardpoint.evaluate(RUN01)
+        self.assertAlmostEqual(baseline["objectives"]["bump_steer"], float(row["baseline_fitness"]), places=12)
+        self.assertEqual(baseline["overall"], baseline["objectives"]["bump_steer"])
+        self.assertEqual(baseline["curves"]["bump_steer"]["output"].shape, (21,))
+        best = hardpoint.evaluate(RUN01, model=os.path.join(whole, "best.yaml"))
+        self.assertAlmostEqual(best["objectives"]["bump_steer"], float(row["best_fitness"]), places=6)
+
+    def test_bad_study_raises_the_cli_message(self):
+        missing = os.path.join(self.dir, "missing.yaml")
+        message, status = cli_error("optimize", missing, "--out", os.path.join(self.dir, "x"))
+        self.assertEqual(status, 1)
+        with self.assertRaises(Exception) as e:
+            hardpoint.optimize(missing, out=os.path.join(self.dir, "y"))
+        self.assertEqual(str(e.exception), message)
+
+    def test_an_exception_in_progress_stops_the_run_and_propagates(self):
+        def progress(row):
+            raise ZeroDivisionError("from the callback")
+
+        with self.assertRaisesRegex(ZeroDivisionError, "from the callback"):
+            hardpoint.optimize(RUN01, out=os.path.join(self.dir, "z"), generations=5, progress=progress)
+
+
+if __name__ == "__main__":
+    unittest.main()
