@@ -16,6 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(NLopt REQUIRED)   # the polish stage (study/polish.hpp), its C API
 find_package(Threads REQUIRED)
 
 # A consumer building hardpoint needs neither GoogleTest nor Google Benchmark. MPI and Python
@@ -73,6 +74,8 @@ install(TARGETS hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
 foreach(dir kinematics genetic tire)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+# The error vocabulary the tire library throws (header-only).
+install(FILES io/errors.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/io)
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hardpoint)
 install(EXPORT hardpointTargets NAMESPACE hardpoint:: DESTINATION ${package_dir})
 configure_package_config_file(cmake/hardpointConfig.cmake.in hardpointConfig.cmake INSTALL_DESTINATION ${package_dir})

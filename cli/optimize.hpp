@@ -17,6 +17,7 @@ struct OptimizeArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> time_limit;
   bool quiet = false;           // no progress line on stderr
+  bool no_polish = false;       // skip the study's polish stage
   bool handle_signals = true;   // SIGINT/SIGTERM stop the run (written, resumable)
   // Called after every generation; false stops the run as a signal does.
   std::function<bool(const genetic::GenerationLog&)> on_generation;
@@ -30,6 +31,11 @@ struct OptimizeOutcome {
   double best_fitness = 0;
   std::size_t convergence_generation = 0;
   bool complete = false;  // false when stopped early: --resume continues it
+  struct Polish {
+    std::size_t evaluations = 0, failed = 0;
+    double wall_seconds = 0, before = 0, after = 0;  // best overall fitness before and after
+  };
+  std::optional<Polish> polish;  // when the study's polish stage ran
 };
 
 // Runs (or resumes) the study and writes its run directory; throws std::invalid_argument

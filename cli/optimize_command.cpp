@@ -1,6 +1,7 @@
 // `hardpoint optimize STUDY --out RUN_DIR` and `hardpoint optimize --resume RUN_DIR`.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -99,7 +100,7 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
     throw std::invalid_argument(fmt::format("{}: {}", study_file.string(), e.what()));
   }
   Evaluation evaluation = start_evaluation(*problem, problem->study().ga.threads);
-  if (!evaluation.leader) return OptimizeOutcome{false, {}, {}, {}, {}, 0, 0, false};  // an MPI worker: rank 0 wrote the run
+  if (!evaluation.leader) return OptimizeOutcome{false, {}, {}, {}, {}, 0, 0, false, std::nullopt};  // an MPI worker: rank 0 wrote the run
   for (const std::string& w : problem->warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   fs::create_directories(dir);
@@ -127,21 +128,46 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
       return g_stop || !more ? genetic::Action::stop : genetic::Action::proceed;
     }, start, evaluation.evaluator.get());
   }();
+  record.complete = result.summary.stop_reason != genetic::StopReason::callback;
+  // The polish stage runs after a complete GA; a resumed run redoes it from the same start, so
+  // an interrupted polish resumes to the same result.
+  std::optional<study::PolishResult<3>> polished;
+  const study::PolishOptions& polish = problem->study().polish;
+  if (record.complete && polish.enabled && !a.no_polish) {
+    const auto& pop = result.population;
+    std::vector<std::size_t> from{io::best_individual(pop)};
+    if (polish.from == study::PolishOptions::From::rank1) {
+      from = result.pareto_set;
+      std::sort(from.begin(), from.end(), [&](std::size_t i, std::size_t j) {
+        return pop.fitness[i] < pop.fitness[j] || (pop.fitness[i] == pop.fitness[j] && i < j);
+      });
+    }
+    std::vector<std::vector<genetic::Gene<3>>> starts;
+    for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
+    if (!a.quiet) fmt::print(stderr, "polish: BOBYQA from {} design{}, up to {} evaluations each\n", starts.size(),
+                             starts.size() == 1 ? "" : "s", polish.evaluations);
+    polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); });
+    record.complete = !polished->stopped;
+  }
   if (a.handle_signals) {
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
   }
 
-  record.complete = result.summary.stop_reason != genetic::StopReason::callback;
-  io::write_run(dir, *problem, result, record);
-  return {true,
-          problem->study().name,
-          evaluation.where,
-          dir,
-          result.summary,
-          result.population.fitness[io::best_individual(result.population)],
-          result.convergence_generation,
-          record.complete};
+  io::write_run(dir, *problem, result, record, polished ? &*polished : nullptr);
+  OptimizeOutcome o{true,
+                    problem->study().name,
+                    evaluation.where,
+                    dir,
+                    result.summary,
+                    result.population.fitness[io::best_individual(result.population)],
+                    result.convergence_generation,
+                    record.complete,
+                    std::nullopt};
+  if (polished)
+    o.polish = OptimizeOutcome::Polish{polished->evaluations, polished->failed, polished->wall_seconds,
+                                       polished->starts.front().before, polished->starts[polished->best].after};
+  return o;
 }
 
 namespace {
@@ -155,6 +181,10 @@ void optimize(const OptimizeArgs& a) {
              o.study_name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds), o.where,
              double(s.evaluations) / std::max(s.wall_seconds, 1e-9), o.best_fitness, o.convergence_generation,
              o.dir.string());
+  if (o.polish)
+    fmt::print("polish: {} evaluations ({} failed) in {}: best overall fitness {:.6g} -> {:.6g}\n",
+               o.polish->evaluations, o.polish->failed, duration(o.polish->wall_seconds), o.polish->before,
+               o.polish->after);
   if (!o.complete)
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  o.dir.string()));
@@ -174,6 +204,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--generations", a->generations, "Stop after this many generations");
   cmd->add_option("--evaluations", a->evaluations, "Stop before exceeding this many evaluations");
   cmd->add_option("--time-limit", a->time_limit, "Stop after this many seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-polish", a->no_polish, "Skip the study's polish stage");
   cmd->add_flag("--quiet", a->quiet, "No progress line");
   cmd->callback([a] { optimize(*a); });
 }

@@ -191,7 +191,7 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
                   const py::object& progress, std::optional<std::size_t> threads,
                   std::optional<std::size_t> generations, std::optional<std::size_t> population,
                   std::optional<std::size_t> evaluations, std::optional<std::uint64_t> seed,
-                  std::optional<double> time_limit) {
+                  std::optional<double> time_limit, bool no_polish) {
   cli::OptimizeArgs a;
   a.study = study;
   a.out = out;
@@ -202,6 +202,7 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
   a.evaluations = evaluations;
   a.seed = seed;
   a.time_limit = time_limit;
+  a.no_polish = no_polish;
   a.quiet = true;
   a.handle_signals = false;
   std::optional<py::error_already_set> raised;
@@ -233,6 +234,15 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
   d["best_fitness"] = o.best_fitness;
   d["convergence_generation"] = o.convergence_generation;
   d["complete"] = o.complete;
+  if (o.polish) {
+    py::dict p;
+    p["evaluations"] = o.polish->evaluations;
+    p["failed_evaluations"] = o.polish->failed;
+    p["wall_seconds"] = o.polish->wall_seconds;
+    p["before"] = o.polish->before;
+    p["after"] = o.polish->after;
+    d["polish"] = p;
+  }
   return d;
 }
 
@@ -282,7 +292,8 @@ PYBIND11_MODULE(hardpoint, m) {
   using namespace hardpoint::python;
   m.doc() = "hardpoint: suspension kinematics and optimization (docs/python.md)";
   m.attr("__version__") = HARDPOINT_VERSION;
-  py::register_exception<io::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<IoError>(m, "IoError", PyExc_OSError);
   py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
 
@@ -317,7 +328,7 @@ PYBIND11_MODULE(hardpoint, m) {
   m.def("optimize", &optimize, py::arg("study") = "", py::kw_only(), py::arg("out") = "", py::arg("resume") = "",
         py::arg("progress") = py::none(), py::arg("threads") = py::none(), py::arg("generations") = py::none(),
         py::arg("population") = py::none(), py::arg("evaluations") = py::none(), py::arg("seed") = py::none(),
-        py::arg("time_limit") = py::none(),
+        py::arg("time_limit") = py::none(), py::arg("no_polish") = false,
         "hardpoint optimize STUDY --out DIR (or resume=DIR); returns the summary");
   m.def("evaluate", &evaluate, py::arg("study"), py::arg("model") = py::none(),
         "the study's objectives on its baseline or on a model file's points");

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "genetic/fitness.hpp"
+#include "io/errors.hpp"
 #include "genetic/ga.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/polish.hpp"
 
 namespace hardpoint::study {
 
@@ -75,13 +77,14 @@ struct Study {
   std::vector<Evaluation> evaluations;
   std::vector<Objective> objectives;
   genetic::Options ga;
+  PolishOptions polish;  // local refinement after the GA (off unless the study file asks)
   bool include_baseline = true;  // the baseline design is one of the initial individuals
   std::vector<std::string> warnings;  // found while reading the study (see StudyProblem::warnings)
 };
 
 // A study that cannot be prepared; the message names the objective, point or evaluation.
-struct StudyError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct StudyError : InputError {
+  using InputError::InputError;
 };
 
 // A design that cannot be assembled or swept: the genetic library makes it infeasible.

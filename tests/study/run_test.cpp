@@ -15,7 +15,7 @@
 
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
-#include "report/run_dir.hpp"
+#include "io/run_dir.hpp"
 
 namespace hardpoint {
 namespace {
@@ -54,8 +54,8 @@ class Run01 : public ::testing::Test {
 fs::path Run01::dir_;
 
 TEST_F(Run01, OptimizedToeCurveIsFlatterThanTheBaseline) {
-  const report::RunDir r = report::read_run_dir(dir_);
-  const report::Curve& c = r.objectives.at(0).curve;
+  const io::RunDir r = io::read_run_dir(dir_);
+  const io::Curve& c = r.objectives.at(0).curve;
   double base = 0, best = 0;
   for (double v : c.baseline) base = std::max(base, std::abs(v));
   for (double v : c.best) best = std::max(best, std::abs(v));
@@ -75,7 +75,7 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   auto ws = problem.make_workspace();
   std::vector<double> f(problem.objective_count());
   problem.evaluate(genome, ws, f);
-  const report::RunDir r = report::read_run_dir(dir_);
+  const io::RunDir r = io::read_run_dir(dir_);
   ASSERT_EQ(r.objectives.size(), f.size());
   double mean = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -84,6 +84,42 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   }
   EXPECT_DOUBLE_EQ(mean, r.summary.best_overall_fitness);  // eq. 31
   EXPECT_TRUE(r.summary.complete);
+}
+
+// Run 1 with a polish stage: the polished design is the run's best, is no worse than the GA's,
+// lies inside every hard region, and best.yaml reproduces its fitness.
+TEST(Polish, PolishedDesignIsTheBestAndStaysInItsRegions) {
+  const fs::path dir = scratch("polish");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir / "model.yaml");
+  std::ofstream(dir / "study.yaml") << slurp(kRun01) << "polish: {evaluations: 150}\n";
+  ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 10 --quiet", (dir / "study.yaml").string(),
+                            (dir / "run").string())), 0);
+  const io::RunDir r = io::read_run_dir(dir / "run");
+  ASSERT_TRUE(r.polish.present);
+  EXPECT_LE(r.polish.evaluations, 150);
+  EXPECT_EQ(r.polish.best.size(), std::size_t(r.polish.evaluations));
+  EXPECT_LE(r.polish.best_overall_fitness, r.polish.ga_best_overall_fitness);
+  EXPECT_EQ(r.summary.best_overall_fitness, r.polish.best_overall_fitness);
+
+  const study::StudyProblem problem(io::read_study(dir / "study.yaml"));
+  const ModelSpec best = io::read_model_spec(dir / "run" / "best.yaml");
+  std::vector<genetic::Gene<3>> genome;
+  for (std::size_t i = 0; i < problem.study().design.size(); ++i) {
+    const auto& v = problem.study().design[i];
+    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    genome.push_back({p.x(), p.y(), p.z()});
+    const auto& region = problem.loci()[i].region;
+    ASSERT_TRUE(region.hard());
+    const auto inside = region.nearest(genome.back());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(inside[k], genome.back()[k], 1e-9) << v.key();
+  }
+  auto ws = problem.make_workspace();
+  std::vector<double> f(problem.objective_count());
+  problem.evaluate(genome, ws, f);
+  double mean = 0;
+  for (double x : f) mean += x / double(f.size());
+  EXPECT_NEAR(mean, r.summary.best_overall_fitness, 1e-9 * mean);
 }
 
 TEST(Resume, InterruptedAndResumedEndsIdenticalToUninterrupted) {
@@ -107,13 +143,13 @@ TEST(Resume, InterruptedAndResumedEndsIdenticalToUninterrupted) {
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 2) << "the run should have been interrupted, not finished";
-  EXPECT_FALSE(report::read_run_dir(parts).summary.complete);
+  EXPECT_FALSE(io::read_run_dir(parts).summary.complete);
 
   ASSERT_EQ(run(fmt::format("optimize --resume {} --threads 2 --quiet", parts.string())), 0);
   for (const char* file : {"population.csv", "pareto.csv", "points.csv", "objectives.csv", "best.yaml"})
     EXPECT_EQ(slurp(whole / file), slurp(parts / file)) << file;
   // The log too, but for the elapsed-time column.
-  const report::Convergence a = report::read_run_dir(whole).convergence, b = report::read_run_dir(parts).convergence;
+  const io::Convergence a = io::read_run_dir(whole).convergence, b = io::read_run_dir(parts).convergence;
   EXPECT_EQ(a.generation, b.generation);
   EXPECT_EQ(a.best, b.best);
   EXPECT_EQ(a.mean, b.mean);
