@@ -31,6 +31,11 @@ struct OptimizeOutcome {
   double best_fitness = 0;
   std::size_t convergence_generation = 0;
   bool complete = false;  // false when stopped early: --resume continues it
+  bool feasible = false;  // false when no design of the final population is feasible (no best.yaml)
+  struct Resumed {
+    std::size_t generation = 0, evaluations = 0;  // where the resumed run began; evaluations in it
+  };
+  std::optional<Resumed> resumed;
   struct Polish {
     std::size_t evaluations = 0, failed = 0;
     double wall_seconds = 0, before = 0, after = 0;  // best overall fitness before and after

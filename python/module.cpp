@@ -234,6 +234,7 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
   d["best_fitness"] = o.best_fitness;
   d["convergence_generation"] = o.convergence_generation;
   d["complete"] = o.complete;
+  d["feasible"] = o.feasible;
   if (o.polish) {
     py::dict p;
     p["evaluations"] = o.polish->evaluations;
