@@ -4,11 +4,7 @@
 # Usage: browser_check.sh PAGES_TOOL RUN_DIR OUT_DIR
 set -euo pipefail
 tool=$1 run_dir=$2 out=$3
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [[ -z $browser ]]; then
-  echo "chromium is not installed (scripts/setup --tests installs it)"
-  exit 77   # ctest: skipped
-fi
+source "$(dirname "$0")/chromium.sh"
 mkdir -p "$out"
 "$tool" "$run_dir" "$out/run-report.html" "$out/simulation.html"
 
@@ -16,8 +12,7 @@ mkdir -p "$out"
 check() {
   local page=$1 frames=$2 profile status=0
   profile=$(mktemp -d)
-  local flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
-               --disable-component-update --disable-sync --user-data-dir="$profile")
+  local flags=("${headless[@]}" --user-data-dir="$profile")
   "$browser" "${flags[@]}" --enable-logging=stderr --v=0 --dump-dom "file://$out/$page.html" \
     >"$out/$page.dom" 2>"$out/$page.log" || status=$?
   "$browser" "${flags[@]}" --hide-scrollbars --screenshot="$out/$page.png" --window-size=1400,3000 \
