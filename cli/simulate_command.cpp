@@ -92,8 +92,13 @@ void print_static(const Model& model, const SweepResult& r) {
     else if (!col->where.empty()) add(axle, axle_order);
     else vehicle.emplace_back(col->channel, r.at(0, c));
   }
-  fmt::print("{} — static position\n\n{:<18}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
+  fmt::print("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
              "fl", "fr", "rl", "rr");
+  // The row label carries the unit from the channel registry.
+  auto label = [](const std::string& name) {
+    const ChannelInfo* c = find_channel(name);
+    return c ? fmt::format("{} [{}]", name, c->unit) : name;
+  };
   auto cell = [](const std::map<std::string, double>& m, const char* k) {
     auto it = m.find(k);
     // + 0.0 and the rounding guard keep "-0.000" out of the table.
@@ -101,14 +106,14 @@ void print_static(const Model& model, const SweepResult& r) {
                          : fmt::format("{:.3f}", std::abs(it->second) < 5e-4 ? 0.0 : it->second);
   };
   for (const auto& name : corner_order)
-    fmt::print("{:<18}{:>12}{:>12}{:>12}{:>12}\n", name, cell(corner[name], "fl"),
+    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
                cell(corner[name], "fr"), cell(corner[name], "rl"), cell(corner[name], "rr"));
-  fmt::print("\n{:<24}{:>12}{:>12}\n", "axle", "front", "rear");
+  fmt::print("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
   for (const auto& name : axle_order)
-    fmt::print("{:<24}{:>12}{:>12}\n", name, cell(axle[name], "front"), cell(axle[name], "rear"));
+    fmt::print("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
   fmt::print("\n");
-  for (const auto& [name, v] : vehicle) fmt::print("{:<24}{:>12.3f}\n", name, v + 0.0);
-  fmt::print("\nUnits: mm and degrees; anti-features in %; see docs/channels.md.\n");
+  for (const auto& [name, v] : vehicle) fmt::print("{:<32}{:>12.3f}\n", label(name), v + 0.0);
+  fmt::print("\nChannel definitions: docs/channels.md.\n");
 }
 
 report::ChannelTable channel_table(const std::string& label, const SweepResult& r) {

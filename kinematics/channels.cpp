@@ -246,15 +246,6 @@ std::array<bool, 4> corners_read(std::string_view name, std::string_view where) 
 
 }  // namespace
 
-std::string_view channel_unit(std::string_view c) {
-  if (c.starts_with("camber") || c.starts_with("toe") || c.starts_with("caster") || c.starts_with("kpi") ||
-      c.starts_with("steer_angle") || c.starts_with("ackerman") || c.ends_with("_deg"))
-    return "deg";
-  if (c.starts_with("anti_")) return "%";
-  if (c.starts_with("motion_ratio") || c.starts_with("steering_ratio")) return "-";
-  return "mm";
-}
-
 ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions,
                                   const std::vector<std::string>& selection) {
   ChannelLayout layout;

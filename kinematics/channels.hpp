@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "kinematics/motion.hpp"
+#include "kinematics/registry.hpp"
 #include "kinematics/solver.hpp"
 
 namespace hardpoint {
@@ -53,9 +54,6 @@ struct StepChannels {
   std::array<AxleChannels, 2> axle;
   double wheelbase_left, wheelbase_right;
 };
-
-// The unit of a column (mm, deg, %, or - for ratios), from its channel name.
-std::string_view channel_unit(std::string_view column);
 
 // The column layout of a sweep: the first column is the swept input, then every channel,
 // then (with positions) every point's coordinates. With a selection, only the selected

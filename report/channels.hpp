@@ -1,5 +1,5 @@
 // How the kinematic channel and motion-input columns are named, and their axis labels (the
-// units themselves come from the kinematics: hardpoint::channel_unit).
+// units themselves come from the channel registry, kinematics/registry.hpp).
 #pragma once
 
 #include <optional>

@@ -1,0 +1,94 @@
+#include "kinematics/registry.hpp"
+
+#include <array>
+
+#include "kinematics/motion.hpp"
+
+namespace hardpoint {
+
+namespace {
+constexpr ChannelInfo kRegistry[] = {
+    {"camber", "deg", Scope::Corner, "-asin(a . z), ground frame; + top of the wheel leans outward"},
+    {"camber_body", "deg", Scope::Corner, "-asin(a . z_body); + top leans outward, relative to the body"},
+    {"toe", "deg", Scope::Corner, "atan2(a_x, s a_y), body frame; + toe-in"},
+    {"caster", "deg", Scope::Corner, "atan2(-k_x, k_z), side view; + top of the steering axis behind its bottom"},
+    {"kpi", "deg", Scope::Corner, "atan2(-s k_y, k_z), front view; + top of the steering axis inboard"},
+    {"scrub_radius", "mm", Scope::Corner, "(CP - G) . l, G where the steering axis meets the ground; + G inboard"},
+    {"mechanical_trail", "mm", Scope::Corner, "(G - CP) . h; + G ahead of the contact patch"},
+    {"spindle_length", "mm", Scope::Corner, "(WC - K) . l, K the steering axis at wheel-centre height"},
+    {"wheel_centre_x", "mm", Scope::Corner, "wheel centre x, ground frame"},
+    {"wheel_centre_y", "mm", Scope::Corner, "wheel centre y, ground frame"},
+    {"wheel_centre_z", "mm", Scope::Corner, "wheel centre z, ground frame"},
+    {"contact_patch_x", "mm", Scope::Corner, "contact patch x, ground frame"},
+    {"contact_patch_y", "mm", Scope::Corner, "contact patch y, ground frame"},
+    {"coilover_length", "mm", Scope::Corner, "length of the coil-over (spring-damper) element"},
+    {"motion_ratio", "-", Scope::Corner, "coil-over travel over wheel travel in bump; + the coil-over shortens in bump"},
+    {"anti_dive", "%", Scope::Corner, "front: eq. 9, braking, from the contact patch's side-view path"},
+    {"anti_lift", "%", Scope::Corner, "front: eq. 10 (driving, wheel-centre path); rear: eq. 11 (braking, contact-patch path)"},
+    {"anti_squat", "%", Scope::Corner, "rear: eq. 12, driving, from the wheel centre's side-view path"},
+    {"roll_centre_y", "mm", Scope::Axle, "kinematic roll centre y (from the contact patches' velocities), ground frame"},
+    {"roll_centre_z", "mm", Scope::Axle, "kinematic roll centre z, ground frame"},
+    {"roll_centre_geometric_y", "mm", Scope::Axle, "roll centre y by the instant-centre construction"},
+    {"roll_centre_geometric_z", "mm", Scope::Axle, "roll centre z by the instant-centre construction"},
+    {"track", "mm", Scope::Axle, "CP_left.y - CP_right.y"},
+    {"steer_angle", "deg", Scope::Axle, "racked axles: average road-wheel angle; + left"},
+    {"ackerman", "deg", Scope::Axle, "racked axles: inner minus outer road-wheel angle; + pro-Ackerman"},
+    {"steering_ratio", "-", Scope::Axle, "racked axles: steering-wheel over average road-wheel angle (eq. 47-48)"},
+    {"rack_travel", "mm", Scope::Axle, "racked axles: c-factor x steer / 360, signed like the steering input"},
+    {"wheelbase_left", "mm", Scope::Vehicle, "front minus rear contact patch x, left side"},
+    {"wheelbase_right", "mm", Scope::Vehicle, "front minus rear contact patch x, right side"},
+};
+
+constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};
+constexpr std::array<std::string_view, 2> kAxleSuffix{"_front", "_rear"};
+
+bool is_position(std::string_view column) {
+  // <POINT>_<corner>_x|y|z with POINT upper-case (CHAS_..., UPRI_..., TIRE_...).
+  if (column.size() < 6 || column.empty() || !(column[0] >= 'A' && column[0] <= 'Z')) return false;
+  const std::string_view axis = column.substr(column.size() - 2);
+  if (axis != "_x" && axis != "_y" && axis != "_z") return false;
+  const std::string_view rest = column.substr(0, column.size() - 2);
+  for (std::string_view s : kCornerSuffix)
+    if (rest.ends_with(s)) return true;
+  return false;
+}
+}  // namespace
+
+std::span<const ChannelInfo> channel_registry() { return kRegistry; }
+
+const ChannelInfo* find_channel(std::string_view name) {
+  for (const ChannelInfo& c : kRegistry)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const ChannelInfo* channel_of_column(std::string_view column) {
+  for (const ChannelInfo& c : kRegistry) {
+    if (!column.starts_with(c.name)) continue;
+    const std::string_view suffix = column.substr(c.name.size());
+    switch (c.scope) {
+      case Scope::Vehicle:
+        if (suffix.empty()) return &c;
+        break;
+      case Scope::Corner:
+        for (std::string_view s : kCornerSuffix)
+          if (suffix == s) return &c;
+        break;
+      case Scope::Axle:
+        for (std::string_view s : kAxleSuffix)
+          if (suffix == s) return &c;
+        break;
+    }
+  }
+  return nullptr;
+}
+
+std::string_view channel_unit(std::string_view column) {
+  if (const ChannelInfo* c = channel_of_column(column)) return c->unit;
+  if (is_position(column)) return "mm";
+  for (Motion m : kMotions)
+    if (column == motion_column(m)) return m == Motion::Heave ? "mm" : "deg";
+  return "";
+}
+
+}  // namespace hardpoint

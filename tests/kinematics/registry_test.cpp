@@ -1,0 +1,61 @@
+// The channel registry against the columns the sweeps write and against docs/channels.md.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "kinematics/sweep.hpp"
+#include "test_models.hpp"
+
+namespace hardpoint {
+namespace {
+
+TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
+  const Model model = test::gt3();  // front rack, rear toe link
+  std::set<std::string_view> written;
+  for (Motion m : kMotions) {
+    SweepOptions opt;
+    opt.positions = true;
+    const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
+    for (const std::string& c : r.layout.columns) {
+      EXPECT_FALSE(channel_unit(c).empty()) << c;
+      if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+    }
+  }
+  for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.name)) << c.name;
+  EXPECT_EQ(channel_unit("camber_body_fl"), "deg");
+  EXPECT_EQ(channel_unit("steering_ratio_front"), "-");
+  EXPECT_EQ(channel_unit("anti_squat_rr"), "%");
+  EXPECT_EQ(channel_unit("UPRI_TiePnt_fl_z"), "mm");
+  EXPECT_EQ(channel_unit("roll_deg"), "deg");
+  EXPECT_EQ(channel_unit("camber_front"), "");  // camber is a corner channel
+}
+
+TEST(ChannelRegistry, DocsListExactlyTheRegistrysChannelsWithTheirUnitsAndScopes) {
+  std::ifstream docs(std::string(HARDPOINT_SOURCE_DIR) + "/docs/channels.md");
+  ASSERT_TRUE(docs);
+  std::map<std::string, std::pair<std::string, Scope>> listed;
+  std::optional<Scope> scope;
+  for (std::string line; std::getline(docs, line);) {
+    if (line.starts_with("## ")) {
+      scope = line.starts_with("## Per corner") ? std::optional(Scope::Corner)
+              : line.starts_with("## Per axle") ? std::optional(Scope::Axle)
+              : line.starts_with("## Vehicle")  ? std::optional(Scope::Vehicle)
+                                                : std::nullopt;
+      continue;
+    }
+    if (!scope || !line.starts_with("| ") || line.starts_with("| channel") || line.starts_with("|---")) continue;
+    const std::size_t a = line.find(" | "), b = line.find(" | ", a + 3);
+    listed[line.substr(2, a - 2)] = {line.substr(a + 3, b - a - 3), *scope};
+  }
+  EXPECT_EQ(listed.size(), channel_registry().size());
+  for (const ChannelInfo& c : channel_registry()) {
+    ASSERT_TRUE(listed.count(std::string(c.name))) << c.name << " is not in docs/channels.md";
+    EXPECT_EQ(listed[std::string(c.name)].first, c.unit) << c.name;
+    EXPECT_EQ(listed[std::string(c.name)].second, c.scope) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace hardpoint
