@@ -51,7 +51,7 @@ std::vector<Plot> channel_plots(const SimulationPage& page) {
       auto plot = std::ranges::find(plots, parsed->channel, &Plot::title);
       if (plot == plots.end()) {
         plots.push_back(Plot{parsed->channel, Axis{x_label},
-                             Axis{channel_label(parsed->channel, std::string(hardpoint::channel_unit(parsed->channel)))}});
+                             Axis{channel_label(parsed->channel, std::string(hardpoint::channel_unit(t.columns[c])))}});
         wheres.emplace_back();
         plot = plots.end() - 1;
       }
