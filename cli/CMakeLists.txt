@@ -1,7 +1,7 @@
 # The thin command line: each subcommand parses its options and calls the libraries. The
 # commands are one object library; hardpoint evaluates on threads, hardpoint-mpi (mpi/) over
 # MPI ranks (cli/evaluation.hpp).
-add_library(hp_cli OBJECT main.cpp simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp)
+add_library(hp_cli OBJECT main.cpp simulate_command.cpp optimize_command.cpp evaluate_command.cpp report_command.cpp tire_commands.cpp)
 target_include_directories(hp_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hp_cli PRIVATE HARDPOINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hp_cli PUBLIC hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)

@@ -41,7 +41,7 @@ void apply(const DesignVariable& v, const genetic::Gene<3>& gene, ModelSpec& spe
   if (axle.right && (v.symmetric || v.side == Side::Right)) at(*axle.right, v.point) = v.symmetric ? mirror(p) : p;
 }
 
-Vec3 baseline_point(const DesignVariable& v, const ModelSpec& spec) {
+Vec3 point_of(const DesignVariable& v, const ModelSpec& spec) {
   return at(spec.axle(v.axle).hardpoints(v.symmetric ? Side::Left : v.side), v.point);
 }
 
@@ -63,7 +63,7 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     if (!v.symmetric && !study_.baseline.axle(v.axle).right)
       study_.baseline.axle(v.axle).right = mirror(study_.baseline.axle(v.axle).left);
     loci_.push_back({v.key(), v.region});
-    const Vec3 p = baseline_point(v, s.baseline);
+    const Vec3 p = point_of(v, s.baseline);
     if ((to_vec(v.region.nearest(to_gene(p))) - p).norm() > 1e-9)
       warnings_.push_back(fmt::format(
           "{}: design {}: the region does not contain the baseline point ({:.3f}, {:.3f}, {:.3f})",
@@ -154,9 +154,11 @@ StudyProblem::Workspace StudyProblem::make_workspace() const {
   return {study_.baseline, std::vector<SweepResult>(study_.evaluations.size()), {}, {}, {}};
 }
 
-std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const {
+std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const { return genome_of(study_.baseline); }
+
+std::vector<StudyProblem::Gene> StudyProblem::genome_of(const ModelSpec& spec) const {
   std::vector<Gene> g;
-  for (const DesignVariable& v : study_.design) g.push_back(to_gene(baseline_point(v, study_.baseline)));
+  for (const DesignVariable& v : study_.design) g.push_back(to_gene(point_of(v, spec)));
   return g;
 }
 

@@ -120,6 +120,8 @@ class StudyProblem {
 
   const Study& study() const { return study_; }
   std::vector<Gene> baseline_genome() const;
+  // The design variables' points as `spec` has them (e.g. a best.yaml read back).
+  std::vector<Gene> genome_of(const ModelSpec& spec) const;
   ModelSpec design(std::span<const Gene> genome) const;  // the baseline with the genes applied
   // Every objective's curves for a design (throws Infeasible like evaluate()).
   std::vector<ObjectiveCurve> curves(std::span<const Gene> genome) const;

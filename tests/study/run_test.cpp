@@ -86,6 +86,33 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   EXPECT_TRUE(r.summary.complete);
 }
 
+// The mean of the fitness column of `hardpoint evaluate`'s CSV (eq. 31).
+double evaluated_overall_fitness(const fs::path& design, const fs::path& csv) {
+  EXPECT_EQ(run(fmt::format("evaluate {} --design {} --csv {}", kRun01, design.string(), csv.string())), 0);
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "objective,motion,channel,unit,scaling,fitness,share");
+  double sum = 0;
+  int n = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string c; std::getline(fields, c, ',');) cells.push_back(c);
+    sum += std::stod(cells.at(5));
+    ++n;
+  }
+  return sum / n;
+}
+
+TEST_F(Run01, EvaluateReproducesTheBaselineAndBestFitnessOfTheRun) {
+  const io::RunDir r = io::read_run_dir(dir_);
+  const fs::path model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
+  EXPECT_DOUBLE_EQ(evaluated_overall_fitness(model, dir_ / "evaluate_baseline.csv"), r.summary.baseline_overall_fitness);
+  EXPECT_DOUBLE_EQ(evaluated_overall_fitness(dir_ / "best.yaml", dir_ / "evaluate_best.csv"), r.summary.best_overall_fitness);
+  EXPECT_EQ(run(fmt::format("evaluate {} --design {}", kRun01, (dir_ / "missing.yaml").string())), 1);
+}
+
 // Run 1 with a polish stage: the polished design is the run's best, is no worse than the GA's,
 // lies inside every hard region, and best.yaml reproduces its fitness.
 TEST(Polish, PolishedDesignIsTheBestAndStaysInItsRegions) {
