@@ -106,6 +106,13 @@ struct Individuals {
   std::map<std::string, std::vector<double>> fitness;   // by objective name
 };
 
+// Positions per step of one of the study's sweeps (geometry.json "sweeps"), baseline then best.
+struct SweepPositions {
+  std::string name;                                       // the evaluation's name
+  std::vector<std::string> columns;                       // the input, then "<POINT>_<corner>_x|y|z"
+  std::vector<std::vector<std::vector<double>>> designs;  // per design, its rows
+};
+
 struct RunDir {
   Summary summary;
   Convergence convergence;
@@ -115,6 +122,7 @@ struct RunDir {
   Individuals population, pareto;
   std::vector<report::Geometry> designs;       // baseline, best
   std::vector<report::Region> regions;
+  std::vector<SweepPositions> sweeps;          // empty for run directories written before them
 };
 
 RunDir read_run_dir(const std::filesystem::path& dir);

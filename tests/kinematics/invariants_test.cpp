@@ -75,16 +75,16 @@ TEST(Gt3Invariants, AnalyticJacobianEqualsFiniteDifferences) {
     const CornerModel& m = model.corner(c);
     for (int trial = 0; trial < 20; ++trial) {
       // A pose away from the solution, a tilted ground and some rack travel.
-      Vec6 d;
+      VecN d(6);
       for (int k = 0; k < 6; ++k) d[k] = k < 3 ? 0.05 * u(rng) : 20 * u(rng);
       const Pose pose = perturbed(m, Pose{}, d);
       const CornerInput in{Vec3(0.02 * u(rng), 0.03 * u(rng), 1).normalized(), 10 * u(rng), 15 * u(rng)};
-      Mat6 J;
+      MatN J;
       residual(m, in, pose, &J);
       for (int k = 0; k < 6; ++k) {
         const double h = k < 3 ? 1e-6 : 1e-4;
-        const Vec6 e = Vec6::Unit(k) * h;
-        const Vec6 fd = (residual(m, in, perturbed(m, pose, e)) - residual(m, in, perturbed(m, pose, -e))) / (2 * h);
+        const VecN e = VecN::Unit(6, k) * h;
+        const VecN fd = (residual(m, in, perturbed(m, pose, e)) - residual(m, in, perturbed(m, pose, -e))) / (2 * h);
         for (int row = 0; row < 6; ++row)
           EXPECT_NEAR(J(row, k), fd[row], 1e-6 * (1 + std::abs(fd[row])))
               << corner_name(c) << " row " << row << " column " << k;
@@ -119,6 +119,30 @@ TEST(Solver, ReportsAJumpToAnotherAssemblyInsteadOfReturningIt) {
   EXPECT_EQ(solve_corner(m, CornerInput{Vec3::UnitZ(), 60, 0}, pose, opt).status, SolveStatus::BranchJump);
   pose = Pose{};
   EXPECT_EQ(solve_corner(m, CornerInput{Vec3::UnitZ(), 60, 0}, pose).status, SolveStatus::Converged);
+}
+
+}  // namespace
+}  // namespace hardpoint
+
+namespace hardpoint {
+namespace {
+
+TEST(ChannelSelection, SelectedColumnsEqualTheFullSweepsAndUnknownNamesAreRejected) {
+  const Model model = test::gt3();
+  const SweepSpec steer{Motion::Steer, -90, 90, 30, {}, {}, {}};
+  const SweepResult full = run_sweep(model, steer);
+  SweepOptions opt;
+  // Front only: the rear corners are not solved; steering ratio needs its secants.
+  opt.columns = {"toe_fl", "steering_ratio_front", "roll_centre_z_front", "camber_fr"};
+  const SweepResult some = run_sweep(model, steer, opt);
+  ASSERT_TRUE(some.complete());
+  ASSERT_EQ(some.layout.columns.size(), 5u);
+  EXPECT_FALSE(some.layout.corner_needed[int(Corner::RL)]);
+  for (std::size_t i = 0; i < full.rows; ++i)
+    for (const std::string& c : opt.columns)
+      EXPECT_EQ(some.at(i, *some.layout.find(c)), full.at(i, *full.layout.find(c))) << c;
+  opt.columns = {"toe_fl", "camber_front"};
+  EXPECT_THROW(run_sweep(model, steer, opt), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,9 @@
+# Sourced by the browser checks: $browser, Chromium (without it the check exits 77, ctest's
+# "skipped"), and $headless, the flags of a clean headless run that fetches nothing.
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [[ -z $browser ]]; then
+  echo "chromium is not installed (scripts/setup --tests installs it)"
+  exit 77
+fi
+headless=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
+          --disable-component-update --disable-sync)
