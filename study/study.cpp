@@ -148,6 +148,24 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     fixed_target_.push_back(std::move(target));
     weight_.push_back(std::move(weight));
   }
+
+  // From here on the sweeps compute only the columns the objectives read (corners nothing reads
+  // are not solved): the baseline is swept once more so the column indices are the narrow ones.
+  for (std::size_t e = 0; e < s.evaluations.size(); ++e) {
+    std::vector<std::string>& read = sweep_options_[e].columns;
+    for (const Objective& o : s.objectives)
+      if (o.evaluation == e)
+        for (const std::string& c : {o.channel, o.target.kind == Target::Kind::Channel ? o.target.channel : ""})
+          if (!c.empty() && std::find(read.begin(), read.end(), c) == read.end()) read.push_back(c);
+    if (read.empty()) continue;  // an evaluation no objective reads: keep every column
+    run_sweep(baseline, s.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
+  }
+  for (std::size_t i = 0; i < s.objectives.size(); ++i) {
+    const Objective& o = s.objectives[i];
+    const ChannelLayout& layout = ws.results[o.evaluation].layout;
+    column_[i] = *layout.find(o.channel);
+    if (o.target.kind == Target::Kind::Channel) target_column_[i] = *layout.find(o.target.channel);
+  }
 }
 
 StudyProblem::Workspace StudyProblem::make_workspace() const {
