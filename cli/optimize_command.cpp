@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation.hpp"
+#include "cli/optimize.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
@@ -21,14 +22,6 @@ namespace fs = std::filesystem;
 
 std::atomic<bool> g_stop{false};
 extern "C" void request_stop(int) { g_stop = true; }
-
-struct OptimizeArgs {
-  std::string study, out, resume;
-  std::optional<std::size_t> threads, population, generations, evaluations;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> time_limit;
-  bool quiet = false, no_polish = false;
-};
 
 std::string duration(double s) {
   if (!std::isfinite(s)) return "?";
@@ -85,7 +78,9 @@ void apply_resume_options(const OptimizeArgs& a, const io::RunRecord& record, ge
   ga.threads = a.threads.value_or(record.ga.threads);
 }
 
-void optimize(const OptimizeArgs& a) {
+}  // namespace
+
+OptimizeOutcome run_optimize(const OptimizeArgs& a) {
   const bool resuming = !a.resume.empty();
   if (resuming == !a.study.empty() || (!resuming && a.out.empty()))
     throw InputError("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR");
@@ -121,7 +116,7 @@ void optimize(const OptimizeArgs& a) {
     throw InputError(fmt::format("{}: {}", study_file.string(), e.what()));
   }
   Evaluation evaluation = start_evaluation(*problem, problem->study().ga.threads);
-  if (!evaluation.leader) return;  // an MPI worker rank: rank 0 wrote the run
+  if (!evaluation.leader) return OptimizeOutcome{false, {}, {}, {}, {}, 0, 0, false, false, std::nullopt, std::nullopt};  // an MPI worker: rank 0 wrote the run
   for (const std::string& w : problem->warnings()) fmt::print(stderr, "warning: {}\n", w);
 
   fs::create_directories(dir);
@@ -139,8 +134,10 @@ void optimize(const OptimizeArgs& a) {
   io::write_record(dir, record);
 
   g_stop = false;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  if (a.handle_signals) {
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+  }
   genetic::Start<3> start;
   start.fingerprint = fingerprint;
   start.write_checkpoint = [](const fs::path& file, const std::string& text) { io::write_file(file, text); };
@@ -152,7 +149,8 @@ void optimize(const OptimizeArgs& a) {
     try {
       return genetic::optimize(*problem, opts, [&](const genetic::GenerationLog& row) {
         progress(row);
-        return g_stop ? genetic::Action::stop : genetic::Action::proceed;
+        const bool more = !a.on_generation || a.on_generation(row);
+        return g_stop || !more ? genetic::Action::stop : genetic::Action::proceed;
       }, start, evaluation.evaluator.get());
     } catch (const genetic::CheckpointError& e) {
       throw InputError(fmt::format("{}; {} cannot be resumed", e.what(), dir.string()));
@@ -180,30 +178,55 @@ void optimize(const OptimizeArgs& a) {
     polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); });
     record.complete = !polished->stopped;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  if (a.handle_signals) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
 
   const bool feasible = io::write_run(dir, *problem, result, record, polished ? &*polished : nullptr);
-  const auto& s = result.summary;
+  OptimizeOutcome o{true,
+                    problem->study().name,
+                    evaluation.where,
+                    dir,
+                    result.summary,
+                    result.population.fitness[io::best_individual(result.population)],
+                    result.convergence_generation,
+                    record.complete,
+                    feasible,
+                    std::nullopt,
+                    std::nullopt};
   if (resuming)  // the log has a row per generation, from 0
-    fmt::print("resumed at generation {}: {} evaluations in this run\n", result.first_generation,
-               s.evaluations - result.log.at(result.first_generation).evaluations);
+    o.resumed = OptimizeOutcome::Resumed{result.first_generation,
+                                         result.summary.evaluations - result.log.at(result.first_generation).evaluations};
+  if (polished)
+    o.polish = OptimizeOutcome::Polish{polished->evaluations, polished->failed, polished->wall_seconds,
+                                       polished->starts.front().before, polished->starts[polished->best].after};
+  return o;
+}
+
+namespace {
+
+void optimize(const OptimizeArgs& a) {
+  const OptimizeOutcome o = run_optimize(a);
+  if (!o.leader) return;
+  const auto& s = o.summary;
+  if (o.resumed)
+    fmt::print("resumed at generation {}: {} evaluations in this run\n", o.resumed->generation, o.resumed->evaluations);
   fmt::print("{}: {} generations, {} evaluations ({} failed) in {} on {} ({:.0f} eval/s)\n"
              "best overall fitness {:.6g}, converged at generation {}; results in {}\n",
-             problem->study().name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds),
-             evaluation.where, double(s.evaluations) / std::max(s.wall_seconds, 1e-9),
-             result.population.fitness[io::best_individual(result.population)], result.convergence_generation,
-             dir.string());
-  if (polished)
+             o.study_name, s.generations, s.evaluations, s.failed_evaluations, duration(s.wall_seconds), o.where,
+             double(s.evaluations) / std::max(s.wall_seconds, 1e-9), o.best_fitness, o.convergence_generation,
+             o.dir.string());
+  if (o.polish)
     fmt::print("polish: {} evaluations ({} failed) in {}: best overall fitness {:.6g} -> {:.6g}\n",
-               polished->evaluations, polished->failed, duration(polished->wall_seconds),
-               polished->starts.front().before, polished->starts[polished->best].after);
-  if (!record.complete)
+               o.polish->evaluations, o.polish->failed, duration(o.polish->wall_seconds), o.polish->before,
+               o.polish->after);
+  if (!o.complete)
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
-                                 dir.string()));
-  if (!feasible)
+                                 o.dir.string()));
+  if (!o.feasible)
     throw Incomplete(fmt::format("no feasible design in the final population; the run is written with the baseline "
-                                 "as its best design and no best.yaml ({})", dir.string()));
+                                 "as its best design and no best.yaml ({})", o.dir.string()));
 }
 
 }  // namespace
