@@ -1,7 +1,7 @@
 # The thin command line: each subcommand parses its options and calls the libraries. The
 # commands are one object library; hardpoint evaluates on threads, hardpoint-mpi (mpi/) over
 # MPI ranks (cli/evaluation.hpp); the Python module (python/) runs optimize from it.
-add_library(hp_cli OBJECT simulate_command.cpp optimize_command.cpp report_command.cpp tire_commands.cpp
+add_library(hp_cli OBJECT simulate_command.cpp optimize_command.cpp evaluate_command.cpp report_command.cpp tire_commands.cpp
             exchange_commands.cpp)
 target_include_directories(hp_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hp_cli PUBLIC HARDPOINT_VERSION="${PROJECT_VERSION}")

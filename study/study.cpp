@@ -41,7 +41,7 @@ void apply(const DesignVariable& v, const genetic::Gene<3>& gene, ModelSpec& spe
   if (axle.right && (v.symmetric || v.side == Side::Right)) at(*axle.right, v.point) = v.symmetric ? mirror(p) : p;
 }
 
-Vec3 baseline_point(const DesignVariable& v, const ModelSpec& spec) {
+Vec3 point_of(const DesignVariable& v, const ModelSpec& spec) {
   return at(spec.axle(v.axle).hardpoints(v.symmetric ? Side::Left : v.side), v.point);
 }
 
@@ -63,7 +63,7 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     if (!v.symmetric && !study_.baseline.axle(v.axle).right)
       study_.baseline.axle(v.axle).right = mirror(study_.baseline.axle(v.axle).left);
     loci_.push_back({v.key(), v.region});
-    const Vec3 p = baseline_point(v, s.baseline);
+    const Vec3 p = point_of(v, s.baseline);
     if ((to_vec(v.region.nearest(to_gene(p))) - p).norm() > 1e-9)
       warnings_.push_back(fmt::format(
           "{}: design {}: the region does not contain the baseline point ({:.3f}, {:.3f}, {:.3f})",
@@ -148,6 +148,24 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     fixed_target_.push_back(std::move(target));
     weight_.push_back(std::move(weight));
   }
+
+  // From here on the sweeps compute only the columns the objectives read (corners nothing reads
+  // are not solved): the baseline is swept once more so the column indices are the narrow ones.
+  for (std::size_t e = 0; e < s.evaluations.size(); ++e) {
+    std::vector<std::string>& read = sweep_options_[e].columns;
+    for (const Objective& o : s.objectives)
+      if (o.evaluation == e)
+        for (const std::string& c : {o.channel, o.target.kind == Target::Kind::Channel ? o.target.channel : ""})
+          if (!c.empty() && std::find(read.begin(), read.end(), c) == read.end()) read.push_back(c);
+    if (read.empty()) continue;  // an evaluation no objective reads: keep every column
+    run_sweep(baseline, s.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
+  }
+  for (std::size_t i = 0; i < s.objectives.size(); ++i) {
+    const Objective& o = s.objectives[i];
+    const ChannelLayout& layout = ws.results[o.evaluation].layout;
+    column_[i] = *layout.find(o.channel);
+    if (o.target.kind == Target::Kind::Channel) target_column_[i] = *layout.find(o.target.channel);
+  }
 }
 
 StudyProblem::Workspace StudyProblem::make_workspace() const {
@@ -158,7 +176,7 @@ std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const { return g
 
 std::vector<StudyProblem::Gene> StudyProblem::genome_of(const ModelSpec& spec) const {
   std::vector<Gene> g;
-  for (const DesignVariable& v : study_.design) g.push_back(to_gene(baseline_point(v, spec)));
+  for (const DesignVariable& v : study_.design) g.push_back(to_gene(point_of(v, spec)));
   return g;
 }
 
