@@ -24,13 +24,17 @@ struct Geometry {
   std::map<std::string, Wheel> wheels;                       // key: corner fl fr rl rr
 };
 
-// Where an optimization may move a pickup point (drawn on the corner it names).
+// Where an optimization may move a pickup point (drawn on the corner it names), or, with
+// `exclusion`, one of the keep-out solids it must stay outside.
 struct Region {
   std::string point, axle, corner;
-  enum class Shape { box, sphere } shape;
-  Point3 min{}, max{};  // box
-  Point3 centre{};      // sphere
-  double radius = 0;
+  enum class Shape { box, sphere, cylinder, ellipsoid } shape;
+  Point3 min{}, max{};                // box
+  Point3 centre{};                    // sphere, ellipsoid
+  double radius = 0;                  // sphere, cylinder
+  std::array<Point3, 2> ends{};       // cylinder: its axis's end points
+  Point3 semi_axes{};                 // ellipsoid, along X, Y, Z
+  bool exclusion = false;
 };
 
 }  // namespace hardpoint::io

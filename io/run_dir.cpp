@@ -94,6 +94,29 @@ json sweep_positions(const study::StudyProblem& p, const Model& base, const Mode
   return out;
 }
 
+// A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
+// cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
+std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
+  using Kind = genetic::Shape<3>::Kind;
+  std::vector<double> n;
+  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
+  switch (s.kind()) {
+    case Kind::box:
+      put(s.lower()), put(s.upper());
+      return {"box", n};
+    case Kind::sphere:
+      put(s.centre()), n.push_back(s.radius());
+      return {"sphere", n};
+    case Kind::cylinder:
+      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
+      return {"cylinder", n};
+    case Kind::ellipsoid:
+      put(s.centre()), put(s.semi_axes());
+      return {"ellipsoid", n};
+  }
+  return {"", n};
+}
+
 json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
   const Geometry opt = static_geometry(build_model(best), "best");
@@ -106,18 +129,30 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   json regions = json::array();
   for (const auto& v : p.study().design) {
     const Corner corner = corner_of(v.axle, v.symmetric ? Side::Left : v.side);
-    json r = {{"point", point_name(v.point)}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
-    const auto& reg = v.region;
-    if (reg.is_sphere()) {
-      r["type"] = "sphere";
-      r["centre"] = lowered(reg.centre());
-      r["radius"] = reg.radius();
-    } else {
-      r["type"] = "box";
-      r["min"] = lowered(reg.lower());
-      r["max"] = lowered(reg.upper());
-    }
-    regions.push_back(r);
+    const json where = {{"point", point_name(v.point)}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
+    // The region's shape, then each exclusion as its own entry marked "exclude".
+    const auto add = [&](const genetic::Shape<3>& s, bool exclusion) {
+      json r = where;
+      r["type"] = shape_numbers(s).first;
+      switch (s.kind()) {
+        case genetic::Shape<3>::Kind::box:
+          r["min"] = lowered(s.lower()), r["max"] = lowered(s.upper());
+          break;
+        case genetic::Shape<3>::Kind::sphere:
+          r["centre"] = lowered(s.centre()), r["radius"] = s.radius();
+          break;
+        case genetic::Shape<3>::Kind::cylinder:
+          r["ends"] = json::array({lowered(s.ends()[0]), lowered(s.ends()[1])}), r["radius"] = s.radius();
+          break;
+        case genetic::Shape<3>::Kind::ellipsoid:
+          r["centre"] = lowered(s.centre()), r["semi_axes"] = s.semi_axes();
+          break;
+      }
+      if (exclusion) r["exclude"] = true;
+      regions.push_back(r);
+    };
+    add(v.region.shape(), false);
+    for (const auto& e : v.region.exclusions()) add(e, true);
   }
   return {{"links", base.links}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
           {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
@@ -215,12 +250,17 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
   std::ostringstream text;
   text << in.rdbuf();
   for (const auto& v : study.design) {
-    const auto& r = v.region;
-    text << '\n' << v.key() << (r.is_sphere() ? " sphere" : " box");
-    for (double x : r.is_sphere() ? std::vector<double>{r.centre()[0], r.centre()[1], r.centre()[2], r.radius()}
-                                  : std::vector<double>{r.lower()[0], r.lower()[1], r.lower()[2], r.upper()[0],
-                                                        r.upper()[1], r.upper()[2]})
-      text << ' ' << fmt::format("{:a}", x);
+    const auto numbers = [&](const genetic::Shape<3>& s) {
+      const auto [kind, n] = shape_numbers(s);
+      text << ' ' << kind;
+      for (double x : n) text << ' ' << fmt::format("{:a}", x);
+    };
+    text << '\n' << v.key();
+    numbers(v.region.shape());
+    for (const auto& e : v.region.exclusions()) {
+      text << " exclude";
+      numbers(e);
+    }
   }
   return genetic::detail::checksum(text.str());
 }

@@ -305,9 +305,21 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
       region.shape = Region::Shape::sphere;
       region.centre = vec3(r, "centre", where);
       region.radius = get<double>(r, "radius", where);
+    } else if (type == "cylinder") {
+      region.shape = Region::Shape::cylinder;
+      const auto ends = get<std::vector<std::vector<double>>>(r, "ends", where);
+      if (ends.size() != 2 || ends[0].size() != 3 || ends[1].size() != 3)
+        throw error(where, "\"ends\" must be two points [[x, y, z], [x, y, z]]");
+      for (std::size_t e = 0; e < 2; ++e) region.ends[e] = {ends[e][0], ends[e][1], ends[e][2]};
+      region.radius = get<double>(r, "radius", where);
+    } else if (type == "ellipsoid") {
+      region.shape = Region::Shape::ellipsoid;
+      region.centre = vec3(r, "centre", where);
+      region.semi_axes = vec3(r, "semi_axes", where);
     } else {
-      throw error(where, fmt::format("\"type\" is \"{}\", expected \"box\" or \"sphere\"", type));
+      throw error(where, fmt::format("\"type\" is \"{}\", expected \"box\", \"sphere\", \"cylinder\" or \"ellipsoid\"", type));
     }
+    region.exclusion = r.contains("exclude") && get<bool>(r, "exclude", where);
     run.regions.push_back(region);
   }
 }

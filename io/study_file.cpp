@@ -40,9 +40,57 @@ std::vector<std::pair<double, double>> table(const YamlContext& ctx, const YAML:
   return t;
 }
 
+// The shape under the one key of `n` among `kinds` (box, sphere, cylinder, ellipsoid), mm.
+genetic::Shape<3> shape(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
+                        std::initializer_list<std::string_view> kinds) {
+  std::vector<std::string_view> given;
+  for (std::string_view k : kinds)
+    if (n[std::string(k)]) given.push_back(k);
+  if (given.size() != 1) ctx.fail(n, fmt::format("{}: give exactly one of {}", path, fmt::join(kinds, ", ")));
+  const std::string kind(given[0]), at = path + "." + kind;
+  const YAML::Node s = n[kind];
+  const auto pair_of_points = [&](const YAML::Node& p, const std::string& where, const char* what) {
+    if (!p.IsSequence() || p.size() != 2) ctx.fail(p, fmt::format("{}: expected {} [[x, y, z], [x, y, z]]", where, what));
+    return std::pair{gene(ctx, p[0], where), gene(ctx, p[1], where)};
+  };
+  const auto positive = [&](const YAML::Node& map, const char* key) {
+    const double r = ctx.number(map, key, at);
+    if (!(r > 0)) ctx.fail(map[key], fmt::format("{}.{} must be positive, got {}", at, key, r));
+    return r;
+  };
+  // The checks here leave the genetic library nothing to refuse but an axis whose length
+  // underflows.
+  try {
+    if (kind == "box") {
+      const auto [a, b] = pair_of_points(s, at, "two diagonal corners");
+      return genetic::Shape<3>::box(a, b);
+    }
+    if (kind == "sphere") {
+      ctx.check_keys(s, at, {"centre", "radius"});
+      const double r = positive(s, "radius");
+      return genetic::Shape<3>::sphere(gene(ctx, ctx.child(s, "centre", at), at + ".centre"), r);
+    }
+    if (kind == "cylinder") {
+      ctx.check_keys(s, at, {"axis", "radius"});
+      const YAML::Node axis = ctx.child(s, "axis", at);
+      const auto [a, b] = pair_of_points(axis, at + ".axis", "the axis's two end points");
+      if (a == b) ctx.fail(axis, fmt::format("{}.axis: the two end points coincide (a zero-length axis)", at));
+      return genetic::Shape<3>::cylinder(a, b, positive(s, "radius"));
+    }
+    ctx.check_keys(s, at, {"centre", "semi_axes"});
+    const YAML::Node semi = ctx.child(s, "semi_axes", at);
+    const genetic::Gene<3> e = gene(ctx, semi, at + ".semi_axes");
+    if (!std::ranges::all_of(e, [](double x) { return x > 0; }))
+      ctx.fail(semi, fmt::format("{}.semi_axes: every semi-axis must be positive, got [{}]", at, fmt::join(e, ", ")));
+    return genetic::Shape<3>::ellipsoid(gene(ctx, ctx.child(s, "centre", at), at + ".centre"), e);
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(s, fmt::format("{}: {}", at, e.what()));
+  }
+}
+
 study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& n, std::size_t i) {
   const std::string path = fmt::format("design[{}]", i);
-  ctx.check_keys(n, path, {"point", "axle", "side", "box", "sphere", "boundary"});
+  ctx.check_keys(n, path, {"point", "axle", "side", "box", "sphere", "cylinder", "ellipsoid", "exclude", "boundary"});
   study::DesignVariable v;
   const YAML::Node pn = ctx.child(n, "point", path);
   const auto point = point_from_name(pn.IsScalar() ? pn.Scalar() : "");
@@ -60,18 +108,21 @@ study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& 
   if (boundary != "hard" && boundary != "soft")
     ctx.fail(n["boundary"], fmt::format("{}.boundary: expected hard or soft, got '{}'", path, boundary));
   const auto b = boundary == "hard" ? genetic::Boundary::hard : genetic::Boundary::soft;
-  if (bool(n["box"]) == bool(n["sphere"])) ctx.fail(n, fmt::format("{}: give exactly one of box or sphere", path));
-  if (n["box"]) {
-    const YAML::Node box = n["box"];
-    if (!box.IsSequence() || box.size() != 2)
-      ctx.fail(box, fmt::format("{}.box: expected two diagonal corners [[x, y, z], [x, y, z]]", path));
-    v.region = genetic::Region<3>::box(gene(ctx, box[0], path + ".box"), gene(ctx, box[1], path + ".box"), b);
-  } else {
-    const YAML::Node s = n["sphere"];
-    ctx.check_keys(s, path + ".sphere", {"centre", "radius"});
-    const double r = ctx.number(s, "radius", path + ".sphere");
-    if (!(r > 0)) ctx.fail(s, fmt::format("{}.sphere.radius must be positive", path));
-    v.region = genetic::Region<3>::sphere(gene(ctx, ctx.child(s, "centre", path + ".sphere"), path + ".sphere.centre"), r, b);
+  v.region = genetic::Region<3>(shape(ctx, n, path, {"box", "sphere", "cylinder", "ellipsoid"}), b);
+  if (const YAML::Node ex = n["exclude"]) {
+    if (!ex.IsSequence() || ex.size() == 0)
+      ctx.fail(ex, fmt::format("{}.exclude: expected a list of {{box: ...}}, {{sphere: ...}} or {{cylinder: ...}}", path));
+    std::vector<genetic::Shape<3>> keep_out;
+    for (std::size_t k = 0; k < ex.size(); ++k) {
+      const std::string at = fmt::format("{}.exclude[{}]", path, k);
+      ctx.check_keys(ex[k], at, {"box", "sphere", "cylinder"});
+      keep_out.push_back(shape(ctx, ex[k], at, {"box", "sphere", "cylinder"}));
+    }
+    try {
+      v.region = v.region.excluding(std::move(keep_out));
+    } catch (const std::invalid_argument& e) {
+      ctx.fail(ex, fmt::format("{}.exclude: {}", path, e.what()));
+    }
   }
   return v;
 }

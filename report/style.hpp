@@ -15,6 +15,9 @@ inline const std::string weight = "#3a9a3a";      // green, thin, right-hand axi
 inline const std::string weight_fill = "rgba(58,154,58,0.07)";
 inline const std::string region = "#8a5cc2";      // design regions, translucent fill
 inline const std::string region_fill = "rgba(138,92,194,0.12)";
+inline const std::string exclusion = "#444444";   // keep-out regions: grey, dashed, hatched grey fill
+inline const std::string exclusion_dash = "4 3";
+inline const std::string exclusion_fill = "rgba(60,60,60,0.22)";
 inline const std::string population = "#a8a8a8"; // Pareto plots: individuals not in rank 1
 
 // Designs in a comparison: the first solid, the second dashed; colours are baseline/optimized.

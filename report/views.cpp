@@ -82,22 +82,64 @@ void add_wheel(Series& s, const View& view, const Wheel& w) {
   }
 }
 
+// The outline of a region as the view sees it (orthographic): a sphere's or an axis-aligned
+// ellipsoid's is an ellipse, a cylinder's the convex hull of its two end circles.
 void add_region(Series& s, const View& view, const Region& region) {
-  if (region.shape == Region::Shape::sphere) {
-    for (int k = 0; k <= 48; ++k) {
-      const double t = 2 * std::numbers::pi * k / 48;
-      Vec3 p = region.centre;
-      p[view.across] += region.radius * std::cos(t);
-      p[view.up] += region.radius * std::sin(t);
-      add(s, view, p);
+  const int i = view.across, j = view.up;
+  switch (region.shape) {
+    case Region::Shape::sphere:
+    case Region::Shape::ellipsoid: {
+      const bool ball = region.shape == Region::Shape::sphere;
+      for (int k = 0; k <= 48; ++k) {
+        const double t = 2 * std::numbers::pi * k / 48;
+        Vec3 p = region.centre;
+        p[i] += (ball ? region.radius : region.semi_axes[i]) * std::cos(t);
+        p[j] += (ball ? region.radius : region.semi_axes[j]) * std::sin(t);
+        add(s, view, p);
+      }
+      break;
     }
-  } else {
-    const int i = view.across, j = view.up;
-    const double corners[4][2] = {{region.min[i], region.min[j]}, {region.max[i], region.min[j]},
-                                  {region.max[i], region.max[j]}, {region.min[i], region.max[j]}};
-    for (const auto& c : corners) {
-      s.x.push_back(c[0]);
-      s.y.push_back(c[1]);
+    case Region::Shape::cylinder: {
+      const Vec3 a = region.ends[0], axis = region.ends[1] + (-1.0) * a;
+      const Vec3 d = unit(axis), u = unit(cross(d, std::fabs(d[2]) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0})), v = cross(d, u);
+      std::vector<std::array<double, 2>> rim;
+      for (const Vec3 end : {a, region.ends[1]})
+        for (int k = 0; k < 48; ++k) {
+          const double t = 2 * std::numbers::pi * k / 48;
+          const Vec3 p = end + (region.radius * std::cos(t)) * u + (region.radius * std::sin(t)) * v;
+          rim.push_back({p[i], p[j]});
+        }
+      // Andrew's monotone chain: the lower hull left to right, then the upper hull back.
+      std::ranges::sort(rim);
+      std::vector<std::array<double, 2>> hull;
+      const auto turns_left = [&](const std::array<double, 2>& c) {
+        const auto& a2 = hull[hull.size() - 2];
+        const auto& b2 = hull.back();
+        return (b2[0] - a2[0]) * (c[1] - a2[1]) - (b2[1] - a2[1]) * (c[0] - a2[0]) > 0;
+      };
+      for (int pass = 0; pass < 2; ++pass) {
+        const std::size_t floor = hull.size();
+        for (const auto& c : rim) {
+          while (hull.size() >= floor + 2 && !turns_left(c)) hull.pop_back();
+          hull.push_back(c);
+        }
+        hull.pop_back();
+        std::ranges::reverse(rim);
+      }
+      for (const auto& c : hull) {
+        s.x.push_back(c[0]);
+        s.y.push_back(c[1]);
+      }
+      break;
+    }
+    case Region::Shape::box: {
+      const double corners[4][2] = {{region.min[i], region.min[j]}, {region.max[i], region.min[j]},
+                                    {region.max[i], region.max[j]}, {region.min[i], region.max[j]}};
+      for (const auto& c : corners) {
+        s.x.push_back(c[0]);
+        s.y.push_back(c[1]);
+      }
+      break;
     }
   }
   gap(s);
@@ -113,9 +155,12 @@ Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vec
   plot.plot_height = 420;
 
   Series areas{"design region", {}, {}, Style{style::region, 1, "", style::region_fill}, Mark::area};
+  Series keep_out{"keep-out region", {}, {}, Style{style::exclusion, 1, style::exclusion_dash, style::exclusion_fill},
+                  Mark::area};
   for (const auto& region : regions)
-    if (shows(view, region.corner)) add_region(areas, view, region);
-  if (!areas.x.empty()) plot.series.push_back(std::move(areas));
+    if (shows(view, region.corner)) add_region(region.exclusion ? keep_out : areas, view, region);
+  for (Series* s : {&areas, &keep_out})
+    if (!s->x.empty()) plot.series.push_back(std::move(*s));
 
   for (size_t d = 0; d < designs.size(); ++d) {
     const Geometry& g = designs[d];

@@ -3,12 +3,16 @@
 // model, derivative-free) on the same overall fitness (thesis eq. 31, the mean of the
 // objectives), started from the best design or from each rank-1 member.
 //
-// Hard regions are respected exactly: a box is BOBYQA's own bound, a sphere is its bounding
-// box plus the exact projection to the nearest point of the sphere before every evaluation, so
-// no evaluated design ever lies outside a hard region. Soft regions only seed the GA's initial
-// population, so their coordinates are unbounded here. Coordinates fixed by a region (a box of
-// zero width on an axis) are not varied. A design the problem cannot evaluate counts as ten
-// times the start's fitness, steering the model away without an infinity.
+// Hard regions are respected exactly: a box is BOBYQA's own bound; a sphere, cylinder or
+// ellipsoid is its bounding box as the bound plus Region::nearest (the exact projection onto
+// the shape, and out of any exclusion by the rule of genetic/region.hpp) before every
+// evaluation, so no evaluated design ever lies outside a hard region or inside a hard
+// exclusion. (COBYLA with the shapes as constraints would keep them only to a tolerance, and
+// a keep-out constraint is not convex; the projection keeps them exactly.) Soft regions only
+// seed the GA's initial population, so their coordinates are unbounded here. Coordinates
+// fixed by a region (a box of zero width on an axis) are not varied. A design the problem
+// cannot evaluate counts as ten times the start's fitness, steering the model away without
+// an infinity.
 #include <nlopt.h>
 
 #include <chrono>

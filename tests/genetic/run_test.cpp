@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "genetic/ga.hpp"
 #include "genetic/problems/benchmarks.hpp"
 #include "genetic/problems/setups.hpp"
+#include "tests/genetic/solids.hpp"
 
 namespace {
 
@@ -47,6 +49,53 @@ struct PointsProblem {
 };
 static_assert(genetic::Problem<PointsProblem>);
 static_assert(genetic::Problem<genetic::problems::Benchmark>);
+
+// Genes in a hard oblique cylinder, a hard ellipsoid and a hard box less a keep-out sphere
+// and cylinder (the crossover and mutation below reach well outside them all); objective i is
+// the distance of gene i from a target outside its region. Every evaluated gene is checked
+// against the regions' own formulas (tests/genetic/solids.hpp).
+struct ShapesProblem {
+  static constexpr std::size_t dimension = 3;
+  struct Workspace {};
+  struct EvaluationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  std::vector<genetic::Locus<3>> loci_{
+      {"cylinder", genetic::Region<3>::cylinder({0, 0, 0}, {1, 2, 1}, 0.3)},
+      {"ellipsoid", genetic::Region<3>::ellipsoid({0, 0, 0}, {1, 0.5, 0.25})},
+      {"packaged", genetic::Region<3>::box({0, 0, 0}, {1, 1, 1}).excluding(
+                       {genetic::Shape<3>::sphere({0.5, 0.5, 0.5}, 0.3), genetic::Shape<3>::cylinder({0, 0, 0.9}, {1, 1, 0.9}, 0.2)})},
+  };
+  std::vector<Gene<3>> targets{{2, 0, 0}, {0, 2, 2}, {0.5, 0.5, 0.5}};
+  mutable std::atomic<int> outside{0};
+
+  std::size_t objective_count() const { return 3; }
+  const std::vector<genetic::Locus<3>>& loci() const { return loci_; }
+  Workspace make_workspace() const { return {}; }
+  void evaluate(std::span<const Gene<3>> g, Workspace&, std::span<double> f) const {
+    const double slack = 1e-9;
+    const bool packaged = solids::in_box(g[2], {0, 0, 0}, {1, 1, 1}, slack) &&
+                          solids::distance(g[2], {0.5, 0.5, 0.5}) >= 0.3 - slack &&
+                          !solids::in_cylinder(g[2], {0, 0, 0.9}, {1, 1, 0.9}, 0.2, -slack);
+    if (!solids::in_cylinder(g[0], {0, 0, 0}, {1, 2, 1}, 0.3, slack) ||
+        !solids::in_ellipsoid(g[1], {0, 0, 0}, {1, 0.5, 0.25}, slack) || !packaged)
+      ++outside;
+    for (std::size_t i = 0; i < 3; ++i) f[i] = solids::distance(g[i], targets[i]);
+  }
+};
+
+Options shapes_options(std::size_t threads) {
+  Options o;
+  o.selection = genetic::RankedSelection{};
+  o.replacement = genetic::SteadyState{.size = 10};
+  o.crossover = genetic::BlxVoluminal{.alpha = 2};
+  o.mutation = genetic::GaussianMutation{.sigma = 0.3};
+  o.mutation_rate = 0.3;
+  o.max_generations = 20;
+  o.population_size = 30;
+  o.threads = threads;
+  return o;
+}
 
 Options zdt_options(std::size_t threads) {
   genetic::problems::Benchmark zdt1("zdt1");
@@ -109,6 +158,10 @@ TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
   Options three = o;
   three.threads = 3;
   expect_same_run(genetic::optimize(problem, o), genetic::optimize(problem, three));
+  // Cylinders, ellipsoids and exclusions too; and no evaluated gene ever left its hard region.
+  const ShapesProblem shapes;
+  expect_same_run(genetic::optimize(shapes, shapes_options(1)), genetic::optimize(shapes, shapes_options(3)));
+  EXPECT_EQ(shapes.outside.load(), 0);
 }
 
 // A batch evaluator that splits each generation as processes would (uneven slices, the last
@@ -150,7 +203,7 @@ void expect_resume_equals_uninterrupted(const P& problem, MakeOptions options) {
   EXPECT_EQ(stopped.summary.stop_reason, genetic::StopReason::callback);
   EXPECT_EQ(stopped.summary.generations, 6u);
 
-  genetic::Start<1> start;
+  genetic::Start<P::dimension> start;
   start.resume_from = path;
   const auto resumed = genetic::optimize(problem, options(1), {}, start);
   expect_same_run(whole, resumed);
@@ -162,6 +215,7 @@ TEST(Run, ResumedRunEqualsUninterrupted) {
   expect_resume_equals_uninterrupted(genetic::problems::Benchmark("zdt1"), zdt_options);
   const genetic::problems::Benchmark dtlz2("dtlz2", 5);
   expect_resume_equals_uninterrupted(dtlz2, [&](std::size_t threads) { return nsga3_options(dtlz2, threads); });
+  expect_resume_equals_uninterrupted(ShapesProblem{}, shapes_options);
 }
 
 TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {

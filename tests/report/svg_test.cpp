@@ -226,3 +226,27 @@ TEST(Views, RegionsAreDrawnOnTheirCorner) {
   const auto& rear = named(views[1], "design region", hp::Mark::area);
   EXPECT_THAT(extent(rear.x), ::testing::Pair(DoubleNear(690, 1e-9), DoubleNear(890, 1e-9)));
 }
+
+// An oblique cylinder's outline in each view spans its exact extent there (the end discs reach
+// r * sqrt(1 - u_c^2) beyond the axis ends); an ellipsoid's spans its semi-axes; exclusions
+// are a series of their own.
+TEST(Views, CylindersEllipsoidsAndExclusionsAreOutlined) {
+  hp::Region cylinder{"UPRI_TiePnt", "front", "fl", hp::Region::Shape::cylinder};
+  cylinder.ends = {{{0, 700, 200}, {30, 740, 200}}};  // axis (3, 4, 0) / 5
+  cylinder.radius = 10;
+  hp::Region ellipsoid{"CHAS_TiePnt", "front", "fl", hp::Region::Shape::ellipsoid};
+  ellipsoid.centre = {50, 300, 250};
+  ellipsoid.semi_axes = {20, 10, 5};
+  ellipsoid.exclusion = true;
+  const auto views = hp::three_views({}, {cylinder, ellipsoid});
+  ASSERT_EQ(views.size(), 3u);  // nothing on the rear axle
+  const auto& front = named(views[0], "design region", hp::Mark::area);  // across Y, up Z
+  EXPECT_THAT(extent(front.x), ::testing::Pair(DoubleNear(700 - 6, 1e-9), DoubleNear(740 + 6, 1e-9)));  // 10 * 3/5
+  EXPECT_THAT(extent(front.y), ::testing::Pair(DoubleNear(190, 0.03), DoubleNear(210, 0.03)));  // 48 rim points
+  const auto& top = named(views[2], "design region", hp::Mark::area);  // across X, up Y
+  EXPECT_THAT(extent(top.x), ::testing::Pair(DoubleNear(-8, 1e-9), DoubleNear(38, 1e-9)));  // 10 * 4/5
+  const auto& keep_out = named(views[0], "keep-out region", hp::Mark::area);
+  EXPECT_THAT(extent(keep_out.x), ::testing::Pair(DoubleNear(290, 1e-9), DoubleNear(310, 1e-9)));
+  EXPECT_THAT(extent(keep_out.y), ::testing::Pair(DoubleNear(245, 1e-9), DoubleNear(255, 1e-9)));
+  EXPECT_NE(named(views[0], "keep-out region", hp::Mark::area).style.dash, named(views[0], "design region", hp::Mark::area).style.dash);
+}

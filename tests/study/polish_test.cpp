@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/genetic/solids.hpp"
+
 namespace hardpoint::study {
 namespace {
 
@@ -90,6 +92,54 @@ TEST(Polish, StartsOutsideAHardRegionAreProjectedFirstAndTheBudgetHolds) {
   const auto stopped = polish(problem, starts, o, [&] { return ++stops > 5; });
   EXPECT_TRUE(stopped.stopped);
   EXPECT_EQ(stopped.starts.size(), 1u);
+}
+
+// Hard cylinder, ellipsoid and box less a keep-out sphere, each with its target outside:
+//   g0 in the cylinder of radius 0.5 about (0, 0, 0)-(2, 0, 0), target (1, 3, 0): optimum (1, 0.5, 0);
+//   g1 in the ellipsoid of semi-axes (1, 0.5, 0.25) about the origin, target (0, 0, 3) on its
+//      short axis: optimum the vertex (0, 0, 0.25);
+//   g2 in [0, 1]^3 less the sphere of radius 0.3 about (0.5, 0.5, 0.5), target (0.5, 0.5, 0.6)
+//      inside the sphere: optimum its nearest surface point (0.5, 0.5, 0.8).
+// Each objective is the squared distance to the target. Every evaluated design is checked.
+struct Shapes {
+  static constexpr std::size_t dimension = 3;
+  struct Workspace {};
+  struct EvaluationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  std::vector<genetic::Locus<3>> loci_{
+      {"cylinder", Region<3>::cylinder({0, 0, 0}, {2, 0, 0}, 0.5)},
+      {"ellipsoid", Region<3>::ellipsoid({0, 0, 0}, {1, 0.5, 0.25})},
+      {"packaged", Region<3>::box({0, 0, 0}, {1, 1, 1}).excluding({genetic::Shape<3>::sphere({0.5, 0.5, 0.5}, 0.3)})}};
+  std::vector<Gene<3>> targets{{1, 3, 0}, {0, 0, 3}, {0.5, 0.5, 0.6}};
+  mutable std::size_t outside = 0;
+
+  std::size_t objective_count() const { return 3; }
+  const std::vector<genetic::Locus<3>>& loci() const { return loci_; }
+  Workspace make_workspace() const { return {}; }
+  void evaluate(std::span<const Gene<3>> g, Workspace&, std::span<double> f) const {
+    const double slack = 1e-9;
+    outside += !solids::in_cylinder(g[0], {0, 0, 0}, {2, 0, 0}, 0.5, slack) ||
+               !solids::in_ellipsoid(g[1], {0, 0, 0}, {1, 0.5, 0.25}, slack) ||
+               !solids::in_box(g[2], {0, 0, 0}, {1, 1, 1}, slack) || solids::distance(g[2], {0.5, 0.5, 0.5}) < 0.3 - slack;
+    for (std::size_t i = 0; i < 3; ++i) f[i] = std::pow(solids::distance(g[i], targets[i]), 2);
+  }
+};
+
+TEST(Polish, KeepsCylindersEllipsoidsAndExclusionsAndReachesTheirOptima) {
+  const Shapes problem;
+  PolishOptions o;
+  o.evaluations = 1500;
+  o.initial_step = 0.1;
+  o.tolerance = 1e-7;
+  const std::vector<std::vector<Gene<3>>> starts{{{1.5, 0, 0.2}, {0.2, 0.1, 0}, {0.1, 0.9, 0.1}}};
+  const auto r = polish(problem, starts, o);
+  EXPECT_EQ(problem.outside, 0u);
+  const auto& s = r.starts.at(0);
+  const std::vector<Gene<3>> optima{{1, 0.5, 0}, {0, 0, 0.25}, {0.5, 0.5, 0.8}};
+  for (std::size_t l = 0; l < 3; ++l)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.genome[l][k], optima[l][k], 2e-3) << l << " " << k;
+  EXPECT_NEAR(s.after, (2.5 * 2.5 + 2.75 * 2.75 + 0.2 * 0.2) / 3, 1e-3);
 }
 
 }  // namespace

@@ -255,5 +255,81 @@ TEST(StudyFileErrors, NameTheFileLineAndKey) {
   expect(write_with("range: [-50, 50, 5]", "range: [-50, 50, 0]"), "evaluations.heave: sweep range: step must be positive");
 }
 
+// `hardpoint optimize` on a study with a bad region: exit status 1 and a message naming the
+// file, line and key, and what was expected.
+TEST(StudyFileErrors, RegionShapesAreCheckedThroughTheCommandLine) {
+  const fs::path dir = scratch("region_errors");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir / "model.yaml");
+  const std::string text = slurp(kRun01), sphere = "sphere: {centre: [133.8, 750.0, 191.2], radius: 50}";
+  ASSERT_NE(text.find(sphere), std::string::npos);
+  const auto expect = [&](const std::string& region, const std::string& message) {
+    std::string t = text;
+    t.replace(t.find(sphere), sphere.size(), region);
+    std::ofstream(dir / "study.yaml") << t;
+    const std::string cmd = fmt::format("{} optimize {} --generations 1 --quiet --out {} 2>{}", kHardpoint,
+                                        (dir / "study.yaml").string(), (dir / "run").string(), (dir / "err").string());
+    const int raw = std::system(cmd.c_str());
+    EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 1) << region;
+    const std::string err = slurp(dir / "err");
+    EXPECT_NE(err.find("study.yaml:9: " + message), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "run" / "run.json"));
+  };
+  const std::string axis = "axis: [[133.8, 720, 191.2], [133.8, 780, 191.2]]";
+  expect("cylinder: {" + axis + ", radius: -5}", "design[1].cylinder.radius must be positive, got -5");
+  expect("cylinder: {" + axis + ", radius: 0}", "design[1].cylinder.radius must be positive, got 0");
+  expect("cylinder: {axis: [[1, 2, 3], [1, 2, 3]], radius: 5}", "design[1].cylinder.axis: the two end points coincide");
+  expect("cylinder: {axis: [[1, 2, 3]], radius: 5}",
+         "design[1].cylinder.axis: expected the axis's two end points [[x, y, z], [x, y, z]]");
+  expect("ellipsoid: {centre: [133.8, 750.0, 191.2], semi_axes: [50, 0, 20]}",
+         "design[1].ellipsoid.semi_axes: every semi-axis must be positive, got [50, 0, 20]");
+  expect("ellipsoid: {centre: [.nan, 750.0, 191.2], semi_axes: [50, 10, 20]}",
+         "design[1].ellipsoid.centre: expected a number, got '.nan'");
+  expect("ellipsoid: {centre: [133.8, 750.0, 191.2], semi_axes: [50, 10, .inf]}",
+         "design[1].ellipsoid.semi_axes: expected a number, got '.inf'");
+  expect(sphere + ", cylinder: {" + axis + ", radius: 5}",
+         "design[1]: give exactly one of box, sphere, cylinder, ellipsoid");
+  expect(sphere + ", exclude: [{box: [[0, 600, 0], [300, 900, 400]]}]",
+         "design[1].exclude: the exclusions leave none of 2000 uniform points of the region allowed");
+  expect(sphere + ", exclude: [{ellipsoid: {centre: [0, 0, 0], semi_axes: [1, 1, 1]}}]",
+         "unknown key design[1].exclude[0].ellipsoid (expected one of: box, sphere, cylinder)");
+  expect(sphere + ", exclude: [{sphere: {centre: [133.8, 750.0, 191.2], radius: 10}, box: [[0, 0, 0], [1, 1, 1]]}]",
+         "design[1].exclude[0]: give exactly one of box, sphere, cylinder");
+  expect(sphere + ", exclude: {sphere: {centre: [133.8, 750.0, 191.2], radius: 10}}",
+         "design[1].exclude: expected a list of {box: ...}, {sphere: ...} or {cylinder: ...}");
+}
+
+// The packaging example (a cylinder region less a keep-out sphere, a box less a keep-out
+// cylinder), GA and polish: the best design lies in its regions and outside the exclusions by
+// the study's own numbers, and the report draws the keep-out regions.
+TEST(Regions, PackagingExampleKeepsItsRegionsAndDrawsTheExclusions) {
+  const fs::path dir = scratch("packaging");
+  const std::string study = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/packaging.yaml";
+  ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 20 --quiet", study, dir.string())), 0);
+  const ModelSpec best = io::read_model_spec(dir / "best.yaml");
+  const Vec3 inner = at(best.axle(Axle::Front).left, Point::CHAS_TiePnt);
+  const Vec3 outer = at(best.axle(Axle::Front).left, Point::UPRI_TiePnt);
+  const double slack = 1e-9;
+  const Vec3 lo(63.3, 203.0, 233.2), hi(73.3, 213.0, 243.2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GE(inner[k], lo[k] - slack);
+    EXPECT_LE(inner[k], hi[k] + slack);
+  }
+  EXPECT_GE(std::hypot(inner.x() - 63.3, inner.z() - 234.0), 4 - slack);  // the rack housing spans the box in y
+  EXPECT_LE(std::hypot(outer.x() - 133.9, outer.z() - 191.3), 40 + slack);
+  EXPECT_GE(outer.y(), 715 - slack);
+  EXPECT_LE(outer.y(), 775 + slack);
+  EXPECT_GE((outer - Vec3(160.0, 745.0, 215.0)).norm(), 22 - slack);
+  const io::RunDir r = io::read_run_dir(dir);
+  ASSERT_EQ(r.regions.size(), 4u);
+  EXPECT_EQ(r.regions[1].shape, io::Region::Shape::cylinder);
+  EXPECT_TRUE(r.regions[1].exclusion);
+  EXPECT_EQ(r.regions[2].shape, io::Region::Shape::cylinder);
+  EXPECT_FALSE(r.regions[2].exclusion);
+  EXPECT_EQ(r.regions[2].radius, 40);
+  ASSERT_EQ(run(fmt::format("report {} -o {}", dir.string(), (dir / "report.html").string())), 0);
+  EXPECT_NE(slurp(dir / "report.html").find("keep-out region"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hardpoint
