@@ -1,5 +1,7 @@
 #include "kinematics/sweep.hpp"
 
+#include "kinematics/symmetry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -82,75 +84,141 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
   return first.ok() ? advance(m, axes, mid, s1, pose, first, opt, depth + 1) : first;
 }
 
+// Which corners a sweep solves, and where the others come from (SweepOptions::mirror).
+struct Plan {
+  std::array<bool, 4> solve{};     // corners Newton runs on
+  std::array<bool, 2> mirror{};    // axles whose right corner is the left one mirrored
+  // The mirrored state of row i is row n - 1 - i (roll, steer: the range is symmetric about
+  // the static step), not row i itself (heave, pitch).
+  bool opposite = false;
+};
+
+Plan plan(const Model& model, const SweepSpec& spec, const MotionAxes& axes, const SweepOptions& opt,
+          const ChannelLayout& layout) {
+  Plan p;
+  p.solve = layout.corner_needed;
+  // The mirrored body pose at the mirrored state is the body pose at it only about a roll axis in
+  // the centre plane along it, and a pitch axis normal to it.
+  const bool axes_symmetric = axes.roll.point.y() == 0 && axes.roll.direction.y() == 0 &&
+                              axes.pitch.direction.x() == 0 && axes.pitch.direction.z() == 0;
+  if (!opt.mirror || !axes_symmetric) return p;
+  // Heave and pitch mirror into themselves; roll and steer into the opposite input.
+  MotionState held = spec.held;
+  held[spec.swept] = 0;
+  if (held[Motion::Roll] != 0 || held[Motion::Steer] != 0) return p;
+  const std::size_t n = spec.count();
+  const bool opposite = spec.swept == Motion::Roll || spec.swept == Motion::Steer;
+  if (opposite) {
+    if (2 * spec.static_step() != n - 1) return p;
+    for (std::size_t i = 0; i < n; ++i)
+      if (spec.value(n - 1 - i) != -spec.value(i)) return p;
+  }
+  Plan mirrored = p;
+  mirrored.opposite = opposite;
+  for (Axle a : kAxles) {
+    const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+    const bool both = layout.corner_needed[l] && layout.corner_needed[r];
+    if (both && mirrors(model.corner(Corner(l)), model.corner(Corner(r)))) {
+      mirrored.mirror[int(a)] = true;
+      mirrored.solve[r] = false;
+    } else if (opposite && (layout.corner_needed[l] || layout.corner_needed[r])) {
+      // The two ways walk in step: they must read the same solves, or one would stop the other.
+      return p;
+    }
+  }
+  return mirrored.mirror == std::array<bool, 2>{} ? p : mirrored;
+}
+
+// The outcome of a solve that failed, for the failure report.
+struct Failed {
+  Corner corner{};
+  SolveStatus status{};
+  double residual = 0;
+};
+
+// The car at one step: its solved corners with their geometry, and for a steering-ratio sweep
+// each solved corner's toe at -+steering_ratio_delta (secants).
 struct Car {
   std::array<Pose, 4> pose;
   std::array<SolveReport, 4> report;
   MotionState state;
+  std::optional<Failed> failed;  // the first solved corner that could not be moved to `state`
+  std::array<CornerGeometry, 4> geo;
+  std::array<double, 4> toe{};
+  std::array<std::array<std::optional<double>, 2>, 4> secant_toe;  // nullopt: the solve failed
+  std::array<std::array<Failed, 2>, 4> secant_failure;
 };
 
-// Moves the whole car to `target`; on failure names the corner.
-std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const MotionAxes& axes,
-                                                       const SweepOptions& opt,
-                                                       const ChannelLayout& layout, Car& car,
-                                                       const MotionState& target) {
+// Moves the whole car to `target` (the solved corners, in corner order, up to the first that
+// fails), then records its geometry and secants.
+void move_to(const Model& model, const MotionAxes& axes, const SweepOptions& opt, const ChannelLayout& layout,
+             const Plan& plan, Car& car, const MotionState& target) {
   double pieces = 1;
   for (Motion m : kMotions)
     pieces = std::max(pieces, std::ceil(std::abs(target[m] - car.state[m]) / opt.max_increment[m]));
+  car.failed.reset();
   for (Corner c : kCorners) {
-    if (!layout.corner_needed[int(c)]) continue;
+    if (!plan.solve[int(c)]) continue;
     MotionState from = car.state;
     for (int k = 1; k <= int(pieces); ++k) {
       const MotionState to = lerp(car.state, target, k / pieces);
-      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
-      if (!car.report[int(c)].ok()) return std::pair{c, car.report[int(c)]};
+      SolveReport& r = car.report[int(c)];
+      r = advance(model.corner(c), axes, from, to, car.pose[int(c)], r, opt, 0);
+      if (!r.ok()) {
+        car.failed = Failed{c, r.status, r.residual};
+        return;
+      }
       from = to;
     }
   }
   car.state = target;
-  return std::nullopt;
-}
-
-// Steering ratio by secants (thesis eq. 47-48): steering-wheel change over the change of the
-// average road-wheel angle, solved at +-delta from the current position.
-std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model, Axle a,
-                                                              const BodyPose& body,
-                                                              const SweepOptions& opt,
-                                                              const Car& car, double& ratio) {
-  std::array<double, 2> average{};
-  for (int sign : {-1, 1}) {
-    MotionState s = car.state;
-    s[Motion::Steer] += sign * opt.steering_ratio_delta;
-    std::array<double, 2> toe{};
-    for (Side side : {Side::Left, Side::Right}) {
-      const Corner c = corner_of(a, side);
-      Pose p = car.pose[int(c)];
-      const SolveReport r =
-          solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver, &car.report[int(c)]);
-      if (!r.ok()) return std::pair{c, r};
-      toe[int(side)] = toe_deg(model.corner(c), p);
-    }
-    average[sign > 0] = average_steer_deg(toe[0], toe[1]);
-  }
-  ratio = 2 * opt.steering_ratio_delta / (average[1] - average[0]);
-  return std::nullopt;
-}
-
-std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const MotionAxes& axes,
-                                                      const SweepOptions& opt,
-                                                      const ChannelLayout& layout, const Car& car,
-                                                      double input, double* row) {
   const BodyPose body = body_pose(car.state, axes);
+  for (Corner c : kCorners) {
+    const CornerModel& m = model.corner(c);
+    const int i = int(c);
+    if (!plan.solve[i]) continue;
+    car.geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body, car.report[i]);
+    car.toe[i] = toe_deg(m, car.pose[i]);
+    if (!layout.secants[int(axle_of(c))] || !opt.steering_ratio) continue;
+    // Thesis eq. 47-48: each wheel solved at -+delta of steering from the current position.
+    for (int k = 0; k < 2; ++k) {
+      MotionState s = car.state;
+      s[Motion::Steer] += (2 * k - 1) * opt.steering_ratio_delta;
+      Pose p = car.pose[i];
+      const SolveReport r = solve_corner(m, corner_input(m, body, s), p, opt.solver, &car.report[i]);
+      car.secant_toe[i][k] = r.ok() ? std::optional(toe_deg(m, p)) : std::nullopt;
+      car.secant_failure[i][k] = {c, r.status, r.residual};
+    }
+  }
+}
+
+// Writes row `input` of `car`; the right corner of a mirrored axle is the left corner of
+// `mirror` (the car at the mirrored state: `car` itself, or the opposite step) mirrored. On
+// failure names the first corner, in corner order, that could not be assembled, then the first
+// secant solve, as if every corner had been solved.
+std::optional<Failed> record(const Model& model, const SweepOptions& opt,
+                             const ChannelLayout& layout, const Plan& plan, const Car& car, const Car& mirror,
+                             double input, double* row) {
+  // Where corner c's data comes from: (car, corner solved) and whether it is mirrored.
+  auto source = [&](Corner c) -> std::pair<const Car*, int> {
+    if (side_of(c) == Side::Right && plan.mirror[int(axle_of(c))]) return {&mirror, int(c) - 1};
+    return {&car, int(c)};
+  };
+  for (Corner c : kCorners) {
+    if (!layout.corner_needed[int(c)]) continue;
+    const auto [from, i] = source(c);
+    if (from->failed && int(from->failed->corner) == i) return Failed{c, from->failed->status, from->failed->residual};
+  }
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
   StepChannels ch{};
   for (Corner c : kCorners) {
-    const CornerModel& m = model.corner(c);
     const int i = int(c);
     if (!layout.corner_needed[std::size_t(i)]) continue;
-    geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body,
-                             car.report[i]);
-    toe[i] = toe_deg(m, car.pose[i]);
-    ch.corner[i] = corner_channels(model, m, geo[i], toe[i]);
+    const auto [from, j] = source(c);
+    geo[i] = from == &car && j == i ? car.geo[i] : mirrored(from->geo[j]);
+    toe[i] = from->toe[j];  // toe is positive toe-in on both sides: the same in the mirror image
+    ch.corner[i] = corner_channels(model, model.corner(c), geo[i], toe[i]);
   }
   const auto& need = layout.corner_needed;
   for (Axle a : kAxles) {
@@ -161,8 +229,26 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
-    if (layout.secants[int(a)] && opt.steering_ratio)
-      if (auto fail = steering_ratio(model, a, body, opt, car, ax.steering_ratio)) return fail;
+    if (!layout.secants[int(a)] || !opt.steering_ratio) continue;
+    // Steering-wheel change over the change of the average road-wheel angle. The mirror image
+    // of a corner at +delta is its partner at -delta of the mirrored state.
+    std::array<double, 2> average{};
+    for (int k = 0; k < 2; ++k) {
+      std::array<double, 2> toes{};
+      for (Side side : {Side::Left, Side::Right}) {
+        const auto [from, j] = source(corner_of(a, side));
+        const int kk = from == &car && j == int(corner_of(a, side)) ? k : 1 - k;
+        const auto& t = from->secant_toe[j][kk];
+        if (!t) {
+          Failed f = from->secant_failure[j][kk];
+          f.corner = corner_of(a, side);
+          return f;
+        }
+        toes[int(side)] = *t;
+      }
+      average[k] = average_steer_deg(toes[0], toes[1]);
+    }
+    ax.steering_ratio = 2 * opt.steering_ratio_delta / (average[1] - average[0]);
   }
   if (need[int(Corner::FL)] && need[int(Corner::RL)])
     ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
@@ -187,33 +273,47 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   const std::size_t n = spec.count(), width = out.layout.columns.size();
   out.values.resize(n * width);
   out.failures.clear();
+  const Plan how = plan(model, spec, axes, opt, out.layout);
+  out.mirrored = how.mirror;
 
   auto state_at = [&](double v) {
     MotionState s = spec.held;
     s[spec.swept] = v;
     return s;
   };
-  // Start at the step nearest the static position, then walk outward both ways.
-  const std::size_t start = spec.static_step();
-
-  Car car;
-  std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
-  auto fail = [&](double value, const std::pair<Corner, SolveReport>& f) {
-    out.failures.push_back({spec.swept, value, f.first, f.second.status, f.second.residual});
-  };
-  auto step_to = [&](std::size_t i) {
+  // Writes row i of `car`, already moved there (`mirror` at the mirrored state); false on failure.
+  auto write = [&](std::size_t i, const Car& car, const Car& mirror) {
     const double v = spec.value(i);
-    auto f = move_to(model, axes, opt, out.layout, car, state_at(v));
-    if (!f) f = record(model, axes, opt, out.layout, car, v, &out.values[i * width]);
-    if (f) fail(v, *f);
+    const auto f = record(model, opt, out.layout, how, car, mirror, v, &out.values[i * width]);
+    if (f) out.failures.push_back({spec.swept, v, f->corner, f->status, f->residual});
     return !f;
   };
-  if (step_to(start)) {
+  auto step_to = [&](std::size_t i, Car& car) {
+    move_to(model, axes, opt, out.layout, how, car, state_at(spec.value(i)));
+    return write(i, car, car);
+  };
+  // Start at the step nearest the static position, then walk outward both ways.
+  const std::size_t start = spec.static_step();
+  Car car;
+  std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
+  if (step_to(start, car)) {
     hi = start + 1;
-    const Car at_start = car;
-    while (hi < n && step_to(hi)) ++hi;
-    car = at_start;
-    while (lo > 0 && step_to(lo - 1)) --lo;
+    if (how.opposite) {
+      // Both ways in step: each row's right corners are the other's left ones mirrored.
+      Car down = car;
+      for (std::size_t k = 1; start + k < n; ++k) {
+        move_to(model, axes, opt, out.layout, how, car, state_at(spec.value(start + k)));
+        move_to(model, axes, opt, out.layout, how, down, state_at(spec.value(start - k)));
+        const bool up_ok = write(start + k, car, down), down_ok = write(start - k, down, car);
+        if (!up_ok || !down_ok) break;
+        hi = start + k + 1, lo = start - k;
+      }
+    } else {
+      const Car at_start = car;
+      while (hi < n && step_to(hi, car)) ++hi;
+      car = at_start;
+      while (lo > 0 && step_to(lo - 1, car)) --lo;
+    }
   }
   out.rows = hi - lo;
   if (lo > 0)

@@ -33,6 +33,11 @@ struct SweepOptions {
   // Largest change of each motion that one solve is asked to make; bigger ones are split.
   MotionState max_increment{{10.0, 1.0, 1.0, 45.0}};
   int max_bisections = 8;        // halvings of a step that fails before giving up
+  // Left/right symmetry (kinematics/symmetry.hpp): on an axle whose right corner mirrors its
+  // left one exactly, solve only the left corner and mirror it, when the motion axes and held
+  // motions are symmetric and, for roll and steer, the range is symmetric about the static
+  // step. The channels then equal the solved ones to the solver's tolerance.
+  bool mirror = true;
   void validate() const;
 };
 
@@ -50,6 +55,7 @@ struct SweepResult {
   std::size_t rows = 0;
   std::vector<double> values;         // rows x layout.columns.size(), row-major, by input
   std::vector<SweepFailure> failures; // at most one per direction from the start
+  std::array<bool, 2> mirrored{};     // axles whose right corner was the left one mirrored
   bool complete() const { return failures.empty(); }
   double at(std::size_t row, std::size_t column) const {
     return values[row * layout.columns.size() + column];

@@ -15,9 +15,10 @@ double value(const SweepResult& r, std::size_t row, const std::string& col) {
 }
 
 SweepResult sweep(const Model& m, Motion mo, double from, double to, double step,
-                  bool positions = false) {
+                  bool positions = false, bool mirror = true) {
   SweepOptions opt;
   opt.positions = positions;
+  opt.mirror = mirror;
   SweepResult r = run_sweep(m, SweepSpec{mo, from, to, step, {}, {}, {}}, opt);
   EXPECT_TRUE(r.complete());
   return r;
@@ -56,7 +57,9 @@ TEST(Conventions, BumpGainsNegativeCamberAndRollMakesTheOuterWheelLean) {
 
 TEST(Symmetry, MirroredCornersAgreeInHeaveAndOppositeRollAndSteer) {
   const Model m = test::gt3();
-  const SweepResult heave = sweep(m, Motion::Heave, -50, 50, 10);
+  // Every corner solved: the mirror shortcut would make the right corners agree by construction.
+  const bool solve_right = false;
+  const SweepResult heave = sweep(m, Motion::Heave, -50, 50, 10, false, solve_right);
   for (std::size_t i = 0; i < heave.rows; ++i) {
     for (std::string ch : {"camber", "toe", "caster", "kpi", "scrub_radius", "mechanical_trail",
                            "motion_ratio", "anti_dive", "coilover_length"})
@@ -65,8 +68,8 @@ TEST(Symmetry, MirroredCornersAgreeInHeaveAndOppositeRollAndSteer) {
     EXPECT_NEAR(value(heave, i, "roll_centre_y_front"), 0, 1e-7);
     EXPECT_NEAR(value(heave, i, "roll_centre_y_rear"), 0, 1e-7);
   }
-  const SweepResult roll = sweep(m, Motion::Roll, -1.5, 1.5, 0.5);
-  const SweepResult steer = sweep(m, Motion::Steer, -270, 270, 30);
+  const SweepResult roll = sweep(m, Motion::Roll, -1.5, 1.5, 0.5, false, solve_right);
+  const SweepResult steer = sweep(m, Motion::Steer, -270, 270, 30, false, solve_right);
   for (const SweepResult* r : {&roll, &steer})
     for (std::size_t i = 0, j = r->rows - 1; i < r->rows; ++i, --j) {
       EXPECT_NEAR(value(*r, i, "camber_fl"), value(*r, j, "camber_fr"), 1e-9);

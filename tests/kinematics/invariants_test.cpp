@@ -161,6 +161,7 @@ TEST(MacPhersonInvariants, LinksKeptTopMountOnTheStrutAndLeftRightMirroredAtEver
   const Model model = macpherson_car();
   SweepOptions with_positions;
   with_positions.positions = true;
+  with_positions.mirror = false;  // the right corners solved, so that their mirror check means something
   const SweepResult statics = static_position(model, with_positions);
   using P = Point;
   // The lower arm's links, the tie rod, and the upright's rigid shape.
