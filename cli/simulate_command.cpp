@@ -19,7 +19,7 @@ struct SimulateArgs {
   std::string model;
   std::vector<std::string> motions;
   std::string range;
-  std::vector<double> roll_axis, pitch_axis;
+  std::string roll_axis, pitch_axis;
   std::string csv, json, plot, compare;
   bool positions = false;
 };
@@ -29,6 +29,33 @@ double parse_number(const std::string& text, const std::string& what) {
   if (const std::string problem = read_number(text, v); !problem.empty())
     throw std::invalid_argument(fmt::format("{}: {}", what, number_error(text, problem)));
   return v;
+}
+
+// Splits at every `sep`.
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string::size_type start = 0, at;
+  while ((at = text.find(sep, start)) != std::string::npos) {
+    parts.push_back(text.substr(start, at - start));
+    start = at + 1;
+  }
+  parts.push_back(text.substr(start));
+  return parts;
+}
+
+// --roll-axis / --pitch-axis: instant, or X,Y,Z,DX,DY,DZ (a fixed axis).
+void motion_axis(const std::string& text, const std::string& option, std::optional<Axis>& fixed, bool& instant) {
+  if (text.empty()) return;
+  if (text == "instant") {
+    instant = true;
+    return;
+  }
+  const std::vector<std::string> parts = split(text, ',');
+  if (parts.size() != 6)
+    throw std::invalid_argument(fmt::format("{} {}: expected instant or X,Y,Z,DX,DY,DZ", option, text));
+  std::array<double, 6> v{};
+  for (std::size_t i = 0; i < 6; ++i) v[i] = parse_number(parts[i], option);
+  fixed = Axis{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
 }
 
 // --motion NAME (the swept one, with --range FROM:TO:STEP) or NAME=VALUE (held).
@@ -55,22 +82,13 @@ SweepSpec sweep_from_args(const SimulateArgs& a) {
   if (!swept) throw std::invalid_argument("--motion: name the swept motion (heave, roll, pitch or steer)");
   spec.swept = *swept;
   spec.held[*swept] = 0;
-  std::vector<std::string> parts;
-  std::string::size_type start = 0, colon;
-  while ((colon = a.range.find(':', start)) != std::string::npos) {
-    parts.push_back(a.range.substr(start, colon - start));
-    start = colon + 1;
-  }
-  parts.push_back(a.range.substr(start));
+  const std::vector<std::string> parts = split(a.range, ':');
   if (parts.size() != 3) throw std::invalid_argument(fmt::format("--range {}: expected FROM:TO:STEP", a.range));
   spec.from = parse_number(parts[0], "--range from");
   spec.to = parse_number(parts[1], "--range to");
   spec.step = parse_number(parts[2], "--range step");
-  auto axis = [](const std::vector<double>& v) {
-    return Axis{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
-  };
-  if (!a.roll_axis.empty()) spec.roll_axis = axis(a.roll_axis);
-  if (!a.pitch_axis.empty()) spec.pitch_axis = axis(a.pitch_axis);
+  motion_axis(a.roll_axis, "--roll-axis", spec.roll_axis, spec.instant_roll);
+  motion_axis(a.pitch_axis, "--pitch-axis", spec.pitch_axis, spec.instant_pitch);
   spec.validate();
   return spec;
 }
@@ -181,10 +199,12 @@ void add_simulate_commands(CLI::App& app) {
                   "(e.g. --motion roll --motion steer=90)")
       ->required();
   sim->add_option("--range", args->range, "FROM:TO:STEP of the swept motion (mm or deg)")->required();
-  sim->add_option("--roll-axis", args->roll_axis, "X,Y,Z,DX,DY,DZ: point and direction of the roll axis")
-      ->expected(6)->delimiter(',');
-  sim->add_option("--pitch-axis", args->pitch_axis, "X,Y,Z,DX,DY,DZ: point and direction of the pitch axis")
-      ->expected(6)->delimiter(',');
+  sim->add_option("--roll-axis", args->roll_axis,
+                  "instant (the axis through the front and rear roll centres, every step) or X,Y,Z,DX,DY,DZ: "
+                  "point and direction of a fixed roll axis");
+  sim->add_option("--pitch-axis", args->pitch_axis,
+                  "instant (the axis through the left and right side-view pitch centres, every step) or "
+                  "X,Y,Z,DX,DY,DZ: point and direction of a fixed pitch axis");
   sim->add_option("--csv", args->csv, "Write the steps as CSV");
   sim->add_option("--json", args->json, "Write the steps as JSON");
   sim->add_flag("--positions", args->positions, "Add every point's coordinates per step");

@@ -125,17 +125,21 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
 
 // The fields of a reason in infeasible.csv and summary.json: kind, evaluation, corner, status.
 std::array<std::string, 4> reason_fields(const study::Study& s, const study::FailureReason& r) {
-  if (r.kind != study::FailureReason::Kind::Sweep) return {std::string(study::kind_name(r.kind)), "", "", ""};
+  const std::string kind(study::kind_name(r.kind));
+  if (r.kind == study::FailureReason::Kind::InstantAxis) return {kind, s.evaluations[r.evaluation].name, "", ""};
+  if (r.kind != study::FailureReason::Kind::Sweep) return {kind, "", "", ""};
   return {"sweep", s.evaluations[r.evaluation].name, std::string(corner_name(r.corner)),
           std::string(study::status_name(r.status))};
 }
 
 // convergence.csv's infeasible columns: per generation, all of them, then by reason kind,
-// evaluation, corner and status (the study fixes the set, so every run of it has the same).
+// evaluation, corner and status, and last the instantaneous axes' (the study fixes the set, so
+// every run of it has the same).
 struct FailureColumns {
   std::vector<std::string> names;
   std::vector<std::size_t> of(const study::Study& s, const study::FailureReason& r) const {
     using K = study::FailureReason::Kind;
+    if (r.kind == K::InstantAxis) return {0, 3 + r.evaluation, names.size() - 1};
     if (r.kind != K::Sweep) return {0, r.kind == K::Model ? 1u : 2u};
     const std::size_t corners = 3 + s.evaluations.size(), statuses = corners + 4;
     return {0, 3 + r.evaluation, corners + std::size_t(r.corner), statuses + std::size_t(r.status) - 1};
@@ -145,6 +149,7 @@ struct FailureColumns {
     for (Corner c : kCorners) names.push_back(fmt::format("infeasible_{}", corner_name(c)));
     for (SolveStatus t : {SolveStatus::NotConverged, SolveStatus::Singular, SolveStatus::BranchJump})
       names.push_back(fmt::format("infeasible_{}", study::status_name(t)));
+    names.push_back("infeasible_instant_axis");
   }
 };
 

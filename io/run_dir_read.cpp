@@ -352,7 +352,7 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
   };
   std::vector<std::string> evaluations;
   for (const auto& e : study.evaluations) evaluations.push_back(e.name);
-  const std::array<std::string_view, 3> kinds{"model", "sweep", "non_finite"};
+  const std::array<std::string_view, 4> kinds{"model", "sweep", "non_finite", "instant_axis"};
   const std::array<std::string_view, 4> corners{"fl", "fr", "rl", "rr"};
   const std::array<std::string_view, 4> statuses{"converged", "not_converged", "singular", "branch_jump"};
   for (size_t r = 0; r < t.rows(); ++r) {
@@ -361,6 +361,7 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
       throw error(file.string(), fmt::format("data row {}: generation and count must be whole numbers >= 0", r + 1));
     if (g >= double(generations)) continue;  // after the checkpoint: those generations run again
     FailureReason reason{FailureReason::Kind(one_of(r, "kind", kinds))};
+    if (reason.kind == FailureReason::Kind::InstantAxis) reason.evaluation = one_of(r, "evaluation", evaluations);
     if (reason.kind == FailureReason::Kind::Sweep) {
       reason.evaluation = one_of(r, "evaluation", evaluations);
       reason.corner = Corner(one_of(r, "corner", corners));

@@ -76,13 +76,28 @@ study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& 
   return v;
 }
 
-Axis axis(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+// roll_axis / pitch_axis: {point: [x, y, z], direction: [dx, dy, dz]} (a fixed axis) or
+// `instant` (the instantaneous axis, recomputed every step: docs/conventions.md; both axles).
+void motion_axis(const YamlContext& ctx, const YAML::Node& n, const std::string& path, const ModelSpec& model,
+                 std::optional<Axis>& fixed, bool& instant) {
+  if (n.IsScalar()) {
+    if (n.Scalar() != "instant")
+      ctx.fail(n, fmt::format("{}: expected instant or {{point: [x, y, z], direction: [dx, dy, dz]}}, got '{}'", path,
+                              n.Scalar()));
+    if (!model.has(Axle::Front) || !model.has(Axle::Rear))
+      ctx.fail(n, fmt::format("{}: instant needs both axles (the axis runs through front and rear centres); the "
+                              "model has one: give a fixed axis",
+                              path));
+    instant = true;
+    return;
+  }
   ctx.check_keys(n, path, {"point", "direction"});
-  return {ctx.vec3(ctx.child(n, "point", path), path + ".point"),
-          ctx.vec3(ctx.child(n, "direction", path), path + ".direction")};
+  fixed = Axis{ctx.vec3(ctx.child(n, "point", path), path + ".point"),
+               ctx.vec3(ctx.child(n, "direction", path), path + ".direction")};
 }
 
-study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n) {
+study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n,
+                             const ModelSpec& model) {
   const std::string path = "evaluations." + name;
   ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis"});
   study::Evaluation e;
@@ -105,8 +120,9 @@ study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, co
       e.sweep.held[held] = ctx.number(hold, kv.first.as<std::string>(), path + ".hold");
     }
   }
-  if (n["roll_axis"]) e.sweep.roll_axis = axis(ctx, n["roll_axis"], path + ".roll_axis");
-  if (n["pitch_axis"]) e.sweep.pitch_axis = axis(ctx, n["pitch_axis"], path + ".pitch_axis");
+  if (n["roll_axis"]) motion_axis(ctx, n["roll_axis"], path + ".roll_axis", model, e.sweep.roll_axis, e.sweep.instant_roll);
+  if (n["pitch_axis"])
+    motion_axis(ctx, n["pitch_axis"], path + ".pitch_axis", model, e.sweep.pitch_axis, e.sweep.instant_pitch);
   try {
     e.sweep.validate();
   } catch (const std::invalid_argument& err) {
@@ -360,7 +376,7 @@ study::Study read_study(const std::filesystem::path& file) {
   for (const auto& kv : evals) {
     const std::string name = ctx.key(kv.first, "evaluations");
     if (!names.insert(name).second) ctx.fail(kv.first, fmt::format("evaluations.{} is given twice", name));
-    s.evaluations.push_back(evaluation(ctx, name, kv.second));
+    s.evaluations.push_back(evaluation(ctx, name, kv.second, s.baseline));
   }
   const YAML::Node objs = ctx.child(root, "objectives", "study");
   if (!objs.IsSequence()) ctx.fail(objs, "objectives: expected a list");

@@ -109,20 +109,21 @@ using Vec3h = Eigen::Vector3d;
 
 Vec3h point_h(const Vec3& p) { return {p.y(), p.z(), 1.0}; }
 
-// Line through p normal to the direction (dy, dz).
-Vec3h line_normal_to(const Vec3& p, double dy, double dz) {
-  return {dy, dz, -(dy * p.y() + dz * p.z())};
+// Line through p normal to the direction d, in the view whose horizontal axis is u (1: the
+// front view, y; 0: the side view, x).
+Vec3h line_normal_to(const Vec3& p, const Vec3& d, int u) {
+  return {d[u], d.z(), -(d[u] * p[u] + d.z() * p.z())};
 }
 
 // Intersection of the two wheels' lines; coincident lines (a parallelogram linkage with
 // horizontal arms) put the centre midway between the contact patches.
-std::pair<double, double> intersect(Vec3h l1, Vec3h l2, const Vec3& c1, const Vec3& c2) {
+std::pair<double, double> intersect(Vec3h l1, Vec3h l2, const Vec3& c1, const Vec3& c2, int u = 1) {
   l1 /= l1.head<2>().norm();
   l2 /= l2.head<2>().norm();
   const Vec3h p = l1.cross(l2);
   if (std::abs(p.z()) > 1e-12) return {p.x() / p.z(), p.y() / p.z()};
   if (p.norm() < 1e-9 * (1 + std::abs(l1.z()) + std::abs(l2.z())))
-    return {0.5 * (c1.y() + c2.y()), 0.5 * (c1.z() + c2.z())};
+    return {0.5 * (c1[u] + c2[u]), 0.5 * (c1.z() + c2.z())};
   constexpr double inf = std::numeric_limits<double>::infinity();
   return {std::copysign(inf, p.x()), std::copysign(inf, p.y())};
 }
@@ -141,14 +142,15 @@ Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
 
 }  // namespace
 
+std::pair<double, double> kinematic_centre(const CornerGeometry& a, const CornerGeometry& b, int u) {
+  return intersect(line_normal_to(a.contact, a.contact_rate, u), line_normal_to(b.contact, b.contact_rate, u),
+                   a.contact, b.contact, u);
+}
+
 AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry& left,
                            const CornerGeometry& right, double toe_left, double toe_right) {
   AxleChannels a{};
-  auto kinematic = [](const CornerGeometry& g) {
-    return line_normal_to(g.contact, g.contact_rate.y(), g.contact_rate.z());
-  };
-  std::tie(a.roll_centre_y, a.roll_centre_z) =
-      intersect(kinematic(left), kinematic(right), left.contact, right.contact);
+  std::tie(a.roll_centre_y, a.roll_centre_z) = kinematic_centre(left, right, 1);
   std::tie(a.roll_centre_geometric_y, a.roll_centre_geometric_z) =
       intersect(geometric_line(left, type), geometric_line(right, type), left.contact, right.contact);
   a.track = left.contact.y() - right.contact.y();
@@ -224,6 +226,10 @@ void for_each_column(const ChannelLayout& layout, const StepChannels* ch,
   if (present[0] && present[1]) {
     emit("wheelbase_left", "", "", [&] { return ch->wheelbase_left; });
     emit("wheelbase_right", "", "", [&] { return ch->wheelbase_right; });
+    emit("pitch_centre_x_left", "", "", [&] { return ch->pitch_centre[0].first; });
+    emit("pitch_centre_z_left", "", "", [&] { return ch->pitch_centre[0].second; });
+    emit("pitch_centre_x_right", "", "", [&] { return ch->pitch_centre[1].first; });
+    emit("pitch_centre_z_right", "", "", [&] { return ch->pitch_centre[1].second; });
   }
   if (!layout.positions) return;
   for (Corner c : kCorners) {

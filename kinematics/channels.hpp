@@ -46,6 +46,12 @@ struct AxleChannels {
 };
 AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry& left,
                            const CornerGeometry& right, double toe_left, double toe_right);
+// Where the lines through the two contact patches normal to their bump velocities (the
+// carriers' velocities there) meet, (horizontal, z) in the view whose horizontal axis is u:
+// 1, the front view (an axle's kinematic roll centre, y and z); 0, the side view (a side's
+// pitch centre, x and z, from its front and rear wheels). Coincident lines give the point
+// midway between the patches; parallel ones a point at infinity.
+std::pair<double, double> kinematic_centre(const CornerGeometry& a, const CornerGeometry& b, int u);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 
@@ -53,6 +59,7 @@ struct StepChannels {
   std::array<CornerChannels, 4> corner;
   std::array<AxleChannels, 2> axle;
   double wheelbase_left, wheelbase_right;
+  std::array<std::pair<double, double>, 2> pitch_centre;  // by side: (x, z), kinematic_centre(front, rear, 0)
 };
 
 // The column layout of a sweep: the first column is the swept input, then every channel,

@@ -22,19 +22,34 @@ MotionAxes MotionAxes::defaults(const Model& model) {
   return a;
 }
 
-BodyPose body_pose(const MotionState& s, const MotionAxes& axes) {
-  auto rotation_about = [](const Axis& axis, double degrees) {
-    BodyPose p;
-    p.rotation = Eigen::AngleAxisd(rad(degrees), axis.direction.normalized()).toRotationMatrix();
-    p.translation = axis.point - p.rotation * axis.point;
-    return p;
-  };
-  const BodyPose roll = rotation_about(axes.roll, s[Motion::Roll]);
-  const BodyPose pitch = rotation_about(axes.pitch, s[Motion::Pitch]);
+BodyPose operator*(const BodyPose& after, const BodyPose& before) {
+  return {after.rotation * before.rotation, after.rotation * before.translation + after.translation};
+}
+
+BodyPose rotation_about(const Axis& axis, double degrees) {
   BodyPose p;
-  p.rotation = pitch.rotation * roll.rotation;
-  p.translation = pitch.rotation * roll.translation + pitch.translation +
-                  Vec3(0, 0, s[Motion::Heave]);
+  p.rotation = Eigen::AngleAxisd(rad(degrees), axis.direction.normalized()).toRotationMatrix();
+  p.translation = axis.point - p.rotation * axis.point;
+  return p;
+}
+
+Axis transformed(const BodyPose& p, const Axis& axis) {
+  return {p.to_ground(axis.point), p.rotation * axis.direction};
+}
+
+BodyPose MotionAxes::roll_rotation(double roll) const {
+  const BodyPose r = rotation_about(this->roll, roll - roll_from);
+  return roll_base ? r * *roll_base : r;
+}
+
+BodyPose MotionAxes::pitch_rotation(double pitch) const {
+  const BodyPose r = rotation_about(this->pitch, pitch - pitch_from);
+  return pitch_base ? r * *pitch_base : r;
+}
+
+BodyPose body_pose(const MotionState& s, const MotionAxes& axes) {
+  BodyPose p = axes.pitch_rotation(s[Motion::Pitch]) * axes.roll_rotation(s[Motion::Roll]);
+  p.translation += Vec3(0, 0, s[Motion::Heave]);
   return p;
 }
 

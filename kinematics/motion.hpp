@@ -28,21 +28,32 @@ struct Axis {
   Vec3 direction;
 };
 
-// Axes the body rotates about. Defaults: roll about the x axis on the ground at y = 0;
-// pitch about a lateral axis on the ground under the centre of gravity.
-struct MotionAxes {
-  Axis roll{Vec3::Zero(), Vec3::UnitX()};
-  Axis pitch{Vec3::Zero(), Vec3::UnitY()};
-  static MotionAxes defaults(const Model& model);
-};
-
-// Body frame -> ground frame: x_ground = rotation * x_body + translation, composed as
-// roll first, then pitch, then heave.
+// Body frame -> ground frame: x_ground = rotation * x_body + translation.
 struct BodyPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 translation = Vec3::Zero();
   Vec3 to_ground(const Vec3& p) const { return rotation * p + translation; }
+  BodyPose inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }
 };
+BodyPose operator*(const BodyPose& after, const BodyPose& before);  // `before`, then `after`
+BodyPose rotation_about(const Axis& axis, double degrees);
+Axis transformed(const BodyPose& p, const Axis& axis);  // the axis moved by p
+
+// Axes the body rotates about. Defaults: roll about the x axis on the ground at y = 0;
+// pitch about a lateral axis on the ground under the centre of gravity. A rotation at angle a
+// is rotation_about(axis, a - from), made after `base` when there is one: a sweep about the
+// instantaneous axes (sweep.hpp) moves on `from` and `base` step by step.
+struct MotionAxes {
+  Axis roll{Vec3::Zero(), Vec3::UnitX()};
+  Axis pitch{Vec3::Zero(), Vec3::UnitY()};
+  double roll_from = 0, pitch_from = 0;
+  std::optional<BodyPose> roll_base, pitch_base;
+  static MotionAxes defaults(const Model& model);
+  BodyPose roll_rotation(double roll) const;
+  BodyPose pitch_rotation(double pitch) const;
+};
+
+// Composed as roll first, then pitch, then heave.
 BodyPose body_pose(const MotionState& s, const MotionAxes& axes);
 
 }  // namespace hardpoint

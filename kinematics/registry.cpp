@@ -37,6 +37,10 @@ constexpr ChannelInfo kRegistry[] = {
     {"rack_travel", "mm", Scope::Axle, "racked axles: c-factor x steer / 360, signed like the steering input"},
     {"wheelbase_left", "mm", Scope::Vehicle, "front minus rear contact patch x, left side"},
     {"wheelbase_right", "mm", Scope::Vehicle, "front minus rear contact patch x, right side"},
+    {"pitch_centre_x_left", "mm", Scope::Vehicle, "side-view pitch centre x, left side: where the front and rear contact patches' side-view lines meet"},
+    {"pitch_centre_z_left", "mm", Scope::Vehicle, "side-view pitch centre z, left side"},
+    {"pitch_centre_x_right", "mm", Scope::Vehicle, "side-view pitch centre x, right side"},
+    {"pitch_centre_z_right", "mm", Scope::Vehicle, "side-view pitch centre z, right side"},
 };
 
 constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};

@@ -19,6 +19,8 @@ void SweepSpec::validate() const {
   for (const auto* axis : {&roll_axis, &pitch_axis})
     if (*axis && !((*axis)->direction.norm() > 0))
       throw std::invalid_argument("a motion axis needs a non-zero direction");
+  if (instant_roll && roll_axis) throw std::invalid_argument("roll axis: give a fixed axis or the instantaneous one, not both");
+  if (instant_pitch && pitch_axis) throw std::invalid_argument("pitch axis: give a fixed axis or the instantaneous one, not both");
 }
 
 std::size_t SweepSpec::count() const { return std::size_t(std::floor((to - from) / step + 1e-9)) + 1; }
@@ -44,12 +46,21 @@ void SweepOptions::validate() const {
       throw std::invalid_argument(
           fmt::format("SweepOptions.max_increment.{} must be positive", motion_name(m)));
   if (max_bisections < 0) throw std::invalid_argument("SweepOptions.max_bisections must be >= 0");
+  if (!(instant_axis_tolerance > 0) || !std::isfinite(instant_axis_tolerance))
+    throw std::invalid_argument("SweepOptions.instant_axis_tolerance must be a positive number");
+  if (instant_axis_iterations < 1) throw std::invalid_argument("SweepOptions.instant_axis_iterations must be >= 1");
 }
 
 std::string SweepFailure::message() const {
-  return fmt::format("{} {:+g} {}: corner {} could not be assembled: {} (residual {:.3g} mm)",
-                     motion_name(motion), value, motion == Motion::Heave ? "mm" : "deg",
-                     corner_name(corner), describe(status), residual);
+  const std::string step = fmt::format("{} {:+g} {}", motion_name(motion), value, motion == Motion::Heave ? "mm" : "deg");
+  if (axis)
+    return std::isfinite(residual)
+               ? fmt::format("{}: the instantaneous {} axis did not settle (its last iteration moved it {:.3g} mm)",
+                             step, motion_name(*axis), residual)
+               : fmt::format("{}: the instantaneous {} axis is undefined (a {} centre is at infinity)", step,
+                             motion_name(*axis), *axis == Motion::Roll ? "roll" : "pitch");
+  return fmt::format("{}: corner {} could not be assembled: {} (residual {:.3g} mm)", step, corner_name(corner),
+                     describe(status), residual);
 }
 
 namespace {
@@ -82,27 +93,136 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
   return first.ok() ? advance(m, axes, mid, s1, pose, first, opt, depth + 1) : first;
 }
 
+// A step that could not be made (run_sweep fills in the motion and the value).
+using Failure = std::optional<SweepFailure>;
+
+Failure corner_failure(Corner c, const SolveReport& r) {
+  SweepFailure f;
+  f.corner = c;
+  f.status = r.status;
+  f.residual = r.residual;
+  return f;
+}
+
+// The instantaneous axes in the ground frame, each by two points: the front and rear
+// kinematic roll centres (at their axle's contact-patch x), the left and right side-view
+// pitch centres (at their side's contact-patch y).
+struct InstantAxes {
+  std::array<Vec3, 2> roll, pitch;
+};
+
 struct Car {
   std::array<Pose, 4> pose;
   std::array<SolveReport, 4> report;
   MotionState state;
+  MotionAxes axes;      // the axes the body was moved about to reach `state`
+  InstantAxes instant;  // at `state`, when a motion is about its instantaneous axis
 };
 
-// Moves the whole car to `target`; on failure names the corner.
-std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const MotionAxes& axes,
-                                                       const SweepOptions& opt,
-                                                       const ChannelLayout& layout, Car& car,
-                                                       const MotionState& target) {
+InstantAxes instant_axes(const Model& model, const Car& car) {
+  const BodyPose body = body_pose(car.state, car.axes);
+  std::array<CornerGeometry, 4> g;
+  for (Corner c : kCorners) {
+    const CornerModel& m = model.corner(c);
+    g[int(c)] = corner_geometry(m, corner_input(m, body, car.state), car.pose[int(c)], body, car.report[int(c)]);
+  }
+  InstantAxes a;
+  for (Axle x : kAxles) {
+    const CornerGeometry &l = g[int(corner_of(x, Side::Left))], &r = g[int(corner_of(x, Side::Right))];
+    const auto [y, z] = kinematic_centre(l, r, 1);
+    a.roll[int(x)] = Vec3(0.5 * (l.contact.x() + r.contact.x()), y, z);
+  }
+  for (Side s : {Side::Left, Side::Right}) {
+    const CornerGeometry &f = g[int(corner_of(Axle::Front, s))], &r = g[int(corner_of(Axle::Rear, s))];
+    const auto [x, z] = kinematic_centre(f, r, 0);
+    a.pitch[int(s)] = Vec3(x, 0.5 * (f.contact.y() + r.contact.y()), z);
+  }
+  return a;
+}
+
+// The axes of one step s0 -> s1 with the instantaneous axes guessed at s1 (ground frame): an
+// instantaneous rotation goes on from the one made up to s0, about the guessed axis carried
+// back to where that rotation is made in the composition (roll before pitch and heave, pitch
+// before heave), so that in the ground frame it turns about the guessed axis itself.
+MotionAxes step_axes(const SweepSpec& spec, const MotionAxes& a0, const MotionState& s0, const MotionState& s1,
+                     const InstantAxes& guess) {
+  MotionAxes a = a0;
+  const BodyPose heave{Eigen::Matrix3d::Identity(), Vec3(0, 0, s1[Motion::Heave])};
+  if (spec.instant_pitch) {
+    a.pitch_base = a0.pitch_rotation(s0[Motion::Pitch]);
+    a.pitch_from = s0[Motion::Pitch];
+    a.pitch = transformed(heave.inverse(), {guess.pitch[0], guess.pitch[0] - guess.pitch[1]});
+  }
+  if (spec.instant_roll) {
+    a.roll_base = a0.roll_rotation(s0[Motion::Roll]);
+    a.roll_from = s0[Motion::Roll];
+    a.roll = transformed((heave * a.pitch_rotation(s1[Motion::Pitch])).inverse(),
+                         {guess.roll[0], guess.roll[0] - guess.roll[1]});
+  }
+  return a;
+}
+
+// One step about the instantaneous axes (every corner solved): solved about the previous
+// step's axes, then again about the axes through the new position's own centres, until they
+// move less than the tolerance (an implicit step: the rotation of a step is about the axis
+// of its end).
+Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptions& opt, Car& car,
+                     const MotionState& s1) {
+  const Car start = car;
+  const bool roll = spec.instant_roll && s1[Motion::Roll] != start.state[Motion::Roll];
+  const bool pitch = spec.instant_pitch && s1[Motion::Pitch] != start.state[Motion::Pitch];
+  auto moved = [](const std::array<Vec3, 2>& a, const std::array<Vec3, 2>& b) {
+    return std::max((a[0] - b[0]).norm(), (a[1] - b[1]).norm());
+  };
+  auto axis_failure = [](Motion m, double moved) {
+    SweepFailure f;
+    f.axis = m;
+    f.residual = moved;
+    return f;
+  };
+  InstantAxes guess = start.instant;
+  for (int iteration = 1;; ++iteration) {
+    if (roll && !guess.roll[0].allFinite()) return axis_failure(Motion::Roll, HUGE_VAL);
+    if (pitch && !guess.pitch[0].allFinite()) return axis_failure(Motion::Pitch, HUGE_VAL);
+    car = start;
+    car.axes = step_axes(spec, start.axes, start.state, s1, guess);
+    for (Corner c : kCorners) {
+      const int i = int(c);
+      car.report[i] = advance(model.corner(c), car.axes, start.state, s1, car.pose[i], start.report[i], opt, 0);
+      if (!car.report[i].ok()) return corner_failure(c, car.report[i]);
+    }
+    car.state = s1;
+    car.instant = instant_axes(model, car);
+    const double roll_moved = roll ? moved(car.instant.roll, guess.roll) : 0;
+    const double pitch_moved = pitch ? moved(car.instant.pitch, guess.pitch) : 0;
+    if (!(std::max(roll_moved, pitch_moved) >= opt.instant_axis_tolerance)) return std::nullopt;
+    if (iteration == opt.instant_axis_iterations)
+      return roll_moved >= opt.instant_axis_tolerance ? axis_failure(Motion::Roll, roll_moved)
+                                                      : axis_failure(Motion::Pitch, pitch_moved);
+    guess = car.instant;
+  }
+}
+
+// Moves the whole car to `target`; on failure names the corner (or the axis).
+Failure move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt, const ChannelLayout& layout,
+                Car& car, const MotionState& target) {
   double pieces = 1;
   for (Motion m : kMotions)
     pieces = std::max(pieces, std::ceil(std::abs(target[m] - car.state[m]) / opt.max_increment[m]));
+  if (spec.instant_roll || spec.instant_pitch) {
+    const MotionState from = car.state;
+    for (int k = 1; k <= int(pieces); ++k)
+      if (Failure f = instant_step(model, spec, opt, car, k == int(pieces) ? target : lerp(from, target, k / pieces)))
+        return f;
+    return std::nullopt;
+  }
   for (Corner c : kCorners) {
     if (!layout.corner_needed[int(c)]) continue;
     MotionState from = car.state;
     for (int k = 1; k <= int(pieces); ++k) {
       const MotionState to = lerp(car.state, target, k / pieces);
-      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
-      if (!car.report[int(c)].ok()) return std::pair{c, car.report[int(c)]};
+      car.report[int(c)] = advance(model.corner(c), car.axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
+      if (!car.report[int(c)].ok()) return corner_failure(c, car.report[int(c)]);
       from = to;
     }
   }
@@ -112,10 +232,8 @@ std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const 
 
 // Steering ratio by secants (thesis eq. 47-48): steering-wheel change over the change of the
 // average road-wheel angle, solved at +-delta from the current position.
-std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model, Axle a,
-                                                              const BodyPose& body,
-                                                              const SweepOptions& opt,
-                                                              const Car& car, double& ratio) {
+Failure steering_ratio(const Model& model, Axle a, const BodyPose& body, const SweepOptions& opt, const Car& car,
+                       double& ratio) {
   std::array<double, 2> average{};
   for (int sign : {-1, 1}) {
     MotionState s = car.state;
@@ -126,7 +244,7 @@ std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model,
       Pose p = car.pose[int(c)];
       const SolveReport r =
           solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver, &car.report[int(c)]);
-      if (!r.ok()) return std::pair{c, r};
+      if (!r.ok()) return corner_failure(c, r);
       toe[int(side)] = toe_deg(model.corner(c), p);
     }
     average[sign > 0] = average_steer_deg(toe[0], toe[1]);
@@ -135,11 +253,9 @@ std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model,
   return std::nullopt;
 }
 
-std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const MotionAxes& axes,
-                                                      const SweepOptions& opt,
-                                                      const ChannelLayout& layout, const Car& car,
-                                                      double input, double* row) {
-  const BodyPose body = body_pose(car.state, axes);
+Failure record(const Model& model, const SweepOptions& opt, const ChannelLayout& layout, const Car& car,
+               double input, double* row) {
+  const BodyPose body = body_pose(car.state, car.axes);
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
   StepChannels ch{};
@@ -168,6 +284,10 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
     ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
   if (need[int(Corner::FR)] && need[int(Corner::RR)])
     ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
+  for (Side s : {Side::Left, Side::Right}) {
+    const int f = int(corner_of(Axle::Front, s)), r = int(corner_of(Axle::Rear, s));
+    if (need[std::size_t(f)] && need[std::size_t(r)]) ch.pitch_centre[int(s)] = kinematic_centre(geo[f], geo[r], 0);
+  }
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -178,9 +298,11 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
                SweepResult& out) {
   spec.validate();
   opt.validate();
-  MotionAxes axes = MotionAxes::defaults(model);
-  if (spec.roll_axis) axes.roll = *spec.roll_axis;
-  if (spec.pitch_axis) axes.pitch = *spec.pitch_axis;
+  if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear)))
+    throw std::invalid_argument(fmt::format(
+        "the instantaneous {} axis needs both axles (it runs through front and rear centres); this model has "
+        "only the {} axle: give a fixed axis",
+        spec.instant_roll ? "roll" : "pitch", axle_name(model.has(Axle::Front) ? Axle::Front : Axle::Rear)));
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
       out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns)
     out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns);
@@ -197,18 +319,27 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   const std::size_t start = spec.static_step();
 
   Car car;
+  car.axes = MotionAxes::defaults(model);
+  if (spec.roll_axis) car.axes.roll = *spec.roll_axis;
+  if (spec.pitch_axis) car.axes.pitch = *spec.pitch_axis;
   std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
-  auto fail = [&](double value, const std::pair<Corner, SolveReport>& f) {
-    out.failures.push_back({spec.swept, value, f.first, f.second.status, f.second.residual});
+  auto fail = [&](double value, SweepFailure f) {
+    f.motion = spec.swept;
+    f.value = value;
+    out.failures.push_back(f);
   };
   auto step_to = [&](std::size_t i) {
     const double v = spec.value(i);
-    auto f = move_to(model, axes, opt, out.layout, car, state_at(v));
-    if (!f) f = record(model, axes, opt, out.layout, car, v, &out.values[i * width]);
+    Failure f = move_to(model, spec, opt, out.layout, car, state_at(v));
+    if (!f) f = record(model, opt, out.layout, car, v, &out.values[i * width]);
     if (f) fail(v, *f);
     return !f;
   };
-  if (step_to(start)) {
+  // About an instantaneous axis the first step starts from the axes of the static position.
+  Failure at_static;
+  if (spec.instant_roll || spec.instant_pitch) at_static = move_to(model, spec, opt, out.layout, car, MotionState{});
+  if (at_static) fail(spec.value(start), *at_static);
+  else if (step_to(start)) {
     hi = start + 1;
     const Car at_start = car;
     while (hi < n && step_to(hi)) ++hi;

@@ -12,7 +12,11 @@ struct SweepSpec {
   Motion swept = Motion::Heave;
   double from = 0, to = 0, step = 1;  // inclusive range in the motion's unit
   MotionState held;                   // the other motions during the sweep (swept entry ignored)
-  std::optional<Axis> roll_axis, pitch_axis;  // default: MotionAxes::defaults
+  std::optional<Axis> roll_axis, pitch_axis;  // fixed axes; default: MotionAxes::defaults
+  // Roll (pitch) about the instantaneous axis instead, recomputed at every step: the axis
+  // through the front and rear kinematic roll centres (the left and right side-view pitch
+  // centres), docs/conventions.md. Needs both axles; excludes a fixed axis for that motion.
+  bool instant_roll = false, instant_pitch = false;
   void validate() const;              // throws std::invalid_argument naming the bad field
   std::size_t count() const;          // how many values
   double value(std::size_t i) const { return from + double(i) * step; }
@@ -33,6 +37,10 @@ struct SweepOptions {
   // Largest change of each motion that one solve is asked to make; bigger ones are split.
   MotionState max_increment{{10.0, 1.0, 1.0, 45.0}};
   int max_bisections = 8;        // halvings of a step that fails before giving up
+  // Instantaneous axes: a step is solved again about the axis through its own centres until
+  // the axis moves less than this (mm, at the centres), at most instant_axis_iterations times.
+  double instant_axis_tolerance = 1e-6;
+  int instant_axis_iterations = 20;
   void validate() const;
 };
 
@@ -41,7 +49,10 @@ struct SweepFailure {
   double value = 0;     // the step that could not be assembled
   Corner corner{};
   SolveStatus status{};
-  double residual = 0;  // mm, at the last iterate
+  double residual = 0;  // mm, at the last iterate; for an axis, its last move
+  // Roll or Pitch: the corners assembled, but that motion's instantaneous axis did not settle
+  // (or a centre is at infinity); corner and status do not apply.
+  std::optional<Motion> axis;
   std::string message() const;
 };
 

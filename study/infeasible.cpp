@@ -7,6 +7,7 @@ std::string_view kind_name(FailureReason::Kind k) {
     case FailureReason::Kind::Model: return "model";
     case FailureReason::Kind::Sweep: return "sweep";
     case FailureReason::Kind::NonFinite: return "non_finite";
+    case FailureReason::Kind::InstantAxis: return "instant_axis";
   }
   return "?";
 }

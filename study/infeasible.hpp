@@ -12,7 +12,7 @@ namespace hardpoint::study {
 
 using FailureCounts = std::map<FailureReason, std::size_t>;
 
-// "model", "sweep", "non_finite"; "not_converged", "singular", "branch_jump" (file fields).
+// "model", "sweep", "non_finite", "instant_axis"; "not_converged", "singular", "branch_jump" (file fields).
 std::string_view kind_name(FailureReason::Kind k);
 std::string_view status_name(SolveStatus s);
 

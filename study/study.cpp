@@ -257,8 +257,9 @@ void StudyProblem::sweep_all(std::span<const Gene> genome, Workspace& ws) const 
     run_sweep(model, study_.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
     if (!ws.results[e].complete()) {
       const SweepFailure& f = ws.results[e].failures[0];
-      throw Infeasible(fmt::format("{}: {}", study_.evaluations[e].name, f.message()),
-                       {FailureReason::Kind::Sweep, e, f.corner, f.status});
+      const std::string what = fmt::format("{}: {}", study_.evaluations[e].name, f.message());
+      if (f.axis) throw Infeasible(what, {FailureReason::Kind::InstantAxis, e});
+      throw Infeasible(what, {FailureReason::Kind::Sweep, e, f.corner, f.status});
     }
   }
 }

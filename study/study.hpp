@@ -116,8 +116,9 @@ struct StudyError : InputError {
 // a step of one of the study's evaluations cannot be assembled (which evaluation, corner and
 // solver status), or an objective is not finite.
 struct FailureReason {
-  enum class Kind { Model, Sweep, NonFinite } kind = Kind::Model;
-  std::size_t evaluation = 0;  // Sweep: index into Study::evaluations
+  // InstantAxis: a step's instantaneous roll or pitch axis did not settle (sweep.hpp).
+  enum class Kind { Model, Sweep, NonFinite, InstantAxis } kind = Kind::Model;
+  std::size_t evaluation = 0;  // Sweep, InstantAxis: index into Study::evaluations
   Corner corner{};             // Sweep
   SolveStatus status{};        // Sweep
   auto operator<=>(const FailureReason&) const = default;

@@ -81,6 +81,17 @@ TEST(ReadInput, StudyChannelsAreTheRegistrysChannels) {
   EXPECT_NO_THROW(read_study(axle.path));
 }
 
+// roll_axis / pitch_axis: a fixed axis or `instant`, which needs both axles (run01's model has one).
+TEST(ReadInput, StudyMotionAxesAreFixedOrInstantWithBothAxles) {
+  const Edited instant(kRun1, "range: \\[-50, 50, 5\\]", "range: [-50, 50, 5], pitch_axis: instant");
+  EXPECT_THAT([&] { read_study(instant.path); },
+              ThrowsMessage<InputError>(HasSubstr("run01.yaml:11: evaluations.heave.pitch_axis: instant needs both axles")));
+  const Edited word(kRun1, "range: \\[-50, 50, 5\\]", "range: [-50, 50, 5], roll_axis: instantaneous");
+  EXPECT_THAT([&] { read_study(word.path); },
+              ThrowsMessage<InputError>(HasSubstr("evaluations.heave.roll_axis: expected instant or {point: [x, y, z], "
+                                                  "direction: [dx, dy, dz]}, got 'instantaneous'")));
+}
+
 TEST(ReadInput, AKeyMustBeAName) {
   const Edited model(kModel, "\nname:", "\n[a, b]: 1\nname:");
   EXPECT_THAT([&] { read_model_spec(model.path); },

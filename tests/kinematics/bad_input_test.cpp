@@ -160,6 +160,18 @@ TEST(BadInput, SingleAxleModelWithoutAWheelbase) {
   expect_error(hardpoint("check " + f), f + ":[0-9]+: missing key vehicle.wheelbase \\(mm\\): a model with one axle");
 }
 
+TEST(BadInput, MotionAxisIsInstantOrSixNumbersAndInstantNeedsBothAxles) {
+  const std::string gt3 = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml";
+  expect_error(hardpoint("simulate " + gt3 + " --motion roll --range -1:1:1 --roll-axis sideways"),
+               "--roll-axis sideways: expected instant or X,Y,Z,DX,DY,DZ");
+  expect_error(hardpoint("simulate " + gt3 + " --motion pitch --range -1:1:1 --pitch-axis 0,0,0,0,1"),
+               "--pitch-axis 0,0,0,0,1: expected instant or X,Y,Z,DX,DY,DZ");
+  const std::string one = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
+  expect_error(hardpoint("simulate " + one + " --motion roll --range -1:1:1 --roll-axis instant"),
+               "the instantaneous roll axis needs both axles .*only the front axle: give a fixed axis");
+  EXPECT_EQ(hardpoint("simulate " + gt3 + " --motion roll --range -1:1:0.5 --roll-axis instant").status, 0);
+}
+
 TEST(BadInput, LoadsNeedBothAxles) {
   const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
   expect_error(hardpoint("loads " + model + " --speed 100 --lateral-g 1 --cla 2 --downforce-front 0.4 --air-density 1.2 --lltd-front 0.5"),

@@ -8,11 +8,7 @@
 namespace hardpoint {
 namespace {
 
-double value(const SweepResult& r, std::size_t row, const std::string& col) {
-  const auto c = r.layout.find(col);
-  EXPECT_TRUE(c.has_value()) << col;
-  return c ? r.at(row, *c) : 0.0;
-}
+using test::value;
 
 SweepResult sweep(const Model& m, Motion mo, double from, double to, double step,
                   bool positions = false) {

@@ -1,11 +1,21 @@
 #pragma once
 // Models built in code for the closed-form tests, and the shipped GT3 example.
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "io/model_file.hpp"
 #include "kinematics/model.hpp"
+#include "kinematics/sweep.hpp"
 
 namespace hardpoint::test {
+
+// A sweep's value at a row, by column name (a missing column fails the test).
+inline double value(const SweepResult& r, std::size_t row, const std::string& col) {
+  const auto c = r.layout.find(col);
+  EXPECT_TRUE(c.has_value()) << col;
+  return c ? r.at(row, *c) : 0.0;
+}
 
 inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml"); }
 

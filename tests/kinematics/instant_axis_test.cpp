@@ -1,0 +1,171 @@
+// Roll and pitch about the instantaneous axes (docs/conventions.md): a swing-axle car whose
+// roll centres are found by hand, the property that every step turns the body about the axis
+// through that step's own centres, mirror symmetry, and the failures.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <functional>
+
+#include "kinematics/sweep.hpp"
+#include "test_models.hpp"
+
+namespace hardpoint {
+namespace {
+
+using test::value;
+
+SweepResult sweep(const Model& m, Motion mo, double from, double to, double step, bool instant_roll,
+                  bool instant_pitch = false) {
+  SweepSpec spec{mo, from, to, step, {}, {}, {}};
+  spec.instant_roll = instant_roll;
+  spec.instant_pitch = instant_pitch;
+  SweepOptions opt;
+  opt.positions = true;
+  return run_sweep(m, spec, opt);
+}
+
+// The body's rigid motion from row a to row b, from its chassis points (not the rack-driven
+// tie-rod ends), as x_b = T x_a.
+Eigen::Isometry3d increment(const SweepResult& r, std::size_t a, std::size_t b) {
+  const std::vector<std::string> points{"CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "CHAS_AttPnt"};
+  Eigen::Matrix3Xd from(3, 20), to(3, 20);
+  int k = 0;
+  for (const std::string& p : points)
+    for (const char* c : {"fl", "fr", "rl", "rr"}) {
+      for (int i = 0; i < 3; ++i) {
+        const std::string col = p + "_" + c + "_" + "xyz"[i];
+        from(i, k) = value(r, a, col);
+        to(i, k) = value(r, b, col);
+      }
+      ++k;
+    }
+  return Eigen::Isometry3d(Eigen::umeyama(from, to, false));
+}
+
+double angle_deg(const Eigen::Isometry3d& t) { return deg(Eigen::AngleAxisd(t.rotation()).angle()); }
+
+// A swing axle on each axle: both A-arms pivot about one chassis axis parallel to x, so the
+// wheel carrier turns about that axis, its front-view instant centre, fixed in the body at
+// (y, z) = (200, p) with p = 150 front, 300 rear. The tie rod is parallel to and as long as the
+// lower arm, so the motion stays planar.
+Model swing_axles() {
+  ModelSpec s = test::Planar{}.spec();
+  for (Axle a : kAxles) {
+    const double x0 = a == Axle::Front ? 0 : -2500, pivot_z = a == Axle::Front ? 150 : 300;
+    Hardpoints& h = s.axle(a).left;
+    at(h, Point::CHAS_LowFor) = {x0 + 100, 200, pivot_z};
+    at(h, Point::CHAS_LowAft) = {x0 - 100, 200, pivot_z};
+    at(h, Point::CHAS_UppFor) = {x0 + 50, 200, pivot_z};
+    at(h, Point::CHAS_UppAft) = {x0 - 50, 200, pivot_z};
+    at(h, Point::CHAS_TiePnt) = {x0 + 150, 200, pivot_z};
+  }
+  return build_model(s);
+}
+
+TEST(InstantRollAxis, SwingAxlesTurnAboutTheAxisThroughTheirHandComputedRollCentres) {
+  // Hand calculation, at the static position. Each contact patch (half track 800, on the
+  // ground) moves about its carrier's instant centre (200, p), so the line through the patch
+  // normal to its velocity is the line from (800, 0) through (200, p); by symmetry the two
+  // wheels' lines meet on the centreline, at z = p * 800 / (800 - 200):
+  //   front: 150 * 800 / 600 = 200 mm, rear: 300 * 800 / 600 = 400 mm.
+  // The roll axis runs through (0, 0, 200) and (-2500, 0, 400): points on it stay where they
+  // are when the body turns about it, to first order in the step (0.01 deg here).
+  const Model m = swing_axles();
+  const std::array<Vec3, 2> centre{Vec3(0, 0, 200), Vec3(-2500, 0, 400)};
+  const SweepResult instant = sweep(m, Motion::Roll, 0, 0.01, 0.01, true);
+  ASSERT_TRUE(instant.complete());
+  ASSERT_EQ(instant.rows, 2u);
+  EXPECT_NEAR(value(instant, 0, "roll_centre_z_front"), 200, 1e-6);
+  const Eigen::Isometry3d t = increment(instant, 0, 1);
+  EXPECT_NEAR(angle_deg(t), 0.01, 1e-9);
+  // Turning 0.01 deg (1.7e-4 rad) about an axis d mm away moves a point 1.7e-4 d mm: the
+  // fixed ground axis (200 and 400 mm below these centres) moves them 0.035 and 0.07 mm.
+  for (const Vec3& c : centre) EXPECT_LT((t * c - c).norm(), 2e-3) << c.transpose();
+  const Eigen::Isometry3d fixed = increment(sweep(m, Motion::Roll, 0, 0.01, 0.01, false), 0, 1);
+  for (const Vec3& c : centre) EXPECT_GT((fixed * c - c).norm(), 0.03) << c.transpose();
+}
+
+// Every step of a sweep about the instantaneous axis, walked outward from the static step,
+// turns the body by the step about an axis through the centres reported at that step: those
+// points are fixed points of the step's rigid motion.
+void expect_turns_about_own_centres(const SweepResult& r, double step,
+                                    const std::function<std::array<Vec3, 2>(std::size_t)>& centres) {
+  const std::size_t s = r.rows / 2;  // the static step of a symmetric range
+  for (std::size_t k = 0; k < r.rows; ++k) {
+    if (k == s) continue;
+    const std::size_t previous = k > s ? k - 1 : k + 1;
+    const Eigen::Isometry3d t = increment(r, previous, k);
+    EXPECT_NEAR(angle_deg(t), step, 1e-7) << "row " << k;
+    for (const Vec3& c : centres(k)) EXPECT_LT((t * c - c).norm(), 1e-5) << "row " << k << ": " << c.transpose();
+  }
+}
+
+TEST(InstantRollAxis, EveryStepTurnsAboutTheAxisThroughThatStepsOwnRollCentres) {
+  const SweepResult r = sweep(test::gt3(), Motion::Roll, -3, 3, 0.5, true);
+  ASSERT_TRUE(r.complete());
+  expect_turns_about_own_centres(r, 0.5, [&](std::size_t k) {
+    std::array<Vec3, 2> c;
+    for (int a = 0; a < 2; ++a) {
+      const std::string axle = a == 0 ? "front" : "rear", l = a == 0 ? "fl" : "rl", rr = a == 0 ? "fr" : "rr";
+      c[a] = Vec3(0.5 * (value(r, k, "contact_patch_x_" + l) + value(r, k, "contact_patch_x_" + rr)),
+                  value(r, k, "roll_centre_y_" + axle), value(r, k, "roll_centre_z_" + axle));
+    }
+    return c;
+  });
+}
+
+TEST(InstantPitchAxis, EveryStepTurnsAboutTheAxisThroughThatStepsOwnPitchCentres) {
+  const SweepResult r = sweep(test::gt3(), Motion::Pitch, -1, 1, 0.25, false, true);
+  ASSERT_TRUE(r.complete());
+  expect_turns_about_own_centres(r, 0.25, [&](std::size_t k) {
+    std::array<Vec3, 2> c;
+    for (int s = 0; s < 2; ++s) {
+      const std::string side = s == 0 ? "left" : "right", f = s == 0 ? "fl" : "fr", b = s == 0 ? "rl" : "rr";
+      c[s] = Vec3(value(r, k, "pitch_centre_x_" + side),
+                  0.5 * (value(r, k, "contact_patch_y_" + f) + value(r, k, "contact_patch_y_" + b)),
+                  value(r, k, "pitch_centre_z_" + side));
+    }
+    return c;
+  });
+}
+
+TEST(InstantRollAxis, RollIsMirrorSymmetric) {
+  const SweepResult r = sweep(test::gt3(), Motion::Roll, -2, 2, 0.5, true);
+  ASSERT_TRUE(r.complete());
+  for (std::size_t i = 0, j = r.rows - 1; i < r.rows; ++i, --j) {
+    for (std::string ch : {"camber", "toe", "wheel_centre_z"})
+      for (auto [l, rr] : {std::pair{"fl", "fr"}, std::pair{"rl", "rr"}})
+        EXPECT_NEAR(value(r, i, ch + "_" + l), value(r, j, ch + "_" + rr), 1e-7) << ch << " row " << i;
+    for (std::string axle : {"front", "rear"}) {
+      EXPECT_NEAR(value(r, i, "roll_centre_y_" + axle), -value(r, j, "roll_centre_y_" + axle), 1e-6);
+      EXPECT_NEAR(value(r, i, "roll_centre_z_" + axle), value(r, j, "roll_centre_z_" + axle), 1e-6);
+    }
+  }
+}
+
+TEST(InstantRollAxis, AnAxisThatDoesNotSettleIsReportedWithTheMotionAndTheStep) {
+  SweepSpec spec{Motion::Roll, 0, 2, 1, {}, {}, {}};
+  spec.instant_roll = true;
+  SweepOptions opt;
+  opt.instant_axis_iterations = 1;  // the previous step's axis is never the new one's
+  const SweepResult r = run_sweep(test::gt3(), spec, opt);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.rows, 1u);  // the static step
+  EXPECT_EQ(r.failures[0].axis, Motion::Roll);
+  EXPECT_NE(r.failures[0].message().find("roll +1 deg: the instantaneous roll axis did not settle"), std::string::npos)
+      << r.failures[0].message();
+}
+
+TEST(InstantRollAxis, NeedsBothAxlesAndExcludesAFixedAxis) {
+  ModelSpec front_only = test::Planar{}.spec();
+  front_only.present[int(Axle::Rear)] = false;
+  front_only.vehicle.wheelbase = 2500;
+  SweepSpec spec{Motion::Roll, -1, 1, 1, {}, {}, {}};
+  spec.instant_roll = true;
+  EXPECT_THROW(run_sweep(build_model(front_only), spec), std::invalid_argument);
+  spec.roll_axis = Axis{Vec3::Zero(), Vec3::UnitX()};
+  EXPECT_THROW(spec.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hardpoint
