@@ -163,23 +163,31 @@ json failures_json(const study::Study& s, const std::vector<study::FailureCounts
   return {{"total", total}, {"reasons", reasons}};
 }
 
-}  // namespace
-
-void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+std::string failures_csv(const study::Study& s, const std::vector<study::FailureCounts>& log) {
   std::string out = "generation,kind,evaluation,corner,status,count\n";
   for (std::size_t g = 0; g < log.size(); ++g)
     for (const auto& [reason, n] : log[g]) out += fmt::format("{},{},{}\n", g, fmt::join(reason_fields(s, reason), ","), n);
-  write_text(dir / "infeasible.csv", out);
+  return out;
 }
 
-void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (const auto& r : sens.rows)
     out += fmt::format("{},{:.17g},{:.17g},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
                        study::difference_name(r.difference), r.overall, fmt::join(r.objectives, ","));
-  write_text(file, out);
+  return out;
+}
+
+}  // namespace
+
+void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+  write_text(dir / "infeasible.csv", failures_csv(s, log));
+}
+
+void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+  write_text(file, sensitivity_csv(s, sens));
 }
 
 std::string curve_file_name(const std::string& objective) {
@@ -294,7 +302,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                         r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
-  write_failures(dir, s, failures);
+  tables.write("infeasible.csv", failures_csv(s, failures));
 
   std::vector<std::size_t> all(pop.size());
   std::iota(all.begin(), all.end(), 0);
@@ -330,7 +338,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                    {"starts", starts}};
   }
   // The sensitivities of the best design (no feasible design: none).
-  if (feasible) write_sensitivity(dir / "sensitivity.csv", s, study::sensitivity(p, best_genome));
+  if (feasible) tables.write("sensitivity.csv", sensitivity_csv(s, study::sensitivity(p, best_genome)));
   else fs::remove(dir / "sensitivity.csv");
   ModelSpec best_spec = p.design(best_genome);
   best_spec.name = s.baseline.name + " — optimized by " + s.name;

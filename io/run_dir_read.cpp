@@ -323,6 +323,13 @@ void check_rows(const std::filesystem::path& dir, const RunDir& run) {
                                           {"points.csv", run.points.size()}};
   if (run.polish.present) read["polish.csv"] = run.polish.best.size();
   for (const Objective& o : run.objectives) read["curves/" + curve_file_name(o.name)] = o.curve.x.size();
+  // Counted only by the runs that write them (older run directories have no count).
+  std::map<std::string, std::size_t> later;
+  if (run.sensitivity.present) later["sensitivity.csv"] = run.sensitivity.coordinates.size();
+  if (std::filesystem::exists(dir / "infeasible.csv"))
+    later["infeasible.csv"] = CsvTable::read(dir / "infeasible.csv").rows();
+  for (const auto& [name, rows] : later)
+    if (run.summary.rows.contains(name)) read[name] = rows;
   for (const auto& [name, rows] : read) {
     const auto it = run.summary.rows.find(name);
     if (it == run.summary.rows.end())

@@ -69,6 +69,8 @@ class RunDirTest : public ::testing::Test {
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
   }
 
+  void expect_cut_refused(const std::string& table);
+
   // Starts `optimize study.yaml --out run` and stops it with SIGTERM after its first checkpoint.
   void interrupted(const std::string& run, const char* generations) {
     const pid_t child = ::fork();
@@ -201,21 +203,25 @@ TEST_F(RunDirTest, AReusedDirectoryKeepsNothingOfTheOldRun) {
 }
 
 // A table cut at a line boundary parses as a whole one; its row count in summary.json does not match.
+void RunDirTest::expect_cut_refused(const std::string& table) {
+  const std::string text = slurp(dir_ / "run" / table);
+  const std::size_t last = text.rfind('\n', text.size() - 2);
+  spit(dir_ / "run" / table, text.substr(0, last + 1));
+  EXPECT_THAT([&] { io::read_run_dir(dir_ / "run"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr(table + ": ")))
+      << table;
+  EXPECT_NE(hardpoint("report run -o run/report.html").status, 0) << table;
+  spit(dir_ / "run" / table, text);
+}
+
 TEST_F(RunDirTest, ATableCutAtALineBoundaryIsRefused) {
   ASSERT_EQ(hardpoint("optimize study.yaml --generations 2 --out run").status, 0);
   const io::RunDir whole = io::read_run_dir(dir_ / "run");
   EXPECT_EQ(whole.summary.rows.at("population.csv"), 50);  // run01's population
   EXPECT_EQ(whole.summary.rows.at("curves/bump_steer.csv"), 21);  // heave -50..50 by 5
-  for (const char* table : {"population.csv", "convergence.csv", "curves/bump_steer.csv"}) {
-    const std::string text = slurp(dir_ / "run" / table);
-    const std::size_t last = text.rfind('\n', text.size() - 2);
-    spit(dir_ / "run" / table, text.substr(0, last + 1));
-    EXPECT_THAT([&] { io::read_run_dir(dir_ / "run"); },
-                ::testing::ThrowsMessage<InputError>(HasSubstr(std::string(table) + ": ")))
-        << table;
-    EXPECT_NE(hardpoint("report run -o run/report.html").status, 0) << table;
-    spit(dir_ / "run" / table, text);
-  }
+  EXPECT_EQ(whole.summary.rows.at("sensitivity.csv"), 3 * 2);  // run01's two design points
+  for (const char* table : {"population.csv", "convergence.csv", "curves/bump_steer.csv", "sensitivity.csv"})
+    expect_cut_refused(table);
   EXPECT_EQ(hardpoint("report run -o run/report.html").status, 0);
 }
 
@@ -230,6 +236,8 @@ TEST_F(RunDirTest, ARunWithoutAFeasibleDesignIsWrittenWholeAndSaysSo) {
   const io::RunDir run = io::read_run_dir(dir_ / "run");  // summary, objectives, points, geometry
   EXPECT_DOUBLE_EQ(run.objectives.at(0).best_fitness, run.objectives.at(0).baseline_fitness);
   EXPECT_EQ(hardpoint("report run -o run/report.html").status, 0);
+  EXPECT_GT(run.summary.rows.at("infeasible.csv"), 0);
+  expect_cut_refused("infeasible.csv");
 }
 
 TEST_F(RunDirTest, StudyTextAndNamesAreCheckedWhenRead) {

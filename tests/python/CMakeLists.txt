@@ -9,3 +9,4 @@ add_test(NAME python_example
          COMMAND sh -c "rm -f '${figure}' && mkdir -p '${PROJECT_BINARY_DIR}/python-example' && \
                        '${Python_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/examples/python/camber_toe.py' '${figure}' && test -s '${figure}'")
 set_tests_properties(python_module python_example PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 120)
+hardpoint_test_scratch(python_module python_example)

@@ -16,3 +16,4 @@ add_test(NAME report_view3d
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view3d_check.sh $<TARGET_FILE:hardpoint> ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/view3d-check)
 set_tests_properties(report_view3d PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+hardpoint_test_scratch(report_browser report_view3d)
