@@ -125,17 +125,21 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
 
 // The fields of a reason in infeasible.csv and summary.json: kind, evaluation, corner, status.
 std::array<std::string, 4> reason_fields(const study::Study& s, const study::FailureReason& r) {
-  if (r.kind != study::FailureReason::Kind::Sweep) return {std::string(study::kind_name(r.kind)), "", "", ""};
+  const std::string kind(study::kind_name(r.kind));
+  if (r.kind == study::FailureReason::Kind::InstantAxis) return {kind, s.evaluations[r.evaluation].name, "", ""};
+  if (r.kind != study::FailureReason::Kind::Sweep) return {kind, "", "", ""};
   return {"sweep", s.evaluations[r.evaluation].name, std::string(corner_name(r.corner)),
           std::string(study::status_name(r.status))};
 }
 
 // convergence.csv's infeasible columns: per generation, all of them, then by reason kind,
-// evaluation, corner and status (the study fixes the set, so every run of it has the same).
+// evaluation, corner and status, and last the instantaneous axes' (the study fixes the set, so
+// every run of it has the same).
 struct FailureColumns {
   std::vector<std::string> names;
   std::vector<std::size_t> of(const study::Study& s, const study::FailureReason& r) const {
     using K = study::FailureReason::Kind;
+    if (r.kind == K::InstantAxis) return {0, 3 + r.evaluation, names.size() - 1};
     if (r.kind != K::Sweep) return {0, r.kind == K::Model ? 1u : 2u};
     const std::size_t corners = 3 + s.evaluations.size(), statuses = corners + 4;
     return {0, 3 + r.evaluation, corners + std::size_t(r.corner), statuses + std::size_t(r.status) - 1};
@@ -145,6 +149,7 @@ struct FailureColumns {
     for (Corner c : kCorners) names.push_back(fmt::format("infeasible_{}", corner_name(c)));
     for (SolveStatus t : {SolveStatus::NotConverged, SolveStatus::Singular, SolveStatus::BranchJump})
       names.push_back(fmt::format("infeasible_{}", study::status_name(t)));
+    names.push_back("infeasible_instant_axis");
   }
 };
 
@@ -163,23 +168,31 @@ json failures_json(const study::Study& s, const std::vector<study::FailureCounts
   return {{"total", total}, {"reasons", reasons}};
 }
 
-}  // namespace
-
-void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+std::string failures_csv(const study::Study& s, const std::vector<study::FailureCounts>& log) {
   std::string out = "generation,kind,evaluation,corner,status,count\n";
   for (std::size_t g = 0; g < log.size(); ++g)
     for (const auto& [reason, n] : log[g]) out += fmt::format("{},{},{}\n", g, fmt::join(reason_fields(s, reason), ","), n);
-  write_text(dir / "infeasible.csv", out);
+  return out;
 }
 
-void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (const auto& r : sens.rows)
     out += fmt::format("{},{:.17g},{:.17g},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
                        study::difference_name(r.difference), r.overall, fmt::join(r.objectives, ","));
-  write_text(file, out);
+  return out;
+}
+
+}  // namespace
+
+void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+  write_text(dir / "infeasible.csv", failures_csv(s, log));
+}
+
+void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+  write_text(file, sensitivity_csv(s, sens));
 }
 
 std::string curve_file_name(const std::string& objective) {
@@ -294,7 +307,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                         r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
-  write_failures(dir, s, failures);
+  tables.write("infeasible.csv", failures_csv(s, failures));
 
   std::vector<std::size_t> all(pop.size());
   std::iota(all.begin(), all.end(), 0);
@@ -330,7 +343,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                    {"starts", starts}};
   }
   // The sensitivities of the best design (no feasible design: none).
-  if (feasible) write_sensitivity(dir / "sensitivity.csv", s, study::sensitivity(p, best_genome));
+  if (feasible) tables.write("sensitivity.csv", sensitivity_csv(s, study::sensitivity(p, best_genome)));
   else fs::remove(dir / "sensitivity.csv");
   ModelSpec best_spec = p.design(best_genome);
   best_spec.name = s.baseline.name + " — optimized by " + s.name;

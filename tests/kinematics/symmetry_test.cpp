@@ -75,6 +75,9 @@ TEST(MirrorShortcut, SolvesEveryCornerOfAnAsymmetricCarOrAnAsymmetricMotion) {
                                   SweepSpec{Motion::Steer, -90, 90, 20, {}, {}, {}},    // no step at 0
                                   SweepSpec{Motion::Roll, -1, 1, 0.5, {}, Axis{{0, 10, 0}, Vec3::UnitX()}, {}}})
     EXPECT_EQ(solved(gt3, motion, true).mirrored, (std::array<bool, 2>{})) << motion_name(motion.swept);
+  SweepSpec instant{Motion::Roll, -1, 1, 0.5, {}, {}, {}};
+  instant.instant_roll = true;
+  EXPECT_EQ(solved(gt3, instant, true).mirrored, (std::array<bool, 2>{}));
 }
 
 TEST(MirrorShortcut, AFailingStepIsReportedAtTheSameStepAndCornerAsWithoutIt) {
