@@ -411,7 +411,7 @@ study::Study read_study(const std::filesystem::path& file) {
   const YamlContext ctx{file.string()};
   const YAML::Node root = ctx.load();
   ctx.check_keys(root, "study", {"name", "model", "include_baseline", "design", "evaluations", "objectives", "ga", "polish",
-                                   "normalize"});
+                                   "normalize", "solver_tolerance"});
   study::Study s;
   s.name = root["name"] ? ctx.text(root, "name", "study") : file.stem().string();
   const std::filesystem::path model = file.parent_path() / ctx.text(root, "model", "study");
@@ -445,6 +445,12 @@ study::Study read_study(const std::filesystem::path& file) {
   }
   s.ga = ga_options(ctx, ctx.child(root, "ga", "study"));
   if (root["polish"]) s.polish = polish_options(ctx, root["polish"]);
+  s.evaluation.solver_tolerance = ctx.number_or(root, "solver_tolerance", "study", s.evaluation.solver_tolerance);
+  try {
+    s.evaluation.validate();
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(root["solver_tolerance"], e.what());
+  }
   if (root["normalize"]) {
     try {
       s.normalize = genetic::parse<study::Normalize>(ctx.text(root, "normalize", "study"), "normalize");

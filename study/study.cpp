@@ -49,9 +49,20 @@ Vec3 point_of(const DesignVariable& v, const ModelSpec& spec) {
 
 }  // namespace
 
+void EvaluationOptions::validate() const {
+  if (!(solver_tolerance > 0 && solver_tolerance <= max_solver_tolerance))
+    throw std::invalid_argument(
+        fmt::format("solver_tolerance must be positive and at most {} mm, got {}", max_solver_tolerance, solver_tolerance));
+}
+
 StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
   const Study& s = study_;
   warnings_ = s.warnings;
+  try {
+    s.evaluation.validate();
+  } catch (const std::invalid_argument& e) {
+    throw StudyError(e.what());
+  }
   if (s.design.empty()) throw StudyError("design: no design variables");
   if (s.objectives.empty()) throw StudyError("objectives: none given");
   std::map<std::pair<Point, Axle>, int> sides;  // bit 1: left varied, bit 2: right varied
@@ -88,6 +99,7 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
   // Steering-ratio secants cost two extra solves per step: only where an objective reads them.
   for (const Evaluation& e : s.evaluations) {
     SweepOptions opt;
+    opt.solver.tolerance = s.evaluation.solver_tolerance;
     opt.steering_ratio = false;
     for (const Objective& o : s.objectives)
       if (&s.evaluations[o.evaluation] == &e &&

@@ -94,6 +94,16 @@ inline constexpr double zero_spread = 1e-12;
 std::vector<double> normalization_factors(Normalize mode, const std::vector<std::vector<double>>& sample,
                                           const std::vector<double>& baseline, std::vector<std::size_t>& degenerate);
 
+// How a study's sweeps are solved (docs/study.md, "Solver tolerance").
+struct EvaluationOptions {
+  // Newton's tolerance on every constraint residual of the study's sweeps, mm. Looser than
+  // SolverOptions::tolerance (1e-10, simulate): about one Newton iteration fewer per step,
+  // while the channels stay within 1e-6 deg and 1e-4 mm of the 1e-10 solve (tests/study).
+  double solver_tolerance = 1e-7;
+  static constexpr double max_solver_tolerance = 1e-3;  // mm: above this the channels drift visibly
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
 struct Study {
   std::string name;
   ModelSpec baseline;
@@ -102,6 +112,7 @@ struct Study {
   std::vector<Objective> objectives;
   genetic::Options ga;
   PolishOptions polish;  // local refinement after the GA (off unless the study file asks)
+  EvaluationOptions evaluation;
   Normalize normalize = Normalize::none;
   bool include_baseline = true;  // the baseline design is one of the initial individuals
   std::vector<std::string> warnings;  // found while reading the study (see StudyProblem::warnings)

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "../kinematics/test_models.hpp"
+#include "io/study_file.hpp"
+#include "kinematics/registry.hpp"
 #include "study/study.hpp"
 
 namespace hardpoint::study {
@@ -141,6 +143,55 @@ TEST(Design, SymmetricVariablesMirrorAndOneSidedOnesMoveOnlyTheirSide) {
   const genetic::Gene<3> left{1, 700, 200};
   const ModelSpec e = sym.design(std::vector<genetic::Gene<3>>{left});
   EXPECT_EQ(at(e.axle(Axle::Front).hardpoints(Side::Right), Point::UPRI_TiePnt), Vec3(1, -700, 200));
+}
+
+}  // namespace
+}  // namespace hardpoint::study
+
+namespace hardpoint::study {
+namespace {
+
+// The study's looser solver tolerance against the 1e-10 mm of simulate, over every column of
+// the GT3 case study's four sweeps, on the baseline and on designs drawn like the GA's initial
+// population: far below what an engineer reads, 1e-6 deg, 1e-4 mm, 1e-4 % (anti-features) and
+// 1e-6 relative for the ratios, on values of a car's size. Beyond that size (a centre metres
+// away, where nearly parallel lines meet) the channel is as good to 1e-5 of its value.
+TEST(SolverTolerance, TheStudysToleranceKeepsEveryChannelWellBelowWhatIsRead) {
+  const StudyProblem p(io::read_study(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/case-study.yaml"));
+  ASSERT_EQ(p.study().evaluation.solver_tolerance, EvaluationOptions{}.solver_tolerance);
+  SweepOptions loose, tight;
+  loose.solver.tolerance = p.study().evaluation.solver_tolerance;
+  ASSERT_GT(loose.solver.tolerance, 100 * tight.solver.tolerance);
+  // unit -> (what is read, a car's size)
+  const std::map<std::string, std::pair<double, double>> bound{
+      {"deg", {1e-6, 90}}, {"mm", {1e-4, 5000}}, {"%", {1e-4, 200}}, {"-", {1e-6, 1}}};
+  std::vector<StudyProblem::Gene> genome = p.baseline_genome();
+  int designs = 0;
+  for (std::size_t k = 0; k <= 8; ++k) {
+    if (k > 0) genetic::sample_genome(p.loci(), 1, k, std::span(genome));
+    Model model;
+    try {
+      model = build_model(p.design(genome));
+    } catch (const ModelError&) {
+      continue;
+    }
+    ++designs;
+    for (const Evaluation& e : p.study().evaluations) {
+      const SweepResult a = run_sweep(model, e.sweep, loose), b = run_sweep(model, e.sweep, tight);
+      ASSERT_EQ(a.rows, b.rows) << e.name;
+      for (std::size_t i = 0; i < a.rows; ++i)
+        for (std::size_t c = 1; c < a.layout.columns.size(); ++c) {
+          const double exact = b.at(i, c);
+          if (!std::isfinite(exact)) continue;
+          const auto [read, size] = bound.at(std::string(channel_unit(a.layout.columns[c])));
+          const double allowed = std::abs(exact) <= size ? read * std::max(1.0, size == 1 ? std::abs(exact) : 1.0)
+                                                         : 1e-5 * std::abs(exact);
+          EXPECT_NEAR(a.at(i, c), exact, allowed) << "design " << k << " " << e.name << " row " << i << " "
+                                                  << a.layout.columns[c];
+        }
+    }
+  }
+  EXPECT_GE(designs, 5);
 }
 
 }  // namespace
