@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/numbers.hpp"
 #include "io/model_file.hpp"
+#include "kinematics/sweep.hpp"
 #include "report/html.hpp"
 #include "report/svg.hpp"
 #include "tire/load_transfer.hpp"
@@ -176,14 +177,33 @@ void run_tire(const TireArgs& a) {
 struct LoadsArgs {
   std::string model;
   tire::Manoeuvre m;
+  const CLI::Option* lltd = nullptr;  // --lltd-front, if given
   bool json = false;
 };
 
-void run_loads(const LoadsArgs& a) {
+// Without --lltd-front, the front share of the static roll stiffness (docs/tire.md).
+std::string lltd_from_model(const Model& model, const std::string& file, double& lltd) {
+  for (Axle ax : kAxles)
+    if (!model.spec.axle(ax).spring_rate)
+      throw io::InputError(fmt::format("{}: no {}.spring_rate: give --lltd-front, or spring rates on both axles for "
+                                       "the LLTD from the roll stiffnesses",
+                                       file, axle_name(ax)));
+  SweepOptions opt;
+  opt.columns = {"roll_stiffness_front", "roll_stiffness_rear"};
+  const SweepResult r = static_position(model, opt);
+  if (!r.complete() || r.rows == 0)
+    throw io::InputError(fmt::format("{}: the static position cannot be solved: {}", file, r.failures[0].message()));
+  const double front = r.at(0, *r.layout.find(opt.columns[0])), rear = r.at(0, *r.layout.find(opt.columns[1]));
+  lltd = front / (front + rear);
+  return fmt::format("the roll stiffnesses, front {:.1f} and rear {:.1f} N*m/deg", front, rear);
+}
+
+void run_loads(LoadsArgs a) {
   const Model model = io::load_model(a.model);
   for (Axle ax : {Axle::Front, Axle::Rear})
     if (!model.has(ax))
       throw io::InputError(fmt::format("{}: no {} axle: loads need both axles' tracks", a.model, axle_name(ax)));
+  const std::string lltd_from = a.lltd->count() ? "--lltd-front" : lltd_from_model(model, a.model, a.m.lltd_front);
   const VehicleSpec& v = model.vehicle();
   const tire::Loads l =
       tire::steady_state_loads({v.mass, v.front_mass_fraction, v.cg_height, model.track(Axle::Front),
@@ -199,6 +219,7 @@ void run_loads(const LoadsArgs& a) {
         {"lateral_transfer_N",
          {{"total", l.lateral_transfer}, {"front", l.front_transfer}, {"rear", l.rear_transfer}}},
         {"lltd_front", a.m.lltd_front},
+        {"lltd_from", lltd_from},
         {"tire_load_N", {{"fl", l.tire[0]}, {"fr", l.tire[1]}, {"rl", l.tire[2]}, {"rr", l.tire[3]}}}};
     fmt::print("{}\n", j.dump(2));
     return;
@@ -212,6 +233,7 @@ void run_loads(const LoadsArgs& a) {
     fmt::print("longitudinal transfer  {:.1f} N to the rear axle\n", l.longitudinal_transfer);
   fmt::print("lateral transfer       {:.1f} N: front {:.1f} N (LLTD {:.2f} %), rear {:.1f} N\n",
              l.lateral_transfer, l.front_transfer, 100 * a.m.lltd_front, l.rear_transfer);
+  fmt::print("LLTD from              {}\n", lltd_from);
   fmt::print("tire loads [N]         fl {:.1f}  fr {:.1f}  rl {:.1f}  rr {:.1f}\n", l.tire[0], l.tire[1],
              l.tire[2], l.tire[3]);
 }
@@ -275,10 +297,10 @@ void add_tire_commands(CLI::App& app) {
       ->required()
       ->check(CLI::Range(0.0, 1.0));
   l->add_option("--air-density", la->m.air_density, "Air density [kg/m^3]")->required()->check(kNonNegative);
-  l->add_option("--lltd-front", la->m.lltd_front,
-                "Share of the lateral load transfer on the front axle, 0..1")
-      ->required()
-      ->check(CLI::Range(0.0, 1.0));
+  la->lltd = l->add_option("--lltd-front", la->m.lltd_front,
+                           "Share of the lateral load transfer on the front axle, 0..1; default: the front "
+                           "share of the model's roll stiffness (needs spring_rate on both axles)")
+                  ->check(CLI::Range(0.0, 1.0));
   l->add_option("--g", la->m.g, "Gravity [m/s^2]")->check(kPositive)->capture_default_str();
   l->add_flag("--json", la->json, "Print JSON instead of text");
   l->callback([la] { run_loads(*la); });

@@ -184,8 +184,16 @@ SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const st
   return s;
 }
 
+// The axle's rates (docs/model.md, "Rates"): spring_rate, N/mm.
+void read_rates(const YamlContext& ctx, const YAML::Node& n, const std::string& path, AxleSpec& a) {
+  if (!n["spring_rate"]) return;
+  a.spring_rate = ctx.number(n, "spring_rate", path);
+  if (!(*a.spring_rate > 0))
+    ctx.fail(n["spring_rate"], fmt::format("{}.spring_rate: expected a positive rate (N/mm), got {}", path, *a.spring_rate));
+}
+
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
-  ctx.check_keys(n, path, {"type", "hardpoints", "hardpoints_right", "wheel", "wheel_right", "steering"});
+  ctx.check_keys(n, path, {"type", "hardpoints", "hardpoints_right", "wheel", "wheel_right", "steering", "spring_rate"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -201,6 +209,7 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   a.wheel_left = read_wheel(ctx, ctx.child(n, "wheel", path), path + ".wheel");
   if (n["wheel_right"]) a.wheel_right = read_wheel(ctx, n["wheel_right"], path + ".wheel_right");
   a.steering = read_steering(ctx, ctx.child(n, "steering", path), path + ".steering");
+  read_rates(ctx, n, path, a);
   return a;
 }
 
@@ -303,7 +312,9 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
         << YAML::Value << (ax.steering.type == SteeringSpec::Type::Rack ? "rack" : "fixed");
     if (ax.steering.type == SteeringSpec::Type::Rack)
       out << YAML::Key << "c_factor" << YAML::Value << ax.steering.c_factor;
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndMap;
+    if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << *ax.spring_rate;
+    out << YAML::EndMap;
   }
   out << YAML::EndMap;
   write_atomically(file, [&](std::ostream& os) { os << out.c_str() << '\n'; });

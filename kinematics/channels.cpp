@@ -86,6 +86,11 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.contact_patch_y = g.contact.y();
   c.coilover_length = (g[m.type->element_moving] - g[m.type->element_chassis]).norm();
   c.motion_ratio = -g.coil_rate / g.centre_rise_rate;
+  // The spring's force k x on its own travel x = MR z acts at the wheel as MR k x (virtual
+  // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
+  const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
+  c.wheel_rate_heave = spring ? *spring * c.motion_ratio * c.motion_ratio : 0;
+  c.wheel_rate_roll = c.wheel_rate_heave;
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
   // point's bump velocity, so tan(theta) = vx / vz (rear: the instant centre lies ahead).
@@ -142,6 +147,10 @@ Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
 
 }  // namespace
 
+double roll_stiffness(double rate_left, double rate_right, double track) {
+  return (rate_left + rate_right) * 0.25 * track * track * rad(1) / 1000;  // N*mm/rad -> N*m/deg
+}
+
 std::pair<double, double> kinematic_centre(const CornerGeometry& a, const CornerGeometry& b, int u) {
   return intersect(line_normal_to(a.contact, a.contact_rate, u), line_normal_to(b.contact, b.contact_rate, u),
                    a.contact, b.contact, u);
@@ -165,6 +174,7 @@ struct CornerField {
   std::string_view name;
   double CornerChannels::*field;
   bool front, rear;
+  bool rate = false;  // present only for an axle with a spring_rate
 };
 constexpr CornerField kCornerFields[] = {
     {"camber", &CornerChannels::camber, true, true},
@@ -182,6 +192,8 @@ constexpr CornerField kCornerFields[] = {
     {"contact_patch_y", &CornerChannels::contact_patch_y, true, true},
     {"coilover_length", &CornerChannels::coilover_length, true, true},
     {"motion_ratio", &CornerChannels::motion_ratio, true, true},
+    {"wheel_rate_heave", &CornerChannels::wheel_rate_heave, true, true, true},
+    {"wheel_rate_roll", &CornerChannels::wheel_rate_roll, true, true, true},
     {"anti_dive", &CornerChannels::anti_brake, true, false},
     {"anti_lift", &CornerChannels::anti_drive, true, false},
     {"anti_lift", &CornerChannels::anti_brake, false, true},
@@ -191,7 +203,8 @@ constexpr CornerField kCornerFields[] = {
 struct AxleField {
   std::string_view name;
   double AxleChannels::*field;
-  bool steering;  // present only for an axle with a rack
+  bool steering;      // present only for an axle with a rack
+  bool rate = false;  // present only for an axle with a spring_rate
 };
 constexpr AxleField kAxleFields[] = {
     {"roll_centre_y", &AxleChannels::roll_centre_y, false},
@@ -203,6 +216,7 @@ constexpr AxleField kAxleFields[] = {
     {"ackerman", &AxleChannels::ackerman, true},
     {"steering_ratio", &AxleChannels::steering_ratio, true},
     {"rack_travel", &AxleChannels::rack_travel, true},
+    {"roll_stiffness", &AxleChannels::roll_stiffness, false, true},
 };
 
 constexpr std::array<std::string_view, 3> kXyz{"x", "y", "z"};
@@ -217,11 +231,12 @@ void for_each_column(const ChannelLayout& layout, const StepChannels* ch,
   const auto& present = layout.present;
   for (const CornerField& f : kCornerFields)
     for (Corner c : kCorners)
-      if (present[int(axle_of(c))] && (axle_of(c) == Axle::Front ? f.front : f.rear))
+      if (present[int(axle_of(c))] && (axle_of(c) == Axle::Front ? f.front : f.rear) &&
+          (!f.rate || layout.rates[int(axle_of(c))]))
         emit(f.name, corner_name(c), "", [&] { return ch->corner[int(c)].*f.field; });
   for (const AxleField& f : kAxleFields)
     for (Axle a : kAxles)
-      if (present[int(a)] && (!f.steering || layout.steering[int(a)]))
+      if (present[int(a)] && (!f.steering || layout.steering[int(a)]) && (!f.rate || layout.rates[int(a)]))
         emit(f.name, axle_name(a), "", [&] { return ch->axle[int(a)].*f.field; });
   if (present[0] && present[1]) {
     emit("wheelbase_left", "", "", [&] { return ch->wheelbase_left; });
@@ -265,6 +280,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
+    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
     layout.type[int(a)] = &suspension_type(model.spec.axle(a).type);
   }
   std::vector<std::string> all;

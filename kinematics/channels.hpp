@@ -33,6 +33,7 @@ struct CornerChannels {
   double camber, camber_body, toe, caster, kpi, scrub_radius, mechanical_trail, spindle_length;
   double wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y;
   double coilover_length, motion_ratio;
+  double wheel_rate_heave, wheel_rate_roll;  // N/mm, with the axle's spring_rate
   double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
   double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
 };
@@ -43,6 +44,7 @@ struct AxleChannels {
   double roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track;
   // Steering, for an axle with a rack.
   double steer_angle, ackerman, steering_ratio, rack_travel;
+  double roll_stiffness;  // N*m/deg, with the axle's spring_rate (roll_stiffness())
 };
 AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry& left,
                            const CornerGeometry& right, double toe_left, double toe_right);
@@ -52,6 +54,9 @@ AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry&
 // pitch centre, x and z, from its front and rear wheels). Coincident lines give the point
 // midway between the patches; parallel ones a point at infinity.
 std::pair<double, double> kinematic_centre(const CornerGeometry& a, const CornerGeometry& b, int u);
+// An axle's roll stiffness, N*m/deg, from its wheels' rates in roll (N/mm) and its track (mm):
+// a small roll angle phi moves each wheel track/2 * phi, so M = (k_l + k_r) (track/2)^2 phi.
+double roll_stiffness(double rate_left, double rate_right, double track);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 
@@ -70,6 +75,7 @@ struct ChannelLayout {
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
   std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
+  std::array<bool, 2> rates{};     // axles whose rate columns exist (a spring_rate)
   std::array<const SuspensionTypeInfo*, 2> type{};  // per axle: whose points the positions list
   std::vector<std::string> selection;  // as given to make(); empty: every column
   std::vector<char> kept;              // per column of the full layout (input excluded)

@@ -35,6 +35,9 @@ struct AxleSpec {
   WheelSpec wheel_left;
   std::optional<WheelSpec> wheel_right;
   SteeringSpec steering;
+  // Rate of the spring element (its force per mm of its own travel), N/mm, positive; without
+  // it the axle has no wheel-rate and roll-stiffness channels (docs/channels.md).
+  std::optional<double> spring_rate;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
   const WheelSpec& wheel(Side s) const;

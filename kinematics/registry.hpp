@@ -12,7 +12,7 @@ enum class Scope { Corner, Axle, Vehicle };
 
 struct ChannelInfo {
   std::string_view name;        // base name; columns add _fl.._rr (corner) or _front/_rear (axle)
-  std::string_view unit;        // mm, deg, % or - (a ratio)
+  std::string_view unit;        // mm, deg, %, - (a ratio), N/mm or N*m/deg
   Scope scope;
   std::string_view definition;  // one line; docs/channels.md gives the full definition
 };

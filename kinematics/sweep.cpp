@@ -277,6 +277,7 @@ Failure record(const Model& model, const SweepOptions& opt, const ChannelLayout&
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
+    ax.roll_stiffness = roll_stiffness(ch.corner[l].wheel_rate_roll, ch.corner[r].wheel_rate_roll, ax.track);
     if (layout.secants[int(a)] && opt.steering_ratio)
       if (auto fail = steering_ratio(model, a, body, opt, car, ax.steering_ratio)) return fail;
   }

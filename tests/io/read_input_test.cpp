@@ -92,6 +92,17 @@ TEST(ReadInput, StudyMotionAxesAreFixedOrInstantWithBothAxles) {
                                                   "direction: [dx, dy, dz]}, got 'instantaneous'")));
 }
 
+TEST(ReadInput, SpringRatesArePositiveFiniteNumbers) {
+  for (const std::string bad : {"-5", "0", ".inf", ".nan"}) {
+    const Edited m(kModel, "\n  steering:", "\n  spring_rate: " + bad + "\n  steering:");
+    EXPECT_THAT([&] { read_model_spec(m.path); },
+                ThrowsMessage<InputError>(HasSubstr("model.yaml:32: front.spring_rate: expected a")))
+        << bad;
+  }
+  const Edited good(kModel, "\n  steering:", "\n  spring_rate: 120\n  steering:");
+  EXPECT_EQ(read_model_spec(good.path).axle(Axle::Front).spring_rate, 120.0);
+}
+
 TEST(ReadInput, AKeyMustBeAName) {
   const Edited model(kModel, "\nname:", "\n[a, b]: 1\nname:");
   EXPECT_THAT([&] { read_model_spec(model.path); },

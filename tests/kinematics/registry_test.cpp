@@ -12,7 +12,10 @@ namespace hardpoint {
 namespace {
 
 TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
-  const Model model = test::gt3();  // front rack, rear toe link
+  // Front rack, rear toe link; spring rates for the rate channels.
+  ModelSpec spec = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
+  for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
+  const Model model = build_model(spec);
   std::set<std::string_view> written;
   for (Motion m : kMotions) {
     SweepOptions opt;

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/tire_commands.hpp"
+#include "io/model_file.hpp"
+#include "tests/kinematics/test_models.hpp"
 #include "tests/tire/files.hpp"
 
 namespace hardpoint::cli {
@@ -38,6 +40,31 @@ TEST(TireCli, LoadsOfTheGt3Model) {
   const auto j = nlohmann::json::parse(run("loads " + kGt3 + kTable13 + " --json"));
   EXPECT_NEAR(j["tire_load_N"]["fl"].get<double>(), 645.62, 0.01);
   EXPECT_NEAR(j["lateral_transfer_N"]["front"].get<double>(), 2789.96, 0.01);
+}
+
+// Without --lltd-front the LLTD is the front share of the model's roll stiffness. By hand:
+// test::Planar has the same geometry, motion ratio MR and track t on both axles, so each
+// axle's roll stiffness 2 k MR^2 (t/2)^2 is proportional to its spring rate k, and with
+// k = 50 front and 80 rear N/mm the LLTD is 50 / (50 + 80) = 0.384615.
+TEST(TireCli, LoadsTakeTheLltdFromTheModelsRollStiffnessesUnlessGiven) {
+  const auto dir = std::filesystem::path(HARDPOINT_BINARY_DIR) / "tire_cli_test";
+  std::filesystem::create_directories(dir);
+  ModelSpec spec = hardpoint::test::Planar{}.spec();
+  const std::string plain = (dir / "planar.yaml").string(), rated = (dir / "planar_rates.yaml").string();
+  io::write_model_spec(spec, plain);
+  spec.axle(Axle::Front).spring_rate = 50;
+  spec.axle(Axle::Rear).spring_rate = 80;
+  io::write_model_spec(spec, rated);
+  const std::string manoeuvre = " --speed 100 --lateral-g 1 --cla 0 --downforce-front 0.5 --air-density 1.2 --json";
+  const auto from_model = nlohmann::json::parse(run("loads " + rated + manoeuvre));
+  EXPECT_NEAR(from_model["lltd_front"].get<double>(), 50.0 / 130.0, 1e-9);
+  EXPECT_THAT(from_model["lltd_from"].get<std::string>(), HasSubstr("roll stiffnesses"));
+  // The lateral transfer m g A_y h / t = 1000 * 9.81 * 1 * 300 / 1600 N, split by the LLTD.
+  EXPECT_NEAR(from_model["lateral_transfer_N"]["front"].get<double>(), 1000 * 9.81 * 300 / 1600 * 50 / 130, 1e-6);
+  const auto given = nlohmann::json::parse(run("loads " + rated + manoeuvre + " --lltd-front 0.6"));
+  EXPECT_EQ(given["lltd_front"].get<double>(), 0.6);  // the flag wins
+  EXPECT_THAT([&] { run("loads " + plain + manoeuvre); },
+              ::testing::ThrowsMessage<io::InputError>(HasSubstr("no front.spring_rate: give --lltd-front")));
 }
 
 TEST(TireCli, LoadsRejectsOutOfRangeOptions) {
