@@ -96,9 +96,13 @@ class RunDirTest : public ::testing::Test {
 TEST_F(RunDirTest, ResumeContinuesFromTheCheckpointAndEndsAsAnUninterruptedRun) {
   // An upper ball joint that may sit inboard of its chassis pivots: about a third of the
   // initial designs cannot be heaved (counted by reason; the counts must survive the resume).
+  // The outer tie-rod joint in an ellipsoid less a keep-out cylinder (genetic/region.hpp).
   const std::string sphere = "radius: 50}}";
   study("study.yaml", {{"include_baseline: false", "include_baseline: true"},
-                       {sphere, sphere + "\n  - {point: UPRI_UppPnt, axle: front, box: [[-45, 300, 460], [-45, 730, 460]]}"}});
+                       {sphere, sphere + "\n  - {point: UPRI_UppPnt, axle: front, box: [[-45, 300, 460], [-45, 730, 460]]}"},
+                       {"sphere: {centre: [133.8, 750.0, 191.2], radius: 50}",
+                        "ellipsoid: {centre: [133.8, 750.0, 191.2], semi_axes: [50, 30, 40]}, "
+                        "exclude: [{cylinder: {axis: [[100, 750, 215], [170, 750, 215]], radius: 15}}]"}});
   ASSERT_EQ(hardpoint("optimize study.yaml --generations 100 --threads 2 --out whole").status, 0);
   interrupted("parts", "100");
   const io::RunDir stopped = io::read_run_dir(dir_ / "parts");
