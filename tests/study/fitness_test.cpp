@@ -196,3 +196,44 @@ TEST(SolverTolerance, TheStudysToleranceKeepsEveryChannelWellBelowWhatIsRead) {
 
 }  // namespace
 }  // namespace hardpoint::study
+
+namespace hardpoint::study {
+namespace {
+
+// The sweeps' mirror shortcut (tests/kinematics/symmetry_test.cpp) on designs drawn like the
+// GA's initial population (every GT3 design variable is symmetric): taken on both axles, and
+// every column equal to the full solve's to the solver tolerance times 1e4 (the derivation is
+// in symmetry_test.cpp).
+TEST(MirrorShortcut, DrawnSymmetricDesignsEqualTheirFullSolve) {
+  const StudyProblem p(io::read_study(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/case-study.yaml"));
+  SweepOptions with, without;
+  without.mirror = false;
+  const double tolerance = 1e4 * with.solver.tolerance;
+  std::vector<StudyProblem::Gene> genome(p.loci().size());
+  int designs = 0;
+  for (std::size_t k = 1; k <= 8; ++k) {
+    genetic::sample_genome(p.loci(), 2, k, std::span(genome));
+    Model model;
+    try {
+      model = build_model(p.design(genome));
+    } catch (const ModelError&) {
+      continue;
+    }
+    ++designs;
+    for (const Evaluation& e : p.study().evaluations) {
+      const SweepResult a = run_sweep(model, e.sweep, with), b = run_sweep(model, e.sweep, without);
+      EXPECT_EQ(a.mirrored, (std::array<bool, 2>{true, true})) << e.name;
+      ASSERT_EQ(a.rows, b.rows) << e.name;
+      ASSERT_EQ(a.failures.size(), b.failures.size()) << e.name;
+      for (std::size_t i = 0; i < a.rows; ++i)
+        for (std::size_t c = 1; c < a.layout.columns.size(); ++c)
+          if (std::isfinite(b.at(i, c)))
+            EXPECT_NEAR(a.at(i, c), b.at(i, c), tolerance * (1 + std::abs(b.at(i, c))))
+                << "design " << k << " " << e.name << " row " << i << " " << a.layout.columns[c];
+    }
+  }
+  EXPECT_GE(designs, 5);
+}
+
+}  // namespace
+}  // namespace hardpoint::study
