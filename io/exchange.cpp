@@ -222,9 +222,9 @@ Exchange from_model_spec(const ModelSpec& spec) {
     if (!spec.has(a))
       throw ModelError(fmt::format("no {} axle: exchange files carry both axles", axle_name(a)));
     const AxleSpec& ax = spec.axle(a);
-    if (ax.type != SuspensionType::DoubleWishbone)
-      throw ModelError(fmt::format("{} axle: a {} suspension; exchange files carry double A-arm axles only",
-                                   axle_name(a), suspension_type(ax.type).name));
+    if (ax.type != SuspensionType::DoubleWishbone || ax.actuation.rocker() || ax.bar.type != BarSpec::Type::None)
+      throw ModelError(fmt::format("{} axle: a {}; exchange files carry double A-arm axles with a direct coil-over only",
+                                   axle_name(a), ax.layout().what()));
     ExchangeAxle& x = ex.axle(a);
     const bool asymmetric = ax.right || ax.wheel_right;
     for (Side s : {Side::Left, Side::Right}) {

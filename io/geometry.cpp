@@ -15,16 +15,16 @@ Geometry static_geometry(const Model& model, const std::string& label) {
   g.label = label;
   for (Corner c : kCorners) {
     if (!model.has(axle_of(c))) continue;
-    const SuspensionTypeInfo& type = *model.corner(c).type;
+    const AxleLayout& layout = model.corner(c).layout;
     std::vector<std::string> names;
-    for (const TypePoint& t : type.points) names.emplace_back(point_name(t.point));
+    for (const TypePoint& t : layout.points) names.emplace_back(point_name(t.point));
     names.insert(names.end(), {"TIRE_WheelCentre", "TIRE_ContactPatch"});
     for (const std::string& name : names) {
       const std::string key = fmt::format("{}_{}", name, corner_name(c));
       auto& p = g.points[key];
       for (int k = 0; k < 3; ++k) p[k] = r.at(0, *r.layout.find(fmt::format("{}_{}", key, "xyz"[k])));
     }
-    for (auto [a, b] : type.links)
+    for (auto [a, b] : layout.links)
       g.links.emplace_back(fmt::format("{}_{}", point_name(a), corner_name(c)),
                            fmt::format("{}_{}", point_name(b), corner_name(c)));
     const CornerModel& m = model.corner(c);

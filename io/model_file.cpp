@@ -126,29 +126,75 @@ Vec3 YamlContext::vec3(const YAML::Node& n, std::string_view path) const {
 
 namespace {
 
-// The type's points, each exactly once; a point of another type is unknown here.
+// The axle's points (its type's, actuation's and bar's), each exactly once; a point of
+// another type or actuation is unknown here.
 Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const std::string& path,
-                           const SuspensionTypeInfo& type) {
+                           const AxleLayout& layout) {
   if (!node.IsMap()) ctx.fail(node, fmt::format("{} must map point names to [x, y, z]", path));
   std::array<bool, kPointCount> given{};
   Hardpoints h{};
-  std::vector<std::string_view> names;
-  for (const TypePoint& t : type.points) names.push_back(point_name(t.point));
   for (const auto& kv : node) {
     const std::string name = ctx.key(kv.first, path);
     const auto p = point_from_name(name);
-    if (!p || !type.has(*p))
-      ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} suspension (expected one of: {})", path,
-                                     name, type.name, fmt::join(names, ", ")));
+    if (!p || !layout.has(*p))
+      ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} (expected one of: {})", path, name,
+                                     layout.what(), layout.point_names()));
     if (given[std::size_t(*p)]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", path, name));
     given[std::size_t(*p)] = true;
     at(h, *p) = ctx.vec3(kv.second, path + "." + name);
   }
-  for (const TypePoint& t : type.points)
+  for (const TypePoint& t : layout.points)
     if (!given[std::size_t(t.point)])
-      ctx.fail(node, fmt::format("{}: missing point {} (a {} suspension has {})", path, point_name(t.point),
-                                 type.name, fmt::join(names, ", ")));
+      ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, point_name(t.point),
+                                 layout.what(), layout.point_names()));
   return h;
+}
+
+Mount read_mount(const YamlContext& ctx, const YAML::Node& n, std::string_view key, const std::string& path) {
+  const std::string name = ctx.text(n, key, path);
+  const std::optional<Mount> m = find_mount(name);
+  if (!m)
+    ctx.fail(n[std::string(key)], fmt::format("{}.{}: unknown body '{}' (expected rocker, lower_arm, upper_arm or upright)",
+                                              path, key, name));
+  return *m;
+}
+
+// `actuation: {type: push_rod | pull_rod, rod_on: ...}`; a separate damper is there when the
+// hardpoints give ROCK_DmpPnt or CHAS_DmpPnt.
+ActuationSpec read_actuation(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
+                             const YAML::Node& hardpoints) {
+  ctx.check_keys(n, path, {"type", "rod_on"});
+  ActuationSpec a;
+  const std::string type = ctx.text(n, "type", path);
+  if (type == "push_rod") {
+    a.type = Actuation::PushRod;
+    a.rod_on = Mount::LowerArm;
+  } else if (type == "pull_rod") {
+    a.type = Actuation::PullRod;
+    a.rod_on = Mount::UpperArm;
+  } else if (type != "direct") {
+    ctx.fail(n["type"], fmt::format("{}.type: unknown actuation '{}' (expected one of: direct, push_rod, pull_rod)",
+                                    path, type));
+  }
+  if (n["rod_on"]) {
+    if (!a.rocker()) ctx.fail(n["rod_on"], fmt::format("{}.rod_on: a direct actuation has no rod", path));
+    a.rod_on = read_mount(ctx, n, "rod_on", path);
+  }
+  a.damper = a.rocker() && hardpoints.IsMap() && (hardpoints["ROCK_DmpPnt"] || hardpoints["CHAS_DmpPnt"]);
+  return a;
+}
+
+BarSpec read_bar(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+  ctx.check_keys(n, path, {"type", "on", "stiffness"});
+  BarSpec b;
+  const std::string type = ctx.text(n, "type", path);
+  if (type != "u_bar")
+    ctx.fail(n["type"], fmt::format("{}.type: unknown anti-roll bar '{}' (expected u_bar)", path, type));
+  b.type = BarSpec::Type::UBar;
+  b.on = read_mount(ctx, n, "on", path);
+  b.stiffness = ctx.number_or(n, "stiffness", path, 0);
+  if (b.stiffness < 0) ctx.fail(n["stiffness"], fmt::format("{}.stiffness: must not be negative (N m/deg)", path));
+  return b;
 }
 
 WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
@@ -185,7 +231,8 @@ SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const st
 }
 
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
-  ctx.check_keys(n, path, {"type", "hardpoints", "hardpoints_right", "wheel", "wheel_right", "steering"});
+  ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
+                           "wheel_right", "steering"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -194,10 +241,15 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
                                       n["type"].Scalar(), suspension_type_names()));
     a.type = type->type;
   }
-  const SuspensionTypeInfo& type = suspension_type(a.type);
-  a.left = read_hardpoints(ctx, ctx.child(n, "hardpoints", path), path + ".hardpoints", type);
+  const YAML::Node points = ctx.child(n, "hardpoints", path);
+  if (n["actuation"]) a.actuation = read_actuation(ctx, n["actuation"], path + ".actuation", points);
+  if (n["anti_roll_bar"]) a.bar = read_bar(ctx, n["anti_roll_bar"], path + ".anti_roll_bar");
+  if (const std::string problem = layout_problem(a.type, a.actuation, a.bar); !problem.empty())
+    ctx.fail(n[problem.starts_with("actuation") ? "actuation" : "anti_roll_bar"], fmt::format("{}.{}", path, problem));
+  const AxleLayout layout = a.layout();
+  a.left = read_hardpoints(ctx, points, path + ".hardpoints", layout);
   if (n["hardpoints_right"])
-    a.right = read_hardpoints(ctx, n["hardpoints_right"], path + ".hardpoints_right", type);
+    a.right = read_hardpoints(ctx, n["hardpoints_right"], path + ".hardpoints_right", layout);
   a.wheel_left = read_wheel(ctx, ctx.child(n, "wheel", path), path + ".wheel");
   if (n["wheel_right"]) a.wheel_right = read_wheel(ctx, n["wheel_right"], path + ".wheel_right");
   a.steering = read_steering(ctx, ctx.child(n, "steering", path), path + ".steering");
@@ -246,9 +298,9 @@ namespace {
 void emit_vec(YAML::Emitter& out, const Vec3& v) {
   out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
 }
-void emit_points(YAML::Emitter& out, const Hardpoints& h, const SuspensionTypeInfo& type) {
+void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layout) {
   out << YAML::BeginMap;
-  for (const TypePoint& t : type.points) {
+  for (const TypePoint& t : layout.points) {
     out << YAML::Key << std::string(point_name(t.point)) << YAML::Value;
     emit_vec(out, at(h, t.point));
   }
@@ -283,15 +335,23 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
   for (Axle a : kAxles) {
     if (!spec.has(a)) continue;
     const AxleSpec& ax = spec.axle(a);
-    const SuspensionTypeInfo& type = suspension_type(ax.type);
+    const AxleLayout layout = ax.layout();
     out << YAML::Key << std::string(axle_name(a)) << YAML::Value << YAML::BeginMap;
     if (ax.type != SuspensionType::DoubleWishbone)
-      out << YAML::Key << "type" << YAML::Value << std::string(type.name);
+      out << YAML::Key << "type" << YAML::Value << std::string(layout.type->name);
+    if (ax.actuation.rocker())
+      out << YAML::Key << "actuation" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+          << std::string(actuation_name(ax.actuation.type)) << YAML::Key << "rod_on" << YAML::Value
+          << std::string(mount_name(ax.actuation.rod_on)) << YAML::EndMap;
+    if (ax.bar.type != BarSpec::Type::None)
+      out << YAML::Key << "anti_roll_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+          << "u_bar" << YAML::Key << "on" << YAML::Value << std::string(mount_name(ax.bar.on)) << YAML::Key
+          << "stiffness" << YAML::Value << ax.bar.stiffness << YAML::EndMap;
     out << YAML::Key << "hardpoints" << YAML::Value;
-    emit_points(out, ax.left, type);
+    emit_points(out, ax.left, layout);
     if (ax.right) {
       out << YAML::Key << "hardpoints_right" << YAML::Value;
-      emit_points(out, *ax.right, type);
+      emit_points(out, *ax.right, layout);
     }
     out << YAML::Key << "wheel" << YAML::Value;
     emit_wheel(out, ax.wheel_left);

@@ -143,7 +143,8 @@ struct FailureColumns {
   explicit FailureColumns(const study::Study& s) : names{"infeasible", "infeasible_model", "infeasible_non_finite"} {
     for (const auto& e : s.evaluations) names.push_back("infeasible_" + e.name);
     for (Corner c : kCorners) names.push_back(fmt::format("infeasible_{}", corner_name(c)));
-    for (SolveStatus t : {SolveStatus::NotConverged, SolveStatus::Singular, SolveStatus::BranchJump})
+    for (SolveStatus t : {SolveStatus::NotConverged, SolveStatus::Singular, SolveStatus::BranchJump,
+                          SolveStatus::Unreachable})
       names.push_back(fmt::format("infeasible_{}", study::status_name(t)));
   }
 };

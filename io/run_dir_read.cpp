@@ -354,7 +354,7 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
   for (const auto& e : study.evaluations) evaluations.push_back(e.name);
   const std::array<std::string_view, 3> kinds{"model", "sweep", "non_finite"};
   const std::array<std::string_view, 4> corners{"fl", "fr", "rl", "rr"};
-  const std::array<std::string_view, 4> statuses{"converged", "not_converged", "singular", "branch_jump"};
+  const std::array<std::string_view, 5> statuses{"converged", "not_converged", "singular", "branch_jump", "unreachable"};
   for (size_t r = 0; r < t.rows(); ++r) {
     const double g = t.number(r, t.column("generation")), n = t.number(r, t.column("count"));
     if (g < 0 || n < 0 || g != std::floor(g) || n != std::floor(n))

@@ -27,8 +27,9 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   const VecN rate = solved.solve(VecN::Unit(l.rows, l.ground_row));
   const Vec3 omega = rate.head<3>(), v = rate.segment<3>(3);
   auto velocity = [&](const Vec3& p) -> Vec3 { return omega.cross(p - centre) + v; };
+  const PointVelocities point_rate(l, m.stage_list(), pose, rate);
 
-  for (const TypePoint& t : m.type->points) {
+  for (const TypePoint& t : m.layout.points) {
     Vec3 p = pose.apply({t.body, m[t.point]});
     if (t.point == Point::CHAS_TiePnt) p += in.rack * m.rack_direction;
     g.point[std::size_t(t.point)] = body.to_ground(p);
@@ -40,9 +41,18 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   g.body_forward = body.rotation.col(0);
   g.contact_rate = body.rotation * velocity(contact);
   g.centre_rate = body.rotation * v;
-  const BodyPoint end = m.body_point(m.type->element_moving), base = m.body_point(m.type->element_chassis);
-  const Vec3 coil = pose.apply(end) - pose.apply(base);
-  g.coil_rate = coil.normalized().dot(point_velocity(l, pose, rate, end) - point_velocity(l, pose, rate, base));
+  auto length_rate = [&](std::pair<Point, Point> element) {
+    const BodyPoint end = m.body_point(element.first), base = m.body_point(element.second);
+    const Vec3 e = pose.apply(end) - pose.apply(base);
+    return e.normalized().dot(point_rate(end) - point_rate(base));
+  };
+  g.coil_rate = length_rate(m.layout.spring);
+  g.damper_rate = length_rate(m.layout.damper);
+  if (m.layout.actuation.rocker()) g.rocker_angle = pose.angle[kRocker - kMaxBodies];
+  if (m.layout.bar.type != BarSpec::Type::None) {
+    g.bar_angle = pose.angle[kBarArm - kMaxBodies];
+    g.bar_rate = point_rate.angle_rate(kBarArm);
+  }
   g.centre_rise_rate = v.z();
   return g;
 }
@@ -84,8 +94,15 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.wheel_centre_z = g.wheel_centre.z();
   c.contact_patch_x = g.contact.x();
   c.contact_patch_y = g.contact.y();
-  c.coilover_length = (g[m.type->element_moving] - g[m.type->element_chassis]).norm();
+  const AxleLayout& layout = m.layout;
+  c.coilover_length = (g[layout.spring.first] - g[layout.spring.second]).norm();
   c.motion_ratio = -g.coil_rate / g.centre_rise_rate;
+  // Mirror-image motions give equal angles: the right rocker's axis is the mirrored left's.
+  c.rocker_angle = m.side * deg(g.rocker_angle);
+  const Point rod = mount_point(layout.actuation.rod_on, true);
+  c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
+  c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
+  c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
   // point's bump velocity, so tan(theta) = vx / vz (rear: the instant centre lies ahead).
@@ -141,8 +158,9 @@ Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
 
 }  // namespace
 
-AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry& left,
+AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
                            const CornerGeometry& right, double toe_left, double toe_right) {
+  const SuspensionTypeInfo& type = *layout.type;
   AxleChannels a{};
   auto kinematic = [](const CornerGeometry& g) {
     return line_normal_to(g.contact, g.contact_rate.y(), g.contact_rate.z());
@@ -154,15 +172,23 @@ AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry&
   a.track = left.contact.y() - right.contact.y();
   a.steer_angle = average_steer_deg(toe_left, toe_right);
   a.ackerman = -toe_left - toe_right;  // inner minus outer road-wheel angle, either turn
+  // Both bar arms' angles are about the one bar axis (towards the left bearing).
+  a.bar_twist = deg(left.bar_angle - right.bar_angle);
+  // Per mm of one wheel's travel against the other's (z_left - z_right, z_left = -z_right).
+  a.bar_motion_ratio = deg(0.5 * (left.bar_rate / left.centre_rise_rate + right.bar_rate / right.centre_rise_rate));
   return a;
 }
 
 namespace {
 
+// What an axle must have for a column to exist.
+enum class Needs { Nothing, Rack, Rocker, Bar };
+
 struct CornerField {
   std::string_view name;
   double CornerChannels::*field;
   bool front, rear;
+  Needs needs = Needs::Nothing;
 };
 constexpr CornerField kCornerFields[] = {
     {"camber", &CornerChannels::camber, true, true},
@@ -184,24 +210,39 @@ constexpr CornerField kCornerFields[] = {
     {"anti_lift", &CornerChannels::anti_drive, true, false},
     {"anti_lift", &CornerChannels::anti_brake, false, true},
     {"anti_squat", &CornerChannels::anti_drive, false, true},
+    {"rocker_angle", &CornerChannels::rocker_angle, true, true, Needs::Rocker},
+    {"rod_length", &CornerChannels::rod_length, true, true, Needs::Rocker},
+    {"damper_length", &CornerChannels::damper_length, true, true, Needs::Rocker},
+    {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Rocker},
 };
 
 struct AxleField {
   std::string_view name;
   double AxleChannels::*field;
-  bool steering;  // present only for an axle with a rack
+  Needs needs = Needs::Nothing;
 };
 constexpr AxleField kAxleFields[] = {
-    {"roll_centre_y", &AxleChannels::roll_centre_y, false},
-    {"roll_centre_z", &AxleChannels::roll_centre_z, false},
-    {"roll_centre_geometric_y", &AxleChannels::roll_centre_geometric_y, false},
-    {"roll_centre_geometric_z", &AxleChannels::roll_centre_geometric_z, false},
-    {"track", &AxleChannels::track, false},
-    {"steer_angle", &AxleChannels::steer_angle, true},
-    {"ackerman", &AxleChannels::ackerman, true},
-    {"steering_ratio", &AxleChannels::steering_ratio, true},
-    {"rack_travel", &AxleChannels::rack_travel, true},
+    {"roll_centre_y", &AxleChannels::roll_centre_y},
+    {"roll_centre_z", &AxleChannels::roll_centre_z},
+    {"roll_centre_geometric_y", &AxleChannels::roll_centre_geometric_y},
+    {"roll_centre_geometric_z", &AxleChannels::roll_centre_geometric_z},
+    {"track", &AxleChannels::track},
+    {"steer_angle", &AxleChannels::steer_angle, Needs::Rack},
+    {"ackerman", &AxleChannels::ackerman, Needs::Rack},
+    {"steering_ratio", &AxleChannels::steering_ratio, Needs::Rack},
+    {"rack_travel", &AxleChannels::rack_travel, Needs::Rack},
+    {"bar_twist", &AxleChannels::bar_twist, Needs::Bar},
+    {"bar_motion_ratio", &AxleChannels::bar_motion_ratio, Needs::Bar},
 };
+
+bool has(const ChannelLayout& layout, Axle a, Needs needs) {
+  switch (needs) {
+    case Needs::Rack: return layout.steering[int(a)];
+    case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
+    case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
+    default: return true;
+  }
+}
 
 constexpr std::array<std::string_view, 3> kXyz{"x", "y", "z"};
 
@@ -215,11 +256,12 @@ void for_each_column(const ChannelLayout& layout, const StepChannels* ch,
   const auto& present = layout.present;
   for (const CornerField& f : kCornerFields)
     for (Corner c : kCorners)
-      if (present[int(axle_of(c))] && (axle_of(c) == Axle::Front ? f.front : f.rear))
+      if (present[int(axle_of(c))] && (axle_of(c) == Axle::Front ? f.front : f.rear) &&
+          has(layout, axle_of(c), f.needs))
         emit(f.name, corner_name(c), "", [&] { return ch->corner[int(c)].*f.field; });
   for (const AxleField& f : kAxleFields)
     for (Axle a : kAxles)
-      if (present[int(a)] && (!f.steering || layout.steering[int(a)]))
+      if (present[int(a)] && has(layout, a, f.needs))
         emit(f.name, axle_name(a), "", [&] { return ch->axle[int(a)].*f.field; });
   if (present[0] && present[1]) {
     emit("wheelbase_left", "", "", [&] { return ch->wheelbase_left; });
@@ -233,7 +275,7 @@ void for_each_column(const ChannelLayout& layout, const StepChannels* ch,
     };
     // Read only when a row is written: the layout is made without any geometry (geo null).
     auto g = [&]() -> const CornerGeometry& { return (*geo)[int(c)]; };
-    for (const TypePoint& t : layout.type[int(axle_of(c))]->points)
+    for (const TypePoint& t : layout.axle[int(axle_of(c))].points)
       point(point_name(t.point), [&]() -> const Vec3& { return g()[t.point]; });
     point("TIRE_WheelCentre", [&]() -> const Vec3& { return g().wheel_centre; });
     point("TIRE_ContactPatch", [&]() -> const Vec3& { return g().contact; });
@@ -259,7 +301,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
-    layout.type[int(a)] = &suspension_type(model.spec.axle(a).type);
+    if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
   }
   std::vector<std::string> all;
   std::vector<std::array<bool, 4>> reads;

@@ -17,8 +17,11 @@ struct CornerGeometry {
   Vec3 wheel_centre, contact, spin_axis; // spin_axis unit, outward
   Vec3 body_up, body_forward;            // body z and x axes, in the ground frame
   Vec3 contact_rate, centre_rate;        // bump velocities of the carrier at those points
-  double coil_rate = 0;                  // d(coil-over length)/d(bump)
+  double coil_rate = 0;                  // d(spring length)/d(bump)
+  double damper_rate = 0;                // d(damper length)/d(bump)
   double centre_rise_rate = 0;           // d(wheel centre along body z)/d(bump)
+  double rocker_angle = 0, bar_angle = 0;  // rad from static about their axes (rocker.hpp)
+  double bar_rate = 0;                   // d(bar_angle)/d(bump)
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
 
@@ -33,6 +36,8 @@ struct CornerChannels {
   double camber, camber_body, toe, caster, kpi, scrub_radius, mechanical_trail, spindle_length;
   double wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y;
   double coilover_length, motion_ratio;
+  // Axles with a rocker.
+  double rocker_angle, rod_length, damper_length, damper_motion_ratio;
   double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
   double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
 };
@@ -43,8 +48,10 @@ struct AxleChannels {
   double roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track;
   // Steering, for an axle with a rack.
   double steer_angle, ackerman, steering_ratio, rack_travel;
+  // An axle with an anti-roll bar.
+  double bar_twist, bar_motion_ratio;
 };
-AxleChannels axle_channels(const SuspensionTypeInfo& type, const CornerGeometry& left,
+AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
                            const CornerGeometry& right, double toe_left, double toe_right);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
@@ -63,7 +70,7 @@ struct ChannelLayout {
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
   std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
-  std::array<const SuspensionTypeInfo*, 2> type{};  // per axle: whose points the positions list
+  std::array<AxleLayout, 2> axle{};  // per axle: whose points the positions list, rocker, bar
   std::vector<std::string> selection;  // as given to make(); empty: every column
   std::vector<char> kept;              // per column of the full layout (input excluded)
   std::array<bool, 4> corner_needed{};  // corners some kept column reads

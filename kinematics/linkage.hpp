@@ -77,11 +77,18 @@ struct Linkage {
   int unknowns() const { return 6 * bodies; }
 };
 
-// The poses of a corner's moving bodies.
+// Bodies kMaxBodies, kMaxBodies + 1, ... are not Newton's: each turns about a chassis axis and
+// is solved after it, in closed form (stages, rocker.hpp).
+inline constexpr int kMaxStages = 4;
+
+// The poses of a corner's moving bodies, and each stage body's angle about its axis.
 struct Pose {
   std::array<RigidPose, kMaxBodies> body{};
+  std::array<RigidPose, kMaxStages> stage{};
+  std::array<double, kMaxStages> angle{};  // rad from static
   const RigidPose& upright() const { return body[0]; }
-  Vec3 apply(const BodyPoint& p) const { return p.body == kChassis ? p.p : body[p.body].apply(p.p); }
+  const RigidPose& of(int b) const { return b < kMaxBodies ? body[std::size_t(b)] : stage[std::size_t(b - kMaxBodies)]; }
+  Vec3 apply(const BodyPoint& p) const { return p.body == kChassis ? p.p : of(p.body).apply(p.p); }
 };
 
 // Stacked residuals (mm); with `jacobian`, also d(residual)/d(delta) for the perturbation of

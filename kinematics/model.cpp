@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fmt/format.h>
+#include <tuple>
 
 namespace hardpoint {
 
@@ -37,19 +38,52 @@ void require(bool ok, Corner c, std::string_view what) {
   if (!ok) throw ModelError(fmt::format("{}: {}", where(c), what));
 }
 
+// The bodies turned about a chassis axis that the axle's points need, in solving order: the
+// A-arms (each follows its ball joint), the rocker (its rod's length), the bar arm (its drop
+// link's length; the bar axis runs through both sides' CHAS_BarPnt, `other_bar` the other's).
+void add_stages(CornerModel& m, const Vec3& other_bar) {
+  using P = Point;
+  auto uses = [&](int body) {
+    for (const TypePoint& t : m.layout.points)
+      if (t.body == body) return true;
+    return false;
+  };
+  auto link = [&](int body, const Vec3& pivot, const Vec3& axis, P own, P driver) {
+    m.stage[m.stages++] = {Stage::Kind::Link, body, pivot, axis, m[own], m.body_point(driver), (m[own] - m[driver]).norm()};
+  };
+  for (auto [body, a, b, ball] : {std::tuple{kLowerArm, P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
+                                  {kUpperArm, P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt}})
+    if (uses(body))
+      m.stage[m.stages++] = {Stage::Kind::Follow, body, m[a], (m[b] - m[a]).normalized(), m[ball], m.body_point(ball), 0};
+  if (uses(kRocker))
+    link(kRocker, m[P::CHAS_RocAx1], (m[P::CHAS_RocAx2] - m[P::CHAS_RocAx1]).normalized(), P::ROCK_RodPnt,
+         mount_point(m.layout.actuation.rod_on, true));
+  if (uses(kBarArm)) {
+    const Vec3 axis = m.side * (m[P::CHAS_BarPnt] - other_bar);
+    require(axis.norm() > 1e-6, m.corner,
+            "the left and right CHAS_BarPnt coincide; the anti-roll bar's axis runs through them");
+    require(axis.normalized().cross(m[P::BARA_LnkPnt] - m[P::CHAS_BarPnt]).norm() > 1e-6, m.corner,
+            "BARA_LnkPnt lies on the anti-roll bar's axis (through both CHAS_BarPnt): the bar arm has no lever");
+    link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false));
+  }
+}
+
 CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const AxleSpec& axle = spec.axle(axle_of(c));
   const Side side = side_of(c);
   const double s = side_sign(side);
   const SuspensionTypeInfo& type = suspension_type(axle.type);
+  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar);
+  require(problem.empty(), c, problem);
+  const AxleLayout layout = axle.layout();
   Hardpoints h = axle.hardpoints(side);
   for (auto& p : h) p.z() -= ground_z;
   const WheelSpec& w = axle.wheel(side);
 
-  for (auto [a, b] : type.distinct)
+  for (auto [a, b] : layout.distinct)
     require((at(h, a) - at(h, b)).norm() > 1e-6, c,
             fmt::format("{} and {} coincide; they must be distinct points", point_name(a), point_name(b)));
-  for (const OffAxis& o : type.off_axis) {
+  for (const OffAxis& o : layout.off_axis) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
     require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > 1e-6 * axis.squaredNorm(), c, o.what);
   }
@@ -65,6 +99,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.corner = c;
   m.side = s;
   m.type = &type;
+  m.layout = layout;
   m.point = h;
 
   // Spin axis from static camber (top out, +) and toe (toe-in, +), mirrored by the side sign;
@@ -79,6 +114,9 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.wheel_centre = contact + m.wheel_radius * up;
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
+  Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
+  other_bar.z() -= ground_z;
+  add_stages(m, other_bar);
   return m;
 }
 

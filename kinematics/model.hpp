@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 
 namespace hardpoint {
@@ -30,13 +31,16 @@ struct SteeringSpec {
 
 struct AxleSpec {
   SuspensionType type = SuspensionType::DoubleWishbone;  // which points and constraints
-  Hardpoints left{};                      // the left side (the type's points); the right mirrors it...
+  ActuationSpec actuation;                // direct (the type's coil-over) or a rod and rocker
+  BarSpec bar;                            // anti-roll bar, if any
+  Hardpoints left{};                      // the left side (the layout's points); the right mirrors it...
   std::optional<Hardpoints> right;        // ...unless given explicitly (asymmetric car)
   WheelSpec wheel_left;
   std::optional<WheelSpec> wheel_right;
   SteeringSpec steering;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
+  AxleLayout layout() const { return axle_layout(type, actuation, bar); }  // its points, checks, links
   const WheelSpec& wheel(Side s) const;
 };
 
@@ -70,6 +74,7 @@ struct CornerModel {
   Corner corner{};
   double side = 1;  // +1 left, -1 right
   const SuspensionTypeInfo* type = nullptr;
+  AxleLayout layout;  // the axle's points (type, actuation, bar), each with its body
   // The type's points at static (chassis points in the body frame, the others at their
   // static position); a body's pose maps these to its current position.
   Hardpoints point{};
@@ -81,8 +86,13 @@ struct CornerModel {
   double tire_width = 0, rim_diameter = 0;
   // The solver's bodies and constraints: body 0 is the upright, turned about the wheel centre.
   Linkage linkage;
+  // Bodies solved after Newton, in this order (rocker.hpp): the A-arms a rod or drop link is
+  // on, the rocker, the bar arm (turned about the bar axis through both CHAS_BarPnt).
+  std::array<Stage, kMaxStages> stage{};
+  std::size_t stages = 0;
+  std::span<const Stage> stage_list() const { return {stage.data(), stages}; }
   const Vec3& operator[](Point p) const { return at(point, p); }
-  BodyPoint body_point(Point p) const { return {type->body(p), at(point, p)}; }
+  BodyPoint body_point(Point p) const { return {layout.body(p), at(point, p)}; }
 };
 
 // Coordinates are shifted so that the ground is z = 0 (see WheelSpec::vertical_offset).

@@ -21,8 +21,8 @@ constexpr ChannelInfo kRegistry[] = {
     {"wheel_centre_z", "mm", Scope::Corner, "wheel centre z, ground frame"},
     {"contact_patch_x", "mm", Scope::Corner, "contact patch x, ground frame"},
     {"contact_patch_y", "mm", Scope::Corner, "contact patch y, ground frame"},
-    {"coilover_length", "mm", Scope::Corner, "length of the spring-damper element (coil-over; a MacPherson strut)"},
-    {"motion_ratio", "-", Scope::Corner, "coil-over travel over wheel travel in bump; + the coil-over shortens in bump"},
+    {"coilover_length", "mm", Scope::Corner, "length of the spring element (coil-over; a MacPherson strut; with a rocker ROCK_SprPnt-CHAS_SprPnt)"},
+    {"motion_ratio", "-", Scope::Corner, "spring travel over wheel travel in bump; + the spring shortens in bump"},
     {"anti_dive", "%", Scope::Corner, "front: eq. 9, braking, from the contact patch's side-view path"},
     {"anti_lift", "%", Scope::Corner, "front: eq. 10 (driving, wheel-centre path); rear: eq. 11 (braking, contact-patch path)"},
     {"anti_squat", "%", Scope::Corner, "rear: eq. 12, driving, from the wheel centre's side-view path"},
@@ -37,6 +37,12 @@ constexpr ChannelInfo kRegistry[] = {
     {"rack_travel", "mm", Scope::Axle, "racked axles: c-factor x steer / 360, signed like the steering input"},
     {"wheelbase_left", "mm", Scope::Vehicle, "front minus rear contact patch x, left side"},
     {"wheelbase_right", "mm", Scope::Vehicle, "front minus rear contact patch x, right side"},
+    {"rocker_angle", "deg", Scope::Corner, "rocker axles: rocker angle from static; + right-handed about CHAS_RocAx1->CHAS_RocAx2 (left; mirrored on the right)"},
+    {"rod_length", "mm", Scope::Corner, "rocker axles: push/pull rod length, its outer end to ROCK_RodPnt (constant: a check)"},
+    {"damper_length", "mm", Scope::Corner, "rocker axles: ROCK_DmpPnt-CHAS_DmpPnt, or the spring's if no separate damper"},
+    {"damper_motion_ratio", "-", Scope::Corner, "rocker axles: damper travel over wheel travel in bump; + the damper shortens in bump"},
+    {"bar_twist", "deg", Scope::Axle, "anti-roll-bar axles: left minus right bar-arm angle about the bar axis (towards the left bearing); 0 in heave"},
+    {"bar_motion_ratio", "deg/mm", Scope::Axle, "anti-roll-bar axles: deg of twist per mm of wheel travel, left against right (z_left - z_right)"},
 };
 
 constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};

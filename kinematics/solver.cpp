@@ -43,6 +43,8 @@ std::string_view describe(SolveStatus s) {
       return "singular Jacobian: the linkage is locked or at a dead point";
     case SolveStatus::BranchJump:
       return "the solution jumped to another assembly of the linkage";
+    case SolveStatus::Unreachable:
+      return "a rocker or anti-roll-bar arm cannot be assembled: its rod or drop link cannot reach";
     default: return "did not converge: a link cannot reach, or the step is too large";
   }
 }
@@ -96,9 +98,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
   }
 }
 
-}  // namespace
-
-SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
+SolveReport solve_newton(const CornerModel& m, const CornerInput& in, Pose& pose,
                          const SolverOptions& opt, const SolveReport* previous) {
   switch (m.linkage.bodies) {
     case 1: return newton<1>(m, in, pose, opt, previous);
@@ -106,6 +106,16 @@ SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose
     case 3: return newton<3>(m, in, pose, opt, previous);
     default: throw std::logic_error("solve_corner: a linkage has 1 to kMaxBodies moving bodies");
   }
+}
+
+}  // namespace
+
+SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
+                         const SolverOptions& opt, const SolveReport* previous) {
+  SolveReport r = solve_newton(m, in, pose, opt, previous);
+  // The bodies turned about chassis axes follow the upright in closed form (rocker.hpp).
+  if (r.ok() && solve_stages(m.stage_list(), pose)) r.status = SolveStatus::Unreachable;
+  return r;
 }
 
 }  // namespace hardpoint

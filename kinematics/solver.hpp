@@ -25,7 +25,8 @@ struct SolverOptions {
   void validate() const;          // throws std::invalid_argument naming the bad field
 };
 
-enum class SolveStatus { Converged, NotConverged, Singular, BranchJump };
+// Unreachable: the upright converged but a rocker or bar arm cannot follow (rocker.hpp).
+enum class SolveStatus { Converged, NotConverged, Singular, BranchJump, Unreachable };
 std::string_view describe(SolveStatus s);
 
 struct SolveReport {

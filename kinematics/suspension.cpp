@@ -8,7 +8,6 @@ namespace hardpoint {
 namespace {
 
 using P = Point;
-constexpr int kUpright = 0;
 
 // Double A-arm, direct-acting coil-over (the thesis's suspension).
 constexpr TypePoint kWishbonePoints[] = {
@@ -60,7 +59,7 @@ const SuspensionTypeInfo kTypes[] = {
      kWishboneOffAxis, P::UPRI_LowPnt, P::UPRI_UppPnt, P::NSMA_AttPnt, P::CHAS_AttPnt,
      {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
       InstantPlane{P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt}},
-     kWishboneLinks},
+     kWishboneLinks, true},
     {SuspensionType::MacPherson, "macpherson", kStrutPoints, kStrutDistinct, kStrutOffAxis,
      P::UPRI_LowPnt, P::CHAS_StrPnt, P::UPRI_StrPnt, P::CHAS_StrPnt,
      {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
@@ -68,19 +67,154 @@ const SuspensionTypeInfo kTypes[] = {
      kStrutLinks},
 };
 
-}  // namespace
+constexpr std::array<std::string_view, 3> kActuationNames{"direct", "push_rod", "pull_rod"};
+constexpr std::array<std::string_view, 4> kMountNames{"rocker", "lower_arm", "upper_arm", "upright"};
+constexpr std::array<int, 4> kMountBody{kRocker, kLowerArm, kUpperArm, kUpright};
 
-bool SuspensionTypeInfo::has(Point p) const {
-  for (const TypePoint& t : points)
-    if (t.point == p) return true;
+// Where a drawing attaches a rod's or drop link's end to the body it is on.
+Point anchor(Mount m) {
+  constexpr std::array<Point, 4> a{P::CHAS_RocAx1, P::UPRI_LowPnt, P::UPRI_UppPnt, P::UPRI_LowPnt};
+  return a[std::size_t(m)];
+}
+
+bool has_mount(const SuspensionTypeInfo& type, const ActuationSpec& a, Mount m) {
+  switch (m) {
+    case Mount::Rocker: return a.rocker();
+    case Mount::LowerArm: return type.has(P::CHAS_LowFor);
+    case Mount::UpperArm: return type.has(P::CHAS_UppFor);
+    case Mount::Upright: return true;
+  }
   return false;
 }
 
-int SuspensionTypeInfo::body(Point p) const {
-  for (const TypePoint& t : points)
-    if (t.point == p) return t.body;
-  throw std::logic_error(fmt::format("{} is not a point of a {} suspension", point_name(p), name));
+std::string mounts(const SuspensionTypeInfo& type, const ActuationSpec& a) {
+  std::vector<std::string_view> names;
+  for (std::size_t i = 0; i < kMountNames.size(); ++i)
+    if (has_mount(type, a, Mount(i))) names.push_back(kMountNames[i]);
+  return fmt::format("{}", fmt::join(names, ", "));
 }
+
+constexpr OffAxis kRockerOffAxis{P::ROCK_RodPnt, P::CHAS_RocAx1, P::CHAS_RocAx2,
+                                 "ROCK_RodPnt lies on the rocker axis (CHAS_RocAx1-CHAS_RocAx2): the rod cannot turn the rocker"};
+
+}  // namespace
+
+std::string_view actuation_name(Actuation a) { return kActuationNames[std::size_t(a)]; }
+std::string_view mount_name(Mount m) { return kMountNames[std::size_t(m)]; }
+std::optional<Mount> find_mount(std::string_view name) {
+  for (std::size_t i = 0; i < kMountNames.size(); ++i)
+    if (kMountNames[i] == name) return Mount(i);
+  return std::nullopt;
+}
+
+Point mount_point(Mount m, bool rod) {
+  constexpr std::array<Point, 4> rods{P::ROCK_RodPnt, P::LOWA_RodPnt, P::UPPA_RodPnt, P::UPRI_RodPnt};
+  constexpr std::array<Point, 4> bars{P::ROCK_BarPnt, P::LOWA_BarPnt, P::UPPA_BarPnt, P::UPRI_BarPnt};
+  return (rod ? rods : bars)[std::size_t(m)];
+}
+
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b) {
+  const SuspensionTypeInfo& type = suspension_type(t);
+  if (a.rocker() && a.rod_on == Mount::Rocker)
+    return "actuation.rod_on: the rod cannot start on the rocker it drives (expected lower_arm, upper_arm or upright)";
+  if (a.rocker() && !has_mount(type, a, a.rod_on))
+    return fmt::format("actuation: a {} starts on the {}, which a {} axle does not have (it has: {})",
+                       actuation_name(a.type), mount_name(a.rod_on), type.name, mounts(type, a));
+  if (b.type != BarSpec::Type::None && !has_mount(type, a, b.on))
+    return fmt::format("anti_roll_bar.on: {}: this {} axle with actuation {} has no {} (it has: {})",
+                       mount_name(b.on), type.name, actuation_name(a.type), mount_name(b.on), mounts(type, a));
+  return {};
+}
+
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& b) {
+  if (const std::string problem = layout_problem(t, a, b); !problem.empty()) throw std::invalid_argument(problem);
+  AxleLayout l;
+  l.type = &suspension_type(t);
+  l.actuation = a;
+  l.bar = b;
+  const bool rocker = a.rocker();
+  const auto coilover = [&](Point p) {
+    return rocker && l.type->element_only_spring && (p == l.type->element_moving || p == l.type->element_chassis);
+  };
+  for (const TypePoint& p : l.type->points)
+    if (!coilover(p.point)) l.points.push(p);
+  for (auto pair : l.type->distinct)
+    if (!coilover(pair.first) && !coilover(pair.second)) l.distinct.push(pair);
+  for (const OffAxis& o : l.type->off_axis) l.off_axis.push(o);
+  for (auto pair : l.type->links)
+    if (!coilover(pair.first) && !coilover(pair.second)) l.links.push(pair);
+  l.spring = l.damper = {l.type->element_moving, l.type->element_chassis};
+  auto add = [&](Point p, int body) { l.points.push({p, body}); };
+  auto pair = [&](Point p, Point q) {
+    l.distinct.push({p, q});
+    l.links.push({p, q});
+  };
+  if (rocker) {
+    const Point rod = mount_point(a.rod_on, true);
+    add(P::CHAS_RocAx1, kChassis);
+    add(P::CHAS_RocAx2, kChassis);
+    add(P::ROCK_RodPnt, kRocker);
+    add(rod, kMountBody[std::size_t(a.rod_on)]);
+    add(P::ROCK_SprPnt, kRocker);
+    add(P::CHAS_SprPnt, kChassis);
+    pair(P::CHAS_RocAx1, P::CHAS_RocAx2);
+    pair(rod, P::ROCK_RodPnt);
+    pair(P::ROCK_SprPnt, P::CHAS_SprPnt);
+    l.off_axis.push(kRockerOffAxis);
+    for (auto [p, q] : {std::pair{rod, anchor(a.rod_on)}, {P::ROCK_RodPnt, P::ROCK_SprPnt},
+                        {P::ROCK_RodPnt, P::CHAS_RocAx1}, {P::ROCK_SprPnt, P::CHAS_RocAx1}})
+      l.links.push({p, q});
+    l.spring = l.damper = {P::ROCK_SprPnt, P::CHAS_SprPnt};
+    if (a.damper) {
+      add(P::ROCK_DmpPnt, kRocker);
+      add(P::CHAS_DmpPnt, kChassis);
+      pair(P::ROCK_DmpPnt, P::CHAS_DmpPnt);
+      l.links.push({P::ROCK_DmpPnt, P::CHAS_RocAx1});
+      l.damper = {P::ROCK_DmpPnt, P::CHAS_DmpPnt};
+    }
+  }
+  if (b.type != BarSpec::Type::None) {
+    const Point drop = mount_point(b.on, false);
+    add(P::CHAS_BarPnt, kChassis);
+    add(P::BARA_LnkPnt, kBarArm);
+    add(drop, kMountBody[std::size_t(b.on)]);
+    pair(P::CHAS_BarPnt, P::BARA_LnkPnt);
+    pair(P::BARA_LnkPnt, drop);
+    l.links.push({drop, anchor(b.on)});
+  }
+  return l;
+}
+
+namespace {
+template <class Points>
+const TypePoint* find_point(const Points& points, Point p) {
+  for (const TypePoint& t : points)
+    if (t.point == p) return &t;
+  return nullptr;
+}
+}  // namespace
+
+bool AxleLayout::has(Point p) const { return find_point(points, p); }
+
+int AxleLayout::body(Point p) const {
+  if (const TypePoint* t = find_point(points, p)) return t->body;
+  throw std::logic_error(fmt::format("{} is not a point of a {}", point_name(p), what()));
+}
+
+std::string AxleLayout::point_names() const {
+  std::vector<std::string_view> names;
+  for (const TypePoint& t : points) names.push_back(point_name(t.point));
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+std::string AxleLayout::what() const {
+  std::string s = fmt::format("{} suspension", type->name);
+  if (actuation.rocker()) s += fmt::format(" with a {}", actuation_name(actuation.type));
+  if (bar.type != BarSpec::Type::None) s += actuation.rocker() ? " and a u_bar" : " with a u_bar";
+  return s;
+}
+
+bool SuspensionTypeInfo::has(Point p) const { return find_point(points, p); }
 
 const SuspensionTypeInfo& suspension_type(SuspensionType t) { return kTypes[int(t)]; }
 std::span<const SuspensionTypeInfo> suspension_types() { return kTypes; }

@@ -3,6 +3,7 @@
 // constraints built from them (model.cpp), and what the channels and drawings ask of it: the
 // steering axis, the spring/damper element, the front-view instant-centre planes and the
 // links to draw. docs/model.md describes each type.
+#include <optional>
 #include <span>
 #include <string>
 
@@ -11,6 +12,12 @@
 namespace hardpoint {
 
 enum class SuspensionType { DoubleWishbone, MacPherson };
+
+// Body numbers: the upright is Newton's body 0; the A-arms, the rocker and the anti-roll-bar
+// arm are stage bodies (rocker.hpp), solved after it where a rod, spring or drop link needs them.
+inline constexpr int kUpright = 0;
+inline constexpr int kLowerArm = kMaxBodies, kUpperArm = kMaxBodies + 1, kRocker = kMaxBodies + 2,
+                     kBarArm = kMaxBodies + 3;
 
 struct TypePoint {
   Point point;
@@ -43,9 +50,63 @@ struct SuspensionTypeInfo {
   Point element_moving, element_chassis;  // the coil-over (a strut: the strut itself)
   std::array<InstantPlane, 2> instant;
   std::span<const std::pair<Point, Point>> links;  // what the drawings draw
+  // The element's points carry nothing else (a coil-over, not a strut): a rocker replaces them.
+  bool element_only_spring = false;
   bool has(Point p) const;
-  int body(Point p) const;  // the body carrying p (p must be one of the type's points)
 };
+
+// How the spring is driven: directly (the type's own element: a coil-over on the upright, a
+// strut), or by a rod to a rocker turning about a chassis axis, the spring on the rocker.
+enum class Actuation { Direct, PushRod, PullRod };
+// The body a rod's outer end or a drop link's lower end is fixed to.
+enum class Mount { Rocker, LowerArm, UpperArm, Upright };
+struct ActuationSpec {
+  Actuation type = Actuation::Direct;
+  Mount rod_on = Mount::LowerArm;  // push rod: the lower arm; pull rod: the upper arm; or the upright
+  bool damper = false;             // a separate damper ROCK_DmpPnt-CHAS_DmpPnt; else the spring's
+  bool rocker() const { return type != Actuation::Direct; }
+};
+struct BarSpec {
+  enum class Type { None, UBar };
+  Type type = Type::None;
+  Mount on = Mount::Rocker;  // where the drop link's lower end is
+  double stiffness = 0;      // N m per deg of twist; kinematics does not use it (rates do)
+};
+std::string_view actuation_name(Actuation a);  // "direct", "push_rod", "pull_rod"
+std::string_view mount_name(Mount m);          // "rocker", "lower_arm", "upper_arm", "upright"
+std::optional<Mount> find_mount(std::string_view name);
+
+template <class T, std::size_t N>
+struct FixedList {  // a list of at most N, without allocation
+  std::array<T, N> item{};
+  std::size_t count = 0;
+  void push(const T& t) { item.at(count++) = t; }
+  const T* begin() const { return item.data(); }
+  const T* end() const { return item.data() + count; }
+};
+
+// One axle's points (its type's, its actuation's and its bar's, each with its body), its
+// checks, the links to draw, and its spring and damper elements.
+struct AxleLayout {
+  const SuspensionTypeInfo* type = nullptr;
+  ActuationSpec actuation;
+  BarSpec bar;
+  FixedList<TypePoint, kPointCount> points;
+  FixedList<std::pair<Point, Point>, 32> distinct;
+  FixedList<OffAxis, 8> off_axis;
+  FixedList<std::pair<Point, Point>, 32> links;
+  std::pair<Point, Point> spring, damper;  // (moving end, chassis end)
+  bool has(Point p) const;
+  int body(Point p) const;  // the body carrying p (p must be one of the axle's points)
+  std::string point_names() const;  // "CHAS_LowFor, ..."
+  std::string what() const;  // "double_wishbone suspension with a push_rod", for messages
+};
+// Empty if the actuation and bar fit the type, else why not (a pull rod without an upper arm,
+// a bar on a rocker the axle does not have, ...), listing what exists.
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b);
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {});
+// The point on `m` that a rod (rod = true) or drop link ends at: LOWA_RodPnt, ROCK_BarPnt, ...
+Point mount_point(Mount m, bool rod);
 
 const SuspensionTypeInfo& suspension_type(SuspensionType t);
 std::span<const SuspensionTypeInfo> suspension_types();

@@ -157,7 +157,7 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
     const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
     if (!need[std::size_t(l)] || !need[std::size_t(r)]) continue;
     AxleChannels& ax = ch.axle[int(a)];
-    ax = axle_channels(*model.corner(Corner(l)).type, geo[l], geo[r], toe[l], toe[r]);
+    ax = axle_channels(model.corner(Corner(l)).layout, geo[l], geo[r], toe[l], toe[r]);
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;

@@ -27,20 +27,28 @@ constexpr std::string_view corner_name(Corner c) {
 constexpr std::string_view axle_name(Axle a) { return a == Axle::Front ? "front" : "rear"; }
 
 // Every hardpoint name any suspension type uses, named as in the thesis (Figure 37 /
-// Appendix C) with the body prefix: CHAS_ chassis, UPRI_ upright, NSMA_ non-suspended mass.
+// Appendix C) with the body prefix: CHAS_ chassis, UPRI_ upright, NSMA_ non-suspended mass,
+// LOWA_/UPPA_ lower/upper A-arm, ROCK_ rocker, BARA_ anti-roll-bar arm.
 // Which of them a corner has, and which body carries each, is its type's (suspension.hpp).
 enum class Point {
   CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, CHAS_UppAft,
   UPRI_LowPnt, UPRI_UppPnt, CHAS_TiePnt, UPRI_TiePnt,
   NSMA_AttPnt, CHAS_AttPnt,
   CHAS_StrPnt, UPRI_StrPnt,  // MacPherson strut: top mount, and the strut's lower mount
+  // Push/pull rod and rocker: rocker axis, rod ends, spring (and damper) ends.
+  CHAS_RocAx1, CHAS_RocAx2, ROCK_RodPnt, LOWA_RodPnt, UPPA_RodPnt, UPRI_RodPnt,
+  ROCK_SprPnt, CHAS_SprPnt, ROCK_DmpPnt, CHAS_DmpPnt,
+  // U-bar: the tube's bearing, the bar arm's end, the drop link's lower end on its body.
+  CHAS_BarPnt, BARA_LnkPnt, ROCK_BarPnt, LOWA_BarPnt, UPPA_BarPnt, UPRI_BarPnt,
 };
-inline constexpr std::size_t kPointCount = 12;
+inline constexpr std::size_t kPointCount = 28;
 constexpr std::string_view point_name(Point p) {
   constexpr std::array<std::string_view, kPointCount> names{
       "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
       "UPRI_UppPnt", "CHAS_TiePnt", "UPRI_TiePnt", "NSMA_AttPnt", "CHAS_AttPnt",
-      "CHAS_StrPnt", "UPRI_StrPnt"};
+      "CHAS_StrPnt", "UPRI_StrPnt", "CHAS_RocAx1", "CHAS_RocAx2", "ROCK_RodPnt", "LOWA_RodPnt",
+      "UPPA_RodPnt", "UPRI_RodPnt", "ROCK_SprPnt", "CHAS_SprPnt", "ROCK_DmpPnt", "CHAS_DmpPnt",
+      "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt"};
   return names[std::size_t(p)];
 }
 std::optional<Point> point_from_name(std::string_view name);

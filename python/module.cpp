@@ -109,7 +109,7 @@ class PyModel {
     for (Axle a : {Axle::Front, Axle::Rear}) {
       if (!model_->has(a)) continue;
       const AxleSpec& axle = model_->spec.axle(a);
-      for (const TypePoint& t : suspension_type(axle.type).points) {
+      for (const TypePoint& t : axle.layout().points) {
         const Point p = t.point;
         const std::string key = std::string(point_name(p)) + "_" + std::string(axle_name(a));
         const auto put = [&](const std::string& k, const Vec3& v) { d[py::str(k)] = py::make_tuple(v.x(), v.y(), v.z()); };

@@ -17,6 +17,7 @@ std::string_view status_name(SolveStatus s) {
     case SolveStatus::NotConverged: return "not_converged";
     case SolveStatus::Singular: return "singular";
     case SolveStatus::BranchJump: return "branch_jump";
+    case SolveStatus::Unreachable: return "unreachable";
   }
   return "?";
 }

@@ -59,10 +59,10 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     if (!s.baseline.has(v.axle))
       throw StudyError(fmt::format("design: {} on the {} axle, which the model does not have", point_name(v.point),
                                    axle_name(v.axle)));
-    const SuspensionTypeInfo& type = suspension_type(s.baseline.axle(v.axle).type);
-    if (!type.has(v.point))
-      throw StudyError(fmt::format("design: {} is not a point of the {} axle's {} suspension", point_name(v.point),
-                                   axle_name(v.axle), type.name));
+    const AxleLayout layout = s.baseline.axle(v.axle).layout();
+    if (!layout.has(v.point))
+      throw StudyError(fmt::format("design: {} is not a point of the {} axle's {}", point_name(v.point),
+                                   axle_name(v.axle), layout.what()));
     int& used = sides[{v.point, v.axle}];
     const int mine = v.symmetric ? 3 : v.side == Side::Left ? 1 : 2;
     if (used & mine)

@@ -1,5 +1,6 @@
 // corner_step_ns: one corner, one sweep step (solve from the previous step plus every
-// channel); corner_step_macpherson_ns the same for a MacPherson strut corner. vehicle_evaluation_us: the whole GT3 car through the four motions of the case
+// channel); corner_step_macpherson_ns the same for a MacPherson strut corner;
+// corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
 // study, steering-ratio secants included.
 #include <benchmark/benchmark.h>
 
@@ -37,7 +38,12 @@ void corner_step_macpherson(benchmark::State& state) {
   static const Model m = io::load_model(HARDPOINT_SOURCE_DIR "/examples/macpherson/model.yaml");
   step_corner(state, m);
 }
+void corner_step_pushrod(benchmark::State& state) {
+  static const Model m = io::load_model(HARDPOINT_SOURCE_DIR "/examples/fsae/model.yaml");
+  step_corner(state, m);
+}
 BENCHMARK(corner_step_macpherson);
+BENCHMARK(corner_step_pushrod);
 BENCHMARK(corner_step);
 
 void vehicle_evaluation(benchmark::State& state) {

@@ -60,7 +60,7 @@ void expect_same(const ModelSpec& a, const ModelSpec& b, double tol = 1e-9) {
   for (Axle ax : kAxles) {
     for (Side s : {Side::Left, Side::Right}) {
       const Hardpoints pa = a.axle(ax).hardpoints(s), pb = b.axle(ax).hardpoints(s);
-      for (const TypePoint& t : suspension_type(a.axle(ax).type).points)
+      for (const TypePoint& t : a.axle(ax).layout().points)
         EXPECT_LT((at(pa, t.point) - at(pb, t.point)).norm(), tol)
             << axle_name(ax) << " " << int(s) << " " << point_name(t.point);
       const WheelSpec &wa = a.axle(ax).wheel(s), &wb = b.axle(ax).wheel(s);

@@ -53,6 +53,7 @@ std::string variant(const std::string& name, const std::string& from, const std:
   return variant_of("gt3/gt3.yaml", name, from, to);
 }
 const std::string kStrut = "macpherson/model.yaml";
+const std::string kFsae = "fsae/model.yaml";
 
 void expect_error(const Outcome& r, const std::string& pattern) {
   EXPECT_NE(r.status, 0);
@@ -173,6 +174,64 @@ TEST(Examples, MacPhersonCarSimulatesEveryMotion) {
     const Outcome r = hardpoint("simulate " + model + " --positions --motion " + motion);
     EXPECT_EQ(r.status, 0) << motion << ": " << r.err;
   }
+}
+
+TEST(BadInput, RockerAxisOfZeroLength) {
+  const std::string f = variant_of(kFsae, "rocker_axis", "CHAS_RocAx2: [-20.0, 220.0, 400.0]",
+                                   "CHAS_RocAx2: [20.0, 220.0, 400.0]");
+  expect_error(hardpoint("check " + f), f + ": front axle, left side: CHAS_RocAx1 and CHAS_RocAx2 coincide");
+}
+
+TEST(BadInput, MissingRockerPointNamesTheActuationAndThePoint) {
+  const std::string f = variant_of(kFsae, "no_rod_point", "ROCK_RodPnt: [0.0, 250.0, 460.0]", "");
+  expect_error(hardpoint("check " + f), f + ":[0-9]+: front.hardpoints: missing point ROCK_RodPnt \\(a double_wishbone "
+                                            "suspension with a push_rod and a u_bar has CHAS_LowFor, ");
+}
+
+TEST(BadInput, UnknownActuationListsTheKnownOnes) {
+  const std::string f = variant_of(kFsae, "actuation", "type: push_rod", "type: pushrod");
+  expect_error(hardpoint("check " + f), f + ":[0-9]+: front.actuation.type: unknown actuation 'pushrod' "
+                                            "\\(expected one of: direct, push_rod, pull_rod\\)");
+}
+
+TEST(BadInput, BarOnABodyTheAxleDoesNotHave) {
+  // Without its actuation block the front axle has no rocker for the bar's drop link.
+  const std::string f = variant_of(kFsae, "bar_on", "  actuation:\n    type: push_rod", "");
+  expect_error(hardpoint("check " + f), f + ":[0-9]+: front.anti_roll_bar.on: rocker: this double_wishbone axle "
+                                            "with actuation direct has no rocker \\(it has: lower_arm, upper_arm, upright\\)");
+}
+
+TEST(BadInput, RockerThatCannotReachStopsTheSweepAndSaysWhere) {
+  // 65 mm of bump or droop turns the rear rocker until its pull rod cannot reach.
+  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + kFsae;
+  const Outcome r = hardpoint("simulate " + model + " --motion heave --range -100:0:5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave -[0-9]+ mm: corner r[lr] could not be assembled: a rocker or "
+                                                  "anti-roll-bar arm cannot be assembled")))
+      << r.err;
+}
+
+TEST(Examples, FsaeCarSimulatesEveryMotion) {
+  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + kFsae;
+  for (const std::string motion : {"heave --range -40:40:5", "roll --range -3:3:0.5",
+                                   "pitch --range -2:2:0.5", "steer --range -150:150:30"}) {
+    const Outcome r = hardpoint("simulate " + model + " --positions --motion " + motion);
+    EXPECT_EQ(r.status, 0) << motion << ": " << r.err;
+  }
+}
+
+TEST(Examples, FsaeStudyRunsEndToEndAndItsBestDesignReadsBack) {
+  // A few generations of the shipped study; its best design, written with its actuation and
+  // bar blocks, must read back as a model.
+  const fs::path out = fs::temp_directory_path() / ("hp_fsae_study_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const Outcome r = hardpoint("optimize " + std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/study.yaml --generations 3 "
+                              "--quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Outcome best = hardpoint("check " + (out / "best.yaml").string());
+  EXPECT_EQ(best.status, 0) << best.err;
+  EXPECT_NE(best.out.find("bar_motion_ratio"), std::string::npos) << best.out;
+  fs::remove_all(out);
 }
 
 }  // namespace

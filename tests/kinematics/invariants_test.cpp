@@ -17,21 +17,18 @@ struct MotionCase {
   MotionState held;
 };
 
-std::vector<MotionCase> cases() {
+// `lock`: the steering-wheel angle at full lock (deg), `travel`: the heave range (mm).
+std::vector<MotionCase> cases(double lock = 270, double travel = 50) {
   MotionState steer90;
-  steer90[Motion::Steer] = 90;
+  steer90[Motion::Steer] = lock / 3;
   MotionState bump;
-  bump[Motion::Heave] = -20;
-  return {{Motion::Heave, -50, 50, 5, {}},   {Motion::Roll, -1.5, 1.5, 0.25, {}},
-          {Motion::Pitch, -1, 1, 0.25, {}},  {Motion::Steer, -270, 270, 10, {}},
-          {Motion::Roll, -1.5, 1.5, 0.5, steer90}, {Motion::Steer, -180, 180, 30, bump}};
+  bump[Motion::Heave] = -0.4 * travel;
+  return {{Motion::Heave, -travel, travel, travel / 10, {}}, {Motion::Roll, -1.5, 1.5, 0.25, {}},
+          {Motion::Pitch, -1, 1, 0.25, {}},  {Motion::Steer, -lock, lock, lock / 27, {}},
+          {Motion::Roll, -1.5, 1.5, 0.5, steer90}, {Motion::Steer, -2 * lock / 3, 2 * lock / 3, lock / 9, bump}};
 }
 
-Vec3 position(const SweepResult& r, std::size_t row, Point p, Corner c) {
-  const std::string base = fmt::format("{}_{}_", point_name(p), corner_name(c));
-  return {r.at(row, *r.layout.find(base + "x")), r.at(row, *r.layout.find(base + "y")),
-          r.at(row, *r.layout.find(base + "z"))};
-}
+using test::position;
 Vec3 contact(const SweepResult& r, std::size_t row, Corner c) {
   const std::string base = fmt::format("TIRE_ContactPatch_{}_", corner_name(c));
   return {r.at(row, *r.layout.find(base + "x")), r.at(row, *r.layout.find(base + "y")),
@@ -206,6 +203,83 @@ TEST(MacPhersonInvariants, LinksKeptTopMountOnTheStrutAndLeftRightMirroredAtEver
 TEST(MacPhersonInvariants, AnalyticJacobianEqualsFiniteDifferences) {
   const Model model = macpherson_car();
   for (Corner c : kCorners) expect_jacobian_matches_finite_differences(model.corner(c), 11 + unsigned(c));
+}
+
+}  // namespace
+}  // namespace hardpoint
+
+namespace hardpoint {
+namespace {
+
+// The FSAE example (push rods and a U-bar on the rockers at the front, pull rods, a separate
+// damper and a U-bar on the lower arms at the rear): every rigid distance of every body kept
+// at every step of every motion, the bar untwisted in heave, left and right mirrored.
+TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
+  const Model model = test::fsae();
+  SweepOptions with_positions;
+  with_positions.positions = true;
+  const SweepResult statics = static_position(model, with_positions);
+  using P = Point;
+  // Per axle, pairs of points whose distance is fixed: links, the rod, each rocker point to
+  // both rocker-axis points (its radius and axial position), each arm point to its arm's
+  // pivots and ball joint, the bar arm to its bearing, the drop link.
+  const std::vector<std::pair<P, P>> front = {
+      {P::CHAS_LowFor, P::UPRI_LowPnt}, {P::CHAS_UppAft, P::UPRI_UppPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt},
+      {P::LOWA_RodPnt, P::ROCK_RodPnt}, {P::LOWA_RodPnt, P::CHAS_LowFor}, {P::LOWA_RodPnt, P::CHAS_LowAft},
+      {P::LOWA_RodPnt, P::UPRI_LowPnt}, {P::ROCK_RodPnt, P::CHAS_RocAx1}, {P::ROCK_RodPnt, P::CHAS_RocAx2},
+      {P::ROCK_SprPnt, P::CHAS_RocAx1}, {P::ROCK_SprPnt, P::CHAS_RocAx2}, {P::ROCK_BarPnt, P::CHAS_RocAx1},
+      {P::ROCK_BarPnt, P::CHAS_RocAx2}, {P::ROCK_RodPnt, P::ROCK_SprPnt}, {P::ROCK_RodPnt, P::ROCK_BarPnt},
+      {P::BARA_LnkPnt, P::CHAS_BarPnt}, {P::BARA_LnkPnt, P::ROCK_BarPnt}};
+  const std::vector<std::pair<P, P>> rear = {
+      {P::CHAS_LowFor, P::UPRI_LowPnt}, {P::CHAS_UppAft, P::UPRI_UppPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt},
+      {P::UPPA_RodPnt, P::ROCK_RodPnt}, {P::UPPA_RodPnt, P::CHAS_UppFor}, {P::UPPA_RodPnt, P::CHAS_UppAft},
+      {P::UPPA_RodPnt, P::UPRI_UppPnt}, {P::ROCK_RodPnt, P::CHAS_RocAx1}, {P::ROCK_RodPnt, P::CHAS_RocAx2},
+      {P::ROCK_SprPnt, P::CHAS_RocAx1}, {P::ROCK_SprPnt, P::CHAS_RocAx2}, {P::ROCK_DmpPnt, P::CHAS_RocAx1},
+      {P::ROCK_DmpPnt, P::CHAS_RocAx2}, {P::ROCK_DmpPnt, P::ROCK_RodPnt}, {P::LOWA_BarPnt, P::CHAS_LowFor},
+      {P::LOWA_BarPnt, P::CHAS_LowAft}, {P::LOWA_BarPnt, P::UPRI_LowPnt}, {P::BARA_LnkPnt, P::CHAS_BarPnt},
+      {P::BARA_LnkPnt, P::LOWA_BarPnt}};
+  const std::string rod[] = {"rod_length_fl", "rod_length_fr", "rod_length_rl", "rod_length_rr"};
+  for (const MotionCase& mc : cases(135, 30)) {  // an FSAE car's lock and wheel travel
+    const SweepResult r = run_sweep(model, {mc.motion, mc.from, mc.to, mc.step, mc.held, {}, {}}, with_positions);
+    ASSERT_TRUE(r.complete()) << r.failures[0].message();
+    const std::string what = fmt::format("{} from {}", motion_name(mc.motion), mc.from);
+    for (std::size_t i = 0; i < r.rows; ++i) {
+      for (Corner c : kCorners) {
+        const Corner mate = corner_of(axle_of(c), side_of(c) == Side::Left ? Side::Right : Side::Left);
+        for (auto [a, b] : axle_of(c) == Axle::Front ? front : rear) {
+          const double now = (position(r, i, a, c) - position(r, i, b, c)).norm();
+          const double then = (position(statics, 0, a, c) - position(statics, 0, b, c)).norm();
+          ASSERT_NEAR(now, then, 1e-9) << what << " row " << i << " " << corner_name(c) << " " << point_name(a)
+                                       << "-" << point_name(b);
+        }
+        // The bar arm turns about the axis through both bearings: its distance to the other
+        // side's bearing is kept too.
+        const auto to_mate = [&](const SweepResult& s, std::size_t row) {
+          return (position(s, row, P::BARA_LnkPnt, c) - position(s, row, P::CHAS_BarPnt, mate)).norm();
+        };
+        ASSERT_NEAR(to_mate(r, i), to_mate(statics, 0), 1e-9) << what << " row " << i << " " << corner_name(c);
+        ASSERT_NEAR(test::column(r, i, rod[int(c)]), test::column(statics, 0, rod[int(c)]), 1e-9);
+        ASSERT_NEAR(contact(r, i, c).z(), 0.0, 1e-9);
+      }
+      if (mc.motion == Motion::Heave)
+        for (const char* bar : {"bar_twist_front", "bar_twist_rear"})
+          ASSERT_NEAR(test::column(r, i, bar), 0.0, 1e-9) << what << " row " << i;
+    }
+    // Heave and pitch keep the car symmetric: the right corner is the left one mirrored.
+    if ((mc.motion != Motion::Heave && mc.motion != Motion::Pitch) || mc.held[Motion::Steer] != 0) continue;
+    for (std::size_t i = 0; i < r.rows; ++i)
+      for (Axle a : kAxles) {
+        const Corner left = corner_of(a, Side::Left), right = corner_of(a, Side::Right);
+        for (const TypePoint& t : model.corner(left).layout.points)
+          ASSERT_LT((position(r, i, t.point, right) - mirror(position(r, i, t.point, left))).norm(), 1e-9)
+              << what << " row " << i << " " << point_name(t.point);
+        for (const char* ch : {"rocker_angle", "rod_length", "coilover_length", "motion_ratio", "damper_length",
+                               "damper_motion_ratio"})
+          ASSERT_NEAR(test::column(r, i, fmt::format("{}_{}", ch, corner_name(left))),
+                      test::column(r, i, fmt::format("{}_{}", ch, corner_name(right))), 1e-9)
+              << what << " row " << i << " " << ch;
+      }
+  }
 }
 
 }  // namespace

@@ -12,17 +12,18 @@ namespace hardpoint {
 namespace {
 
 TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
-  const Model model = test::gt3();  // front rack, rear toe link
   std::set<std::string_view> written;
-  for (Motion m : kMotions) {
-    SweepOptions opt;
-    opt.positions = true;
-    const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
-    for (const std::string& c : r.layout.columns) {
-      EXPECT_FALSE(channel_unit(c).empty()) << c;
-      if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+  // GT3: front rack, rear toe link; FSAE: rockers and anti-roll bars.
+  for (const Model& model : {test::gt3(), test::fsae()})
+    for (Motion m : kMotions) {
+      SweepOptions opt;
+      opt.positions = true;
+      const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
+      for (const std::string& c : r.layout.columns) {
+        EXPECT_FALSE(channel_unit(c).empty()) << c;
+        if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+      }
     }
-  }
   for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.name)) << c.name;
   EXPECT_EQ(channel_unit("camber_body_fl"), "deg");
   EXPECT_EQ(channel_unit("steering_ratio_front"), "-");

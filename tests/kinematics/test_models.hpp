@@ -1,13 +1,26 @@
 #pragma once
 // Models built in code for the closed-form tests, and the shipped GT3 example.
+#include <fmt/format.h>
+
 #include <string>
 
 #include "io/model_file.hpp"
-#include "kinematics/model.hpp"
+#include "kinematics/sweep.hpp"
 
 namespace hardpoint::test {
 
 inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml"); }
+inline Model fsae() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml"); }
+
+// A point's position column (with SweepOptions::positions) at a row.
+inline Vec3 position(const SweepResult& r, std::size_t row, Point p, Corner c) {
+  const std::string base = fmt::format("{}_{}_", point_name(p), corner_name(c));
+  return {r.at(row, *r.layout.find(base + "x")), r.at(row, *r.layout.find(base + "y")),
+          r.at(row, *r.layout.find(base + "z"))};
+}
+inline double column(const SweepResult& r, std::size_t row, const std::string& name) {
+  return r.at(row, *r.layout.find(name));
+}
 
 // A planar double wishbone: every pivot axis parallel to x, the upright's points at x = 0 but
 // the tie-rod end 150 mm ahead of the lower ball joint, the tie rod parallel to and as long as

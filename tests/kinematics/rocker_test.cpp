@@ -1,0 +1,208 @@
+// Rockers and anti-roll-bar arms: the closed-form stage solve against hand calculations, its
+// rates against finite differences.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinematics/rocker.hpp"
+#include "test_models.hpp"
+
+namespace hardpoint {
+namespace {
+
+using P = Point;
+
+TEST(LinkAngle, TheRootKeepsTheLinkLengthAndIsTheOneNearestThePreviousAngle) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 pivot(u(rng), u(rng), u(rng)), axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 own = pivot + 80 * Vec3(u(rng), u(rng), u(rng));
+    const double truth = 2 * u(rng);  // rad
+    const Vec3 moved = pivot + Eigen::AngleAxisd(truth, axis) * (own - pivot);
+    const Vec3 target = moved + 150 * Vec3(u(rng), u(rng), u(rng));
+    const double length = (moved - target).norm();
+    const std::optional<double> t = link_angle(pivot, axis, own, target, length, truth + 0.01);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(*t, truth, 1e-7);
+    // A target farther than rocker radius + length cannot be reached.
+    const Vec3 far = pivot + (own - pivot).norm() * axis.unitOrthogonal() * 10 + 1e3 * axis.unitOrthogonal();
+    EXPECT_FALSE(link_angle(pivot, axis, own, far, length, 0));
+  }
+}
+
+// The planar double wishbone (every pivot axis along x) with a push rod from the lower arm to
+// a rocker turning about x, and a U-bar whose drop link hangs from the lower arm.
+ModelSpec planar_rocker(Mount bar_on) {
+  ModelSpec s = test::Planar{}.spec();
+  for (Axle a : kAxles) {
+    AxleSpec& axle = s.axle(a);
+    const double x0 = a == Axle::Front ? 0 : -2500;
+    axle.actuation.type = Actuation::PushRod;
+    axle.bar.type = BarSpec::Type::UBar;
+    axle.bar.on = bar_on;
+    Hardpoints& h = axle.left;
+    at(h, P::LOWA_RodPnt) = {x0, 600, 150};  // on the arm, 400 mm from its pivot axis (y 200, z 150)
+    // The rocker's rod arm (O to ROCK_RodPnt) square to the rod at static.
+    at(h, P::CHAS_RocAx1) = {x0 - 20, 404, 495};
+    at(h, P::CHAS_RocAx2) = {x0 + 20, 404, 495};  // the axis points along +x
+    at(h, P::ROCK_RodPnt) = {x0, 350, 450};
+    at(h, P::ROCK_SprPnt) = {x0, 354, 555};
+    at(h, P::CHAS_SprPnt) = {x0, 50, 560};
+    at(h, P::ROCK_BarPnt) = {x0, 250, 450};
+    at(h, P::LOWA_BarPnt) = {x0, 500, 150};  // on the arm, 300 mm from its pivot axis
+    at(h, P::CHAS_BarPnt) = {x0 - 100, 450, 250};  // the bar axis is the y axis at x0 - 100, z 250
+    at(h, P::BARA_LnkPnt) = {x0, 450, 250};  // a 100 mm arm along +x
+  }
+  return s;
+}
+
+// The lower arm's angle in the front view, body frame: from its pivot axis (y 200, z 150) to
+// the ball joint. `frame` takes ground-frame vectors to the body frame.
+double lower_arm_angle(const Vec3& ball, const Vec3& pivot, const Eigen::Matrix3d& frame) {
+  const Vec3 r = frame * (ball - pivot);
+  return std::atan2(r.z(), r.y());
+}
+
+// The body's rotation, from two chassis vectors that are x and y at static.
+Eigen::Matrix3d body_frame(const SweepResult& r, std::size_t row, Axle a) {
+  const Corner l = corner_of(a, Side::Left), rr = corner_of(a, Side::Right);
+  const Vec3 x = (test::position(r, row, P::CHAS_LowFor, l) - test::position(r, row, P::CHAS_LowAft, l)).normalized();
+  Vec3 y = test::position(r, row, P::CHAS_LowFor, l) - test::position(r, row, P::CHAS_LowFor, rr);
+  y = (y - y.dot(x) * x).normalized();
+  Eigen::Matrix3d to_body;
+  to_body << x.transpose(), y.transpose(), x.cross(y).transpose();
+  return to_body;
+}
+
+// The angle at `a` in the triangle of sides a-b (ab), a-c (ac) and b-c (bc): law of cosines.
+double cosine_law(double ab, double ac, double bc) { return std::acos((ab * ab + ac * ac - bc * bc) / (2 * ab * ac)); }
+
+TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
+  const Model model = build_model(planar_rocker(Mount::LowerArm));
+  SweepOptions opt;
+  opt.positions = true;
+  const SweepResult r = run_sweep(model, {Motion::Heave, -40, 40, 10, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete()) << r.failures[0].message();
+  // Front view (y, z): rocker axis O, rod on the rocker Q0, rod on the arm R0 at static.
+  const double Oy = 404, Oz = 495, Qy = 350, Qz = 450, Ry = 600, Rz = 150;
+  const double radius = std::hypot(Qy - Oy, Qz - Oz), rod = std::hypot(Qy - Ry, Qz - Rz);
+  // Q is where the circle about O (the rocker) meets the circle about R (the rod): at the angle
+  // of O->R plus or minus the triangle's angle at O; the sign is the one that gives Q0.
+  auto rocker_point_angle = [&](double ry, double rz, double sign) {
+    const double d = std::hypot(ry - Oy, rz - Oz);
+    return std::atan2(rz - Oz, ry - Oy) + sign * cosine_law(radius, d, rod);
+  };
+  const double q0 = std::atan2(Qz - Oz, Qy - Oy);
+  const double sign = std::abs(rocker_point_angle(Ry, Rz, 1) - q0) < 1e-9 ? 1 : -1;
+  ASSERT_NEAR(rocker_point_angle(Ry, Rz, sign), q0, 1e-9);
+  for (std::size_t i = 0; i < r.rows; ++i) {
+    const Eigen::Matrix3d frame = body_frame(r, i, Axle::Front);
+    // The rod's arm end turns with the arm: 400 mm from the pivot axis at the arm's angle.
+    const double alpha = lower_arm_angle(test::position(r, i, P::UPRI_LowPnt, Corner::FL),
+                                         test::position(r, i, P::CHAS_LowFor, Corner::FL), frame);
+    const double ry = 200 + 400 * std::cos(alpha), rz = 150 + 400 * std::sin(alpha);
+    // Turning about +x takes y towards z: the rocker angle is the growth of atan2(z, y).
+    const double expected = deg(rocker_point_angle(ry, rz, sign) - q0);
+    EXPECT_NEAR(test::column(r, i, "rocker_angle_fl"), expected, 1e-9) << "heave " << r.at(i, 0);
+    EXPECT_NEAR(test::column(r, i, "rocker_angle_fr"), expected, 1e-9) << "heave " << r.at(i, 0);
+  }
+  EXPECT_GT(std::abs(test::column(r, 0, "rocker_angle_fl")), 5.0);  // the rocker did turn
+}
+
+// The U-bar arm end E turns about the bar axis (along y, through C) in the plane y = C_y; the
+// drop link of length L from D cuts that plane in a circle of radius sqrt(L^2 - (C_y - D_y)^2)
+// about D's projection. E is where it meets the arm's circle: law of cosines in the (x, z)
+// plane. Turning by +phi about +y takes the arm's atan2(z, x) down by phi.
+struct PlanarBar {
+  double Cx = -100, Cy = 450, Cz = 250, arm = 100;
+  double link = std::hypot(50.0, 100.0);  // BARA_LnkPnt (0, 450, 250) to LOWA_BarPnt (0, 500, 150)
+  double sign = 0;
+  double psi(double dx, double dy, double dz, double s) const {
+    const double in_plane = std::sqrt(link * link - (Cy - dy) * (Cy - dy));
+    const double d = std::hypot(dx - Cx, dz - Cz);
+    return std::atan2(dz - Cz, dx - Cx) + s * cosine_law(arm, d, in_plane);
+  }
+  PlanarBar() { sign = std::abs(psi(0, 500, 150, 1) - 0.0) < 1e-9 ? 1 : -1; }
+  double angle(double dx, double dy, double dz) const { return 0.0 - psi(dx, dy, dz, sign); }
+};
+
+TEST(PlanarUBar, TwistIsZeroInHeaveAndMatchesTheHandCalculationInRoll) {
+  const Model model = build_model(planar_rocker(Mount::LowerArm));
+  SweepOptions opt;
+  opt.positions = true;
+  const PlanarBar bar;
+  ASSERT_NEAR(bar.angle(0, 500, 150), 0.0, 1e-9);
+  for (Motion m : {Motion::Heave, Motion::Roll}) {
+    const SweepResult r = run_sweep(model, {m, m == Motion::Heave ? -40.0 : -3.0, m == Motion::Heave ? 40.0 : 3.0,
+                                            m == Motion::Heave ? 10.0 : 1.0, {}, {}, {}}, opt);
+    ASSERT_TRUE(r.complete()) << r.failures[0].message();
+    for (std::size_t i = 0; i < r.rows; ++i) {
+      const Eigen::Matrix3d frame = body_frame(r, i, Axle::Front);
+      // Each side's drop-link end, 300 mm out along its arm; the right side seen mirrored (its
+      // bar arm turns about the same +y axis: a mirror in y keeps turns about y).
+      std::array<double, 2> phi{};
+      for (Side s : {Side::Left, Side::Right}) {
+        const Corner c = corner_of(Axle::Front, s);
+        Vec3 ball = frame * test::position(r, i, P::UPRI_LowPnt, c), pivot = frame * test::position(r, i, P::CHAS_LowFor, c);
+        if (s == Side::Right) ball = mirror(ball), pivot = mirror(pivot);
+        const double alpha = std::atan2(ball.z() - pivot.z(), ball.y() - pivot.y());
+        phi[int(s)] = bar.angle(0, 200 + 300 * std::cos(alpha), 150 + 300 * std::sin(alpha));
+      }
+      const double twist = test::column(r, i, "bar_twist_front");
+      EXPECT_NEAR(twist, deg(phi[0] - phi[1]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
+      if (m == Motion::Heave) EXPECT_NEAR(twist, 0.0, 1e-9);
+      if (m == Motion::Roll && r.at(i, 0) != 0) EXPECT_GT(std::abs(twist), 1.0) << r.at(i, 0);
+    }
+  }
+}
+
+// Wheel travel along the body's z (positive in bump) of a corner: the wheel centre relative
+// to a chassis point, in the body frame.
+double wheel_travel(const SweepResult& r, std::size_t row, Corner c) {
+  const Eigen::Matrix3d frame = body_frame(r, row, axle_of(c));
+  const std::string wc = fmt::format("TIRE_WheelCentre_{}_", corner_name(c));
+  const Vec3 centre(test::column(r, row, wc + "x"), test::column(r, row, wc + "y"), test::column(r, row, wc + "z"));
+  return (frame * (centre - test::position(r, row, P::CHAS_LowFor, c))).z();
+}
+
+TEST(RockerRates, MotionRatiosEqualCentralDifferencesOfTheLengthsInHeave) {
+  const Model model = test::fsae();
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-3;
+  for (double at : {-25.0, 0.0, 20.0}) {
+    const SweepResult r = run_sweep(model, {Motion::Heave, at - h, at + h, h, {}, {}, {}}, opt);
+    ASSERT_TRUE(r.complete() && r.rows == 3);
+    for (Corner c : kCorners) {
+      const double travel = wheel_travel(r, 2, c) - wheel_travel(r, 0, c);
+      for (auto [ratio, length] : {std::pair{"motion_ratio", "coilover_length"}, {"damper_motion_ratio", "damper_length"}}) {
+        const auto col = [&](const char* name, std::size_t row) {
+          return test::column(r, row, fmt::format("{}_{}", name, corner_name(c)));
+        };
+        const double fd = -(col(length, 2) - col(length, 0)) / travel;
+        EXPECT_NEAR(col(ratio, 1), fd, 1e-6) << ratio << " " << corner_name(c) << " heave " << at;
+      }
+    }
+  }
+}
+
+TEST(RockerRates, BarMotionRatioEqualsTheCentralDifferenceOfTheTwistInRoll) {
+  const Model model = test::fsae();
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-4;  // deg of roll
+  const SweepResult r = run_sweep(model, {Motion::Roll, -h, h, h, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete() && r.rows == 3);
+  for (Axle a : kAxles) {
+    const Corner l = corner_of(a, Side::Left), rr = corner_of(a, Side::Right);
+    const auto relative = [&](std::size_t row) { return wheel_travel(r, row, l) - wheel_travel(r, row, rr); };
+    const std::string twist = fmt::format("bar_twist_{}", axle_name(a));
+    const double fd = (test::column(r, 2, twist) - test::column(r, 0, twist)) / (relative(2) - relative(0));
+    EXPECT_NEAR(test::column(r, 1, fmt::format("bar_motion_ratio_{}", axle_name(a))), fd, 1e-6) << axle_name(a);
+    EXPECT_GT(std::abs(fd), 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace hardpoint
