@@ -94,6 +94,29 @@ json sweep_positions(const study::StudyProblem& p, const Model& base, const Mode
   return out;
 }
 
+// A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
+// cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
+std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
+  using Kind = genetic::Shape<3>::Kind;
+  std::vector<double> n;
+  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
+  switch (s.kind()) {
+    case Kind::box:
+      put(s.lower()), put(s.upper());
+      return {"box", n};
+    case Kind::sphere:
+      put(s.centre()), n.push_back(s.radius());
+      return {"sphere", n};
+    case Kind::cylinder:
+      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
+      return {"cylinder", n};
+    case Kind::ellipsoid:
+      put(s.centre()), put(s.semi_axes());
+      return {"ellipsoid", n};
+  }
+  return {"", n};
+}
+
 json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
   const Geometry opt = static_geometry(build_model(best), "best");
@@ -106,18 +129,30 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   json regions = json::array();
   for (const auto& v : p.study().design) {
     const Corner corner = corner_of(v.axle, v.symmetric ? Side::Left : v.side);
-    json r = {{"point", point_name(v.point)}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
-    const auto& reg = v.region;
-    if (reg.is_sphere()) {
-      r["type"] = "sphere";
-      r["centre"] = lowered(reg.centre());
-      r["radius"] = reg.radius();
-    } else {
-      r["type"] = "box";
-      r["min"] = lowered(reg.lower());
-      r["max"] = lowered(reg.upper());
-    }
-    regions.push_back(r);
+    const json where = {{"point", point_name(v.point)}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
+    // The region's shape, then each exclusion as its own entry marked "exclude".
+    const auto add = [&](const genetic::Shape<3>& s, bool exclusion) {
+      json r = where;
+      r["type"] = shape_numbers(s).first;
+      switch (s.kind()) {
+        case genetic::Shape<3>::Kind::box:
+          r["min"] = lowered(s.lower()), r["max"] = lowered(s.upper());
+          break;
+        case genetic::Shape<3>::Kind::sphere:
+          r["centre"] = lowered(s.centre()), r["radius"] = s.radius();
+          break;
+        case genetic::Shape<3>::Kind::cylinder:
+          r["ends"] = json::array({lowered(s.ends()[0]), lowered(s.ends()[1])}), r["radius"] = s.radius();
+          break;
+        case genetic::Shape<3>::Kind::ellipsoid:
+          r["centre"] = lowered(s.centre()), r["semi_axes"] = s.semi_axes();
+          break;
+      }
+      if (exclusion) r["exclude"] = true;
+      regions.push_back(r);
+    };
+    add(v.region.shape(), false);
+    for (const auto& e : v.region.exclusions()) add(e, true);
   }
   return {{"links", base.links}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
           {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
@@ -125,17 +160,21 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
 
 // The fields of a reason in infeasible.csv and summary.json: kind, evaluation, corner, status.
 std::array<std::string, 4> reason_fields(const study::Study& s, const study::FailureReason& r) {
-  if (r.kind != study::FailureReason::Kind::Sweep) return {std::string(study::kind_name(r.kind)), "", "", ""};
+  const std::string kind(study::kind_name(r.kind));
+  if (r.kind == study::FailureReason::Kind::InstantAxis) return {kind, s.evaluations[r.evaluation].name, "", ""};
+  if (r.kind != study::FailureReason::Kind::Sweep) return {kind, "", "", ""};
   return {"sweep", s.evaluations[r.evaluation].name, std::string(corner_name(r.corner)),
           std::string(study::status_name(r.status))};
 }
 
 // convergence.csv's infeasible columns: per generation, all of them, then by reason kind,
-// evaluation, corner and status (the study fixes the set, so every run of it has the same).
+// evaluation, corner and status, and last the instantaneous axes' (the study fixes the set, so
+// every run of it has the same).
 struct FailureColumns {
   std::vector<std::string> names;
   std::vector<std::size_t> of(const study::Study& s, const study::FailureReason& r) const {
     using K = study::FailureReason::Kind;
+    if (r.kind == K::InstantAxis) return {0, 3 + r.evaluation, names.size() - 1};
     if (r.kind != K::Sweep) return {0, r.kind == K::Model ? 1u : 2u};
     const std::size_t corners = 3 + s.evaluations.size(), statuses = corners + 4;
     return {0, 3 + r.evaluation, corners + std::size_t(r.corner), statuses + std::size_t(r.status) - 1};
@@ -146,6 +185,7 @@ struct FailureColumns {
     for (SolveStatus t : {SolveStatus::NotConverged, SolveStatus::Singular, SolveStatus::BranchJump,
                           SolveStatus::Unreachable})
       names.push_back(fmt::format("infeasible_{}", study::status_name(t)));
+    names.push_back("infeasible_instant_axis");
   }
 };
 
@@ -164,23 +204,31 @@ json failures_json(const study::Study& s, const std::vector<study::FailureCounts
   return {{"total", total}, {"reasons", reasons}};
 }
 
-}  // namespace
-
-void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+std::string failures_csv(const study::Study& s, const std::vector<study::FailureCounts>& log) {
   std::string out = "generation,kind,evaluation,corner,status,count\n";
   for (std::size_t g = 0; g < log.size(); ++g)
     for (const auto& [reason, n] : log[g]) out += fmt::format("{},{},{}\n", g, fmt::join(reason_fields(s, reason), ","), n);
-  write_text(dir / "infeasible.csv", out);
+  return out;
 }
 
-void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (const auto& r : sens.rows)
     out += fmt::format("{},{:.17g},{:.17g},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
                        study::difference_name(r.difference), r.overall, fmt::join(r.objectives, ","));
-  write_text(file, out);
+  return out;
+}
+
+}  // namespace
+
+void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
+  write_text(dir / "infeasible.csv", failures_csv(s, log));
+}
+
+void write_sensitivity(const fs::path& file, const study::Study& s, const study::Sensitivity& sens) {
+  write_text(file, sensitivity_csv(s, sens));
 }
 
 std::string curve_file_name(const std::string& objective) {
@@ -216,12 +264,17 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
   std::ostringstream text;
   text << in.rdbuf();
   for (const auto& v : study.design) {
-    const auto& r = v.region;
-    text << '\n' << v.key() << (r.is_sphere() ? " sphere" : " box");
-    for (double x : r.is_sphere() ? std::vector<double>{r.centre()[0], r.centre()[1], r.centre()[2], r.radius()}
-                                  : std::vector<double>{r.lower()[0], r.lower()[1], r.lower()[2], r.upper()[0],
-                                                        r.upper()[1], r.upper()[2]})
-      text << ' ' << fmt::format("{:a}", x);
+    const auto numbers = [&](const genetic::Shape<3>& s) {
+      const auto [kind, n] = shape_numbers(s);
+      text << ' ' << kind;
+      for (double x : n) text << ' ' << fmt::format("{:a}", x);
+    };
+    text << '\n' << v.key();
+    numbers(v.region.shape());
+    for (const auto& e : v.region.exclusions()) {
+      text << " exclude";
+      numbers(e);
+    }
   }
   return genetic::detail::checksum(text.str());
 }
@@ -295,7 +348,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                         r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
-  write_failures(dir, s, failures);
+  tables.write("infeasible.csv", failures_csv(s, failures));
 
   std::vector<std::size_t> all(pop.size());
   std::iota(all.begin(), all.end(), 0);
@@ -331,7 +384,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                    {"starts", starts}};
   }
   // The sensitivities of the best design (no feasible design: none).
-  if (feasible) write_sensitivity(dir / "sensitivity.csv", s, study::sensitivity(p, best_genome));
+  if (feasible) tables.write("sensitivity.csv", sensitivity_csv(s, study::sensitivity(p, best_genome)));
   else fs::remove(dir / "sensitivity.csv");
   ModelSpec best_spec = p.design(best_genome);
   best_spec.name = s.baseline.name + " — optimized by " + s.name;

@@ -305,9 +305,21 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
       region.shape = Region::Shape::sphere;
       region.centre = vec3(r, "centre", where);
       region.radius = get<double>(r, "radius", where);
+    } else if (type == "cylinder") {
+      region.shape = Region::Shape::cylinder;
+      const auto ends = get<std::vector<std::vector<double>>>(r, "ends", where);
+      if (ends.size() != 2 || ends[0].size() != 3 || ends[1].size() != 3)
+        throw error(where, "\"ends\" must be two points [[x, y, z], [x, y, z]]");
+      for (std::size_t e = 0; e < 2; ++e) region.ends[e] = {ends[e][0], ends[e][1], ends[e][2]};
+      region.radius = get<double>(r, "radius", where);
+    } else if (type == "ellipsoid") {
+      region.shape = Region::Shape::ellipsoid;
+      region.centre = vec3(r, "centre", where);
+      region.semi_axes = vec3(r, "semi_axes", where);
     } else {
-      throw error(where, fmt::format("\"type\" is \"{}\", expected \"box\" or \"sphere\"", type));
+      throw error(where, fmt::format("\"type\" is \"{}\", expected \"box\", \"sphere\", \"cylinder\" or \"ellipsoid\"", type));
     }
+    region.exclusion = r.contains("exclude") && get<bool>(r, "exclude", where);
     run.regions.push_back(region);
   }
 }
@@ -323,6 +335,13 @@ void check_rows(const std::filesystem::path& dir, const RunDir& run) {
                                           {"points.csv", run.points.size()}};
   if (run.polish.present) read["polish.csv"] = run.polish.best.size();
   for (const Objective& o : run.objectives) read["curves/" + curve_file_name(o.name)] = o.curve.x.size();
+  // Counted only by the runs that write them (older run directories have no count).
+  std::map<std::string, std::size_t> later;
+  if (run.sensitivity.present) later["sensitivity.csv"] = run.sensitivity.coordinates.size();
+  if (std::filesystem::exists(dir / "infeasible.csv"))
+    later["infeasible.csv"] = CsvTable::read(dir / "infeasible.csv").rows();
+  for (const auto& [name, rows] : later)
+    if (run.summary.rows.contains(name)) read[name] = rows;
   for (const auto& [name, rows] : read) {
     const auto it = run.summary.rows.find(name);
     if (it == run.summary.rows.end())
@@ -352,7 +371,7 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
   };
   std::vector<std::string> evaluations;
   for (const auto& e : study.evaluations) evaluations.push_back(e.name);
-  const std::array<std::string_view, 3> kinds{"model", "sweep", "non_finite"};
+  const std::array<std::string_view, 4> kinds{"model", "sweep", "non_finite", "instant_axis"};
   const std::array<std::string_view, 4> corners{"fl", "fr", "rl", "rr"};
   const std::array<std::string_view, 5> statuses{"converged", "not_converged", "singular", "branch_jump", "unreachable"};
   for (size_t r = 0; r < t.rows(); ++r) {
@@ -361,6 +380,7 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
       throw error(file.string(), fmt::format("data row {}: generation and count must be whole numbers >= 0", r + 1));
     if (g >= double(generations)) continue;  // after the checkpoint: those generations run again
     FailureReason reason{FailureReason::Kind(one_of(r, "kind", kinds))};
+    if (reason.kind == FailureReason::Kind::InstantAxis) reason.evaluation = one_of(r, "evaluation", evaluations);
     if (reason.kind == FailureReason::Kind::Sweep) {
       reason.evaluation = one_of(r, "evaluation", evaluations);
       reason.corner = Corner(one_of(r, "corner", corners));

@@ -40,9 +40,57 @@ std::vector<std::pair<double, double>> table(const YamlContext& ctx, const YAML:
   return t;
 }
 
+// The shape under the one key of `n` among `kinds` (box, sphere, cylinder, ellipsoid), mm.
+genetic::Shape<3> shape(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
+                        std::initializer_list<std::string_view> kinds) {
+  std::vector<std::string_view> given;
+  for (std::string_view k : kinds)
+    if (n[std::string(k)]) given.push_back(k);
+  if (given.size() != 1) ctx.fail(n, fmt::format("{}: give exactly one of {}", path, fmt::join(kinds, ", ")));
+  const std::string kind(given[0]), at = path + "." + kind;
+  const YAML::Node s = n[kind];
+  const auto pair_of_points = [&](const YAML::Node& p, const std::string& where, const char* what) {
+    if (!p.IsSequence() || p.size() != 2) ctx.fail(p, fmt::format("{}: expected {} [[x, y, z], [x, y, z]]", where, what));
+    return std::pair{gene(ctx, p[0], where), gene(ctx, p[1], where)};
+  };
+  const auto positive = [&](const YAML::Node& map, const char* key) {
+    const double r = ctx.number(map, key, at);
+    if (!(r > 0)) ctx.fail(map[key], fmt::format("{}.{} must be positive, got {}", at, key, r));
+    return r;
+  };
+  // The checks here leave the genetic library nothing to refuse but an axis whose length
+  // underflows.
+  try {
+    if (kind == "box") {
+      const auto [a, b] = pair_of_points(s, at, "two diagonal corners");
+      return genetic::Shape<3>::box(a, b);
+    }
+    if (kind == "sphere") {
+      ctx.check_keys(s, at, {"centre", "radius"});
+      const double r = positive(s, "radius");
+      return genetic::Shape<3>::sphere(gene(ctx, ctx.child(s, "centre", at), at + ".centre"), r);
+    }
+    if (kind == "cylinder") {
+      ctx.check_keys(s, at, {"axis", "radius"});
+      const YAML::Node axis = ctx.child(s, "axis", at);
+      const auto [a, b] = pair_of_points(axis, at + ".axis", "the axis's two end points");
+      if (a == b) ctx.fail(axis, fmt::format("{}.axis: the two end points coincide (a zero-length axis)", at));
+      return genetic::Shape<3>::cylinder(a, b, positive(s, "radius"));
+    }
+    ctx.check_keys(s, at, {"centre", "semi_axes"});
+    const YAML::Node semi = ctx.child(s, "semi_axes", at);
+    const genetic::Gene<3> e = gene(ctx, semi, at + ".semi_axes");
+    if (!std::ranges::all_of(e, [](double x) { return x > 0; }))
+      ctx.fail(semi, fmt::format("{}.semi_axes: every semi-axis must be positive, got [{}]", at, fmt::join(e, ", ")));
+    return genetic::Shape<3>::ellipsoid(gene(ctx, ctx.child(s, "centre", at), at + ".centre"), e);
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(s, fmt::format("{}: {}", at, e.what()));
+  }
+}
+
 study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& n, std::size_t i) {
   const std::string path = fmt::format("design[{}]", i);
-  ctx.check_keys(n, path, {"point", "axle", "side", "box", "sphere", "boundary"});
+  ctx.check_keys(n, path, {"point", "axle", "side", "box", "sphere", "cylinder", "ellipsoid", "exclude", "boundary"});
   study::DesignVariable v;
   const YAML::Node pn = ctx.child(n, "point", path);
   const auto point = point_from_name(pn.IsScalar() ? pn.Scalar() : "");
@@ -60,29 +108,47 @@ study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& 
   if (boundary != "hard" && boundary != "soft")
     ctx.fail(n["boundary"], fmt::format("{}.boundary: expected hard or soft, got '{}'", path, boundary));
   const auto b = boundary == "hard" ? genetic::Boundary::hard : genetic::Boundary::soft;
-  if (bool(n["box"]) == bool(n["sphere"])) ctx.fail(n, fmt::format("{}: give exactly one of box or sphere", path));
-  if (n["box"]) {
-    const YAML::Node box = n["box"];
-    if (!box.IsSequence() || box.size() != 2)
-      ctx.fail(box, fmt::format("{}.box: expected two diagonal corners [[x, y, z], [x, y, z]]", path));
-    v.region = genetic::Region<3>::box(gene(ctx, box[0], path + ".box"), gene(ctx, box[1], path + ".box"), b);
-  } else {
-    const YAML::Node s = n["sphere"];
-    ctx.check_keys(s, path + ".sphere", {"centre", "radius"});
-    const double r = ctx.number(s, "radius", path + ".sphere");
-    if (!(r > 0)) ctx.fail(s, fmt::format("{}.sphere.radius must be positive", path));
-    v.region = genetic::Region<3>::sphere(gene(ctx, ctx.child(s, "centre", path + ".sphere"), path + ".sphere.centre"), r, b);
+  v.region = genetic::Region<3>(shape(ctx, n, path, {"box", "sphere", "cylinder", "ellipsoid"}), b);
+  if (const YAML::Node ex = n["exclude"]) {
+    if (!ex.IsSequence() || ex.size() == 0)
+      ctx.fail(ex, fmt::format("{}.exclude: expected a list of {{box: ...}}, {{sphere: ...}} or {{cylinder: ...}}", path));
+    std::vector<genetic::Shape<3>> keep_out;
+    for (std::size_t k = 0; k < ex.size(); ++k) {
+      const std::string at = fmt::format("{}.exclude[{}]", path, k);
+      ctx.check_keys(ex[k], at, {"box", "sphere", "cylinder"});
+      keep_out.push_back(shape(ctx, ex[k], at, {"box", "sphere", "cylinder"}));
+    }
+    try {
+      v.region = v.region.excluding(std::move(keep_out));
+    } catch (const std::invalid_argument& e) {
+      ctx.fail(ex, fmt::format("{}.exclude: {}", path, e.what()));
+    }
   }
   return v;
 }
 
-Axis axis(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+// roll_axis / pitch_axis: {point: [x, y, z], direction: [dx, dy, dz]} (a fixed axis) or
+// `instant` (the instantaneous axis, recomputed every step: docs/conventions.md; both axles).
+void motion_axis(const YamlContext& ctx, const YAML::Node& n, const std::string& path, const ModelSpec& model,
+                 std::optional<Axis>& fixed, bool& instant) {
+  if (n.IsScalar()) {
+    if (n.Scalar() != "instant")
+      ctx.fail(n, fmt::format("{}: expected instant or {{point: [x, y, z], direction: [dx, dy, dz]}}, got '{}'", path,
+                              n.Scalar()));
+    if (!model.has(Axle::Front) || !model.has(Axle::Rear))
+      ctx.fail(n, fmt::format("{}: instant needs both axles (the axis runs through front and rear centres); the "
+                              "model has one: give a fixed axis",
+                              path));
+    instant = true;
+    return;
+  }
   ctx.check_keys(n, path, {"point", "direction"});
-  return {ctx.vec3(ctx.child(n, "point", path), path + ".point"),
-          ctx.vec3(ctx.child(n, "direction", path), path + ".direction")};
+  fixed = Axis{ctx.vec3(ctx.child(n, "point", path), path + ".point"),
+               ctx.vec3(ctx.child(n, "direction", path), path + ".direction")};
 }
 
-study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n) {
+study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n,
+                             const ModelSpec& model) {
   const std::string path = "evaluations." + name;
   ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis"});
   study::Evaluation e;
@@ -105,8 +171,9 @@ study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, co
       e.sweep.held[held] = ctx.number(hold, kv.first.as<std::string>(), path + ".hold");
     }
   }
-  if (n["roll_axis"]) e.sweep.roll_axis = axis(ctx, n["roll_axis"], path + ".roll_axis");
-  if (n["pitch_axis"]) e.sweep.pitch_axis = axis(ctx, n["pitch_axis"], path + ".pitch_axis");
+  if (n["roll_axis"]) motion_axis(ctx, n["roll_axis"], path + ".roll_axis", model, e.sweep.roll_axis, e.sweep.instant_roll);
+  if (n["pitch_axis"])
+    motion_axis(ctx, n["pitch_axis"], path + ".pitch_axis", model, e.sweep.pitch_axis, e.sweep.instant_pitch);
   try {
     e.sweep.validate();
   } catch (const std::invalid_argument& err) {
@@ -360,7 +427,7 @@ study::Study read_study(const std::filesystem::path& file) {
   for (const auto& kv : evals) {
     const std::string name = ctx.key(kv.first, "evaluations");
     if (!names.insert(name).second) ctx.fail(kv.first, fmt::format("evaluations.{} is given twice", name));
-    s.evaluations.push_back(evaluation(ctx, name, kv.second));
+    s.evaluations.push_back(evaluation(ctx, name, kv.second, s.baseline));
   }
   const YAML::Node objs = ctx.child(root, "objectives", "study");
   if (!objs.IsSequence()) ctx.fail(objs, "objectives: expected a list");

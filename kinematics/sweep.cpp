@@ -1,5 +1,7 @@
 #include "kinematics/sweep.hpp"
 
+#include "kinematics/symmetry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -19,6 +21,8 @@ void SweepSpec::validate() const {
   for (const auto* axis : {&roll_axis, &pitch_axis})
     if (*axis && !((*axis)->direction.norm() > 0))
       throw std::invalid_argument("a motion axis needs a non-zero direction");
+  if (instant_roll && roll_axis) throw std::invalid_argument("roll axis: give a fixed axis or the instantaneous one, not both");
+  if (instant_pitch && pitch_axis) throw std::invalid_argument("pitch axis: give a fixed axis or the instantaneous one, not both");
 }
 
 std::size_t SweepSpec::count() const { return std::size_t(std::floor((to - from) / step + 1e-9)) + 1; }
@@ -44,12 +48,21 @@ void SweepOptions::validate() const {
       throw std::invalid_argument(
           fmt::format("SweepOptions.max_increment.{} must be positive", motion_name(m)));
   if (max_bisections < 0) throw std::invalid_argument("SweepOptions.max_bisections must be >= 0");
+  if (!(instant_axis_tolerance > 0) || !std::isfinite(instant_axis_tolerance))
+    throw std::invalid_argument("SweepOptions.instant_axis_tolerance must be a positive number");
+  if (instant_axis_iterations < 1) throw std::invalid_argument("SweepOptions.instant_axis_iterations must be >= 1");
 }
 
 std::string SweepFailure::message() const {
-  return fmt::format("{} {:+g} {}: corner {} could not be assembled: {} (residual {:.3g} mm)",
-                     motion_name(motion), value, motion == Motion::Heave ? "mm" : "deg",
-                     corner_name(corner), describe(status), residual);
+  const std::string step = fmt::format("{} {:+g} {}", motion_name(motion), value, motion == Motion::Heave ? "mm" : "deg");
+  if (axis)
+    return std::isfinite(residual)
+               ? fmt::format("{}: the instantaneous {} axis did not settle (its last iteration moved it {:.3g} mm)",
+                             step, motion_name(*axis), residual)
+               : fmt::format("{}: the instantaneous {} axis is undefined (a {} centre is at infinity)", step,
+                             motion_name(*axis), *axis == Motion::Roll ? "roll" : "pitch");
+  return fmt::format("{}: corner {} could not be assembled: {} (residual {:.3g} mm)", step, corner_name(corner),
+                     describe(status), residual);
 }
 
 namespace {
@@ -82,75 +95,250 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
   return first.ok() ? advance(m, axes, mid, s1, pose, first, opt, depth + 1) : first;
 }
 
+// A step that could not be made (run_sweep fills in the motion and the value).
+using Failure = std::optional<SweepFailure>;
+
+Failure corner_failure(Corner c, const SolveReport& r) {
+  SweepFailure f;
+  f.corner = c;
+  f.status = r.status;
+  f.residual = r.residual;
+  return f;
+}
+
+// Which corners a sweep solves, and where the others come from (SweepOptions::mirror).
+struct Plan {
+  std::array<bool, 4> solve{};     // corners Newton runs on
+  std::array<bool, 2> mirror{};    // axles whose right corner is the left one mirrored
+  // The mirrored state of row i is row n - 1 - i (roll, steer: the range is symmetric about
+  // the static step), not row i itself (heave, pitch).
+  bool opposite = false;
+};
+
+Plan plan(const Model& model, const SweepSpec& spec, const MotionAxes& axes, const SweepOptions& opt,
+          const ChannelLayout& layout) {
+  Plan p;
+  p.solve = layout.corner_needed;
+  // The mirrored body pose at the mirrored state is the body pose at it only about a roll axis in
+  // the centre plane along it, and a pitch axis normal to it.
+  // The instantaneous axes move with the whole car, whose corners are all solved.
+  const bool axes_symmetric = axes.roll.point.y() == 0 && axes.roll.direction.y() == 0 &&
+                              axes.pitch.direction.x() == 0 && axes.pitch.direction.z() == 0 &&
+                              !axes.roll_base && !axes.pitch_base && axes.roll_from == 0 && axes.pitch_from == 0;
+  if (!opt.mirror || !axes_symmetric || spec.instant_roll || spec.instant_pitch) return p;
+  // Heave and pitch mirror into themselves; roll and steer into the opposite input.
+  MotionState held = spec.held;
+  held[spec.swept] = 0;
+  if (held[Motion::Roll] != 0 || held[Motion::Steer] != 0) return p;
+  const std::size_t n = spec.count();
+  const bool opposite = spec.swept == Motion::Roll || spec.swept == Motion::Steer;
+  if (opposite) {
+    if (2 * spec.static_step() != n - 1) return p;
+    for (std::size_t i = 0; i < n; ++i)
+      if (spec.value(n - 1 - i) != -spec.value(i)) return p;
+  }
+  Plan mirrored = p;
+  mirrored.opposite = opposite;
+  for (Axle a : kAxles) {
+    const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+    const bool both = layout.corner_needed[l] && layout.corner_needed[r];
+    if (both && mirrors(model.corner(Corner(l)), model.corner(Corner(r)))) {
+      mirrored.mirror[int(a)] = true;
+      mirrored.solve[r] = false;
+    } else if (opposite && (layout.corner_needed[l] || layout.corner_needed[r])) {
+      // The two ways walk in step: they must read the same solves, or one would stop the other.
+      return p;
+    }
+  }
+  return mirrored.mirror == std::array<bool, 2>{} ? p : mirrored;
+}
+
+// The instantaneous axes in the ground frame, each by two points: the front and rear
+// kinematic roll centres (at their axle's contact-patch x), the left and right side-view
+// pitch centres (at their side's contact-patch y).
+struct InstantAxes {
+  std::array<Vec3, 2> roll, pitch;
+};
+
+// The car at one step: its solved corners with their geometry, and for a steering-ratio sweep
+// each solved corner's toe at -+steering_ratio_delta (secants).
 struct Car {
   std::array<Pose, 4> pose;
   std::array<SolveReport, 4> report;
   MotionState state;
+  MotionAxes axes;      // the axes the body was moved about to reach `state`
+  InstantAxes instant;  // at `state`, when a motion is about its instantaneous axis
+  Failure failed;       // the corner (or axis) that could not be moved to the last target
+  std::array<CornerGeometry, 4> geo;
+  std::array<double, 4> toe{};
+  std::array<std::array<Failure, 2>, 4> secant_failure;  // per solved corner, at -delta and +delta
+  std::array<std::array<double, 2>, 4> secant_toe{};
 };
 
-// Moves the whole car to `target`; on failure names the corner.
-std::optional<std::pair<Corner, SolveReport>> move_to(const Model& model, const MotionAxes& axes,
-                                                       const SweepOptions& opt,
-                                                       const ChannelLayout& layout, Car& car,
-                                                       const MotionState& target) {
+InstantAxes instant_axes(const Model& model, const Car& car) {
+  const BodyPose body = body_pose(car.state, car.axes);
+  std::array<CornerGeometry, 4> g;
+  for (Corner c : kCorners) {
+    const CornerModel& m = model.corner(c);
+    g[int(c)] = corner_geometry(m, corner_input(m, body, car.state), car.pose[int(c)], body, car.report[int(c)]);
+  }
+  InstantAxes a;
+  for (Axle x : kAxles) {
+    const CornerGeometry &l = g[int(corner_of(x, Side::Left))], &r = g[int(corner_of(x, Side::Right))];
+    const auto [y, z] = kinematic_centre(l, r, 1);
+    a.roll[int(x)] = Vec3(0.5 * (l.contact.x() + r.contact.x()), y, z);
+  }
+  for (Side s : {Side::Left, Side::Right}) {
+    const CornerGeometry &f = g[int(corner_of(Axle::Front, s))], &r = g[int(corner_of(Axle::Rear, s))];
+    const auto [x, z] = kinematic_centre(f, r, 0);
+    a.pitch[int(s)] = Vec3(x, 0.5 * (f.contact.y() + r.contact.y()), z);
+  }
+  return a;
+}
+
+// The axes of one step s0 -> s1 with the instantaneous axes guessed at s1 (ground frame): an
+// instantaneous rotation goes on from the one made up to s0, about the guessed axis carried
+// back to where that rotation is made in the composition (roll before pitch and heave, pitch
+// before heave), so that in the ground frame it turns about the guessed axis itself.
+MotionAxes step_axes(const SweepSpec& spec, const MotionAxes& a0, const MotionState& s0, const MotionState& s1,
+                     const InstantAxes& guess) {
+  MotionAxes a = a0;
+  const BodyPose heave{Eigen::Matrix3d::Identity(), Vec3(0, 0, s1[Motion::Heave])};
+  if (spec.instant_pitch) {
+    a.pitch_base = a0.pitch_rotation(s0[Motion::Pitch]);
+    a.pitch_from = s0[Motion::Pitch];
+    a.pitch = transformed(heave.inverse(), {guess.pitch[0], guess.pitch[0] - guess.pitch[1]});
+  }
+  if (spec.instant_roll) {
+    a.roll_base = a0.roll_rotation(s0[Motion::Roll]);
+    a.roll_from = s0[Motion::Roll];
+    a.roll = transformed((heave * a.pitch_rotation(s1[Motion::Pitch])).inverse(),
+                         {guess.roll[0], guess.roll[0] - guess.roll[1]});
+  }
+  return a;
+}
+
+// One step about the instantaneous axes (every corner solved): solved about the previous
+// step's axes, then again about the axes through the new position's own centres, until they
+// move less than the tolerance (an implicit step: the rotation of a step is about the axis
+// of its end).
+Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptions& opt, Car& car,
+                     const MotionState& s1) {
+  const Car start = car;
+  const bool roll = spec.instant_roll && s1[Motion::Roll] != start.state[Motion::Roll];
+  const bool pitch = spec.instant_pitch && s1[Motion::Pitch] != start.state[Motion::Pitch];
+  auto moved = [](const std::array<Vec3, 2>& a, const std::array<Vec3, 2>& b) {
+    return std::max((a[0] - b[0]).norm(), (a[1] - b[1]).norm());
+  };
+  auto axis_failure = [](Motion m, double moved) {
+    SweepFailure f;
+    f.axis = m;
+    f.residual = moved;
+    return f;
+  };
+  InstantAxes guess = start.instant;
+  for (int iteration = 1;; ++iteration) {
+    if (roll && !guess.roll[0].allFinite()) return axis_failure(Motion::Roll, HUGE_VAL);
+    if (pitch && !guess.pitch[0].allFinite()) return axis_failure(Motion::Pitch, HUGE_VAL);
+    car = start;
+    car.axes = step_axes(spec, start.axes, start.state, s1, guess);
+    for (Corner c : kCorners) {
+      const int i = int(c);
+      car.report[i] = advance(model.corner(c), car.axes, start.state, s1, car.pose[i], start.report[i], opt, 0);
+      if (!car.report[i].ok()) return corner_failure(c, car.report[i]);
+    }
+    car.state = s1;
+    car.instant = instant_axes(model, car);
+    const double roll_moved = roll ? moved(car.instant.roll, guess.roll) : 0;
+    const double pitch_moved = pitch ? moved(car.instant.pitch, guess.pitch) : 0;
+    if (!(std::max(roll_moved, pitch_moved) >= opt.instant_axis_tolerance)) return std::nullopt;
+    if (iteration == opt.instant_axis_iterations)
+      return roll_moved >= opt.instant_axis_tolerance ? axis_failure(Motion::Roll, roll_moved)
+                                                      : axis_failure(Motion::Pitch, pitch_moved);
+    guess = car.instant;
+  }
+}
+
+// Moves the whole car to `target` (the solved corners, in corner order, up to the first that
+// fails: car.failed), then records its geometry and secants.
+void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt, const ChannelLayout& layout,
+             const Plan& plan, Car& car, const MotionState& target) {
   double pieces = 1;
   for (Motion m : kMotions)
     pieces = std::max(pieces, std::ceil(std::abs(target[m] - car.state[m]) / opt.max_increment[m]));
+  car.failed.reset();
+  if (spec.instant_roll || spec.instant_pitch) {
+    const MotionState from = car.state;
+    for (int k = 1; k <= int(pieces) && !car.failed; ++k)
+      car.failed = instant_step(model, spec, opt, car, k == int(pieces) ? target : lerp(from, target, k / pieces));
+  } else {
+    for (Corner c : kCorners) {
+      if (!plan.solve[int(c)] || car.failed) continue;
+      MotionState from = car.state;
+      for (int k = 1; k <= int(pieces); ++k) {
+        const MotionState to = lerp(car.state, target, k / pieces);
+        SolveReport& r = car.report[int(c)];
+        r = advance(model.corner(c), car.axes, from, to, car.pose[int(c)], r, opt, 0);
+        if (!r.ok()) {
+          car.failed = corner_failure(c, r);
+          break;
+        }
+        from = to;
+      }
+    }
+    if (!car.failed) car.state = target;
+  }
+  if (car.failed) return;
+  const BodyPose body = body_pose(car.state, car.axes);
   for (Corner c : kCorners) {
-    if (!layout.corner_needed[int(c)]) continue;
-    MotionState from = car.state;
-    for (int k = 1; k <= int(pieces); ++k) {
-      const MotionState to = lerp(car.state, target, k / pieces);
-      car.report[int(c)] = advance(model.corner(c), axes, from, to, car.pose[int(c)], car.report[int(c)], opt, 0);
-      if (!car.report[int(c)].ok()) return std::pair{c, car.report[int(c)]};
-      from = to;
+    const CornerModel& m = model.corner(c);
+    const int i = int(c);
+    if (!plan.solve[i]) continue;
+    car.geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body, car.report[i]);
+    car.toe[i] = toe_deg(m, car.pose[i]);
+    if (!layout.secants[int(axle_of(c))] || !opt.steering_ratio) continue;
+    // Thesis eq. 47-48: each wheel solved at -+delta of steering from the current position.
+    for (int k = 0; k < 2; ++k) {
+      MotionState s = car.state;
+      s[Motion::Steer] += (2 * k - 1) * opt.steering_ratio_delta;
+      Pose p = car.pose[i];
+      const SolveReport r = solve_corner(m, corner_input(m, body, s), p, opt.solver, &car.report[i]);
+      car.secant_failure[i][k] = r.ok() ? Failure() : corner_failure(c, r);
+      car.secant_toe[i][k] = toe_deg(m, p);
     }
   }
-  car.state = target;
-  return std::nullopt;
 }
 
-// Steering ratio by secants (thesis eq. 47-48): steering-wheel change over the change of the
-// average road-wheel angle, solved at +-delta from the current position.
-std::optional<std::pair<Corner, SolveReport>> steering_ratio(const Model& model, Axle a,
-                                                              const BodyPose& body,
-                                                              const SweepOptions& opt,
-                                                              const Car& car, double& ratio) {
-  std::array<double, 2> average{};
-  for (int sign : {-1, 1}) {
-    MotionState s = car.state;
-    s[Motion::Steer] += sign * opt.steering_ratio_delta;
-    std::array<double, 2> toe{};
-    for (Side side : {Side::Left, Side::Right}) {
-      const Corner c = corner_of(a, side);
-      Pose p = car.pose[int(c)];
-      const SolveReport r =
-          solve_corner(model.corner(c), corner_input(model.corner(c), body, s), p, opt.solver, &car.report[int(c)]);
-      if (!r.ok()) return std::pair{c, r};
-      toe[int(side)] = toe_deg(model.corner(c), p);
-    }
-    average[sign > 0] = average_steer_deg(toe[0], toe[1]);
+// Writes row `input` of `car`; the right corner of a mirrored axle is the left corner of
+// `mirror` (the car at the mirrored state: `car` itself, or the opposite step) mirrored. A
+// failure names the first corner, in corner order, that could not be assembled, then the first
+// secant solve, as if every corner had been solved.
+Failure record(const Model& model, const SweepOptions& opt, const ChannelLayout& layout, const Plan& plan,
+               const Car& car, const Car& mirror, double input, double* row) {
+  // Where corner c's data comes from: (car, corner solved); mirrored when not (&car, c).
+  auto source = [&](Corner c) -> std::pair<const Car*, int> {
+    if (side_of(c) == Side::Right && plan.mirror[int(axle_of(c))]) return {&mirror, int(c) - 1};
+    return {&car, int(c)};
+  };
+  auto as = [](Corner c, Failure f) {
+    f->corner = c;
+    return f;
+  };
+  if (car.failed && car.failed->axis) return car.failed;
+  for (Corner c : kCorners) {
+    const auto [from, i] = source(c);
+    if (from->failed && !from->failed->axis && int(from->failed->corner) == i) return as(c, from->failed);
   }
-  ratio = 2 * opt.steering_ratio_delta / (average[1] - average[0]);
-  return std::nullopt;
-}
-
-std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const MotionAxes& axes,
-                                                      const SweepOptions& opt,
-                                                      const ChannelLayout& layout, const Car& car,
-                                                      double input, double* row) {
-  const BodyPose body = body_pose(car.state, axes);
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
   StepChannels ch{};
   for (Corner c : kCorners) {
-    const CornerModel& m = model.corner(c);
     const int i = int(c);
     if (!layout.corner_needed[std::size_t(i)]) continue;
-    geo[i] = corner_geometry(m, corner_input(m, body, car.state), car.pose[i], body,
-                             car.report[i]);
-    toe[i] = toe_deg(m, car.pose[i]);
-    ch.corner[i] = corner_channels(model, m, geo[i], toe[i]);
+    const auto [from, j] = source(c);
+    geo[i] = from == &car && j == i ? car.geo[i] : mirrored(from->geo[j]);
+    toe[i] = from->toe[j];  // toe is positive toe-in on both sides: the same in the mirror image
+    ch.corner[i] = corner_channels(model, model.corner(c), geo[i], toe[i]);
   }
   const auto& need = layout.corner_needed;
   for (Axle a : kAxles) {
@@ -161,13 +349,31 @@ std::optional<std::pair<Corner, SolveReport>> record(const Model& model, const M
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
-    if (layout.secants[int(a)] && opt.steering_ratio)
-      if (auto fail = steering_ratio(model, a, body, opt, car, ax.steering_ratio)) return fail;
+    if (!layout.secants[int(a)] || !opt.steering_ratio) continue;
+    // Steering-wheel change over the change of the average road-wheel angle. The mirror image
+    // of a corner at +delta is its partner at -delta of the mirrored state.
+    std::array<double, 2> average{};
+    for (int k = 0; k < 2; ++k) {
+      std::array<double, 2> toes{};
+      for (Side side : {Side::Left, Side::Right}) {
+        const Corner c = corner_of(a, side);
+        const auto [from, j] = source(c);
+        const int kk = from == &car && j == int(c) ? k : 1 - k;
+        if (from->secant_failure[j][kk]) return as(c, from->secant_failure[j][kk]);
+        toes[int(side)] = from->secant_toe[j][kk];
+      }
+      average[k] = average_steer_deg(toes[0], toes[1]);
+    }
+    ax.steering_ratio = 2 * opt.steering_ratio_delta / (average[1] - average[0]);
   }
   if (need[int(Corner::FL)] && need[int(Corner::RL)])
     ch.wheelbase_left = geo[int(Corner::FL)].contact.x() - geo[int(Corner::RL)].contact.x();
   if (need[int(Corner::FR)] && need[int(Corner::RR)])
     ch.wheelbase_right = geo[int(Corner::FR)].contact.x() - geo[int(Corner::RR)].contact.x();
+  for (Side s : {Side::Left, Side::Right}) {
+    const int f = int(corner_of(Axle::Front, s)), r = int(corner_of(Axle::Rear, s));
+    if (need[std::size_t(f)] && need[std::size_t(r)]) ch.pitch_centre[int(s)] = kinematic_centre(geo[f], geo[r], 0);
+  }
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -178,9 +384,11 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
                SweepResult& out) {
   spec.validate();
   opt.validate();
-  MotionAxes axes = MotionAxes::defaults(model);
-  if (spec.roll_axis) axes.roll = *spec.roll_axis;
-  if (spec.pitch_axis) axes.pitch = *spec.pitch_axis;
+  if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear)))
+    throw std::invalid_argument(fmt::format(
+        "the instantaneous {} axis needs both axles (it runs through front and rear centres); this model has "
+        "only the {} axle: give a fixed axis",
+        spec.instant_roll ? "roll" : "pitch", axle_name(model.has(Axle::Front) ? Axle::Front : Axle::Rear)));
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
       out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns)
     out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns);
@@ -197,23 +405,49 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   const std::size_t start = spec.static_step();
 
   Car car;
+  car.axes = MotionAxes::defaults(model);
+  if (spec.roll_axis) car.axes.roll = *spec.roll_axis;
+  if (spec.pitch_axis) car.axes.pitch = *spec.pitch_axis;
+  const Plan how = plan(model, spec, car.axes, opt, out.layout);
+  out.mirrored = how.mirror;
   std::size_t lo = start, hi = start;  // solved rows: [lo, hi)
-  auto fail = [&](double value, const std::pair<Corner, SolveReport>& f) {
-    out.failures.push_back({spec.swept, value, f.first, f.second.status, f.second.residual});
+  auto fail = [&](double value, SweepFailure f) {
+    f.motion = spec.swept;
+    f.value = value;
+    out.failures.push_back(f);
   };
-  auto step_to = [&](std::size_t i) {
+  // Writes row i of `car`, already moved there (`mirror` at the mirrored state); false on failure.
+  auto write = [&](std::size_t i, const Car& car, const Car& mirror) {
     const double v = spec.value(i);
-    auto f = move_to(model, axes, opt, out.layout, car, state_at(v));
-    if (!f) f = record(model, axes, opt, out.layout, car, v, &out.values[i * width]);
+    const Failure f = record(model, opt, out.layout, how, car, mirror, v, &out.values[i * width]);
     if (f) fail(v, *f);
     return !f;
   };
-  if (step_to(start)) {
+  auto step_to = [&](std::size_t i, Car& car) {
+    move_to(model, spec, opt, out.layout, how, car, state_at(spec.value(i)));
+    return write(i, car, car);
+  };
+  // About an instantaneous axis the first step starts from the axes of the static position.
+  if (spec.instant_roll || spec.instant_pitch) move_to(model, spec, opt, out.layout, how, car, MotionState{});
+  if (car.failed) fail(spec.value(start), *car.failed);
+  else if (step_to(start, car)) {
     hi = start + 1;
-    const Car at_start = car;
-    while (hi < n && step_to(hi)) ++hi;
-    car = at_start;
-    while (lo > 0 && step_to(lo - 1)) --lo;
+    if (how.opposite) {
+      // Both ways in step: each row's right corners are the other's left ones mirrored.
+      Car down = car;
+      for (std::size_t k = 1; start + k < n; ++k) {
+        move_to(model, spec, opt, out.layout, how, car, state_at(spec.value(start + k)));
+        move_to(model, spec, opt, out.layout, how, down, state_at(spec.value(start - k)));
+        const bool up_ok = write(start + k, car, down), down_ok = write(start - k, down, car);
+        if (!up_ok || !down_ok) break;
+        hi = start + k + 1, lo = start - k;
+      }
+    } else {
+      const Car at_start = car;
+      while (hi < n && step_to(hi, car)) ++hi;
+      car = at_start;
+      while (lo > 0 && step_to(lo - 1, car)) --lo;
+    }
   }
   out.rows = hi - lo;
   if (lo > 0)

@@ -158,6 +158,7 @@ TEST(MacPhersonInvariants, LinksKeptTopMountOnTheStrutAndLeftRightMirroredAtEver
   const Model model = macpherson_car();
   SweepOptions with_positions;
   with_positions.positions = true;
+  with_positions.mirror = false;  // the right corners solved, so that their mirror check means something
   const SweepResult statics = static_position(model, with_positions);
   using P = Point;
   // The lower arm's links, the tie rod, and the upright's rigid shape.
@@ -258,12 +259,12 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
           return (position(s, row, P::BARA_LnkPnt, c) - position(s, row, P::CHAS_BarPnt, mate)).norm();
         };
         ASSERT_NEAR(to_mate(r, i), to_mate(statics, 0), 1e-9) << what << " row " << i << " " << corner_name(c);
-        ASSERT_NEAR(test::column(r, i, rod[int(c)]), test::column(statics, 0, rod[int(c)]), 1e-9);
+        ASSERT_NEAR(test::value(r, i, rod[int(c)]), test::value(statics, 0, rod[int(c)]), 1e-9);
         ASSERT_NEAR(contact(r, i, c).z(), 0.0, 1e-9);
       }
       if (mc.motion == Motion::Heave)
         for (const char* bar : {"bar_twist_front", "bar_twist_rear"})
-          ASSERT_NEAR(test::column(r, i, bar), 0.0, 1e-9) << what << " row " << i;
+          ASSERT_NEAR(test::value(r, i, bar), 0.0, 1e-9) << what << " row " << i;
     }
     // Heave and pitch keep the car symmetric: the right corner is the left one mirrored.
     if ((mc.motion != Motion::Heave && mc.motion != Motion::Pitch) || mc.held[Motion::Steer] != 0) continue;
@@ -275,8 +276,8 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
               << what << " row " << i << " " << point_name(t.point);
         for (const char* ch : {"rocker_angle", "rod_length", "coilover_length", "motion_ratio", "damper_length",
                                "damper_motion_ratio"})
-          ASSERT_NEAR(test::column(r, i, fmt::format("{}_{}", ch, corner_name(left))),
-                      test::column(r, i, fmt::format("{}_{}", ch, corner_name(right))), 1e-9)
+          ASSERT_NEAR(test::value(r, i, fmt::format("{}_{}", ch, corner_name(left))),
+                      test::value(r, i, fmt::format("{}_{}", ch, corner_name(right))), 1e-9)
               << what << " row " << i << " " << ch;
       }
   }

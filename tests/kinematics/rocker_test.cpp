@@ -104,10 +104,10 @@ TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
     const double ry = 200 + 400 * std::cos(alpha), rz = 150 + 400 * std::sin(alpha);
     // Turning about +x takes y towards z: the rocker angle is the growth of atan2(z, y).
     const double expected = deg(rocker_point_angle(ry, rz, sign) - q0);
-    EXPECT_NEAR(test::column(r, i, "rocker_angle_fl"), expected, 1e-9) << "heave " << r.at(i, 0);
-    EXPECT_NEAR(test::column(r, i, "rocker_angle_fr"), expected, 1e-9) << "heave " << r.at(i, 0);
+    EXPECT_NEAR(test::value(r, i, "rocker_angle_fl"), expected, 1e-9) << "heave " << r.at(i, 0);
+    EXPECT_NEAR(test::value(r, i, "rocker_angle_fr"), expected, 1e-9) << "heave " << r.at(i, 0);
   }
-  EXPECT_GT(std::abs(test::column(r, 0, "rocker_angle_fl")), 5.0);  // the rocker did turn
+  EXPECT_GT(std::abs(test::value(r, 0, "rocker_angle_fl")), 5.0);  // the rocker did turn
 }
 
 // The U-bar arm end E turns about the bar axis (along y, through C) in the plane y = C_y; the
@@ -149,7 +149,7 @@ TEST(PlanarUBar, TwistIsZeroInHeaveAndMatchesTheHandCalculationInRoll) {
         const double alpha = std::atan2(ball.z() - pivot.z(), ball.y() - pivot.y());
         phi[int(s)] = bar.angle(0, 200 + 300 * std::cos(alpha), 150 + 300 * std::sin(alpha));
       }
-      const double twist = test::column(r, i, "bar_twist_front");
+      const double twist = test::value(r, i, "bar_twist_front");
       EXPECT_NEAR(twist, deg(phi[0] - phi[1]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
       if (m == Motion::Heave) EXPECT_NEAR(twist, 0.0, 1e-9);
       if (m == Motion::Roll && r.at(i, 0) != 0) EXPECT_GT(std::abs(twist), 1.0) << r.at(i, 0);
@@ -162,7 +162,7 @@ TEST(PlanarUBar, TwistIsZeroInHeaveAndMatchesTheHandCalculationInRoll) {
 double wheel_travel(const SweepResult& r, std::size_t row, Corner c) {
   const Eigen::Matrix3d frame = body_frame(r, row, axle_of(c));
   const std::string wc = fmt::format("TIRE_WheelCentre_{}_", corner_name(c));
-  const Vec3 centre(test::column(r, row, wc + "x"), test::column(r, row, wc + "y"), test::column(r, row, wc + "z"));
+  const Vec3 centre(test::value(r, row, wc + "x"), test::value(r, row, wc + "y"), test::value(r, row, wc + "z"));
   return (frame * (centre - test::position(r, row, P::CHAS_LowFor, c))).z();
 }
 
@@ -178,7 +178,7 @@ TEST(RockerRates, MotionRatiosEqualCentralDifferencesOfTheLengthsInHeave) {
       const double travel = wheel_travel(r, 2, c) - wheel_travel(r, 0, c);
       for (auto [ratio, length] : {std::pair{"motion_ratio", "coilover_length"}, {"damper_motion_ratio", "damper_length"}}) {
         const auto col = [&](const char* name, std::size_t row) {
-          return test::column(r, row, fmt::format("{}_{}", name, corner_name(c)));
+          return test::value(r, row, fmt::format("{}_{}", name, corner_name(c)));
         };
         const double fd = -(col(length, 2) - col(length, 0)) / travel;
         EXPECT_NEAR(col(ratio, 1), fd, 1e-6) << ratio << " " << corner_name(c) << " heave " << at;
@@ -198,8 +198,8 @@ TEST(RockerRates, BarMotionRatioEqualsTheCentralDifferenceOfTheTwistInRoll) {
     const Corner l = corner_of(a, Side::Left), rr = corner_of(a, Side::Right);
     const auto relative = [&](std::size_t row) { return wheel_travel(r, row, l) - wheel_travel(r, row, rr); };
     const std::string twist = fmt::format("bar_twist_{}", axle_name(a));
-    const double fd = (test::column(r, 2, twist) - test::column(r, 0, twist)) / (relative(2) - relative(0));
-    EXPECT_NEAR(test::column(r, 1, fmt::format("bar_motion_ratio_{}", axle_name(a))), fd, 1e-6) << axle_name(a);
+    const double fd = (test::value(r, 2, twist) - test::value(r, 0, twist)) / (relative(2) - relative(0));
+    EXPECT_NEAR(test::value(r, 1, fmt::format("bar_motion_ratio_{}", axle_name(a))), fd, 1e-6) << axle_name(a);
     EXPECT_GT(std::abs(fd), 0.1);
   }
 }

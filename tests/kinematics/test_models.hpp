@@ -1,13 +1,22 @@
 #pragma once
 // Models built in code for the closed-form tests, and the shipped GT3 example.
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <string>
 
 #include "io/model_file.hpp"
+#include "kinematics/model.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint::test {
+
+// A sweep's value at a row, by column name (a missing column fails the test).
+inline double value(const SweepResult& r, std::size_t row, const std::string& col) {
+  const auto c = r.layout.find(col);
+  EXPECT_TRUE(c.has_value()) << col;
+  return c ? r.at(row, *c) : 0.0;
+}
 
 inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml"); }
 inline Model fsae() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml"); }
@@ -17,9 +26,6 @@ inline Vec3 position(const SweepResult& r, std::size_t row, Point p, Corner c) {
   const std::string base = fmt::format("{}_{}_", point_name(p), corner_name(c));
   return {r.at(row, *r.layout.find(base + "x")), r.at(row, *r.layout.find(base + "y")),
           r.at(row, *r.layout.find(base + "z"))};
-}
-inline double column(const SweepResult& r, std::size_t row, const std::string& name) {
-  return r.at(row, *r.layout.find(name));
 }
 
 // A planar double wishbone: every pivot axis parallel to x, the upright's points at x = 0 but
