@@ -103,6 +103,11 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
   c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
   c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
+  // The spring's force k x on its own travel x = MR z acts at the wheel as MR k x (virtual
+  // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
+  const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
+  c.wheel_rate_heave = spring ? *spring * c.motion_ratio * c.motion_ratio : 0;
+  c.wheel_rate_roll = c.wheel_rate_heave;
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
   // point's bump velocity, so tan(theta) = vx / vz (rear: the instant centre lies ahead).
@@ -159,6 +164,10 @@ Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
 
 }  // namespace
 
+double roll_stiffness(double rate_left, double rate_right, double track) {
+  return (rate_left + rate_right) * 0.25 * track * track * rad(1) / 1000;  // N*mm/rad -> N*m/deg
+}
+
 std::pair<double, double> kinematic_centre(const CornerGeometry& a, const CornerGeometry& b, int u) {
   return intersect(line_normal_to(a.contact, a.contact_rate, u), line_normal_to(b.contact, b.contact_rate, u),
                    a.contact, b.contact, u);
@@ -184,7 +193,7 @@ AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
 namespace {
 
 // What an axle must have for a column to exist.
-enum class Needs { Nothing, Rack, Rocker, Bar };
+enum class Needs { Nothing, Rack, Rocker, Bar, Rate };
 
 struct CornerField {
   std::string_view name;
@@ -208,6 +217,8 @@ constexpr CornerField kCornerFields[] = {
     {"contact_patch_y", &CornerChannels::contact_patch_y, true, true},
     {"coilover_length", &CornerChannels::coilover_length, true, true},
     {"motion_ratio", &CornerChannels::motion_ratio, true, true},
+    {"wheel_rate_heave", &CornerChannels::wheel_rate_heave, true, true, Needs::Rate},
+    {"wheel_rate_roll", &CornerChannels::wheel_rate_roll, true, true, Needs::Rate},
     {"anti_dive", &CornerChannels::anti_brake, true, false},
     {"anti_lift", &CornerChannels::anti_drive, true, false},
     {"anti_lift", &CornerChannels::anti_brake, false, true},
@@ -235,6 +246,7 @@ constexpr AxleField kAxleFields[] = {
     {"rack_travel", &AxleChannels::rack_travel, Needs::Rack},
     {"bar_twist", &AxleChannels::bar_twist, Needs::Bar},
     {"bar_motion_ratio", &AxleChannels::bar_motion_ratio, Needs::Bar},
+    {"roll_stiffness", &AxleChannels::roll_stiffness, Needs::Rate},
 };
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
@@ -242,6 +254,7 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Rack: return layout.steering[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
+    case Needs::Rate: return layout.rates[int(a)];
     default: return true;
   }
 }
@@ -308,6 +321,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
+    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
   }
   std::vector<std::string> all;
   std::vector<std::array<bool, 4>> reads;

@@ -12,9 +12,13 @@ namespace hardpoint {
 namespace {
 
 TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
+  // Front rack, rear toe link; spring rates for the rate channels.
+  ModelSpec spec = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
+  for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
+  const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
-  // GT3: front rack, rear toe link; FSAE: rockers and anti-roll bars.
-  for (const Model& model : {test::gt3(), test::fsae()})
+  // FSAE: rockers and anti-roll bars.
+  for (const Model& model : {gt3, test::fsae()})
     for (Motion m : kMotions) {
       SweepOptions opt;
       opt.positions = true;
