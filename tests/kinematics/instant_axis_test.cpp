@@ -129,6 +129,30 @@ TEST(InstantPitchAxis, EveryStepTurnsAboutTheAxisThroughThatStepsOwnPitchCentres
   });
 }
 
+// Turning about the kinematic roll centre leaves each contact patch, to first order, without
+// lateral velocity (the roll centre is, by Kennedy's theorem, the body's instant centre
+// relative to the ground when the patches do not slide). So over +-3 deg in 0.5 deg steps the
+// patches' y may drift only by second-order terms, while about the fixed ground axis, about
+// 35 mm (front) and 55 mm (rear) below the roll centres, they slide some 35 mm * 3 deg *
+// pi/180 = 1.8 mm and 2.9 mm.
+TEST(InstantRollAxis, ContactPatchesDoNotSlideSideways) {
+  const Model m = test::gt3();
+  const SweepResult instant = sweep(m, Motion::Roll, -3, 3, 0.5, true);
+  const SweepResult fixed = sweep(m, Motion::Roll, -3, 3, 0.5, false);
+  ASSERT_TRUE(instant.complete() && fixed.complete());
+  const std::size_t s = instant.rows / 2;
+  for (const char* c : {"fl", "fr", "rl", "rr"}) {
+    const std::string y = std::string("contact_patch_y_") + c;
+    double drift = 0, slide = 0;
+    for (std::size_t k = 0; k < instant.rows; ++k) {
+      drift = std::max(drift, std::abs(value(instant, k, y) - value(instant, s, y)));
+      slide = std::max(slide, std::abs(value(fixed, k, y) - value(fixed, s, y)));
+    }
+    EXPECT_LT(drift, 0.3) << c;
+    EXPECT_GT(slide, 1.0) << c;
+  }
+}
+
 TEST(InstantRollAxis, RollIsMirrorSymmetric) {
   const SweepResult r = sweep(test::gt3(), Motion::Roll, -2, 2, 0.5, true);
   ASSERT_TRUE(r.complete());
