@@ -32,11 +32,10 @@ Design read_design(const DesignArgs& a) {
   Design d{study::StudyProblem(io::read_study(a.study)), {}};
   d.genome = d.problem.genome_of(io::read_model_spec(a.design));
   for (std::size_t i = 0; i < d.genome.size(); ++i) {
-    const auto& g = d.genome[i];
     const auto& region = d.problem.loci()[i].region;
-    const auto inside = region.nearest(g);
-    if (region.hard() && (Vec3(inside[0], inside[1], inside[2]) - Vec3(g[0], g[1], g[2])).norm() > 1e-9)
-      fmt::print(stderr, "warning: {}: design {} lies outside its hard region\n", a.design, d.problem.study().design[i].key());
+    if (region.hard() && !region.allowed(d.genome[i]))
+      fmt::print(stderr, "warning: {}: design {} lies outside its hard region or inside one of its exclusions\n",
+                 a.design, d.problem.study().design[i].key());
   }
   return d;
 }

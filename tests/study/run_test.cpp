@@ -329,6 +329,15 @@ TEST(Regions, PackagingExampleKeepsItsRegionsAndDrawsTheExclusions) {
   EXPECT_EQ(r.regions[2].radius, 40);
   ASSERT_EQ(run(fmt::format("report {} -o {}", dir.string(), (dir / "report.html").string())), 0);
   EXPECT_NE(slurp(dir / "report.html").find("keep-out region"), std::string::npos);
+  // `evaluate` warns of a design whose outer tie-rod joint sits in the keep-out sphere's centre.
+  std::string model = slurp(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml");
+  const std::string joint = "UPRI_TiePnt: [133.9, 750.0, 191.3]";
+  ASSERT_NE(model.find(joint), std::string::npos);
+  std::ofstream(dir / "caliper.yaml") << model.replace(model.find(joint), joint.size(), "UPRI_TiePnt: [160, 745, 215]");
+  ASSERT_EQ(std::system(fmt::format("{} evaluate {} --design {} >/dev/null 2>{}", kHardpoint, study,
+                                    (dir / "caliper.yaml").string(), (dir / "err").string()).c_str()), 0);
+  EXPECT_NE(slurp(dir / "err").find("design UPRI_TiePnt_front lies outside its hard region or inside one of its exclusions"),
+            std::string::npos) << slurp(dir / "err");
 }
 
 }  // namespace
