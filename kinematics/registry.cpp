@@ -21,8 +21,8 @@ constexpr ChannelInfo kRegistry[] = {
     {"wheel_centre_z", "mm", Scope::Corner, "wheel centre z, ground frame"},
     {"contact_patch_x", "mm", Scope::Corner, "contact patch x, ground frame"},
     {"contact_patch_y", "mm", Scope::Corner, "contact patch y, ground frame"},
-    {"coilover_length", "mm", Scope::Corner, "length of the spring-damper element (coil-over; a MacPherson strut)"},
-    {"motion_ratio", "-", Scope::Corner, "coil-over travel over wheel travel in bump; + the coil-over shortens in bump"},
+    {"coilover_length", "mm", Scope::Corner, "length of the spring element (coil-over; a MacPherson strut; with a rocker ROCK_SprPnt-CHAS_SprPnt)"},
+    {"motion_ratio", "-", Scope::Corner, "spring travel over wheel travel in bump; + the spring shortens in bump"},
     {"wheel_rate_heave", "N/mm", Scope::Corner, "axles with spring_rate: k MR^2, the spring's rate at the wheel in heave"},
     {"wheel_rate_roll", "N/mm", Scope::Corner, "axles with spring_rate: the wheel rate in roll, spring (k MR^2) plus anti-roll bar"},
     {"anti_dive", "%", Scope::Corner, "front: eq. 9, braking, from the contact patch's side-view path"},
@@ -44,6 +44,12 @@ constexpr ChannelInfo kRegistry[] = {
     {"pitch_centre_z_left", "mm", Scope::Vehicle, "side-view pitch centre z, left side"},
     {"pitch_centre_x_right", "mm", Scope::Vehicle, "side-view pitch centre x, right side"},
     {"pitch_centre_z_right", "mm", Scope::Vehicle, "side-view pitch centre z, right side"},
+    {"rocker_angle", "deg", Scope::Corner, "rocker axles: rocker angle from static; + right-handed about CHAS_RocAx1->CHAS_RocAx2 (left; mirrored on the right)"},
+    {"rod_length", "mm", Scope::Corner, "rocker axles: push/pull rod length, its outer end to ROCK_RodPnt (constant: a check)"},
+    {"damper_length", "mm", Scope::Corner, "rocker axles: ROCK_DmpPnt-CHAS_DmpPnt, or the spring's if no separate damper"},
+    {"damper_motion_ratio", "-", Scope::Corner, "rocker axles: damper travel over wheel travel in bump; + the damper shortens in bump"},
+    {"bar_twist", "deg", Scope::Axle, "anti-roll-bar axles: left minus right bar-arm angle about the bar axis (towards the left bearing); 0 in heave"},
+    {"bar_motion_ratio", "deg/mm", Scope::Axle, "anti-roll-bar axles: deg of twist per mm of wheel travel, left against right (z_left - z_right)"},
 };
 
 constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};

@@ -21,6 +21,13 @@ bool mirrors(const Constraint& left, const Constraint& right) {
          left.length == right.length && is_mirror_line(left.direction, right.direction);
 }
 
+// A stage body's axis direction may be flipped (a bar axis runs the same way for both sides).
+bool mirrors(const Stage& left, const Stage& right) {
+  return left.kind == right.kind && left.body == right.body && is_mirror(left.pivot, right.pivot) &&
+         is_mirror_line(left.axis, right.axis) && is_mirror(left.own, right.own) && mirrors(left.driver, right.driver) &&
+         left.length == right.length;
+}
+
 }  // namespace
 
 bool mirrors(const CornerModel& left, const CornerModel& right) {
@@ -40,6 +47,9 @@ bool mirrors(const CornerModel& left, const CornerModel& right) {
     if (!is_mirror(l.reference[std::size_t(i)], r.reference[std::size_t(i)])) return false;
   for (int k = 0; k < l.constraints; ++k)
     if (!mirrors(l.constraint[std::size_t(k)], r.constraint[std::size_t(k)])) return false;
+  if (left.stages != right.stages) return false;
+  for (std::size_t k = 0; k < left.stages; ++k)
+    if (!mirrors(left.stage[k], right.stage[k])) return false;
   return true;
 }
 
@@ -49,6 +59,9 @@ CornerGeometry mirrored(const CornerGeometry& g) {
   for (Vec3* v : {&m.wheel_centre, &m.contact, &m.spin_axis, &m.body_up, &m.body_forward, &m.contact_rate,
                   &m.centre_rate})
     *v = mirror(*v);
+  // The rocker turns about the mirrored axis, the other way; the bar arms turn about the one
+  // bar axis, which a mirror in y keeps.
+  m.rocker_angle = -m.rocker_angle;
   return m;
 }
 

@@ -15,17 +15,19 @@ TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
   // Front rack, rear toe link; spring rates for the rate channels.
   ModelSpec spec = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
   for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
-  const Model model = build_model(spec);
+  const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
-  for (Motion m : kMotions) {
-    SweepOptions opt;
-    opt.positions = true;
-    const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
-    for (const std::string& c : r.layout.columns) {
-      EXPECT_FALSE(channel_unit(c).empty()) << c;
-      if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+  // FSAE: rockers and anti-roll bars.
+  for (const Model& model : {gt3, test::fsae()})
+    for (Motion m : kMotions) {
+      SweepOptions opt;
+      opt.positions = true;
+      const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
+      for (const std::string& c : r.layout.columns) {
+        EXPECT_FALSE(channel_unit(c).empty()) << c;
+        if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+      }
     }
-  }
   for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.name)) << c.name;
   EXPECT_EQ(channel_unit("camber_body_fl"), "deg");
   EXPECT_EQ(channel_unit("steering_ratio_front"), "-");
