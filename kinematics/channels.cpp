@@ -107,7 +107,7 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
   const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
   c.wheel_rate_heave = spring ? *spring * c.motion_ratio * c.motion_ratio : 0;
-  c.wheel_rate_roll = c.wheel_rate_heave;
+  c.wheel_rate_roll = c.wheel_rate_heave;  // plus the anti-roll bar's share (add_bar_roll_rates)
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
   // point's bump velocity, so tan(theta) = vx / vz (rear: the instant centre lies ahead).
@@ -163,6 +163,18 @@ Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
 }
 
 }  // namespace
+
+void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const CornerGeometry& right,
+                        CornerChannels& l, CornerChannels& r) {
+  // Twist tau = b_l z_l - b_r z_r (b: deg of arm turn per mm of the wheel's own travel) stores
+  // U = K' tau^2 / 2, K' = 1000 K pi/180 N*mm/deg^2. By virtual work the bar pushes on the left
+  // wheel with dU/dz_l = K' tau b_l; in roll (z_r = -z_l) tau = (b_l + b_r) z_l, so its rate
+  // there is K' b_l (b_l + b_r), and likewise on the right.
+  const double b_l = deg(left.bar_rate / left.centre_rise_rate), b_r = deg(right.bar_rate / right.centre_rise_rate);
+  const double k = 1000 * stiffness * rad(1);
+  l.wheel_rate_roll += k * b_l * (b_l + b_r);
+  r.wheel_rate_roll += k * b_r * (b_l + b_r);
+}
 
 double roll_stiffness(double rate_left, double rate_right, double track) {
   return (rate_left + rate_right) * 0.25 * track * track * rad(1) / 1000;  // N*mm/rad -> N*m/deg

@@ -64,6 +64,9 @@ std::pair<double, double> kinematic_centre(const CornerGeometry& a, const Corner
 // An axle's roll stiffness, N*m/deg, from its wheels' rates in roll (N/mm) and its track (mm):
 // a small roll angle phi moves each wheel track/2 * phi, so M = (k_l + k_r) (track/2)^2 phi.
 double roll_stiffness(double rate_left, double rate_right, double track);
+// Adds an anti-roll bar's share (stiffness in N m/deg of twist) to both corners' wheel_rate_roll.
+void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const CornerGeometry& right,
+                        CornerChannels& l, CornerChannels& r);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 

@@ -349,6 +349,9 @@ Failure record(const Model& model, const SweepOptions& opt, const ChannelLayout&
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = model.spec.axle(a).steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;
+    const AxleSpec& spec = model.spec.axle(a);
+    if (spec.spring_rate && spec.bar.type != BarSpec::Type::None)
+      add_bar_roll_rates(spec.bar.stiffness, geo[l], geo[r], ch.corner[l], ch.corner[r]);
     ax.roll_stiffness = roll_stiffness(ch.corner[l].wheel_rate_roll, ch.corner[r].wheel_rate_roll, ax.track);
     if (!layout.secants[int(a)] || !opt.steering_ratio) continue;
     // Steering-wheel change over the change of the average road-wheel angle. The mirror image

@@ -12,6 +12,7 @@ vehicle:
   brake_front_fraction: 0.65
   drive_front_fraction: 0.0    # rear-wheel drive
 front:
+  spring_rate: 35.0            # N/mm (200 lb/in)
   actuation:
     type: push_rod             # rod from the lower A-arm up to the rocker
   anti_roll_bar:
@@ -46,6 +47,7 @@ front:
     type: rack
     c_factor: 90
 rear:
+  spring_rate: 43.8            # N/mm (250 lb/in)
   actuation:
     type: pull_rod             # rod from the upper A-arm down to the rocker
   anti_roll_bar:
