@@ -33,6 +33,11 @@ Geometry static_geometry(const Model& model, const std::string& label) {
                                              2 * m.wheel_radius,
                                              m.tire_width};
   }
+  // An anti-roll bar's tube runs across the car, from one side's bearing to the other's.
+  for (Axle a : kAxles)
+    if (model.has(a) && model.spec.axle(a).bar.type != BarSpec::Type::None)
+      g.links.emplace_back(fmt::format("CHAS_BarPnt_{}", corner_name(corner_of(a, Side::Left))),
+                           fmt::format("CHAS_BarPnt_{}", corner_name(corner_of(a, Side::Right))));
   return g;
 }
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "io/geometry.hpp"
 #include "kinematics/rocker.hpp"
 #include "test_models.hpp"
 
@@ -202,6 +203,23 @@ TEST(RockerRates, BarMotionRatioEqualsTheCentralDifferenceOfTheTwistInRoll) {
     EXPECT_NEAR(test::value(r, 1, fmt::format("bar_motion_ratio_{}", axle_name(a))), fd, 1e-6) << axle_name(a);
     EXPECT_GT(std::abs(fd), 0.1);
   }
+}
+
+TEST(RockerDrawing, TheDrawingsLinkTheRodRockerSpringDamperAndBar) {
+  const io::Geometry g = io::static_geometry(test::fsae(), "fsae");
+  const auto has = [&](const std::string& a, const std::string& b) {
+    for (const auto& [p, q] : g.links)
+      if ((p == a && q == b) || (p == b && q == a)) return g.points.count(a) && g.points.count(b);
+    return false;
+  };
+  EXPECT_TRUE(has("LOWA_RodPnt_fl", "ROCK_RodPnt_fl"));   // push rod
+  EXPECT_TRUE(has("UPPA_RodPnt_rr", "ROCK_RodPnt_rr"));   // pull rod
+  EXPECT_TRUE(has("ROCK_SprPnt_fr", "CHAS_SprPnt_fr"));   // spring
+  EXPECT_TRUE(has("ROCK_DmpPnt_rl", "CHAS_DmpPnt_rl"));   // separate damper
+  EXPECT_TRUE(has("CHAS_RocAx1_fl", "CHAS_RocAx2_fl"));   // rocker axis
+  EXPECT_TRUE(has("BARA_LnkPnt_fl", "ROCK_BarPnt_fl"));   // drop link
+  EXPECT_TRUE(has("CHAS_BarPnt_rl", "CHAS_BarPnt_rr"));   // bar tube
+  EXPECT_FALSE(g.points.count("NSMA_AttPnt_fl"));          // no coil-over on the upright
 }
 
 }  // namespace
