@@ -262,9 +262,10 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
         ASSERT_NEAR(test::value(r, i, rod[int(c)]), test::value(statics, 0, rod[int(c)]), 1e-9);
         ASSERT_NEAR(contact(r, i, c).z(), 0.0, 1e-9);
       }
-      if (mc.motion == Motion::Heave)
+      if (mc.motion == Motion::Heave) {
         for (const char* bar : {"bar_twist_front", "bar_twist_rear"})
           ASSERT_NEAR(test::value(r, i, bar), 0.0, 1e-9) << what << " row " << i;
+      }
     }
     // Heave and pitch keep the car symmetric: the right corner is the left one mirrored.
     if ((mc.motion != Motion::Heave && mc.motion != Motion::Pitch) || mc.held[Motion::Steer] != 0) continue;

@@ -227,9 +227,10 @@ TEST(MirrorShortcut, DrawnSymmetricDesignsEqualTheirFullSolve) {
       ASSERT_EQ(a.failures.size(), b.failures.size()) << e.name;
       for (std::size_t i = 0; i < a.rows; ++i)
         for (std::size_t c = 1; c < a.layout.columns.size(); ++c)
-          if (std::isfinite(b.at(i, c)))
+          if (std::isfinite(b.at(i, c))) {
             EXPECT_NEAR(a.at(i, c), b.at(i, c), tolerance * (1 + std::abs(b.at(i, c))))
                 << "design " << k << " " << e.name << " row " << i << " " << a.layout.columns[c];
+          }
     }
   }
   EXPECT_GE(designs, 5);
