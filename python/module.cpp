@@ -82,8 +82,10 @@ class PyModel {
   }
 
   Table simulate(const std::string& motion, double from, double to, double step, const py::dict& hold,
-                 bool positions) const {
+                 bool positions, const py::object& roll_axis, const py::object& pitch_axis) const {
     SweepSpec spec;
+    motion_axis(roll_axis, "roll_axis", spec.roll_axis, spec.instant_roll);
+    motion_axis(pitch_axis, "pitch_axis", spec.pitch_axis, spec.instant_pitch);
     spec.swept = motion_of(motion);
     spec.from = from;
     spec.to = to;
@@ -100,6 +102,24 @@ class PyModel {
     spec.validate();
     const SweepResult r = run_sweep(*model_, spec, options);
     return Table(r, motion);
+  }
+
+  // roll_axis / pitch_axis as simulate --roll-axis / --pitch-axis: None (the default axis),
+  // "instant", or a fixed axis ((x, y, z), (dx, dy, dz)).
+  static void motion_axis(const py::object& o, const std::string& name, std::optional<Axis>& fixed, bool& instant) {
+    const std::string expected = name + ": expected 'instant' or ((x, y, z), (dx, dy, dz))";
+    if (o.is_none()) return;
+    if (py::isinstance<py::str>(o)) {
+      if (o.cast<std::string>() != "instant") throw py::value_error(expected + ", got '" + o.cast<std::string>() + "'");
+      instant = true;
+      return;
+    }
+    try {
+      const auto [p, d] = o.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
+      fixed = Axis{Vec3(p[0], p[1], p[2]), Vec3(d[0], d[1], d[2])};
+    } catch (const py::cast_error&) {
+      throw py::value_error(expected);
+    }
   }
 
   // Keys as the study's design variables: CHAS_LowFor_front for a symmetric axle (the right
@@ -322,8 +342,10 @@ PYBIND11_MODULE(hardpoint, m) {
       .def_property_readonly("name", &PyModel::name)
       .def("check", &PyModel::check, "the static position's channels: column -> value")
       .def("simulate", &PyModel::simulate, py::arg("motion"), py::arg("start"), py::arg("stop"), py::arg("step"),
-           py::arg("hold") = py::dict(), py::arg("positions") = false,
-           "sweep `motion` from start to stop (inclusive) by step, holding the others, e.g. hold={'steer': 90}")
+           py::arg("hold") = py::dict(), py::arg("positions") = false, py::arg("roll_axis") = py::none(),
+           py::arg("pitch_axis") = py::none(),
+           "sweep `motion` from start to stop (inclusive) by step, holding the others, e.g. hold={'steer': 90}; "
+           "roll_axis / pitch_axis: 'instant' or ((x, y, z), (dx, dy, dz)) as simulate --roll-axis / --pitch-axis")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")
       .def("save", &PyModel::save, py::arg("path"), "write the model file");

@@ -55,6 +55,24 @@ class Sweeps(Scratch):
         for c, name in enumerate(header):
             np.testing.assert_allclose(r[name], values[:, c], rtol=1e-9, atol=1e-9, err_msg=name)
 
+    def test_roll_and_pitch_axes_equal_the_cli(self):
+        m = hardpoint.Model.load(GT3)
+        for motion, option, axis, text in [
+                ("roll", "--roll-axis", "instant", "instant"),
+                ("pitch", "--pitch-axis", "instant", "instant"),
+                ("roll", "--roll-axis", ((0, 0, 300), (1, 0, 0.1)), "0,0,300,1,0,0.1")]:
+            path = os.path.join(self.dir, motion + ".csv")
+            done = cli("simulate", GT3, "--motion", motion, "--range", "-1:1:0.5", option, text, "--csv", path)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            header, values = read_csv(path)
+            r = m.simulate(motion, -1, 1, 0.5, **{motion + "_axis": axis})
+            self.assertEqual(r.columns, header)
+            for c, name in enumerate(header):
+                np.testing.assert_allclose(r[name], values[:, c], rtol=1e-9, atol=1e-9, err_msg=f"{text} {name}")
+        # The instantaneous axis is not the default one.
+        self.assertGreater(np.max(np.abs(m.simulate("roll", -1, 1, 0.5, roll_axis="instant")["camber_fl"]
+                                         - m.simulate("roll", -1, 1, 0.5)["camber_fl"])), 1e-6)
+
     def test_shapes_and_units(self):
         r = hardpoint.Model.load(GT3).simulate("roll", -1.5, 1.5, 0.25)
         self.assertEqual(len(r), 13)  # -1.5 .. 1.5 by 0.25
@@ -145,6 +163,10 @@ class Errors(Scratch):
             m.simulate("heave", -10, 10, 5, hold={"yaw": 1})
         with self.assertRaises(ValueError):
             m.simulate("heave", -10, 10, 0)  # a zero step: SweepSpec::validate
+        with self.assertRaisesRegex(ValueError, "roll_axis: expected 'instant' or"):
+            m.simulate("roll", -1, 1, 1, roll_axis="instantaneous")
+        with self.assertRaisesRegex(ValueError, "pitch_axis: expected 'instant' or"):
+            m.simulate("pitch", -1, 1, 1, pitch_axis=(1, 2, 3))
 
 
 class Optimize(Scratch):
