@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "../kinematics/test_models.hpp"
 #include "io/study_file.hpp"
@@ -151,6 +152,44 @@ TEST(Design, SymmetricVariablesMirrorAndOneSidedOnesMoveOnlyTheirSide) {
 namespace hardpoint::study {
 namespace {
 
+// Sweeps every evaluation of the GT3 case study with options `a` and with `b` on the designs
+// drawn like the GA's initial population from `seed` (1 to 8, with `baseline` the baseline
+// first) that assemble, and expects every finite column of b's sweep within
+// allowed(column, b's value) of a's; `each` also sees both sweeps. Returns how many designs.
+int expect_sweeps_agree(std::uint64_t seed, bool baseline, const SweepOptions& a, const SweepOptions& b,
+                        const std::function<double(const std::string&, double)>& allowed,
+                        const std::function<void(const SweepResult&, const SweepResult&)>& each = {}) {
+  const StudyProblem p(io::read_study(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/case-study.yaml"));
+  std::vector<StudyProblem::Gene> genome = p.baseline_genome();
+  int designs = 0;
+  for (std::size_t k = baseline ? 0 : 1; k <= 8; ++k) {
+    if (k > 0) genetic::sample_genome(p.loci(), seed, k, std::span(genome));
+    Model model;
+    try {
+      model = build_model(p.design(genome));
+    } catch (const ModelError&) {
+      continue;
+    }
+    ++designs;
+    for (const Evaluation& e : p.study().evaluations) {
+      const SweepResult ra = run_sweep(model, e.sweep, a), rb = run_sweep(model, e.sweep, b);
+      if (each) each(ra, rb);
+      if (ra.rows != rb.rows) {
+        ADD_FAILURE() << "design " << k << " " << e.name << ": " << ra.rows << " rows against " << rb.rows;
+        continue;
+      }
+      for (std::size_t i = 0; i < ra.rows; ++i)
+        for (std::size_t c = 1; c < ra.layout.columns.size(); ++c) {
+          const double exact = rb.at(i, c);
+          if (!std::isfinite(exact)) continue;
+          EXPECT_NEAR(ra.at(i, c), exact, allowed(ra.layout.columns[c], exact))
+              << "design " << k << " " << e.name << " row " << i << " " << ra.layout.columns[c];
+        }
+    }
+  }
+  return designs;
+}
+
 // The study's looser solver tolerance against the 1e-10 mm of simulate, over every column of
 // the GT3 case study's four sweeps, on the baseline and on designs drawn like the GA's initial
 // population: far below what an engineer reads, 1e-6 deg, 1e-4 mm, 1e-4 % (anti-features) and
@@ -165,75 +204,27 @@ TEST(SolverTolerance, TheStudysToleranceKeepsEveryChannelWellBelowWhatIsRead) {
   // unit -> (what is read, a car's size)
   const std::map<std::string, std::pair<double, double>> bound{
       {"deg", {1e-6, 90}}, {"mm", {1e-4, 5000}}, {"%", {1e-4, 200}}, {"-", {1e-6, 1}}};
-  std::vector<StudyProblem::Gene> genome = p.baseline_genome();
-  int designs = 0;
-  for (std::size_t k = 0; k <= 8; ++k) {
-    if (k > 0) genetic::sample_genome(p.loci(), 1, k, std::span(genome));
-    Model model;
-    try {
-      model = build_model(p.design(genome));
-    } catch (const ModelError&) {
-      continue;
-    }
-    ++designs;
-    for (const Evaluation& e : p.study().evaluations) {
-      const SweepResult a = run_sweep(model, e.sweep, loose), b = run_sweep(model, e.sweep, tight);
-      ASSERT_EQ(a.rows, b.rows) << e.name;
-      for (std::size_t i = 0; i < a.rows; ++i)
-        for (std::size_t c = 1; c < a.layout.columns.size(); ++c) {
-          const double exact = b.at(i, c);
-          if (!std::isfinite(exact)) continue;
-          const auto [read, size] = bound.at(std::string(channel_unit(a.layout.columns[c])));
-          const double allowed = std::abs(exact) <= size ? read * std::max(1.0, size == 1 ? std::abs(exact) : 1.0)
-                                                         : 1e-5 * std::abs(exact);
-          EXPECT_NEAR(a.at(i, c), exact, allowed) << "design " << k << " " << e.name << " row " << i << " "
-                                                  << a.layout.columns[c];
-        }
-    }
-  }
-  EXPECT_GE(designs, 5);
+  const auto allowed = [&](const std::string& column, double exact) {
+    const auto [read, size] = bound.at(std::string(channel_unit(column)));
+    return std::abs(exact) <= size ? read * std::max(1.0, size == 1 ? std::abs(exact) : 1.0) : 1e-5 * std::abs(exact);
+  };
+  EXPECT_GE(expect_sweeps_agree(1, true, loose, tight, allowed), 5);
 }
-
-}  // namespace
-}  // namespace hardpoint::study
-
-namespace hardpoint::study {
-namespace {
 
 // The sweeps' mirror shortcut (tests/kinematics/symmetry_test.cpp) on designs drawn like the
 // GA's initial population (every GT3 design variable is symmetric): taken on both axles, and
 // every column equal to the full solve's to the solver tolerance times 1e4 (the derivation is
 // in symmetry_test.cpp).
 TEST(MirrorShortcut, DrawnSymmetricDesignsEqualTheirFullSolve) {
-  const StudyProblem p(io::read_study(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/case-study.yaml"));
   SweepOptions with, without;
   without.mirror = false;
   const double tolerance = 1e4 * with.solver.tolerance;
-  std::vector<StudyProblem::Gene> genome(p.loci().size());
-  int designs = 0;
-  for (std::size_t k = 1; k <= 8; ++k) {
-    genetic::sample_genome(p.loci(), 2, k, std::span(genome));
-    Model model;
-    try {
-      model = build_model(p.design(genome));
-    } catch (const ModelError&) {
-      continue;
-    }
-    ++designs;
-    for (const Evaluation& e : p.study().evaluations) {
-      const SweepResult a = run_sweep(model, e.sweep, with), b = run_sweep(model, e.sweep, without);
-      EXPECT_EQ(a.mirrored, (std::array<bool, 2>{true, true})) << e.name;
-      ASSERT_EQ(a.rows, b.rows) << e.name;
-      ASSERT_EQ(a.failures.size(), b.failures.size()) << e.name;
-      for (std::size_t i = 0; i < a.rows; ++i)
-        for (std::size_t c = 1; c < a.layout.columns.size(); ++c)
-          if (std::isfinite(b.at(i, c))) {
-            EXPECT_NEAR(a.at(i, c), b.at(i, c), tolerance * (1 + std::abs(b.at(i, c))))
-                << "design " << k << " " << e.name << " row " << i << " " << a.layout.columns[c];
-          }
-    }
-  }
-  EXPECT_GE(designs, 5);
+  const auto allowed = [&](const std::string&, double exact) { return tolerance * (1 + std::abs(exact)); };
+  const auto each = [](const SweepResult& a, const SweepResult& b) {
+    EXPECT_EQ(a.mirrored, (std::array<bool, 2>{true, true}));
+    EXPECT_EQ(a.failures.size(), b.failures.size());
+  };
+  EXPECT_GE(expect_sweeps_agree(2, false, with, without, allowed, each), 5);
 }
 
 }  // namespace
