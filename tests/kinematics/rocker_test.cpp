@@ -152,8 +152,12 @@ TEST(PlanarUBar, TwistIsZeroInHeaveAndMatchesTheHandCalculationInRoll) {
       }
       const double twist = test::value(r, i, "bar_twist_front");
       EXPECT_NEAR(twist, deg(phi[0] - phi[1]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
-      if (m == Motion::Heave) EXPECT_NEAR(twist, 0.0, 1e-9);
-      if (m == Motion::Roll && r.at(i, 0) != 0) EXPECT_GT(std::abs(twist), 1.0) << r.at(i, 0);
+      if (m == Motion::Heave) {
+        EXPECT_NEAR(twist, 0.0, 1e-9);
+      }
+      if (m == Motion::Roll && r.at(i, 0) != 0) {
+        EXPECT_GT(std::abs(twist), 1.0) << r.at(i, 0);
+      }
     }
   }
 }
