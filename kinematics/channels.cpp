@@ -55,7 +55,8 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     return e.normalized().dot(point_rate(end) - point_rate(base));
   };
   g.coil_rate = length_rate(m.layout.spring);
-  g.damper_rate = length_rate(m.layout.damper);
+  // A coil-over: one element.
+  g.damper_rate = m.layout.damper == m.layout.spring ? g.coil_rate : length_rate(m.layout.damper);
   if (m.layout.bar.type == BarSpec::Type::UBar) {
     g.bar_rate = point_rate.angle_rate(kBarArm);
   } else if (m.layout.bar.type == BarSpec::Type::TBar) {

@@ -1,6 +1,7 @@
 #include "kinematics/linkage.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace hardpoint {
 
@@ -50,6 +51,17 @@ struct Frame {
   Eigen::Matrix3d R;
   Vec3 t, centre;
 };
+
+// The Ground row: the lowest point of the wheel disc (centre w, spin axis a, radius r) is
+// w - r (n projected on the wheel plane, unit), at height n.w - r sqrt(1 - (n.a)^2).
+struct GroundRow {
+  double f, na, root;
+};
+GroundRow lowest_point(const CornerInput& in, const Vec3& w, const Vec3& a, double radius) {
+  const double na = in.ground_normal.dot(a);
+  const double root = std::sqrt(std::max(1.0 - na * na, 1e-300));
+  return {in.ground_normal.dot(w) - radius * root - in.ground_offset, na, root};
+}
 
 }  // namespace
 
@@ -125,16 +137,13 @@ void linkage_residual(const Linkage& l, const CornerInput& in, const Pose& pose,
         break;
       }
       case Constraint::Kind::Ground: {
-        // Lowest point of the wheel disc: centre - r * (n projected on the wheel plane, unit);
-        // its height is n.centre - r sqrt(1 - (n.a)^2).
         const Vec3& n = in.ground_normal;
         const Vec3 a = rotate(c.a.body, c.direction);
-        const double na = n.dot(a);
-        const double root = std::sqrt(std::max(1.0 - na * na, 1e-300));
-        f[row] = n.dot(wa) - c.length * root - in.ground_offset;
+        const GroundRow g = lowest_point(in, wa, a, c.length);
+        f[row] = g.f;
         if (J) {
           gradient(row, c.a.body, wa, n);
-          J->template block<1, 3>(row, 6 * c.a.body) += (c.length * na / root) * a.cross(n).transpose();
+          J->template block<1, 3>(row, 6 * c.a.body) += (c.length * g.na / g.root) * a.cross(n).transpose();
         }
         row += 1;
         break;
@@ -147,6 +156,18 @@ template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, 
 template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, VecB<1>&, MatB<1>*);
 template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, VecB<2>&, MatB<2>*);
 template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, VecB<3>&, MatB<3>*);
+
+double ground_residual(const Linkage& l, const CornerInput& in, const Pose& pose) {
+  for (int k = 0; k < l.constraints; ++k) {
+    const Constraint& c = l.constraint[std::size_t(k)];
+    if (c.kind != Constraint::Kind::Ground) continue;
+    // As linkage_residual places the wheel (through the rotation matrix), to the last bit.
+    const RigidPose& p = pose.body[std::size_t(c.a.body)];
+    const Eigen::Matrix3d R = p.rotation.toRotationMatrix();
+    return lowest_point(in, Vec3(R * c.a.p + p.translation), Vec3(R * c.direction), c.length).f;
+  }
+  throw std::logic_error("ground_residual: the linkage has no Ground constraint");
+}
 
 VecN rack_derivative(const Linkage& l, const CornerInput& in, const Pose& pose) {
   VecN d = VecN::Zero(l.rows);

@@ -96,6 +96,9 @@ struct Pose {
 // Instantiated for VecN/MatN and for VecB/MatB of 1, 2 and 3 bodies.
 template <class Vec, class Mat>
 void linkage_residual(const Linkage& l, const CornerInput& in, const Pose& pose, Vec& f, Mat* jacobian);
+// The Ground constraint's row of linkage_residual alone: after a move of the ground only, the
+// only row that changed.
+double ground_residual(const Linkage& l, const CornerInput& in, const Pose& pose);
 // d(residual)/d(in.rack): the rows of the rack-driven tie rods (the rate of a pose with the
 // rack is -J^-1 of it, as the bump rate is J^-1 e_ground).
 VecN rack_derivative(const Linkage& l, const CornerInput& in, const Pose& pose);

@@ -69,14 +69,6 @@ bool turned_more_than(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, 
   return a.angularDistance(b) > limit;
 }
 
-// Whether every residual row but the ground's is within the tolerance.
-template <class Vec>
-bool only_ground_row_off(const Vec& f, int ground_row, double tolerance) {
-  for (int i = 0; i < f.size(); ++i)
-    if (i != ground_row && !(std::abs(f[i]) < tolerance)) return false;
-  return true;
-}
-
 // Newton on the linkage's exact size: 6 unknowns per body.
 template <int bodies>
 SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, const SolverOptions& opt,
@@ -92,8 +84,31 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
   LU& lu = rep.factors.template emplace<LU>();
   Vec f;
   Mat J;
+  auto limit_and_perturb = [&](Vec step) {
+    double rot = 0;
+    for (int i = 0; i < bodies; ++i) rot = std::max(rot, step.template segment<3>(6 * i).norm());
+    if (rot > opt.max_rotation_step) step *= opt.max_rotation_step / rot;
+    perturb(l, pose, step);
+  };
+  rep.rack = in.rack;
+  // Every row but the ground's was within the tolerance at previous's pose, and only the
+  // ground has moved since.
+  const bool ground_moved_only = predictor && in.rack == previous->rack;
   double ground_step = 0;  // mm, when the first step was previous's bump rate
   for (rep.iterations = 0;; ++rep.iterations) {
+    if (ground_moved_only && rep.iterations == 0) {
+      // The first step: previous's bump rate times t = -f_ground, plus t^2 / 2 times its
+      // change along the previous step when that was a ground step too.
+      ground_step = -ground_residual(l, in, pose);
+      if (!(std::abs(ground_step) < opt.tolerance)) {
+        Vec step = ground_step * previous->bump;
+        if (previous->bend.size() != 0) step += (0.5 * ground_step * ground_step) * previous->bend;
+        predictor = nullptr;
+        limit_and_perturb(step);
+        continue;
+      }
+      ground_step = 0;
+    }
     linkage_residual(l, in, pose, f, predictor ? nullptr : &J);
     rep.residual = f.cwiseAbs().maxCoeff();
     if (!std::isfinite(rep.residual)) return rep;
@@ -119,24 +134,8 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       return rep;
     }
     if (rep.iterations == opt.max_iterations) return rep;
-    Vec step;
-    if (!predictor) {
-      step = -lu.solve(f);
-    } else if (only_ground_row_off(f, l.ground_row, opt.tolerance)) {
-      // The first step from `previous`'s pose when only the ground row is off, by t = -f_ground
-      // (the other rows' J^-1 f is within the tolerance's reach): the bump rate times t, plus
-      // t^2 / 2 times its change along the previous step when that was a ground step too.
-      ground_step = -f[l.ground_row];
-      step = ground_step * previous->bump;
-      if (previous->bend.size() != 0) step += (0.5 * ground_step * ground_step) * previous->bend;
-    } else {
-      step = -predictor->solve(f);
-    }
+    limit_and_perturb(predictor ? Vec(-predictor->solve(f)) : Vec(-lu.solve(f)));
     predictor = nullptr;
-    double rot = 0;
-    for (int i = 0; i < bodies; ++i) rot = std::max(rot, step.template segment<3>(6 * i).norm());
-    if (rot > opt.max_rotation_step) step *= opt.max_rotation_step / rot;
-    perturb(l, pose, step);
   }
 }
 

@@ -33,6 +33,7 @@ struct SolveReport {
   SolveStatus status = SolveStatus::NotConverged;
   int iterations = 0;
   double residual = 0;  // max |residual| at the returned pose, mm
+  double rack = 0;      // the input's rack travel, mm
   // LU factors of the Jacobian at the returned pose (when converged), at the linkage's exact
   // size: the steering ratio's rates and the next solve's predictor use them through solve().
   std::variant<std::monostate, Eigen::PartialPivLU<MatB<1>>, Eigen::PartialPivLU<MatB<2>>,
@@ -52,9 +53,9 @@ struct SolveReport {
 
 // Solves in place from the given pose. With `previous` (the converged report at that same
 // pose, for a nearby input) the first step reuses its factors: the tangent predictor of a
-// sweep, one Jacobian and one factorisation fewer; when only the ground row's residual is
-// above the tolerance (a heave, roll or pitch step of t mm at the wheel) that step is its bump
-// rate times t, plus t^2 / 2 its bend: second order, without a solve. On failure the pose is
+// sweep, one Jacobian and one factorisation fewer; when the rack has not moved only the ground
+// row can be off (a heave, roll or pitch step of t mm at the wheel), and that step is its bump
+// rate times t, plus t^2 / 2 its bend: second order, from that row alone, without a solve. On failure the pose is
 // left at the last iterate and must not be used.
 SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
                          const SolverOptions& opt = {}, const SolveReport* previous = nullptr);

@@ -40,6 +40,8 @@ TEST(ConstraintKinds, JacobianEqualsCentralFiniteDifferences) {
     VecN f;
     MatN J;
     linkage_residual(l, in, pose, f, &J);
+    // The solver's first step after a ground move reads this row alone: it must be the same.
+    EXPECT_EQ(ground_residual(l, in, pose), f[l.ground_row]);
     ASSERT_EQ(J.rows(), l.rows);
     ASSERT_EQ(J.cols(), l.unknowns());
     for (int k = 0; k < l.unknowns(); ++k) {
@@ -75,6 +77,8 @@ TEST(ConstraintKinds, ResidualsVanishAtTheStaticPosition) {
   const CornerInput in{Vec3::UnitZ(), 300 - 300 * std::sqrt(1 - a.z() * a.z()), 0};
   linkage_residual(l, in, Pose{}, f, static_cast<MatN*>(nullptr));
   EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-12);
+  // The ground 7 mm higher: the wheel is 7 mm into it.
+  EXPECT_NEAR(ground_residual(l, {in.ground_normal, in.ground_offset + 7, 0}, Pose{}), -7, 1e-12);
 }
 
 }  // namespace
