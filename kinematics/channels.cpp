@@ -25,7 +25,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   for (const TypePoint& t : m.layout.points) {
     body_of[std::size_t(t.point)] = t.body;
     if (t.body == kTBar) continue;  // the axle's T-bar solve places them
-    Vec3 p = pose.apply({t.body, m[t.point]});
+    Vec3 p = t.body == 0 ? carrier(m[t.point]) : pose.apply({t.body, m[t.point]});
     if (t.point == Point::CHAS_TiePnt) p += in.rack * m.rack_direction;
     g.point[std::size_t(t.point)] = body.to_ground(p);
   }

@@ -91,7 +91,12 @@ void linkage_residual(const Linkage& l, const CornerInput& in, const Pose& pose,
     J->template block<1, 3>(row, 6 * body + 3) += g.transpose();
   };
   f.resize(l.rows);
-  if (J) J->setZero(l.rows, l.unknowns());
+  if (J) {
+    if constexpr (Mat::SizeAtCompileTime == Eigen::Dynamic)
+      J->setZero(l.rows, l.unknowns());
+    else
+      J->setZero();  // unrolled stores: no memset call for a few hundred bytes
+  }
   int row = 0;
   for (int k = 0; k < l.constraints; ++k) {
     const Constraint& c = l.constraint[std::size_t(k)];
