@@ -17,13 +17,12 @@ Pose perturbed(const CornerModel& m, const Pose& pose, const VecN& delta) {
 
 VecN SolveReport::solve(const VecN& rhs) const {
   return std::visit(
-      [&](const auto& lu) -> VecN {
-        if constexpr (std::is_same_v<std::decay_t<decltype(lu)>, std::monostate>)
+      [&](const auto& f) -> VecN {
+        if constexpr (std::is_same_v<std::decay_t<decltype(f)>, std::monostate>)
           throw std::logic_error("SolveReport::solve: no factors (the solve did not converge)");
         else {
-          // At the factors' fixed size: Eigen unrolls the triangular solves.
-          using Fixed = Eigen::Matrix<double, std::decay_t<decltype(lu)>::MatrixType::RowsAtCompileTime, 1>;
-          const Fixed x = lu.solve(Fixed(rhs.head(lu.rows())));
+          using Vector = typename std::decay_t<decltype(f)>::Vector;
+          const Vector x = f.solve(Vector(rhs.head(f.jacobian.rows())));
           return x;
         }
       },
@@ -69,6 +68,10 @@ bool turned_more_than(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, 
   return a.angularDistance(b) > limit;
 }
 
+// The refinement's step, relative to the solution, up to which the last Newton step's factors
+// are kept at the converged pose: the error left is about its square.
+constexpr double kKeptFactorsCorrection = 1e-6;
+
 // Newton on the linkage's exact size: 6 unknowns per body.
 template <int bodies>
 SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, const SolverOptions& opt,
@@ -80,10 +83,19 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
   SolveReport rep;
   std::array<Eigen::Quaterniond, bodies> start;
   for (int i = 0; i < bodies; ++i) start[std::size_t(i)] = pose.body[std::size_t(i)].rotation;
-  const LU* predictor = previous && previous->ok() ? std::get_if<LU>(&previous->factors) : nullptr;
-  LU& lu = rep.factors.template emplace<LU>();
+  const auto* kept = previous && previous->ok() ? std::get_if<Factors<bodies>>(&previous->factors) : nullptr;
+  const LU* predictor = kept ? &kept->lu : nullptr;
+  Factors<bodies>& factors = rep.factors.template emplace<Factors<bodies>>();
+  LU& lu = factors.lu;
+  Mat& J = factors.jacobian;
+  // Pivots of partial-pivoting LU: a vanishing one means the constraints are dependent.
+  auto factor = [&] {
+    lu.compute(J);
+    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    return pivots.minCoeff() >= 1e-12 * pivots.maxCoeff();
+  };
+  bool factored = false;  // lu holds the factors of this solve's last Newton step
   Vec f;
-  Mat J;
   auto limit_and_perturb = [&](Vec step) {
     double rot = 0;
     for (int i = 0; i < bodies; ++i) rot = std::max(rot, step.template segment<3>(6 * i).norm());
@@ -112,19 +124,22 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
     linkage_residual(l, in, pose, f, predictor ? nullptr : &J);
     rep.residual = f.cwiseAbs().maxCoeff();
     if (!std::isfinite(rep.residual)) return rep;
-    const bool converged = rep.residual < opt.tolerance;
-    if (converged && predictor) linkage_residual(l, in, pose, f, &J);
-    if (converged || !predictor) {
-      lu.compute(J);
-      // Pivots of partial-pivoting LU: a vanishing one means the constraints are dependent.
-      const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-      if (pivots.minCoeff() < 1e-12 * pivots.maxCoeff()) {
-        rep.status = SolveStatus::Singular;
-        return rep;
+    if (rep.residual < opt.tolerance) {
+      if (predictor) linkage_residual(l, in, pose, f, &J);
+      // The last step's factors serve here, refined against J (one LU fewer per solve), when
+      // that step was short enough for the refinement to reach rounding; else J's own.
+      if (factored) {
+        double correction2 = 0;
+        rep.bump = factors.solve(Vec::Unit(l.ground_row), &correction2);
+        factored = correction2 <= kKeptFactorsCorrection * kKeptFactorsCorrection;
       }
-    }
-    if (converged) {
-      rep.bump = lu.solve(Vec::Unit(l.ground_row));
+      if (!factored) {
+        if (!factor()) {
+          rep.status = SolveStatus::Singular;
+          return rep;
+        }
+        rep.bump = lu.solve(Vec::Unit(l.ground_row));
+      }
       // Reached from previous's pose by a ground step t: the bump rate's change per mm of it.
       if (ground_step != 0) rep.bend = (rep.bump - previous->bump) / ground_step;
       rep.status = SolveStatus::Converged;
@@ -134,6 +149,13 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       return rep;
     }
     if (rep.iterations == opt.max_iterations) return rep;
+    if (!predictor) {
+      if (!factor()) {
+        rep.status = SolveStatus::Singular;
+        return rep;
+      }
+      factored = true;
+    }
     limit_and_perturb(predictor ? Vec(-predictor->solve(f)) : Vec(-lu.solve(f)));
     predictor = nullptr;
   }

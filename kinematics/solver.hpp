@@ -29,16 +29,33 @@ struct SolverOptions {
 enum class SolveStatus { Converged, NotConverged, Singular, BranchJump, Unreachable };
 std::string_view describe(SolveStatus s);
 
+// The Jacobian at a converged pose, and LU factors of the one at the last Newton iterate (at
+// the linkage's exact size). That iterate is one quadratically converging step away, so its
+// Jacobian differs by about that step relative, and one refinement against the exact Jacobian
+// gives J^-1 rhs to rounding without a second LU.
+template <int bodies>
+struct Factors {
+  using Vector = VecB<bodies>;
+  Eigen::PartialPivLU<MatB<bodies>> lu;
+  MatB<bodies> jacobian;
+  // With `correction2`, also the square of the refinement's step relative to the result: the
+  // error left is about that step times its relative size.
+  VecB<bodies> solve(const VecB<bodies>& rhs, double* correction2 = nullptr) const {
+    const VecB<bodies> x = lu.solve(rhs), dx = lu.solve(rhs - jacobian * x);
+    const VecB<bodies> refined = x + dx;
+    if (correction2) *correction2 = dx.squaredNorm() / refined.squaredNorm();
+    return refined;
+  }
+};
+
 struct SolveReport {
   SolveStatus status = SolveStatus::NotConverged;
   int iterations = 0;
   double residual = 0;  // max |residual| at the returned pose, mm
   double rack = 0;      // the input's rack travel, mm
-  // LU factors of the Jacobian at the returned pose (when converged), at the linkage's exact
-  // size: the steering ratio's rates and the next solve's predictor use them through solve().
-  std::variant<std::monostate, Eigen::PartialPivLU<MatB<1>>, Eigen::PartialPivLU<MatB<2>>,
-               Eigen::PartialPivLU<MatB<3>>>
-      factors;
+  // When converged: the steering ratio's rates and the next solve's predictor use them
+  // through solve().
+  std::variant<std::monostate, Factors<1>, Factors<2>, Factors<3>> factors;
   bool ok() const { return status == SolveStatus::Converged; }
   VecN solve(const VecN& rhs) const;  // J^-1 rhs at the returned pose
   // The bump rate J^-1 e_ground: the pose's perturbation per mm of ground rise (the ground

@@ -352,5 +352,37 @@ TEST(Solver, PredictorAfterAGroundStepIsSecondOrder) {
   EXPECT_NEAR(h / half, 8, 1);
 }
 
+// A converged report's solve() and bump rate are J^-1 at the returned pose, to rounding, though
+// its LU is of the last Newton iterate's Jacobian: checked by the linear residual J x - b with J
+// evaluated afresh there. Along steps of every kind, from rest and from a previous solve.
+TEST(Solver, ReportSolvesWithTheJacobianAtTheReturnedPose) {
+  const Model gt3 = test::gt3(), fsae = test::fsae();
+  const Model macpherson = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/macpherson/model.yaml");
+  const Vec3 tilted = Vec3(0.01, 0.03, 1).normalized();
+  for (const Model* model : {&gt3, &fsae, &macpherson}) {
+    const CornerModel& m = model->corner(Corner::FL);
+    Pose pose;
+    SolveReport previous;
+    int step = 0;
+    for (const CornerInput& in : {CornerInput{Vec3::UnitZ(), 0, 0}, CornerInput{Vec3::UnitZ(), 5, 0},
+                                  CornerInput{Vec3::UnitZ(), 10, 0}, CornerInput{Vec3::UnitZ(), 30, 0},
+                                  CornerInput{Vec3::UnitZ(), 30, 8}, CornerInput{tilted, 25, 8},
+                                  CornerInput{tilted, -20, -5}}) {
+      SCOPED_TRACE(fmt::format("{}, step {}", model->spec.name, step));
+      const SolveReport rep = solve_corner(m, in, pose, {}, step++ == 0 ? nullptr : &previous);
+      ASSERT_TRUE(rep.ok());
+      MatN J;
+      residual(m, in, pose, &J);
+      const int n = int(J.rows());
+      VecN rhs(n);
+      for (int i = 0; i < n; ++i) rhs[i] = std::cos(1.0 + i);  // any right-hand side
+      for (const auto& [x, b] : {std::pair{rep.bump_rate(), VecN(VecN::Unit(n, m.linkage.ground_row))},
+                                 std::pair{rep.solve(rhs), rhs}})
+        EXPECT_LT((J * x - b).norm(), 1e-13 * J.norm() * x.norm());
+      previous = rep;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hardpoint
