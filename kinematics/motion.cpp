@@ -33,6 +33,8 @@ BodyPose operator*(const BodyPose& after, const BodyPose& before) {
 
 BodyPose rotation_about(const Axis& axis, double degrees) {
   BodyPose p;
+  // No turn is the identity whatever the axis: a static step's axis may not be known yet.
+  if (degrees == 0) return p;
   p.rotation = Eigen::AngleAxisd(rad(degrees), axis.direction.normalized()).toRotationMatrix();
   p.translation = axis.point - p.rotation * axis.point;
   return p;

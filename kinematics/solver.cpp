@@ -1,6 +1,7 @@
 #include "kinematics/solver.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hardpoint {
@@ -112,6 +113,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       // The first step: previous's bump rate times t = -f_ground, plus t^2 / 2 times its
       // change along the previous step when that was a ground step too.
       ground_step = -ground_residual(l, in, pose);
+      if (!std::isfinite(ground_step)) return rep;
       if (!(std::abs(ground_step) < opt.tolerance)) {
         Vec step = ground_step * previous->bump;
         if (previous->bend.size() != 0) step += (0.5 * ground_step * ground_step) * previous->bend;
@@ -122,8 +124,12 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       ground_step = 0;
     }
     linkage_residual(l, in, pose, f, predictor ? nullptr : &J);
+    // maxCoeff() may pass over a NaN row: a non-finite input must not look converged.
+    if (!f.allFinite()) {
+      rep.residual = std::numeric_limits<double>::quiet_NaN();
+      return rep;
+    }
     rep.residual = f.cwiseAbs().maxCoeff();
-    if (!std::isfinite(rep.residual)) return rep;
     if (rep.residual < opt.tolerance) {
       if (predictor) linkage_residual(l, in, pose, f, &J);
       // The last step's factors serve here, refined against J (one LU fewer per solve), when

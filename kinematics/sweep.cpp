@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -155,7 +156,10 @@ Plan plan(const Model& model, const SweepSpec& spec, const MotionAxes& axes, con
 // kinematic roll centres (at their axle's contact-patch x), the left and right side-view
 // pitch centres (at their side's contact-patch y).
 struct InstantAxes {
-  std::array<Vec3, 2> roll, pitch;
+  // Not known until the static position is solved (a step there turns about no axis).
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  std::array<Vec3, 2> roll{Vec3::Constant(kUnknown), Vec3::Constant(kUnknown)};
+  std::array<Vec3, 2> pitch{Vec3::Constant(kUnknown), Vec3::Constant(kUnknown)};
 };
 
 // The car at one step: its solved corners with their geometry, and where a steering ratio is

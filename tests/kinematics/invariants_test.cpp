@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <span>
 
@@ -350,6 +351,37 @@ TEST(Solver, PredictorAfterAGroundStepIsSecondOrder) {
   const double h = left_by_predictor(4), half = left_by_predictor(2);
   EXPECT_LT(h, 1e-3);
   EXPECT_NEAR(h / half, 8, 1);
+}
+
+// A ground that is not a number (a body pose from an undefined axis) is reported as not
+// converged, from rest and from a previous solve; never as converged (a NaN row is passed over
+// by a maximum of |residual|).
+TEST(Solver, ANonFiniteGroundIsNotConverged) {
+  const Model model = test::gt3();
+  const CornerModel& m = model.corner(Corner::FL);
+  Pose pose;
+  const SolveReport at_rest = solve_corner(m, CornerInput{Vec3::UnitZ(), 0, 0}, pose);
+  ASSERT_TRUE(at_rest.ok());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const CornerInput& in : {CornerInput{Vec3::UnitZ(), nan, 0}, CornerInput{Vec3(0, 0, nan), 0, 0}})
+    for (const SolveReport* previous : {static_cast<const SolveReport*>(nullptr), &at_rest}) {
+      Pose p = pose;
+      const SolveReport rep = solve_corner(m, in, p, {}, previous);
+      EXPECT_EQ(rep.status, SolveStatus::NotConverged) << (previous ? "from the previous solve" : "from rest");
+    }
+}
+
+// No turn is the identity about any axis, even an undefined one (an instantaneous axis before
+// the static position is solved); a quarter turn about z takes x to y about the axis's point.
+TEST(Motion, RotationAboutAnAxis) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Axis& axis : {Axis{Vec3(1, 2, 3), Vec3::Zero()}, Axis{Vec3::Constant(nan), Vec3::Constant(nan)}}) {
+    const BodyPose p = rotation_about(axis, 0);
+    EXPECT_EQ(p.rotation, Eigen::Matrix3d::Identity());
+    EXPECT_EQ(p.translation, Vec3::Zero());
+  }
+  const BodyPose q = rotation_about({Vec3(100, 0, 0), Vec3(0, 0, 2)}, 90);
+  EXPECT_LT((q.to_ground(Vec3(101, 0, 5)) - Vec3(100, 1, 5)).norm(), 1e-12);
 }
 
 // A converged report's solve() and bump rate are J^-1 at the returned pose, to rounding, though
