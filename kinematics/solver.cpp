@@ -96,6 +96,9 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
     return pivots.minCoeff() >= 1e-12 * pivots.maxCoeff();
   };
   bool factored = false;  // lu holds the factors of this solve's last Newton step
+  // lu's solution for the bump rate, solved beside each Newton step (independent of it, so the
+  // two overlap): at the solution it only needs its refinement.
+  Vec unrefined_bump;
   Vec f;
   auto limit_and_perturb = [&](Vec step) {
     double rot = 0;
@@ -136,7 +139,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       // that step was short enough for the refinement to reach rounding; else J's own.
       if (factored) {
         double correction2 = 0;
-        rep.bump = factors.solve(Vec::Unit(l.ground_row), &correction2);
+        rep.bump = factors.refined(Vec::Unit(l.ground_row), unrefined_bump, &correction2);
         factored = correction2 <= kKeptFactorsCorrection * kKeptFactorsCorrection;
       }
       if (!factored) {
@@ -161,6 +164,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
         return rep;
       }
       factored = true;
+      unrefined_bump = lu.solve(Vec::Unit(l.ground_row));
     }
     limit_and_perturb(predictor ? Vec(-predictor->solve(f)) : Vec(-lu.solve(f)));
     predictor = nullptr;

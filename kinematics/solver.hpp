@@ -38,13 +38,13 @@ struct Factors {
   using Vector = VecB<bodies>;
   Eigen::PartialPivLU<MatB<bodies>> lu;
   MatB<bodies> jacobian;
-  // With `correction2`, also the square of the refinement's step relative to the result: the
-  // error left is about that step times its relative size.
-  VecB<bodies> solve(const VecB<bodies>& rhs, double* correction2 = nullptr) const {
-    const VecB<bodies> x = lu.solve(rhs), dx = lu.solve(rhs - jacobian * x);
-    const VecB<bodies> refined = x + dx;
-    if (correction2) *correction2 = dx.squaredNorm() / refined.squaredNorm();
-    return refined;
+  Vector solve(const Vector& rhs) const { return refined(rhs, lu.solve(rhs)); }
+  // x = lu's solution of rhs, refined; with `correction2`, also the square of the refinement's
+  // step relative to the result: the error left is about that step times its relative size.
+  Vector refined(const Vector& rhs, const Vector& x, double* correction2 = nullptr) const {
+    const Vector dx = lu.solve(rhs - jacobian * x), result = x + dx;
+    if (correction2) *correction2 = dx.squaredNorm() / result.squaredNorm();
+    return result;
   }
 };
 
