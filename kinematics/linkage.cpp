@@ -38,7 +38,10 @@ std::array<Constraint, 2> rotation_about_axis(int body, const Vec3& p1, const Ve
 }
 
 void Linkage::add(const Constraint& c) {
-  if (c.kind == Constraint::Kind::Ground) ground_row = rows;
+  if (c.kind == Constraint::Kind::Ground) {
+    ground_row = rows;
+    ground = constraints;
+  }
   constraint[std::size_t(constraints++)] = c;
   rows += c.rows();
 }
@@ -163,15 +166,12 @@ template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, 
 template void linkage_residual(const Linkage&, const CornerInput&, const Pose&, VecB<3>&, MatB<3>*);
 
 double ground_residual(const Linkage& l, const CornerInput& in, const Pose& pose) {
-  for (int k = 0; k < l.constraints; ++k) {
-    const Constraint& c = l.constraint[std::size_t(k)];
-    if (c.kind != Constraint::Kind::Ground) continue;
-    // As linkage_residual places the wheel (through the rotation matrix), to the last bit.
-    const RigidPose& p = pose.body[std::size_t(c.a.body)];
-    const Eigen::Matrix3d R = p.rotation.toRotationMatrix();
-    return lowest_point(in, Vec3(R * c.a.p + p.translation), Vec3(R * c.direction), c.length).f;
-  }
-  throw std::logic_error("ground_residual: the linkage has no Ground constraint");
+  if (l.ground < 0) throw std::logic_error("ground_residual: the linkage has no Ground constraint");
+  const Constraint& c = l.constraint[std::size_t(l.ground)];
+  // As linkage_residual places the wheel (through the rotation matrix), to the last bit.
+  const RigidPose& p = pose.body[std::size_t(c.a.body)];
+  const Eigen::Matrix3d R = p.rotation.toRotationMatrix();
+  return lowest_point(in, Vec3(R * c.a.p + p.translation), Vec3(R * c.direction), c.length).f;
 }
 
 VecN rack_derivative(const Linkage& l, const CornerInput& in, const Pose& pose) {

@@ -72,6 +72,7 @@ struct Linkage {
   int constraints = 0;
   int rows = 0;
   int ground_row = 0;  // the Ground constraint's row: d(residual)/d(ground offset) = -1 there
+  int ground = -1;     // and its index in `constraint`
   void add(const Constraint& c);
   bool square() const { return rows == unknowns(); }
   int unknowns() const { return 6 * bodies; }

@@ -69,9 +69,8 @@ bool turned_more_than(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, 
   return a.angularDistance(b) > limit;
 }
 
-// The refinement's step, relative to the solution, up to which the last Newton step's factors
-// are kept at the converged pose: the error left is about its square.
-constexpr double kKeptFactorsCorrection = 1e-6;
+// A pivot this small relative to the largest: the constraints are dependent.
+constexpr double kSingularPivot = 1e-12;
 
 // Newton on the linkage's exact size: 6 unknowns per body.
 template <int bodies>
@@ -89,11 +88,13 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
   Factors<bodies>& factors = rep.factors.template emplace<Factors<bodies>>();
   LU& lu = factors.lu;
   Mat& J = factors.jacobian;
-  // Pivots of partial-pivoting LU: a vanishing one means the constraints are dependent.
+  // Factors J; false, with the report saying so, when a pivot vanishes.
   auto factor = [&] {
     lu.compute(J);
     const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-    return pivots.minCoeff() >= 1e-12 * pivots.maxCoeff();
+    if (pivots.minCoeff() >= kSingularPivot * pivots.maxCoeff()) return true;
+    rep.status = SolveStatus::Singular;
+    return false;
   };
   bool factored = false;  // lu holds the factors of this solve's last Newton step
   // lu's solution for the bump rate, solved beside each Newton step (independent of it, so the
@@ -137,16 +138,9 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       if (predictor) linkage_residual(l, in, pose, f, &J);
       // The last step's factors serve here, refined against J (one LU fewer per solve), when
       // that step was short enough for the refinement to reach rounding; else J's own.
-      if (factored) {
-        double correction2 = 0;
-        rep.bump = factors.refined(Vec::Unit(l.ground_row), unrefined_bump, &correction2);
-        factored = correction2 <= kKeptFactorsCorrection * kKeptFactorsCorrection;
-      }
+      if (factored) rep.bump = factors.refined(Vec::Unit(l.ground_row), unrefined_bump, &factored);
       if (!factored) {
-        if (!factor()) {
-          rep.status = SolveStatus::Singular;
-          return rep;
-        }
+        if (!factor()) return rep;
         rep.bump = lu.solve(Vec::Unit(l.ground_row));
       }
       // Reached from previous's pose by a ground step t: the bump rate's change per mm of it.
@@ -159,10 +153,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
     }
     if (rep.iterations == opt.max_iterations) return rep;
     if (!predictor) {
-      if (!factor()) {
-        rep.status = SolveStatus::Singular;
-        return rep;
-      }
+      if (!factor()) return rep;
       factored = true;
       unrefined_bump = lu.solve(Vec::Unit(l.ground_row));
     }

@@ -31,20 +31,33 @@ std::string_view describe(SolveStatus s);
 
 // The Jacobian at a converged pose, and LU factors of the one at the last Newton iterate (at
 // the linkage's exact size). That iterate is one quadratically converging step away, so its
-// Jacobian differs by about that step relative, and one refinement against the exact Jacobian
-// gives J^-1 rhs to rounding without a second LU.
+// Jacobian differs from the exact one by about that step, relative, and refinement against the
+// exact Jacobian gives J^-1 rhs to rounding without a second LU.
 template <int bodies>
 struct Factors {
   using Vector = VecB<bodies>;
+  static constexpr int kMaxRefinements = 3;
+  static constexpr double kRefinedError = 1e-12;  // relative, estimated
   Eigen::PartialPivLU<MatB<bodies>> lu;
   MatB<bodies> jacobian;
   Vector solve(const Vector& rhs) const { return refined(rhs, lu.solve(rhs)); }
-  // x = lu's solution of rhs, refined; with `correction2`, also the square of the refinement's
-  // step relative to the result: the error left is about that step times its relative size.
-  Vector refined(const Vector& rhs, const Vector& x, double* correction2 = nullptr) const {
-    const Vector dx = lu.solve(rhs - jacobian * x), result = x + dx;
-    if (correction2) *correction2 = dx.squaredNorm() / result.squaredNorm();
-    return result;
+  // x (lu's solution of rhs) refined until the error left is below kRefinedError, at most
+  // kMaxRefinements times; `converged`, if given, says whether it got there. Each step shrinks
+  // the error by a constant factor: after a step s (relative) the error left is about s times
+  // that factor, which is s itself after the first step and s over the previous step after.
+  Vector refined(const Vector& rhs, Vector x, bool* converged = nullptr) const {
+    double step2 = 1;  // squared relative size of the last step
+    bool done = false;
+    for (int k = 0; k < kMaxRefinements && !done; ++k) {
+      const Vector dx = lu.solve(rhs - jacobian * x);
+      x += dx;
+      const double s2 = dx.squaredNorm() / x.squaredNorm();
+      if (k > 0 && !(s2 < step2)) break;  // not shrinking: the factors are too far off
+      done = s2 * (k == 0 ? s2 : s2 / step2) <= kRefinedError * kRefinedError;
+      step2 = s2;
+    }
+    if (converged) *converged = done;
+    return x;
   }
 };
 
