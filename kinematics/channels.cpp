@@ -51,8 +51,10 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   auto length_rate = [&](std::pair<Point, Point> element) {
     const BodyPoint end{body_of[std::size_t(element.first)], m[element.first]},
         base{body_of[std::size_t(element.second)], m[element.second]};
-    const Vec3 e = pose.apply(end) - pose.apply(base);
-    return e.normalized().dot(point_rate(end) - point_rate(base));
+    // Along the element in the ground frame (its ends are placed already), its ends' bump
+    // velocities turned there from the body frame.
+    const Vec3 e = g[element.first] - g[element.second];
+    return e.normalized().dot(body.rotation * (point_rate(end) - point_rate(base)));
   };
   g.coil_rate = length_rate(m.layout.spring);
   // A coil-over: one element.
