@@ -158,12 +158,16 @@ Vec3h line_normal_to(const Vec3& p, const Vec3& d, int u) {
 
 // Intersection of the two wheels' lines; coincident lines (a parallelogram linkage with
 // horizontal arms) put the centre midway between the contact patches.
+// Of two unit-normal lines: below this |w| they are parallel, and below this relative norm of
+// their cross product they are one line.
+constexpr double kParallelLines = 1e-12, kCoincidentLines = 1e-9;
+
 std::pair<double, double> intersect(Vec3h l1, Vec3h l2, const Vec3& c1, const Vec3& c2, int u = 1) {
   l1 /= l1.head<2>().norm();
   l2 /= l2.head<2>().norm();
   const Vec3h p = l1.cross(l2);
-  if (std::abs(p.z()) > 1e-12) return {p.x() / p.z(), p.y() / p.z()};
-  if (p.norm() < 1e-9 * (1 + std::abs(l1.z()) + std::abs(l2.z())))
+  if (std::abs(p.z()) > kParallelLines) return {p.x() / p.z(), p.y() / p.z()};
+  if (p.norm() < kCoincidentLines * (1 + std::abs(l1.z()) + std::abs(l2.z())))
     return {0.5 * (c1[u] + c2[u]), 0.5 * (c1.z() + c2.z())};
   constexpr double inf = std::numeric_limits<double>::infinity();
   return {std::copysign(inf, p.x()), std::copysign(inf, p.y())};

@@ -7,6 +7,14 @@
 
 namespace hardpoint {
 
+namespace {
+// mm: points closer than this coincide, a point this near an axis lies on it (relative to the
+// axis length squared for a cross product with it), a vector this short has no direction.
+constexpr double kDegenerate = 1e-6;
+// mm: static contact patches this close in height are on one ground plane.
+constexpr double kSameHeight = 1e-9;
+}  // namespace
+
 std::optional<Point> point_from_name(std::string_view name) {
   for (std::size_t i = 0; i < kPointCount; ++i)
     if (point_name(Point(i)) == name) return Point(i);
@@ -60,9 +68,9 @@ void add_stages(CornerModel& m, const Vec3& other_bar) {
          mount_point(m.layout.actuation.rod_on, true));
   if (uses(kBarArm)) {
     const Vec3 axis = m.side * (m[P::CHAS_BarPnt] - other_bar);
-    require(axis.norm() > 1e-6, m.corner,
+    require(axis.norm() > kDegenerate, m.corner,
             "the left and right CHAS_BarPnt coincide; the anti-roll bar's axis runs through them");
-    require(axis.normalized().cross(m[P::BARA_LnkPnt] - m[P::CHAS_BarPnt]).norm() > 1e-6, m.corner,
+    require(axis.normalized().cross(m[P::BARA_LnkPnt] - m[P::CHAS_BarPnt]).norm() > kDegenerate, m.corner,
             "BARA_LnkPnt lies on the anti-roll bar's axis (through both CHAS_BarPnt): the bar arm has no lever");
     link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false));
   }
@@ -81,11 +89,11 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const WheelSpec& w = axle.wheel(side);
 
   for (auto [a, b] : layout.distinct)
-    require((at(h, a) - at(h, b)).norm() > 1e-6, c,
+    require((at(h, a) - at(h, b)).norm() > kDegenerate, c,
             fmt::format("{} and {} coincide; they must be distinct points", point_name(a), point_name(b)));
   for (const OffAxis& o : layout.off_axis) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
-    require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > 1e-6 * axis.squaredNorm(), c, o.what);
+    require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > kDegenerate * axis.squaredNorm(), c, o.what);
   }
   require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
   require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
@@ -125,7 +133,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
   using P = Point;
   const Axle a = axle_of(l.corner);
   for (P p : {P::CHAS_TbrPiv, P::TBAR_Junc})
-    if ((l[p] - r[p]).norm() > 1e-6)
+    if ((l[p] - r[p]).norm() > kDegenerate)
       throw ModelError(fmt::format(
           "{} axle: the T-bar is one body for both sides, so the left and right {} must be one point "
           "(left y {}, right y {}); with mirrored hardpoints put it on the centre plane y = 0",
@@ -133,7 +141,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
   TBar t;
   t.pivot = l[P::CHAS_TbrPiv];
   t.axis = (l[P::CHAS_TbrAxs] - t.pivot).normalized();
-  if (t.axis.cross(r[P::CHAS_TbrAxs] - t.pivot).norm() > 1e-6)
+  if (t.axis.cross(r[P::CHAS_TbrAxs] - t.pivot).norm() > kDegenerate)
     throw ModelError(fmt::format(
         "{} axle: the right CHAS_TbrAxs is off the left's T-bar pivot axis (CHAS_TbrPiv-CHAS_TbrAxs): both "
         "sides must give one axis; with mirrored hardpoints it must be lateral (along y) or in the centre plane",
@@ -208,7 +216,7 @@ Model build_model(const ModelSpec& spec) {
   const Axle first = spec.has(Axle::Front) ? Axle::Front : Axle::Rear;
   const double ground_z = spec.axle(first).wheel(Side::Left).vertical_offset;
   for (Corner c : kCorners)
-    if (spec.has(axle_of(c)) && std::abs(spec.axle(axle_of(c)).wheel(side_of(c)).vertical_offset - ground_z) > 1e-9)
+    if (spec.has(axle_of(c)) && std::abs(spec.axle(axle_of(c)).wheel(side_of(c)).vertical_offset - ground_z) > kSameHeight)
       throw ModelError(fmt::format(
           "{}: wheel.vertical_offset differs from the {} left's ({} mm); all static contact "
           "patches must lie on one ground plane",
@@ -225,7 +233,7 @@ Model build_model(const ModelSpec& spec) {
     CornerModel& l = model.corners[int(corner_of(a, Side::Left))];
     CornerModel& r = model.corners[int(corner_of(a, Side::Right))];
     const Vec3 rack = l[Point::CHAS_TiePnt] - r[Point::CHAS_TiePnt];
-    if (rack.norm() < 1e-6)
+    if (rack.norm() < kDegenerate)
       throw ModelError(fmt::format(
           "{} axle: the left and right CHAS_TiePnt coincide; the rack axis runs through them",
           axle_name(a)));
