@@ -119,11 +119,16 @@ TEST(Gt3Invariants, SolverConvergesBelowTheRequiredResidual) {
 namespace hardpoint {
 namespace {
 
-TEST(Solver, ReportsAJumpToAnotherAssemblyInsteadOfReturningIt) {
-  // Asked to reach 60 mm of bump in one solve with a tiny branch allowance, the solver must
-  // say so rather than hand back a pose far from where it started.
+// The solver's own tests, on the GT3 front-left corner.
+class Solver : public ::testing::Test {
+ protected:
   const Model model = test::gt3();
   const CornerModel& m = model.corner(Corner::FL);
+};
+
+TEST_F(Solver, ReportsAJumpToAnotherAssemblyInsteadOfReturningIt) {
+  // Asked to reach 60 mm of bump in one solve with a tiny branch allowance, the solver must
+  // say so rather than hand back a pose far from where it started.
   SolverOptions opt;
   opt.max_branch_rotation = 1e-4;
   Pose pose;
@@ -132,12 +137,10 @@ TEST(Solver, ReportsAJumpToAnotherAssemblyInsteadOfReturningIt) {
   EXPECT_EQ(solve_corner(m, CornerInput{Vec3::UnitZ(), 60, 0}, pose).status, SolveStatus::Converged);
 }
 
-TEST(Solver, TangentPredictorLeavesASecondOrderResidual) {
+TEST_F(Solver, TangentPredictorLeavesASecondOrderResidual) {
   // From a converged pose the first step is the tangent, J^-1 times the residual the new input
   // opens (for a ground height change alone: the report's bump rate times it). Exact to first
   // order, it leaves a residual of order h^2: halving the input's step quarters it.
-  const Model model = test::gt3();
-  const CornerModel& m = model.corner(Corner::FL);
   Pose start;
   const SolveReport at_rest = solve_corner(m, CornerInput{Vec3::UnitZ(), 0, 0}, start);
   ASSERT_TRUE(at_rest.ok());
@@ -334,11 +337,9 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
   }
 }
 
-TEST(Solver, PredictorAfterAGroundStepIsSecondOrder) {
+TEST_F(Solver, PredictorAfterAGroundStepIsSecondOrder) {
   // After a ground step h (0 -> h) the next one (h -> 2h) adds t^2 / 2 times the bump rate's
   // change along the first: its error is of order h^3, so halving h divides it by 8.
-  const Model model = test::gt3();
-  const CornerModel& m = model.corner(Corner::FL);
   SolverOptions predictor_only;
   predictor_only.max_iterations = 1;
   auto left_by_predictor = [&](double h) {
@@ -356,9 +357,7 @@ TEST(Solver, PredictorAfterAGroundStepIsSecondOrder) {
 // A ground that is not a number (a body pose from an undefined axis) is reported as not
 // converged, from rest and from a previous solve; never as converged (a NaN row is passed over
 // by a maximum of |residual|).
-TEST(Solver, ANonFiniteGroundIsNotConverged) {
-  const Model model = test::gt3();
-  const CornerModel& m = model.corner(Corner::FL);
+TEST_F(Solver, ANonFiniteGroundIsNotConverged) {
   Pose pose;
   const SolveReport at_rest = solve_corner(m, CornerInput{Vec3::UnitZ(), 0, 0}, pose);
   ASSERT_TRUE(at_rest.ok());
@@ -387,7 +386,7 @@ TEST(Motion, RotationAboutAnAxis) {
 // A converged report's solve() and bump rate are J^-1 at the returned pose, to rounding, though
 // its LU is of the last Newton iterate's Jacobian: checked by the linear residual J x - b with J
 // evaluated afresh there. Along steps of every kind, from rest and from a previous solve.
-TEST(Solver, ReportSolvesWithTheJacobianAtTheReturnedPose) {
+TEST(SolveReport, SolvesWithTheJacobianAtTheReturnedPose) {
   const Model gt3 = test::gt3(), fsae = test::fsae();
   const Model macpherson = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/macpherson/model.yaml");
   const Vec3 tilted = Vec3(0.01, 0.03, 1).normalized();
