@@ -156,12 +156,12 @@ Vec3h line_normal_to(const Vec3& p, const Vec3& d, int u) {
   return {d[u], d.z(), -(d[u] * p[u] + d.z() * p.z())};
 }
 
-// Intersection of the two wheels' lines; coincident lines (a parallelogram linkage with
-// horizontal arms) put the centre midway between the contact patches.
 // Of two unit-normal lines: below this |w| they are parallel, and below this relative norm of
 // their cross product they are one line.
 constexpr double kParallelLines = 1e-12, kCoincidentLines = 1e-9;
 
+// Intersection of the two wheels' lines; coincident lines (a parallelogram linkage with
+// horizontal arms) put the centre midway between the contact patches.
 std::pair<double, double> intersect(Vec3h l1, Vec3h l2, const Vec3& c1, const Vec3& c2, int u = 1) {
   l1 /= l1.head<2>().norm();
   l2 /= l2.head<2>().norm();
