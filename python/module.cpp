@@ -280,7 +280,7 @@ py::dict evaluate(const std::filesystem::path& study_file, const std::optional<s
       try {
         return study::StudyProblem(io::read_study(study_file));
       } catch (const study::StudyError& e) {
-        throw std::invalid_argument(study_file.string() + ": " + e.what());
+        throw InputError(study_file.string() + ": " + e.what());
       }
     }();
     const auto genome = model ? problem.genome_of(io::read_model_spec(*model)) : problem.baseline_genome();
@@ -315,9 +315,32 @@ PYBIND11_MODULE(hardpoint, m) {
   using namespace hardpoint::python;
   m.doc() = "hardpoint: suspension kinematics and optimization (docs/python.md)";
   m.attr("__version__") = HARDPOINT_VERSION;
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<IoError>(m, "IoError", PyExc_OSError);
-  py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
+  // The CLI's error kinds (base/errors.hpp: exit status 1, 2, 3, 4) as exception classes, told
+  // apart by the same error_kind(); pybind11's own (KeyError, ...) and Python's pass through.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<Incomplete> incomplete(m, "Incomplete", PyExc_RuntimeError);
+  static py::exception<IoError> io_error(m, "IoError", PyExc_OSError);
+  static py::exception<std::logic_error> internal_error(m, "InternalError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::builtin_exception&) {
+      throw;
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw;  // MemoryError
+    } catch (const std::exception& e) {
+      switch (error_kind(e)) {
+        case ErrorKind::bad_input: input_error(e.what()); return;
+        case ErrorKind::incomplete: incomplete(e.what()); return;
+        case ErrorKind::io_failure: io_error(e.what()); return;
+        case ErrorKind::internal: internal_error(error_message(e).c_str()); return;
+      }
+    }
+  });
+  // Registered after it, so tried first: kinds of those above.
+  py::register_exception<ModelError>(m, "ModelError", input_error.ptr());
   py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
 
   py::class_<Table>(m, "SweepResult", "A sweep: one numpy array per column (the CSV's names), units in `units`")

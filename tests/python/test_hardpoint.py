@@ -136,10 +136,19 @@ class Errors(Scratch):
     def test_missing_model_file_raises_the_cli_message(self):
         missing = os.path.join(self.dir, "missing.yaml")
         message, status = cli_error("check", missing)
-        self.assertEqual(status, 1)
-        with self.assertRaises(Exception) as e:
+        self.assertEqual(status, 3)  # the CLI's I/O failure is Python's OSError
+        with self.assertRaises(hardpoint.IoError) as e:
             hardpoint.Model.load(missing)
+        self.assertIsInstance(e.exception, OSError)
         self.assertEqual(str(e.exception), message)
+
+    def test_the_error_classes_are_the_clis_exit_statuses(self):
+        # docs/errors.md: 1 InputError (ValueError), 2 Incomplete, 3 IoError (OSError), 4 InternalError.
+        self.assertTrue(issubclass(hardpoint.InputError, ValueError))
+        self.assertTrue(issubclass(hardpoint.ModelError, hardpoint.InputError))
+        self.assertTrue(issubclass(hardpoint.Incomplete, RuntimeError))
+        self.assertTrue(issubclass(hardpoint.IoError, OSError))
+        self.assertTrue(issubclass(hardpoint.InternalError, RuntimeError))
 
     def test_model_file_with_a_typo_raises_the_cli_message(self):
         bad = os.path.join(self.dir, "typo.yaml")
@@ -204,8 +213,8 @@ class Optimize(Scratch):
     def test_bad_study_raises_the_cli_message(self):
         missing = os.path.join(self.dir, "missing.yaml")
         message, status = cli_error("optimize", missing, "--out", os.path.join(self.dir, "x"))
-        self.assertEqual(status, 1)
-        with self.assertRaises(Exception) as e:
+        self.assertEqual(status, 3)
+        with self.assertRaises(hardpoint.IoError) as e:
             hardpoint.optimize(missing, out=os.path.join(self.dir, "y"))
         self.assertEqual(str(e.exception), message)
 
