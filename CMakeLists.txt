@@ -48,7 +48,9 @@ if(HARDPOINT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
+# Libraries, innermost first: base (the error vocabulary) is below them all; kinematics and
+# genetic know nothing of files or of each other.
+add_subdirectory(base)         # the error vocabulary and the check of every number read
 add_subdirectory(kinematics)   # compiled kinematics core
 add_subdirectory(genetic)      # header-only genetic algorithm library
 add_subdirectory(tire)         # Magic Formula tire model and load transfer
@@ -65,24 +67,24 @@ if(HARDPOINT_WITH_PYTHON)
 endif()
 
 # The same names inside the build as from find_package(hardpoint).
-foreach(lib kinematics genetic tire io study report)
+foreach(lib base kinematics genetic tire io study report)
   add_library(hardpoint::${lib} ALIAS hp_${lib})
 endforeach()
 
 # Install: the CLI and the libraries a C++ consumer builds on (kinematics, genetic, tire),
-# their headers under include/<library>/, and a CMake package (find_package(hardpoint)).
+# their headers under include/<library>/ (with base/, which they include), and a CMake package
+# (find_package(hardpoint)).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set_target_properties(hp_base PROPERTIES EXPORT_NAME base)
 set_target_properties(hp_kinematics PROPERTIES EXPORT_NAME kinematics)
 set_target_properties(hp_genetic PROPERTIES EXPORT_NAME genetic)
 set_target_properties(hp_tire PROPERTIES EXPORT_NAME tire)
 install(TARGETS hardpoint)
-install(TARGETS hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
-foreach(dir kinematics genetic tire)
+install(TARGETS hp_base hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
+foreach(dir base kinematics genetic tire)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
-# The error vocabulary the tire library throws (header-only).
-install(FILES io/errors.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/io)
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hardpoint)
 install(EXPORT hardpointTargets NAMESPACE hardpoint:: DESTINATION ${package_dir})
 configure_package_config_file(cmake/hardpointConfig.cmake.in hardpointConfig.cmake INSTALL_DESTINATION ${package_dir})

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 
 namespace hardpoint::cli {
 
@@ -13,7 +13,7 @@ void add_evaluate_commands(CLI::App& app);  // evaluate, sensitivity: one design
 void add_exchange_commands(CLI::App& app);  // import, export
 
 // A command that ran but could not finish (a sweep that stopped early) throws Incomplete
-// (io/errors.hpp) after writing what it did finish: exit status 2.
+// (base/errors.hpp) after writing what it did finish: exit status 2.
 using hardpoint::Incomplete;
 
 }  // namespace hardpoint::cli

@@ -93,8 +93,8 @@ void sensitivity(const DesignArgs& a) {
 
 CLI::App* design_command(CLI::App& app, const char* name, const char* help, DesignArgs& a, const char* csv) {
   CLI::App* cmd = app.add_subcommand(name, help);
-  cmd->add_option("study", a.study, "Study file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--design", a.design, "Model file of the design, e.g. a run's best.yaml")->required()->check(CLI::ExistingFile);
+  cmd->add_option("study", a.study, "Study file (YAML)")->required();
+  cmd->add_option("--design", a.design, "Model file of the design, e.g. a run's best.yaml")->required();
   cmd->add_option("--csv", a.csv, csv);
   return cmd;
 }

@@ -15,8 +15,7 @@ void add_report_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "report", "Write the HTML report (convergence, objective curves, Pareto set, drawings) of an optimization run");
   cmd->add_option("run_dir", args->run_dir, "Run directory written by `hardpoint optimize`")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+      ->required();
   cmd->add_option("-o,--out", args->out, "HTML file to write")->capture_default_str();
   cmd->callback([args] { report::write_run_report(args->run_dir, args->out); });
 }

@@ -7,7 +7,7 @@
 #include "cli/commands.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 #include "io/table.hpp"
 #include "report/channels.hpp"
 #include "report/simulation_page.hpp"

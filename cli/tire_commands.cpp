@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 #include "io/model_file.hpp"
 #include "kinematics/sweep.hpp"
 #include "report/html.hpp"
@@ -239,7 +239,7 @@ void run_loads(LoadsArgs a) {
 }
 
 // CLI11's own PositiveNumber reports its range up to DBL_MAX in full; this says what it means,
-// and every number also passes io/numbers.hpp's check (finite, at most 1e9).
+// and every number also passes base/numbers.hpp's check (finite, at most 1e9).
 CLI::Validator number_that(const char* what, bool (*ok)(double)) {
   return CLI::Validator(
       [=](const std::string& text) {
@@ -262,8 +262,7 @@ void add_tire_commands(CLI::App& app) {
   CLI::App* t =
       app.add_subcommand("tire", "Peak lateral force, its slip angle and the best camber of a .tir tire");
   t->add_option("file", ta->file, "Tire property file (.tir: PAC2002, MF_05, MF_61, or USER with FITTYP)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   t->add_option("--loads", ta->loads, "Vertical loads [N], comma-separated")
       ->required()
       ->delimiter(',')
@@ -282,7 +281,7 @@ void add_tire_commands(CLI::App& app) {
 
   auto la = std::make_shared<LoadsArgs>();
   CLI::App* l = app.add_subcommand("loads", "Steady-state tire loads in a corner (thesis 5.3)");
-  l->add_option("model", la->model, "Model file (YAML)")->required()->check(CLI::ExistingFile);
+  l->add_option("model", la->model, "Model file (YAML)")->required();
   l->add_option("--speed", la->m.speed, "Speed [km/h]")->required()->check(kNonNegative);
   l->add_option("--lateral-g", la->m.lateral_g, "Lateral acceleration [G]; positive: a left-hand turn")
       ->required()

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "base/errors.hpp"
 #include "genetic/log.hpp"
 #include "genetic/population.hpp"
 
@@ -26,9 +27,9 @@ struct State {
   std::vector<GenerationLog> log;
 };
 
-// A checkpoint that cannot be read, is corrupt or belongs to another run.
-struct CheckpointError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// A checkpoint that cannot be read, is corrupt or belongs to another run: bad input.
+struct CheckpointError : hardpoint::InputError {
+  using hardpoint::InputError::InputError;
 };
 
 // Writes text to path whole or not at all (the caller may pass its own file writer).

@@ -450,7 +450,7 @@ class Region {
       const Gene<D> p = shape_.sample(random);
       if (!excluded(p)) return p;
     }
-    throw std::runtime_error("genetic::Region::sample: no allowed point in " + std::to_string(sample_tries) +
+    throw std::invalid_argument("genetic::Region::sample: no allowed point in " + std::to_string(sample_tries) +
                              " draws; the exclusions leave too little of the region");
   }
 

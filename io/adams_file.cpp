@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 
 namespace hardpoint::io {
 namespace {
@@ -93,8 +94,7 @@ struct TeimOrbit {
 };
 
 TeimOrbit read_teim_orbit(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
+  std::istringstream in(read_input(file, kMaxInputBytes, "an Adams/Car subsystem file"));
   TeimOrbit t{file.string(), {}};
   std::string text;
   for (int n = 1; std::getline(in, text); ++n) {

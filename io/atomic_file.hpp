@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string_view>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 
 namespace hardpoint::io {
 

@@ -2,13 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 #include "io/table.hpp"
 
 namespace hardpoint::io {
@@ -71,11 +71,7 @@ struct Doc {
 };
 
 Doc load(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string text = s.str();
+  const std::string text = read_input(file, kMaxInputBytes, "a Chrono vehicle JSON file");
   try {
     return {file, json::parse(text)};
   } catch (const json::parse_error& e) {

@@ -1,14 +1,11 @@
 #include "io/model_file.hpp"
 
 #include <fmt/format.h>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <set>
 
 #include "io/atomic_file.hpp"
-#include "io/input_text.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 
 namespace hardpoint::io {
 
@@ -22,22 +19,11 @@ void YamlContext::fail(const YAML::Node& node, const std::string& what) const {
 }
 
 YAML::Node YamlContext::load() const {
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (status.type() == std::filesystem::file_type::not_found)
-    throw InputError(fmt::format("{}: no such file", file));
-  if (std::filesystem::is_directory(status)) throw InputError(fmt::format("{}: is a directory, expected a file", file));
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read: {}", file, std::strerror(errno)));
   // yaml-cpp holds every node in memory (~200 bytes each), so a file far larger than any model
   // or study is refused before it is parsed, not after it has taken gigabytes.
-  const std::optional<std::string> text = read_at_most(in, kMaxYamlBytes);
-  if (in.bad()) throw InputError(fmt::format("{}: cannot read: {}", file, std::strerror(errno)));
-  if (!text)
-    throw InputError(fmt::format("{}: larger than {} MiB; a model or study file is far smaller", file,
-                                 kMaxYamlBytes >> 20));
+  const std::string text = read_input(file, kMaxYamlBytes, "a model or study file");
   try {
-    YAML::Node root = YAML::Load(*text);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(fmt::format("{}: expected a YAML mapping at the top level", file));
     return root;
   } catch (const YAML::Exception& e) {

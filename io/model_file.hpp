@@ -6,12 +6,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 #include "kinematics/model.hpp"
 
 namespace hardpoint::io {
 
-// Bad input (io/errors.hpp): the message starts with "file:line:" where the line is known.
+// Bad input (base/errors.hpp): the message starts with "file:line:" where the line is known.
 using hardpoint::InputError;
 
 ModelSpec read_model_spec(const std::filesystem::path& file);
@@ -23,7 +23,8 @@ struct YamlContext {
   std::string file;
   std::string where(const YAML::Node& node) const;  // "file:line"
   [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const;
-  // Parses the file; InputError for a missing, unreadable or oversized file or a syntax error.
+  // Parses the file; IoError for a missing or unreadable file, InputError for an oversized one
+  // or a syntax error.
   YAML::Node load() const;
   static constexpr std::size_t kMaxYamlBytes = std::size_t(4) << 20;
   std::string key(const YAML::Node& key, std::string_view path) const;  // a mapping key: a name
@@ -31,7 +32,7 @@ struct YamlContext {
   // duplicated keys.
   void check_keys(const YAML::Node& map, std::string_view name,
                   std::initializer_list<std::string_view> allowed) const;
-  // A number that passes number_problem (io/numbers.hpp): every number of a file is read here.
+  // A number that passes number_problem (base/numbers.hpp): every number of a file is read here.
   double value(const YAML::Node& scalar, std::string_view what) const;
   double number(const YAML::Node& map, std::string_view key, std::string_view path) const;
   double number_or(const YAML::Node& map, std::string_view key, std::string_view path,

@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 
 namespace hardpoint::io {
 namespace {
@@ -34,8 +35,7 @@ std::vector<std::string> cells(const std::string& line, char sep) {
 }  // namespace
 
 Exchange read_point_table(const std::filesystem::path& file, Axle axle) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
+  std::istringstream in(read_input(file, kMaxInputBytes, "a hardpoint table"));
   const std::string f = file.string();
   std::string line;
   int n = 1;

@@ -5,17 +5,21 @@
 #include <cmath>
 #include <cctype>
 #include <charconv>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/input_text.hpp"
+
 namespace hardpoint::io {
 namespace {
 
 using nlohmann::json;
+
+// A population of a million individuals writes tables of a few hundred MiB.
+constexpr std::size_t kMaxRunFileBytes = std::size_t(1) << 30;
 
 InputError error(std::string_view where, std::string_view what) {
   return InputError(fmt::format("{}: {}", where, what));
@@ -49,8 +53,7 @@ class CsvTable {
 };
 
 CsvTable CsvTable::read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw error(file.string(), "cannot open");
+  std::istringstream in(read_input(file, kMaxRunFileBytes, "a run directory's table"));
   CsvTable t;
   t.file_ = file.string();
   std::string line;
@@ -108,10 +111,9 @@ T get(const json& j, const char* key, const std::string& where) {
 }
 
 json read_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw error(file.string(), "cannot open");
+  const std::string text = read_input(file, kMaxRunFileBytes, "a run directory's JSON file");
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     throw error(file.string(), fmt::format("not valid JSON ({})", e.what()));
   }
@@ -420,7 +422,8 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
 }
 
 RunDir read_run_dir(const std::filesystem::path& dir) {
-  if (!std::filesystem::is_directory(dir)) throw error(dir.string(), "not a directory");
+  if (!std::filesystem::exists(dir)) throw IoError(dir.string() + ": no such directory");
+  if (!std::filesystem::is_directory(dir)) throw error(dir.string(), "not a directory; expected a run directory");
   RunDir run;
   run.summary = read_summary(dir / "summary.json");
   run.convergence = read_convergence(dir / "convergence.csv");

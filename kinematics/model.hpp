@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/errors.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -68,8 +69,8 @@ struct ModelSpec {
 };
 
 // A model that cannot be built; the message names the axle, side and field.
-struct ModelError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ModelError : InputError {
+  using InputError::InputError;
 };
 
 // One corner ready for the solver. Upright points are stored at their static position: the

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "genetic/fitness.hpp"
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 #include "genetic/ga.hpp"
 #include "kinematics/sweep.hpp"
 #include "study/polish.hpp"

@@ -6,4 +6,4 @@ add_library(hp_tire
   peaks.cpp
   load_transfer.cpp)
 target_include_directories(hp_tire PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hp_tire PRIVATE fmt::fmt)
+target_link_libraries(hp_tire PUBLIC hp_base PRIVATE fmt::fmt)

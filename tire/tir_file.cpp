@@ -4,12 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 
-#include "io/input_text.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 
 namespace hardpoint::tire {
 
@@ -136,16 +133,8 @@ TirFile TirFile::parse(std::string_view text, std::string name) {
 }
 
 TirFile TirFile::read(const std::filesystem::path& path) {
-  if (std::filesystem::is_directory(path))
-    throw TireFileError(fmt::format("{}: is a directory, expected a tire file", path.string()));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TireFileError(fmt::format("{}: cannot open the tire file: {}", path.string(), std::strerror(errno)));
   // Real .tir files are tens of kilobytes; a file far larger is refused before it is held.
-  constexpr std::size_t kMaxBytes = std::size_t(4) << 20;
-  const std::optional<std::string> text = read_at_most(in, kMaxBytes);
-  if (!text)
-    throw TireFileError(fmt::format("{}: larger than {} MiB; not a tire property file", path.string(), kMaxBytes >> 20));
-  return parse(*text, path.string());
+  return parse(read_input(path, kMaxInputBytes, "a tire property file"), path.string());
 }
 
 const TirFile::Entry* TirFile::find(std::string_view section, std::string_view key) const {

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 
 namespace hardpoint::tire {
 

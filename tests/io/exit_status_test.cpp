@@ -46,7 +46,19 @@ TEST(ExitStatus, UsageErrorsAreOne) {
   EXPECT_EQ(hardpoint("check " + kGt3 + " --bogus").status, 1);                // extras: 109
   EXPECT_EQ(hardpoint("tire " + kTire + " --loads 1000 --camber 99").status, 1);  // validation: 105
   EXPECT_EQ(hardpoint("tire " + kTire + " --loads x").status, 1);              // conversion
-  EXPECT_EQ(hardpoint("check /nonexistent.yaml").status, 1);
+}
+
+TEST(ExitStatus, AnInputThatCannotBeReadIsThree) {
+  for (const std::string args : {"check /nonexistent.yaml", "tire /nonexistent.tir --loads 1000 --camber 0",
+                                 "report /nonexistent -o /dev/null", "import /nonexistent.sub -o /dev/null"}) {
+    const Outcome r = hardpoint(args);
+    EXPECT_EQ(r.status, 3) << args << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("/nonexistent")) << args;
+    EXPECT_THAT(r.err, HasSubstr(": no such ")) << args;
+  }
+  const Outcome dir = hardpoint("check " + std::string(HARDPOINT_SOURCE_DIR));
+  EXPECT_EQ(dir.status, 3);
+  EXPECT_THAT(dir.err, HasSubstr(": is a directory, expected a model or study file"));
 }
 
 TEST(ExitStatus, AFullDiskIsThreeAndSaysSo) {

@@ -1,5 +1,5 @@
 // Numbers and names as the YAML readers take them in: every number passes one check
-// (io/numbers.hpp) where it is read, and every refusal names the file, the line and the key.
+// (base/numbers.hpp) where it is read, and every refusal names the file, the line and the key.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +9,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "base/input_text.hpp"
+#include "genetic/checkpoint.hpp"
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
 #include "tests/files.hpp"
@@ -115,10 +117,11 @@ TEST(ReadInput, AKeyMustBeAName) {
 }
 
 TEST(ReadInput, FilesThatCannotBeReadAsSuch) {
+  // A file that cannot be read is an I/O failure (exit 3, docs/errors.md), not bad input.
   EXPECT_THAT([] { read_model_spec("/nonexistent/model.yaml"); },
-              ThrowsMessage<InputError>("/nonexistent/model.yaml: no such file"));
+              ThrowsMessage<IoError>("/nonexistent/model.yaml: no such file"));
   EXPECT_THAT([] { read_model_spec(kExamples); },
-              ThrowsMessage<InputError>(kExamples.string() + ": is a directory, expected a file"));
+              ThrowsMessage<IoError>(kExamples.string() + ": is a directory, expected a model or study file"));
   // A list of millions of numbers would take gigabytes as YAML nodes: refused by its size first.
   const fs::path big = fs::temp_directory_path() / ("hp_read_input_big_" + std::to_string(::getpid()) + ".yaml");
   {
@@ -136,8 +139,44 @@ TEST(ReadInput, AFileWithoutReadPermissionSaysSo) {
   const Edited locked(kModel, "\nname: ", "\nname:  ");
   fs::permissions(locked.path, fs::perms::none);
   EXPECT_THAT([&] { read_model_spec(locked.path); },
-              ThrowsMessage<InputError>(locked.path.string() + ": cannot read: Permission denied"));
+              ThrowsMessage<IoError>(locked.path.string() + ": cannot read: Permission denied"));
 }
 
 }  // namespace
 }  // namespace hardpoint::io
+
+namespace hardpoint {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// The one vocabulary (base/errors.hpp): every library's errors fall into the four kinds that
+// the CLI's exit status and the Python exception classes are made from.
+TEST(ErrorKind, EveryLibrarysErrorsHaveTheirKind) {
+  EXPECT_EQ(error_kind(InputError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(std::invalid_argument("an Options::validate()")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(ModelError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(genetic::CheckpointError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(Incomplete("x")), ErrorKind::incomplete);
+  EXPECT_EQ(error_kind(std::bad_alloc()), ErrorKind::incomplete);
+  EXPECT_EQ(error_kind(IoError("x")), ErrorKind::io_failure);
+  EXPECT_EQ(error_kind(std::filesystem::filesystem_error("x", std::make_error_code(std::errc::io_error))),
+            ErrorKind::io_failure);
+  // A broken promise of the code itself is never the user's bad input.
+  EXPECT_EQ(error_kind(std::logic_error("x")), ErrorKind::internal);
+  EXPECT_EQ(error_kind(std::out_of_range("x")), ErrorKind::internal);
+  EXPECT_EQ(error_kind(std::runtime_error("x")), ErrorKind::internal);
+  EXPECT_THAT(error_message(std::logic_error("no factors")), HasSubstr("internal error"));
+  EXPECT_EQ(error_message(InputError("f.yaml:3: bad")), "f.yaml:3: bad");
+}
+
+TEST(ReadInput, AByteOrderMarkIsNotPartOfTheFirstName) {
+  const fs::path file = fs::temp_directory_path() / ("hp_bom_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(file) << "\xEF\xBB\xBFname,x\n";
+  EXPECT_EQ(read_input(file, 100, "a table"), "name,x\n");
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace hardpoint

@@ -97,12 +97,12 @@ TEST_F(BrokenRun, CurveFileNameIsTheObjectiveMadeSafe) {
 
 TEST_F(BrokenRun, MissingFileIsNamed) {
   fs::remove(dir / "summary.json");
-  EXPECT_THAT(error(), HasSubstr("summary.json: cannot open"));
+  EXPECT_THAT(error(), HasSubstr("summary.json: no such file"));
 }
 
 TEST_F(BrokenRun, MissingCurveIsNamed) {
   fs::remove(dir / "curves/toe_fl.csv");
-  EXPECT_THAT(error(), HasSubstr("curves/toe_fl.csv: cannot open"));
+  EXPECT_THAT(error(), HasSubstr("curves/toe_fl.csv: no such file"));
 }
 
 TEST_F(BrokenRun, MissingKeyIsNamed) {

@@ -109,12 +109,12 @@ TEST(TirFile, RefusesNumbersThatAreNotFinite) {
 
 TEST(TirFile, MissingFileOrDirectoryIsAnError) {
   EXPECT_THAT([] { TirFile::read("/nonexistent/x.tir"); },
-              ThrowsMessage<TireFileError>("/nonexistent/x.tir: cannot open the tire file: No such file or directory"));
+              ThrowsMessage<IoError>("/nonexistent/x.tir: no such file"));
   EXPECT_THAT([] { TirFile::read(HARDPOINT_SOURCE_DIR); },
-              ThrowsMessage<TireFileError>(HasSubstr("is a directory, expected a tire file")));
+              ThrowsMessage<IoError>(HasSubstr("is a directory, expected a tire property file")));
   const auto big = std::filesystem::temp_directory_path() / "hp_tir_big.tir";
   std::ofstream(big) << std::string(5 << 20, '$');  // 5 MiB of comment
-  EXPECT_THAT([&] { TirFile::read(big); }, ThrowsMessage<TireFileError>(HasSubstr("larger than 4 MiB")));
+  EXPECT_THAT([&] { TirFile::read(big); }, ThrowsMessage<InputError>(HasSubstr("larger than 4 MiB")));
   std::filesystem::remove(big);
 }
 

@@ -4,7 +4,7 @@
 // kMaxInputMagnitude. No quantity hardpoint reads comes near it (mm, N, kg, deg, N/mm), and the
 // bound keeps the squares and cubes the solvers form finite, so a value such as 1e308 is refused
 // where it is read, with its file and key, instead of surfacing later as a NaN.
-// Header-only, like io/errors.hpp, so every library's reader can use it.
+// In base/, like the error vocabulary, so every library's reader can use it.
 #include <charconv>
 #include <cmath>
 #include <string>
