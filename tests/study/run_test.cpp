@@ -104,7 +104,7 @@ TEST_F(Run01, EvaluateReproducesTheBaselineAndBestFitnessOfTheRun) {
   const fs::path model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
   EXPECT_DOUBLE_EQ(evaluated_overall_fitness(model, dir_ / "evaluate_baseline.csv"), r.summary.baseline_overall_fitness);
   EXPECT_DOUBLE_EQ(evaluated_overall_fitness(dir_ / "best.yaml", dir_ / "evaluate_best.csv"), r.summary.best_overall_fitness);
-  EXPECT_EQ(run(fmt::format("evaluate {} --design {}", kRun01, (dir_ / "missing.yaml").string())), 1);
+  EXPECT_EQ(run(fmt::format("evaluate {} --design {}", kRun01, (dir_ / "missing.yaml").string())), 3);  // a missing input: I/O
 }
 
 // `hardpoint sensitivity` on the run's best.yaml gives the run's own sensitivity.csv (the same
