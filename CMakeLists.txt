@@ -54,8 +54,8 @@ add_subdirectory(base)         # the error vocabulary and the check of every num
 add_subdirectory(kinematics)   # compiled kinematics core
 add_subdirectory(genetic)      # header-only genetic algorithm library
 add_subdirectory(tire)         # Magic Formula tire model and load transfer
+add_subdirectory(study)        # suspension optimization: kinematics + genetic; hp_run above io/
 add_subdirectory(io)           # model, study and tire files; CSV and JSON output
-add_subdirectory(study)        # suspension optimization: kinematics + genetic
 add_subdirectory(report)       # SVG plots and HTML reports
 add_subdirectory(cli)          # the hardpoint command
 add_subdirectory(tools)        # ga-problems: the GA library on standard test problems
@@ -67,7 +67,7 @@ if(HARDPOINT_WITH_PYTHON)
 endif()
 
 # The same names inside the build as from find_package(hardpoint).
-foreach(lib base kinematics genetic tire io study report)
+foreach(lib base kinematics genetic tire io study run report)
   add_library(hardpoint::${lib} ALIAS hp_${lib})
 endforeach()
 

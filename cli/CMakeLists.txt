@@ -8,7 +8,7 @@ add_library(hp_cli OBJECT simulate_command.cpp optimize_command.cpp evaluate_com
 set_target_properties(hp_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(hp_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hp_cli PUBLIC HARDPOINT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hp_cli PUBLIC hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(hp_cli PUBLIC hp_run hp_io hp_study hp_report hp_tire CLI11::CLI11 fmt::fmt Threads::Threads)
 # main(), compiled once for both executables.
 add_library(hp_cli_main OBJECT main.cpp)
 target_link_libraries(hp_cli_main PRIVATE hp_cli)

@@ -4,7 +4,7 @@
 
 namespace hardpoint::cli {
 
-Evaluation start_evaluation(const study::StudyProblem&, std::size_t threads) {
+study::RunEvaluation start_evaluation(const study::StudyProblem&, std::size_t threads) {
   return {nullptr, true, fmt::format("{} threads", threads)};
 }
 

@@ -13,6 +13,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include "base/input_text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
@@ -25,11 +26,6 @@ using nlohmann::json;
 namespace {
 
 using Genome = std::vector<genetic::Gene<3>>;
-
-Genome genome_of(const genetic::Population<3>& pop, std::size_t i) {
-  const auto g = pop.genome(i);
-  return {g.begin(), g.end()};
-}
 
 void write_text(const fs::path& file, const std::string& text) {
   write_atomically(file, [&](std::ostream& os) { os << text; });
@@ -69,15 +65,14 @@ struct Tables {
 
 // Every point at every step of each evaluation's sweep, baseline then best, for the report's
 // 3-D view: the input column and the position columns, to 0.001 mm.
-json sweep_positions(const study::StudyProblem& p, const Model& base, const Model& best) {
-  SweepOptions opt;
-  opt.positions = true;
+json sweep_positions(const study::StudyProblem& p, const study::RunResults& results) {
   json out = json::array();
-  for (const auto& e : p.study().evaluations) {
+  for (std::size_t k = 0; k < p.study().evaluations.size(); ++k) {
+    const auto& e = p.study().evaluations[k];
     json designs = json::array(), columns = json::array();
-    for (const Model* m : {&base, &best}) {
-      const SweepResult r = run_sweep(*m, e.sweep, opt);
-      const std::size_t first = ChannelLayout::make(*m, e.sweep.swept, false).columns.size();
+    for (const SweepResult* sweep : {&results.sweeps[k].baseline, &results.sweeps[k].best}) {
+      const SweepResult& r = *sweep;
+      const std::size_t first = results.sweeps[k].first_position;
       columns = {r.layout.columns[0]};
       for (std::size_t c = first; c < r.layout.columns.size(); ++c) columns.push_back(r.layout.columns[c]);
       json rows = json::array();
@@ -116,7 +111,8 @@ std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3
   return {"", n};
 }
 
-json geometry(const study::StudyProblem& p, const ModelSpec& best) {
+json geometry(const study::StudyProblem& p, const study::RunResults& results) {
+  const ModelSpec& best = results.best_model;
   const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
   const Geometry opt = static_geometry(build_model(best), "best");
   // Regions are in hardpoint coordinates; the drawings, like every output, put the ground at z = 0.
@@ -157,7 +153,7 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});
   return {{"links", base.links}, {"elements", elements}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
-          {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
+          {"sweeps", sweep_positions(p, results)}};
 }
 
 // The fields of a reason in infeasible.csv and summary.json: kind, evaluation, step, corner, status.
@@ -283,11 +279,37 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
   return genetic::detail::checksum(text.str());
 }
 
-std::size_t best_individual(const genetic::Population<3>& pop) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < pop.size(); ++i)
-    if (pop.feasible[i] && (!pop.feasible[best] || pop.fitness[i] < pop.fitness[best])) best = i;
-  return best;
+// run.json's "overrides": the settings given beside the study, by their command-line names.
+json overrides_json(const study::Overrides& o) {
+  json j = json::object();
+  const auto put = [&](const char* key, const auto& value) {
+    if (value) j[key] = *value;
+  };
+  put("threads", o.threads), put("seed", o.seed), put("population", o.population), put("generations", o.generations);
+  put("evaluations", o.evaluations), put("time_limit", o.time_limit), put("polish", o.polish);
+  return j;
+}
+
+// A run.json field, or an InputError naming the file, the key, what was expected and found.
+template <class T>
+T field(const json& j, const fs::path& file, const char* key, const char* expected) {
+  if (!j.contains(key)) throw InputError(fmt::format("{}: \"{}\" is missing; expected {}", file.string(), key, expected));
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw InputError(fmt::format("{}: \"{}\": expected {}, got {}", file.string(), key, expected, j.at(key).dump()));
+  }
+}
+
+study::Overrides overrides_of(const json& j, const fs::path& file) {
+  study::Overrides o;
+  const auto get = [&](const char* key, auto& value) {
+    using T = typename std::remove_reference_t<decltype(value)>::value_type;
+    if (j.contains(key)) value = field<T>(j, file, key, std::is_same_v<T, bool> ? "true or false" : "a number");
+  };
+  get("threads", o.threads), get("seed", o.seed), get("population", o.population), get("generations", o.generations);
+  get("evaluations", o.evaluations), get("time_limit", o.time_limit), get("polish", o.polish);
+  return o;
 }
 
 void write_record(const fs::path& dir, const RunRecord& r) {
@@ -300,35 +322,42 @@ void write_record(const fs::path& dir, const RunRecord& r) {
                   {"population", o.population_size},
                   {"generations", o.max_generations},
                   {"evaluations", o.max_evaluations},
-                  {"time_limit", o.max_seconds}};
+                  {"time_limit", o.max_seconds},
+                  {"overrides", overrides_json(r.overrides)}};
   write_json(j, dir / "run.json");
 }
 
 RunRecord read_record(const fs::path& dir) {
   const fs::path file = dir / "run.json";
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: no such file; is {} a run directory?", file.string(), dir.string()));
+  if (!fs::exists(file)) throw IoError(fmt::format("{}: no such file; is {} a run directory?", file.string(), dir.string()));
+  json j;
   try {
-    const json j = json::parse(in);
-    RunRecord r;
-    r.study_file = j.at("study_file").get<std::string>();
-    r.hardpoint_version = j.at("hardpoint_version").get<std::string>();
-    r.complete = j.at("complete").get<bool>();
-    r.ga.seed = j.at("seed").get<std::uint64_t>();
-    r.ga.threads = j.at("threads").get<std::size_t>();
-    r.ga.population_size = j.at("population").get<std::size_t>();
-    r.ga.max_generations = j.at("generations").get<std::size_t>();
-    r.ga.max_evaluations = j.at("evaluations").get<std::size_t>();
-    r.ga.max_seconds = j.at("time_limit").get<double>();
-    return r;
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}: {}", file.string(), e.what()));
+    j = json::parse(read_input(file, kMaxInputBytes, "a run record"));
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON at byte {}", file.string(), e.byte));
   }
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object, got {}", file.string(), j.type_name()));
+  RunRecord r;
+  r.study_file = field<std::string>(j, file, "study_file", "the study file's path");
+  r.hardpoint_version = field<std::string>(j, file, "hardpoint_version", "a version");
+  r.complete = field<bool>(j, file, "complete", "true or false");
+  r.ga.seed = field<std::uint64_t>(j, file, "seed", "a whole number");
+  r.ga.threads = field<std::size_t>(j, file, "threads", "a whole number");
+  r.ga.population_size = field<std::size_t>(j, file, "population", "a whole number");
+  r.ga.max_generations = field<std::size_t>(j, file, "generations", "a whole number");
+  r.ga.max_evaluations = field<std::size_t>(j, file, "evaluations", "a whole number");
+  r.ga.max_seconds = field<double>(j, file, "time_limit", "a number of seconds");
+  if (j.contains("overrides")) {  // none in a run written before they were kept
+    const json& o = j.at("overrides");
+    if (!o.is_object()) throw InputError(fmt::format("{}: \"overrides\": expected an object, got {}", file.string(), o.dump()));
+    r.overrides = overrides_of(o, file);
+  }
+  return r;
 }
 
-bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
+void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
                const RunRecord& record, const std::vector<study::FailureCounts>& failures,
-               const study::PolishResult<3>* polish) {
+               const study::PolishResult<3>* polish, const study::RunResults& results) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
   if (failures.size() != result.log.size())
@@ -359,14 +388,11 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   tables.write("population.csv", population_csv(s, pop, all));
   tables.write("pareto.csv", population_csv(s, pop, result.pareto_set));
 
-  const std::size_t best = best_individual(pop);
-  const bool feasible = pop.feasible[best];
-  const double ga_best = pop.fitness[best];
-  const study::PolishStart<3>* polished =
-      polish && !polish->starts.empty() && polish->starts[polish->best].after < ga_best ? &polish->starts[polish->best]
-                                                                                         : nullptr;
-  const Genome base_genome = p.baseline_genome();
-  const Genome best_genome = polished ? polished->genome : feasible ? genome_of(pop, best) : base_genome;
+  const study::BestDesign& best = results.best;
+  const bool feasible = best.feasible;
+  const double ga_best = best.ga_fitness;
+  const Genome& base_genome = results.baseline;
+  const Genome& best_genome = best.genome;
   json polish_json = nullptr;
   if (polish) {
     std::string rows = "start,evaluation,fitness,best,feasible,elapsed_s\n";
@@ -380,7 +406,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                         {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
     polish_json = {{"algorithm", "BOBYQA (NLopt)"},
                    {"ga_best_overall_fitness", ga_best},
-                   {"best_overall_fitness", polished ? polished->after : ga_best},
+                   {"best_overall_fitness", best.polished ? best.fitness : ga_best},
                    {"evaluations", polish->evaluations},
                    {"failed_evaluations", polish->failed},
                    {"wall_seconds", polish->wall_seconds},
@@ -388,14 +414,13 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                    {"starts", starts}};
   }
   // The sensitivities of the best design (no feasible design: none).
-  if (feasible) tables.write("sensitivity.csv", sensitivity_csv(s, study::sensitivity(p, best_genome)));
+  if (results.sensitivity) tables.write("sensitivity.csv", sensitivity_csv(s, *results.sensitivity));
   else fs::remove(dir / "sensitivity.csv");
-  ModelSpec best_spec = p.design(best_genome);
-  best_spec.name = s.baseline.name + " — optimized by " + s.name;
-  if (feasible) write_model_spec(best_spec, dir / "best.yaml");
+  if (feasible) write_model_spec(results.best_model, dir / "best.yaml");
   else fs::remove(dir / "best.yaml");
 
-  const auto base_curves = p.curves(base_genome), best_curves = p.curves(best_genome);
+  const auto& base_curves = results.baseline_curves;
+  const auto& best_curves = results.best_curves;
   double base_sum = 0, best_sum = 0;
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     base_sum += base_curves[i].fitness;
@@ -431,7 +456,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                           a[0], a[1], a[2], b[0], b[1], b[2], d.x(), d.y(), d.z(), d.norm());
   }
   tables.write("points.csv", points);
-  write_json(geometry(p, best_spec), dir / "geometry.json");
+  write_json(geometry(p, results), dir / "geometry.json");
 
   const genetic::Summary& sum = result.summary;
   json normalization = nullptr;  // the automatic factors, already inside objectives.csv's scaling
@@ -452,7 +477,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"wall_seconds", sum.wall_seconds},
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
-      {"best_overall_fitness", polished ? polished->after : feasible ? ga_best : base_sum / double(s.objectives.size())},
+      {"best_overall_fitness", best.fitness},
       {"feasible", feasible},
       {"polish", polish_json},
       {"normalization", normalization},
@@ -464,7 +489,6 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"rows", tables.rows}};
   write_json(summary, dir / "summary.json");
   write_record(dir, record);
-  return feasible;
 }
 
 }  // namespace hardpoint::io

@@ -11,6 +11,7 @@
 
 #include "io/drawing.hpp"
 #include "study/infeasible.hpp"
+#include "study/run.hpp"
 #include "study/sensitivity.hpp"
 
 namespace hardpoint::io {
@@ -19,18 +20,18 @@ struct RunRecord {
   std::string study_file;     // absolute path of the study that was run
   std::string hardpoint_version;
   genetic::Options ga;        // the effective options (study file plus command-line overrides)
+  study::Overrides overrides; // every override given (command line, optimize()), kept by a resume
   bool complete = false;      // false: stopped by a signal; resumable with --resume
 };
 
-// Writes every file of the run. With a polish stage, its best design (when better than the
-// GA's) is the run's best design, and polish.csv and summary.json's "polish" record the stage.
-// Without a feasible individual in the final population the baseline stands in as the best
-// design, best.yaml is not written and false is returned.
-// `failures` holds one FailureCounts per generation of result.log (study::FailureCounter).
-bool write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
+// Writes every file of the run from what study::run computed (study/run.hpp): with a polish
+// stage, polish.csv and summary.json's "polish"; without a feasible best design, no best.yaml
+// and no sensitivity.csv. `failures` holds one FailureCounts per generation of result.log
+// (study::FailureCounter).
+void write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
                const genetic::Result<3>& result, const RunRecord& record,
-               const std::vector<study::FailureCounts>& failures,
-               const study::PolishResult<3>* polish = nullptr);
+               const std::vector<study::FailureCounts>& failures, const study::PolishResult<3>* polish,
+               const study::RunResults& results);
 
 // sensitivity.csv: one row per design coordinate: coordinate, value_mm, step_mm, difference,
 // overall, then f_<objective> for every objective: d(fitness)/d(coordinate) per mm.
@@ -67,9 +68,6 @@ std::uint64_t study_fingerprint(const std::filesystem::path& study_file, const s
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);
 RunRecord read_record(const std::filesystem::path& dir);
-
-// The index of the feasible individual with the lowest overall fitness.
-std::size_t best_individual(const genetic::Population<3>& pop);
 
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);

@@ -11,7 +11,7 @@
 
 namespace hardpoint::cli {
 
-Evaluation start_evaluation(const study::StudyProblem& problem, std::size_t threads) {
+study::RunEvaluation start_evaluation(const study::StudyProblem& problem, std::size_t threads) {
   int started = 0;
   MPI_Initialized(&started);
   if (!started) {

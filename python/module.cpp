@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/optimize.hpp"
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/run.hpp"
 #include "study/study.hpp"
 
 namespace py = pybind11;
@@ -214,21 +214,15 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
                   std::optional<std::size_t> generations, std::optional<std::size_t> population,
                   std::optional<std::size_t> evaluations, std::optional<std::uint64_t> seed,
                   std::optional<double> time_limit, bool no_polish) {
-  cli::OptimizeArgs a;
-  a.study = study;
-  a.out = out;
-  a.resume = resume;
-  a.threads = threads;
-  a.generations = generations;
-  a.population = population;
-  a.evaluations = evaluations;
-  a.seed = seed;
-  a.time_limit = time_limit;
-  a.no_polish = no_polish;
-  a.quiet = true;
-  a.handle_signals = false;
+  study::RunOptions a;
+  a.resume = !resume.empty();
+  a.study_file = study;
+  a.dir = a.resume ? resume : out;
+  a.overrides = {threads, population, generations, evaluations, seed, time_limit, std::nullopt};
+  if (no_polish) a.overrides.polish = false;
+  study::RunCallbacks callbacks;
   std::optional<py::error_already_set> raised;
-  a.on_generation = [&](const genetic::GenerationLog& row) {
+  callbacks.on_generation = [&](const genetic::GenerationLog& row) {
     py::gil_scoped_acquire locked;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -240,19 +234,19 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
       return false;
     }
   };
-  cli::OptimizeOutcome o;
+  study::RunSummary o;
   {
     py::gil_scoped_release unlocked;
-    o = cli::run_optimize(a);
+    o = study::run(a, callbacks);
   }
   if (raised) throw std::move(*raised);
   py::dict d;
   d["study"] = o.study_name;
   d["dir"] = o.dir.string();
-  d["generations"] = o.summary.generations;
-  d["evaluations"] = o.summary.evaluations;
-  d["failed_evaluations"] = o.summary.failed_evaluations;
-  d["wall_seconds"] = o.summary.wall_seconds;
+  d["generations"] = o.ga.generations;
+  d["evaluations"] = o.ga.evaluations;
+  d["failed_evaluations"] = o.ga.failed_evaluations;
+  d["wall_seconds"] = o.ga.wall_seconds;
   d["best_fitness"] = o.best_fitness;
   d["convergence_generation"] = o.convergence_generation;
   d["complete"] = o.complete;

@@ -1,3 +1,8 @@
 add_library(hp_study STATIC study.cpp infeasible.cpp sensitivity.cpp)
 target_include_directories(hp_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hp_study PUBLIC hp_kinematics hp_genetic fmt::fmt NLopt::nlopt)
+# hp_run: the run's life cycle (study/run.hpp) over the study library and the run directory's
+# files (io/), for the CLI, hardpoint-mpi and the Python module.
+add_library(hp_run STATIC run.cpp)
+target_link_libraries(hp_run PUBLIC hp_study hp_io)
+target_compile_definitions(hp_run PRIVATE HARDPOINT_VERSION="${PROJECT_VERSION}")

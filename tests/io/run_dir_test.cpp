@@ -76,12 +76,12 @@ class RunDirTest : public ::testing::Test {
   void expect_cut_refused(const std::string& table);
 
   // Starts `optimize study.yaml --out run` and stops it with SIGTERM after its first checkpoint.
-  void interrupted(const std::string& run, const char* generations) {
+  void interrupted(const std::string& run, const char* generations, const char* extra = nullptr) {
     const pid_t child = ::fork();
     if (child == 0) {
       ::chdir(dir_.c_str());
       ::execl(kHardpoint.c_str(), "hardpoint", "optimize", "study.yaml", "--generations", generations, "--quiet",
-              "--threads", "1", "--out", run.c_str(), static_cast<char*>(nullptr));
+              "--threads", "1", "--out", run.c_str(), extra, static_cast<char*>(nullptr));
       ::_exit(127);
     }
     // Up to a minute (the loop ends when the checkpoint appears): with 12 s, at load ~8, a run
@@ -98,6 +98,28 @@ class RunDirTest : public ::testing::Test {
   fs::path dir_;
   std::string run01_;
 };
+
+// Every setting given on the command line is recorded in run.json and kept by --resume: a run
+// started with --no-polish, interrupted and resumed without it, ends as the uninterrupted run
+// with --no-polish (no polish stage, the same best design), not with the study's polish.
+TEST_F(RunDirTest, ResumeKeepsEveryCommandLineSetting) {
+  spit(dir_ / "study.yaml", slurp(dir_ / "study.yaml") + "polish: {evaluations: 100}\n");
+  ASSERT_EQ(hardpoint("optimize study.yaml --generations 30 --threads 2 --no-polish --out whole").status, 0);
+  interrupted("parts", "30", "--no-polish");
+  const std::string record = slurp(dir_ / "parts" / "run.json");
+  EXPECT_THAT(record, HasSubstr("\"overrides\""));
+  EXPECT_THAT(record, HasSubstr("\"polish\": false"));
+  EXPECT_THAT(record, HasSubstr("\"generations\": 30"));
+  const Outcome r = hardpoint("optimize --resume parts --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const io::RunDir whole = io::read_run_dir(dir_ / "whole"), resumed = io::read_run_dir(dir_ / "parts");
+  EXPECT_FALSE(whole.polish.present);
+  EXPECT_FALSE(resumed.polish.present);
+  EXPECT_EQ(resumed.summary.best_overall_fitness, whole.summary.best_overall_fitness);
+  EXPECT_EQ(slurp(dir_ / "parts" / "best.yaml"), slurp(dir_ / "whole" / "best.yaml"));
+  // Given again at the resume, a setting that changes where the run stops is recorded in turn.
+  EXPECT_THAT(slurp(dir_ / "parts" / "run.json"), HasSubstr("\"threads\": 2"));
+}
 
 TEST_F(RunDirTest, ResumeContinuesFromTheCheckpointAndEndsAsAnUninterruptedRun) {
   // An upper ball joint that may sit inboard of its chassis pivots: about a third of the
