@@ -68,7 +68,7 @@ void import(const ImportArgs& a) {
       ex.axle(ax).right = base.axle(ax).right;
       fmt::print("{} axle: not in the file, taken from {}\n", axle_name(ax), a.template_model);
     }
-  std::vector<std::string> notes;
+  std::vector<std::string> notes = ex.notes;
   const std::string source = fmt::format("{}", fmt::join(a.files, ", "));
   const ModelSpec spec = io::to_model_spec(ex, opt, source, notes);
   io::write_model_spec(spec, a.out);

@@ -104,7 +104,9 @@ TeimOrbit read_teim_orbit(const fs::path& file) {
     if (text[first] == '[') {
       const auto close = text.find(']', first);
       if (close == std::string::npos) t.fail(n, "a block title needs a closing ']'");
-      t.blocks.push_back({TeimOrbit::to_upper(text.substr(first + 1, close - first - 1)), {}, {}});
+      const std::string name = TeimOrbit::to_upper(text.substr(first + 1, close - first - 1));
+      if (t.block(name)) t.fail(n, fmt::format("[{}] is given twice", name));
+      t.blocks.push_back({name, {}, {}});
       continue;
     }
     if (t.blocks.empty()) t.fail(n, "expected a [BLOCK] title before any data");
@@ -119,18 +121,43 @@ TeimOrbit read_teim_orbit(const fs::path& file) {
     }
     Line l{n, words(text)};
     if (l.words.empty()) t.fail(n, "unbalanced quote");
+    if (b.columns.empty() && l.words.size() == 2)  // KEY = value: once per block
+      for (const Line& before : b.lines)
+        if (before.words.size() == 2 && TeimOrbit::to_upper(before.words[0]) == TeimOrbit::to_upper(l.words[0]))
+          t.fail(n, fmt::format("[{}] {} is given twice (first on line {})", b.name, l.words[0], before.number));
     b.lines.push_back(std::move(l));
   }
   return t;
 }
 
-double length_unit(const TeimOrbit& t) {
-  const Block* units = t.block("UNITS");
-  const std::string unit = TeimOrbit::to_upper(t.value(units, "LENGTH").value_or("MM"));
-  for (auto [name, mm] : {std::pair{"MM", 1.0}, {"MILLIMETER", 1.0}, {"CM", 10.0}, {"CENTIMETER", 10.0},
-                          {"METER", 1000.0}, {"M", 1000.0}, {"KM", 1e6}, {"INCH", 25.4}, {"FOOT", 304.8}})
-    if (unit == name) return mm;
-  throw InputError(fmt::format("{}: [UNITS] LENGTH = '{}': expected mm, cm, meter, km, inch or foot", t.file, unit));
+// The file's [UNITS]: mm per length unit and degrees per angle unit. Without the block (or a
+// key of it) Adams' defaults, mm and degrees, are taken and said in `notes`.
+struct Units {
+  double mm = 1, deg = 1;
+};
+
+Units units(const TeimOrbit& t, std::vector<std::string>& notes) {
+  const Block* block = t.block("UNITS");
+  if (!block) notes.push_back(fmt::format("{}: no [UNITS] block: lengths taken as mm, angles as degrees", t.file));
+  Units u;
+  const auto unit = [&](std::string_view key, const char* fallback) {
+    const std::optional<std::string> v = t.value(block, key);
+    if (block && !v) notes.push_back(fmt::format("{}: [UNITS] gives no {}: {} assumed", t.file, key, fallback));
+    return TeimOrbit::to_upper(v.value_or(fallback));
+  };
+  const std::string length = unit("LENGTH", "mm"), angle = unit("ANGLE", "deg");
+  const auto find = [](const std::string& name, std::initializer_list<std::pair<const char*, double>> known) {
+    for (auto [n, factor] : known)
+      if (name == n) return std::optional(factor);
+    return std::optional<double>();
+  };
+  const auto mm = find(length, {{"MM", 1.0}, {"MILLIMETER", 1.0}, {"CM", 10.0}, {"CENTIMETER", 10.0}, {"METER", 1000.0},
+                                {"M", 1000.0}, {"KM", 1e6}, {"INCH", 25.4}, {"FOOT", 304.8}});
+  if (!mm) throw InputError(fmt::format("{}: [UNITS] LENGTH = '{}': expected mm, cm, meter, km, inch or foot", t.file, length));
+  const auto deg = find(angle, {{"DEG", 1.0}, {"DEGREE", 1.0}, {"DEGREES", 1.0}, {"RAD", 180 / kPi},
+                                {"RADIAN", 180 / kPi}, {"RADIANS", 180 / kPi}});
+  if (!deg) throw InputError(fmt::format("{}: [UNITS] ANGLE = '{}': expected deg or radian", t.file, angle));
+  return {*mm, *deg};
 }
 
 std::size_t column(const TeimOrbit& t, const Block& b, std::string_view name, int line) {
@@ -140,8 +167,10 @@ std::size_t column(const TeimOrbit& t, const Block& b, std::string_view name, in
   return std::size_t(it - b.columns.begin());
 }
 
-void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::string>& unknown) {
-  const double mm = length_unit(t);
+void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::string>& unknown,
+                    std::vector<std::string>& notes) {
+  const Units u = units(t, notes);
+  const double mm = u.mm;
   const Block* hp = t.block("HARDPOINT");
   if (!hp || hp->lines.empty()) throw InputError(fmt::format("{}: no [HARDPOINT] table", t.file));
   const int header = hp->lines.front().number - 1;
@@ -166,20 +195,23 @@ void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::str
       unknown.push_back(fmt::format("{}:{}: {} ({})", t.file, l.number, name, side.empty() ? "no side" : side));
       continue;
     }
-    if (side == "left/right" || side == "left") axle.left[std::string(mapped->second)] = p;
-    else if (side == "right") axle.right[std::string(mapped->second)] = p;
-    else t.fail(l.number, fmt::format("{}: symmetry '{}': expected left/right, left, right or single", name, side));
+    if (side != "left/right" && side != "left" && side != "right")
+      t.fail(l.number, fmt::format("{}: symmetry '{}': expected left/right, left, right or single", name, side));
+    auto& points = side == "right" ? axle.right : axle.left;
+    if (!points.emplace(std::string(mapped->second), p).second)
+      t.fail(l.number, fmt::format("{} ({}) is given twice", name, side == "right" ? "right" : "left"));
   }
   // Camber and toe from the parameter table (deg; positive toe is toe-in, as in the model).
   if (const Block* par = t.block("PARAMETER"); par && !par->columns.empty()) {
     const int line = par->lines.empty() ? 0 : par->lines.front().number - 1;
     const std::size_t name_col_p = column(t, *par, "PARAMETER_NAME", line), value_col = column(t, *par, "VALUE", line);
-    const bool radians = TeimOrbit::to_upper(t.value(t.block("UNITS"), "ANGLE").value_or("DEG")).starts_with("RAD");
     for (const Line& l : par->lines)
       for (auto [key, field] : {std::pair{"camber_angle", &ExchangeAxle::static_camber},
                                 {"toe_angle", &ExchangeAxle::static_toe}})
-        if (l.words.size() == par->columns.size() && l.words[name_col_p] == key)
-          axle.*field = t.number(l, value_col, key) * (radians ? 180 / kPi : 1.0);
+        if (l.words.size() == par->columns.size() && l.words[name_col_p] == key) {
+          if (axle.*field) t.fail(l.number, fmt::format("[PARAMETER] {} is given twice", key));
+          axle.*field = t.number(l, value_col, key) * u.deg;
+        }
   }
 }
 
@@ -196,7 +228,7 @@ Exchange read_adams(const std::vector<fs::path>& files) {
     const Axle a = role == "FRONT" ? Axle::Front : role == "REAR" ? Axle::Rear : Axle(i);
     if (seen[int(a)]) throw InputError(fmt::format("{}: a second {} suspension", t.file, axle_name(a)));
     seen[int(a)] = true;
-    read_subsystem(t, ex.axle(a), ex.unknown);
+    read_subsystem(t, ex.axle(a), ex.unknown, ex.notes);
     if (ex.name.empty()) ex.name = files[i].stem().string();
   }
   return ex;

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 
 #include "io/model_file.hpp"
 #include "base/input_text.hpp"
@@ -51,7 +52,7 @@ struct Doc {
   }
   double number(const json& obj, const std::string& key, const std::string& path) const {
     const json& v = at(obj, key, path);
-    if (!v.is_number()) fail(fmt::format("\"{}.{}\": expected a number", path, key));
+    if (!v.is_number()) fail(fmt::format("\"{}\": expected a number, got {}", path.empty() ? key : path + "." + key, v.dump()));
     return checked(v.get<double>(), fmt::format("{}.{}", path, key));
   }
   double checked(double x, const std::string& path) const {
@@ -60,24 +61,50 @@ struct Doc {
   }
   Vec3 vec3(const json& v, const std::string& path) const {
     if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-      fail(fmt::format("\"{}\": expected [x, y, z] in metres", path));
+      fail(fmt::format("\"{}\": expected [x, y, z] in metres, got {}", path, v.dump()));
     return {checked(v[0].get<double>(), path), checked(v[1].get<double>(), path), checked(v[2].get<double>(), path)};
   }
   std::string text(const json& obj, const std::string& key) const {
     const json& v = at(obj, key, "");
-    if (!v.is_string()) fail(fmt::format("\"{}\": expected a string", key));
+    if (!v.is_string()) fail(fmt::format("\"{}\": expected a string, got {}", key, v.dump()));
     return v.get<std::string>();
   }
 };
 
+// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+std::string untagged(const json::exception& e) {
+  std::string what = e.what();
+  if (what.starts_with("[json.exception.")) what.erase(0, what.find("] ") + 2);
+  return what;
+}
+
+// Parses the file, refusing a key given twice in one object (nlohmann keeps the last one).
 Doc load(const fs::path& file) {
   const std::string text = read_input(file, kMaxInputBytes, "a Chrono vehicle JSON file");
+  std::vector<std::pair<std::set<std::string>, std::string>> open;  // per open object: its keys, the last one
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) open.emplace_back();
+    else if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    else if (event == json::parse_event_t::key && !open.empty()) {
+      const std::string key = parsed.get<std::string>();
+      if (!open.back().first.insert(key).second) {
+        std::vector<std::string> path;
+        for (std::size_t i = 0; i + 1 < open.size(); ++i) path.push_back(open[i].second);
+        path.push_back(key);
+        throw InputError(fmt::format("{}: \"{}\" is given twice in one object", file.string(), fmt::join(path, ".")));
+      }
+      open.back().second = key;
+    }
+    return true;
+  };
   try {
-    return {file, json::parse(text)};
+    return {file, json::parse(text, check)};
   } catch (const json::parse_error& e) {
     const auto upto = text.begin() + std::min<std::size_t>(e.byte, text.size());
     throw InputError(fmt::format("{}:{}: invalid JSON: {}", file.string(), 1 + std::count(text.begin(), upto, '\n'),
-                                 e.what()));
+                                 untagged(e)));
+  } catch (const json::out_of_range& e) {  // a number beyond a double's range, where it is parsed
+    throw InputError(fmt::format("{}: invalid JSON: {}", file.string(), untagged(e)));
   }
 }
 
@@ -142,8 +169,11 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
     if (!*axle.rack) continue;
     // Rack travel per pinion revolution: the circumference of the pinion.
     const json& steering = d.at(d.root, "Steering Subsystems", "");
-    const auto index = entry.at("Steering Index").get<std::size_t>();
-    if (!steering.is_array() || index >= steering.size()) d.fail(fmt::format("{}.Steering Index: no such steering subsystem", path));
+    const json& given = entry.at("Steering Index");
+    if (!given.is_number_unsigned() || !steering.is_array() || given.get<std::size_t>() >= steering.size())
+      d.fail(fmt::format("\"{}.Steering Index\": expected the index of one of the {} \"Steering Subsystems\", got {}", path,
+                         steering.is_array() ? steering.size() : 0, given.dump()));
+    const auto index = given.get<std::size_t>();
     const Doc st = load(resolve(file, d.text(steering[index], "Input File"), d));
     if (d.text(st.root, "Template") == "RackPinion")
       axle.c_factor = 2 * std::numbers::pi * kMm * st.number(st.at(st.root, "Pinion", ""), "Radius", "Pinion");

@@ -84,6 +84,8 @@ void check_plausible(const ModelSpec& spec, const std::string& source) {
     for (Side s : {Side::Left, Side::Right}) track += ax.wheel(s).half_track + ax.wheel(s).lateral_offset;
     plausible(track, 500, 3500, source, name + " track");
     plausible(ax.wheel_left.tire_diameter, 200, 2500, source, name + " tyre diameter");
+    if (ax.steering.type == SteeringSpec::Type::Rack)
+      plausible(ax.steering.c_factor, 10, 500, source, name + " c-factor (rack travel per steering-wheel revolution)");
   }
   auto x = [&](Axle a) {
     return 0.5 * (spec.axle(a).wheel(Side::Left).longitudinal_offset + spec.axle(a).wheel(Side::Right).longitudinal_offset);
@@ -186,12 +188,15 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
   }
   const double ground = contact[int(Corner::FL)].z();
   const double x0 = 0.5 * (contact[int(Corner::FL)].x() + contact[int(Corner::FR)].x());
+  // A file in other units than it says puts the wheel centres far off the tyres' radius.
+  const double track = 2 * std::abs(centre[int(Axle::Front)][0].y());
   for (Corner c : kCorners)
     if (std::abs(contact[int(c)].z() - ground) > kGroundTolerance)
       throw InputError(fmt::format("{}: the static contact patches are not on one ground plane: {} at z = {:.6g} mm, "
                                    "{} at z = {:.6g} mm (wheel centre height minus tyre radius, with camber); check the "
-                                   "tyre diameters and the wheel centres",
-                                   source, corner_name(Corner::FL), ground, corner_name(c), contact[int(c)].z()));
+                                   "tyre diameters and the wheel centres{}",
+                                   source, corner_name(Corner::FL), ground, corner_name(c), contact[int(c)].z(),
+                                   unit_hint(track, 500, 3500)));
   const Vec3 shift(x0, 0, ground);
   for (Axle a : kAxles) {
     AxleSpec& ax = spec.axle(a);

@@ -28,6 +28,7 @@ struct Exchange {
   std::string name;
   std::array<ExchangeAxle, 2> axles;
   std::vector<std::string> unknown;  // "where: name" of every point the model has no use for
+  std::vector<std::string> notes;    // what the reader assumed (e.g. a .sub without [UNITS]: mm)
   ExchangeAxle& axle(Axle a) { return axles[int(a)]; }
   const ExchangeAxle& axle(Axle a) const { return axles[int(a)]; }
 };

@@ -17,7 +17,8 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::vector<std::string> cells(const std::string& line, char sep) {
+// The cells of line n of `file`; a quote left open is refused (it would swallow the separators).
+std::vector<std::string> cells(const std::string& line, char sep, const std::string& file, int n) {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (char c : line) {
@@ -25,6 +26,7 @@ std::vector<std::string> cells(const std::string& line, char sep) {
     else if (c == sep && !quoted) out.emplace_back();
     else if (c != '\r') out.back() += c;
   }
+  if (quoted) throw InputError(fmt::format("{}:{}: a quote (\") is not closed on this line", file, n));
   for (auto& cell : out) {
     const auto a = cell.find_first_not_of(" \t"), b = cell.find_last_not_of(" \t");
     cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
@@ -41,8 +43,11 @@ Exchange read_point_table(const std::filesystem::path& file, Axle axle) {
   int n = 1;
   if (!std::getline(in, line)) throw InputError(fmt::format("{}:1: empty file; expected a header row name,x,y,z", f));
   const char sep = line.find(';') != std::string::npos && line.find(',') == std::string::npos ? ';' : ',';
-  std::vector<std::string> header = cells(line, sep);
+  std::vector<std::string> header = cells(line, sep, f, 1);
   for (auto& h : header) h = lower(h);
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (!header[i].empty() && std::find(header.begin(), header.begin() + long(i), header[i]) != header.begin() + long(i))
+      throw InputError(fmt::format("{}:1: the column {} is given twice", f, header[i]));
   auto col = [&](const char* name) -> std::optional<std::size_t> {
     const auto it = std::ranges::find(header, name);
     return it == header.end() ? std::nullopt : std::optional(std::size_t(it - header.begin()));
@@ -57,7 +62,7 @@ Exchange read_point_table(const std::filesystem::path& file, Axle axle) {
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r,;") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> c = cells(line, sep);
+    const std::vector<std::string> c = cells(line, sep, f, n);
     if (c.size() != header.size())
       throw InputError(fmt::format("{}:{}: {} cells for {} columns", f, n, c.size(), header.size()));
     auto number = [&](std::size_t i, const char* what) {

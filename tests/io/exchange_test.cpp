@@ -133,6 +133,44 @@ TEST(ChronoImport, TemplateAloneNeedsAWheelbase) {
   }());
 }
 
+std::string slurp_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// nlohmann keeps the last of two equal keys; the reader refuses the second, naming its path.
+// A parse error or a value of the wrong type names the file, the key and what was found.
+TEST(ChronoImport, DuplicatedKeysAndWrongTypesAreNamed) {
+  const std::string text = slurp_text(kData / "chrono/DoubleWishbone.json");
+  const fs::path twice = write("twice.json", replaced(text, "\"Mass\":                     23.965,",
+                                                      "\"Mass\": 23.965, \"COM\": [0, 0, 0],"));
+  EXPECT_THAT(error_of([&] { read_chrono(twice, 2500.0); }),
+              HasSubstr("twice.json: \"Lower Control Arm.COM\" is given twice in one object"));
+  const fs::path overflow = write("overflow.json", replaced(text, "23.965", "1e400"));
+  const std::string o = error_of([&] { read_chrono(overflow, 2500.0); });
+  EXPECT_THAT(o, HasSubstr("overflow.json: invalid JSON: number overflow parsing '1e400'"));
+  EXPECT_THAT(o, ::testing::Not(HasSubstr("[json.exception")));
+  const fs::path text_type = write("type.json", replaced(text, "\"Template\":", "\"Template\": 3, \"x\":"));
+  EXPECT_THAT(error_of([&] { read_chrono(text_type, 2500.0); }), HasSubstr("\"Template\": expected a string, got 3"));
+}
+
 // import -> export -> import, for each format, gives the same model.
 TEST(RoundTrip, Chrono) {
   const ModelSpec a = chrono_car();
@@ -234,6 +272,35 @@ TEST(AdamsImport, BadNumberNamesFileAndLine) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("bad.sub:13: lca_front x: expected a number, got '-2x9.0'"));
   }
+}
+
+TEST(AdamsImport, DuplicatesAndUnknownUnitsAreRefusedAMissingUnitsBlockIsSaid) {
+  EXPECT_THAT(error_of([] { read_adams({write("p.sub", replaced(kSub, "'hpl_lca_rear'", "'hpl_lca_front'"))}); }),
+              HasSubstr("p.sub:14: lca_front (left) is given twice"));
+  EXPECT_THAT(error_of([] { read_adams({write("k.sub", replaced(kSub, " ANGLE  =  'deg'", " LENGTH = 'm'"))}); }),
+              HasSubstr("k.sub:8: [UNITS] LENGTH is given twice (first on line 7)"));
+  EXPECT_THAT(error_of([] { read_adams({write("b.sub", replaced(kSub, "[SUBSYSTEM_HEADER]", "[UNITS]"))}); }),
+              HasSubstr("b.sub:9: [UNITS] is given twice"));
+  EXPECT_THAT(error_of([] { read_adams({write("g.sub", replaced(kSub, "'deg'", "'grad'"))}); }),
+              HasSubstr("g.sub: [UNITS] ANGLE = 'GRAD': expected deg or radian"));
+  const Exchange none = read_adams({write("n.sub", replaced(kSub, "[UNITS]", "[OTHER]"))});
+  EXPECT_THAT(none.notes, ::testing::ElementsAre(HasSubstr("n.sub: no [UNITS] block: lengths taken as mm, angles as degrees")));
+  EXPECT_TRUE(read_adams({write("u.sub", kSub)}).notes.empty());
+}
+
+TEST(CsvImport, AnOpenQuoteOrARepeatedColumnIsRefused) {
+  EXPECT_THAT(error_of([] { read_point_table(write("q.csv", "name,x,y,z\n\"CHAS_LowFor,1,2,3\n")); }),
+              HasSubstr("q.csv:2: a quote (\") is not closed on this line"));
+  EXPECT_THAT(error_of([] { read_point_table(write("c.csv", "name,x,y,z,x\nCHAS_LowFor,1,2,3,4\n")); }),
+              HasSubstr("c.csv:1: the column x is given twice"));
+}
+
+// A c-factor no rack has is refused where the model is made, with the range in the message.
+TEST(Import, AnImplausibleCFactorIsRefused) {
+  ImportOptions opt = tyre(620);
+  opt.overrides[0].c_factor = 1e300;
+  const std::string e = error_of([&] { import(read_chrono(kData / "chrono/DoubleWishbone.json", 2500.0), opt); });
+  EXPECT_THAT(e, HasSubstr("front c-factor (rack travel per steering-wheel revolution) is 1e+300 mm, expected 10-500 mm"));
 }
 
 std::string table(double scale, double sx, double sy) {
