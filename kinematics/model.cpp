@@ -95,6 +95,15 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
     require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > kDegenerate * axis.squaredNorm(), c, o.what);
   }
+  // Caster, KPI, scrub radius, trail and spindle length are measured against the vertical,
+  // where the steering axis meets the ground and the wheel centre's height.
+  const Vec3 kingpin = at(h, type.kingpin_high) - at(h, type.kingpin_low);
+  require(kingpin.z() > kDegenerate * kingpin.norm(), c,
+          fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
+                      "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
+                      "spindle length undefined)",
+                      point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
+                      point_name(type.kingpin_high)));
   require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
   require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
           "wheel.rim_diameter must be positive and smaller than tire_diameter");

@@ -46,9 +46,7 @@ constexpr std::pair<P, P> kStrutDistinct[] = {
 constexpr OffAxis kStrutOffAxis[] = {
     {P::UPRI_TiePnt, P::UPRI_LowPnt, P::CHAS_StrPnt,
      "UPRI_TiePnt lies on the steering axis (UPRI_LowPnt-CHAS_StrPnt): steering is undefined"},
-    {P::UPRI_LowPnt, P::CHAS_LowFor, P::CHAS_LowAft, "UPRI_LowPnt lies on the lower arm's pivot axis"},
-    {P::UPRI_LowPnt, P::UPRI_StrPnt, P::CHAS_StrPnt,
-     "UPRI_LowPnt lies on the strut axis (UPRI_StrPnt-CHAS_StrPnt): the upright can spin about it"}};
+    {P::UPRI_LowPnt, P::CHAS_LowFor, P::CHAS_LowAft, "UPRI_LowPnt lies on the lower arm's pivot axis"}};
 constexpr std::pair<P, P> kStrutLinks[] = {
     {P::CHAS_LowFor, P::UPRI_LowPnt}, {P::CHAS_LowAft, P::UPRI_LowPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt},
     {P::UPRI_LowPnt, P::UPRI_StrPnt}, {P::UPRI_LowPnt, P::UPRI_TiePnt}, {P::UPRI_StrPnt, P::UPRI_TiePnt},

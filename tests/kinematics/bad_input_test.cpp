@@ -96,6 +96,17 @@ TEST(BadInput, UnknownKey) {
   expect_error(hardpoint("check " + f), "unknown key front.wheel.half_trak");
 }
 
+TEST(BadInput, HorizontalKingpinIsRefused) {
+  // UPRI_UppPnt at UPRI_LowPnt's height: caster and KPI would be 90 deg, scrub and trail NaN.
+  const std::string f = variant("kingpin", "UPRI_UppPnt: [-66.624, 752.534, 445.662]",
+                                "UPRI_UppPnt: [-66.624, 752.534, 145.399]");
+  expect_error(hardpoint("check " + f), "front axle, left side: UPRI_UppPnt is not above UPRI_LowPnt: the steering "
+                                        "axis UPRI_LowPnt-UPRI_UppPnt must rise");
+  const std::string strut = variant_of(kStrut, "strut_kingpin", "CHAS_StrPnt: [-30.0, 560.0, 750.0]",
+                                       "CHAS_StrPnt: [-30.0, 560.0, 100.0]");
+  expect_error(hardpoint("check " + strut), "front axle, left side: CHAS_StrPnt is not above UPRI_LowPnt");
+}
+
 TEST(BadInput, ZeroStep) {
   const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml";
   expect_error(hardpoint("simulate " + model + " --motion heave --range -50:50:0"),

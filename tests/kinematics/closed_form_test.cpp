@@ -138,12 +138,22 @@ StrutView by_hand(const test::PlanarStrut& g, double theta) {
   return f;
 }
 
-class PlanarMacPherson : public ::testing::TestWithParam<double> {};
+// The strut as built (UPRI_StrPnt off the line from the ball joint to the top mount) or with
+// its axis through the lower ball joint (d = 0, Chrono's generic strut): the upright's spin
+// about that axis is then held by the tie rod alone.
+test::PlanarStrut strut(bool axis_through_ball_joint) {
+  test::PlanarStrut g;
+  if (axis_through_ball_joint)
+    g.strut_y = g.lower_ball_y + (g.top_y - g.lower_ball_y) * (g.strut_z - g.lower_ball_z) / (g.top_z - g.lower_ball_z);
+  return g;
+}
+
+class PlanarMacPherson : public ::testing::TestWithParam<std::tuple<double, bool>> {};
 
 TEST_P(PlanarMacPherson, CamberTrackStrutLengthAndRollCentreMatchTheHandCalculation) {
-  const test::PlanarStrut g;
+  const test::PlanarStrut g = strut(std::get<1>(GetParam()));
   const Model m = build_model(g.spec());
-  const StrutView f = by_hand(g, rad(GetParam()));
+  const StrutView f = by_hand(g, rad(std::get<0>(GetParam())));
   const double heave = -f.contact.y();
   EXPECT_NEAR(at_heave(m, heave, "coilover_length_fl"), f.strut_length, 1e-6);
   EXPECT_NEAR(at_heave(m, heave, "camber_fl"), -deg(f.phi), 1e-7);
@@ -155,7 +165,8 @@ TEST_P(PlanarMacPherson, CamberTrackStrutLengthAndRollCentreMatchTheHandCalculat
   EXPECT_NEAR(at_heave(m, heave, "roll_centre_geometric_z_front"), rc.y() - f.contact.y(), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(LowerArmAngles, PlanarMacPherson, ::testing::Values(-8.0, -3.0, 1.0, 2.5, 7.0));
+INSTANTIATE_TEST_SUITE_P(LowerArmAngles, PlanarMacPherson,
+                         ::testing::Combine(::testing::Values(-8.0, -3.0, 1.0, 2.5, 7.0), ::testing::Bool()));
 
 TEST(PlanarMacPherson, KingpinRunsFromTheLowerBallJointToTheTopMount) {
   // Static: KPI = atan((B_y - T_y) / (T_z - B_z)) in the front view, caster zero (all at x = 0).
