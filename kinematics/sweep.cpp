@@ -2,6 +2,8 @@
 
 #include "kinematics/symmetry.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -170,6 +172,8 @@ struct Car {
   MotionState state;
   MotionAxes axes;      // the axes the body was moved about to reach `state`
   InstantAxes instant;  // at `state`, when a motion is about its instantaneous axis
+  // The state and axes of the step before, when `state` was reached by an instantaneous step.
+  std::optional<std::pair<MotionState, InstantAxes>> before;
   Failure failed;       // the corner (or axis) that could not be moved to the last target
   std::array<CornerGeometry, 4> geo;
   std::array<double, 4> toe{};
@@ -220,10 +224,46 @@ MotionAxes step_axes(const SweepSpec& spec, const MotionAxes& a0, const MotionSt
   return a;
 }
 
-// One step about the instantaneous axes (every corner solved): solved about the previous
-// step's axes, then again about the axes through the new position's own centres, until they
-// move less than the tolerance (an implicit step: the rotation of a step is about the axis
-// of its end).
+// The fixed point x = g(x) of the axes' points (x the guessed axes, g(x) the centres of the
+// position solved about them) by Anderson acceleration: the next guess is the combination of
+// the last few g(x) whose residuals g(x) - x combine to the least one. Plain iteration (the
+// first step here) contracts slowly where a centre moves far with the axis (the FSAE car's rear
+// roll centre: 0.8 per iteration, 20 iterations leave 0.22 mm); Anderson's is that of a Krylov
+// method on the map's linearisation. Not the inner loop: its few small least-squares solves
+// allocate freely.
+class AxisFixedPoint {
+ public:
+  static constexpr int kMemory = 5;  // past iterations combined
+  // The next guess after the centres g of the position solved about the guess x.
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
+    const Eigen::VectorXd f = g - x;
+    if (previous_f_.size() != 0) {
+      if (df_.cols() == kMemory) {  // drop the oldest difference
+        df_ = df_.rightCols(kMemory - 1).eval();
+        dg_ = dg_.rightCols(kMemory - 1).eval();
+      }
+      df_.conservativeResize(f.size(), df_.cols() + 1);
+      dg_.conservativeResize(g.size(), dg_.cols() + 1);
+      df_.rightCols<1>() = f - previous_f_;
+      dg_.rightCols<1>() = g - previous_g_;
+    }
+    previous_f_ = f;
+    previous_g_ = g;
+    if (df_.cols() == 0) return g;
+    const Eigen::VectorXd gamma = df_.colPivHouseholderQr().solve(f);
+    const Eigen::VectorXd accelerated = g - dg_ * gamma;
+    return accelerated.allFinite() ? accelerated : g;
+  }
+
+ private:
+  Eigen::MatrixXd df_, dg_;  // differences of successive residuals and of successive g
+  Eigen::VectorXd previous_f_, previous_g_;
+};
+
+// One step about the instantaneous axes (every corner solved): solved about the axes
+// extrapolated from the last two steps', then again about axes through the new position's own
+// centres (accelerated: AxisFixedPoint), until they move less than the tolerance (an implicit
+// step: the rotation of a step is about the axis of its end).
 Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptions& opt, Car& car,
                      const MotionState& s1) {
   const Car start = car;
@@ -238,7 +278,34 @@ Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptio
     f.residual = moved;
     return f;
   };
+  // The moving axes' points as one vector (roll's, then pitch's) and back.
+  auto pack = [&](const InstantAxes& a) {
+    Eigen::VectorXd v(6 * (int(roll) + int(pitch)));
+    int k = 0;
+    for (const auto* points : {roll ? &a.roll : nullptr, pitch ? &a.pitch : nullptr})
+      if (points)
+        for (const Vec3& p : *points) v.segment<3>(3 * k++) = p;
+    return v;
+  };
+  auto unpack = [&](const Eigen::VectorXd& v, InstantAxes a) {
+    int k = 0;
+    for (auto* points : {roll ? &a.roll : nullptr, pitch ? &a.pitch : nullptr})
+      if (points)
+        for (Vec3& p : *points) p = v.segment<3>(3 * k++);
+    return a;
+  };
+  // The first guess: the axes extrapolated along the motion from the last two steps'.
   InstantAxes guess = start.instant;
+  if (start.before) {
+    const auto& [state, axes] = *start.before;
+    for (auto [m, now, then, next] : {std::tuple{Motion::Roll, &start.instant.roll, &axes.roll, &guess.roll},
+                                      {Motion::Pitch, &start.instant.pitch, &axes.pitch, &guess.pitch}}) {
+      const double t = (s1[m] - start.state[m]) / (start.state[m] - state[m]);
+      if (std::isfinite(t))
+        for (int i = 0; i < 2; ++i) (*next)[i] += t * ((*now)[i] - (*then)[i]);
+    }
+  }
+  AxisFixedPoint fixed_point;
   for (int iteration = 1;; ++iteration) {
     if (roll && !guess.roll[0].allFinite()) return axis_failure(Motion::Roll, HUGE_VAL);
     if (pitch && !guess.pitch[0].allFinite()) return axis_failure(Motion::Pitch, HUGE_VAL);
@@ -253,11 +320,14 @@ Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptio
     car.instant = instant_axes(model, car);
     const double roll_moved = roll ? moved(car.instant.roll, guess.roll) : 0;
     const double pitch_moved = pitch ? moved(car.instant.pitch, guess.pitch) : 0;
-    if (!(std::max(roll_moved, pitch_moved) >= opt.instant_axis_tolerance)) return std::nullopt;
+    if (!(std::max(roll_moved, pitch_moved) >= opt.instant_axis_tolerance)) {
+      car.before = {start.state, start.instant};
+      return std::nullopt;
+    }
     if (iteration == opt.instant_axis_iterations)
       return roll_moved >= opt.instant_axis_tolerance ? axis_failure(Motion::Roll, roll_moved)
                                                       : axis_failure(Motion::Pitch, pitch_moved);
-    guess = car.instant;
+    guess = unpack(fixed_point.next(pack(guess), pack(car.instant)), car.instant);
   }
 }
 

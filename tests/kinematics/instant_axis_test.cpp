@@ -27,19 +27,17 @@ SweepResult sweep(const Model& m, Motion mo, double from, double to, double step
 // The body's rigid motion from row a to row b, from its chassis points (not the rack-driven
 // tie-rod ends), as x_b = T x_a.
 Eigen::Isometry3d increment(const SweepResult& r, std::size_t a, std::size_t b) {
-  const std::vector<std::string> points{"CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "CHAS_AttPnt"};
-  Eigen::Matrix3Xd from(3, 20), to(3, 20);
-  int k = 0;
-  for (const std::string& p : points)
-    for (const char* c : {"fl", "fr", "rl", "rr"}) {
-      for (int i = 0; i < 3; ++i) {
-        const std::string col = p + "_" + c + "_" + "xyz"[i];
-        from(i, k) = value(r, a, col);
-        to(i, k) = value(r, b, col);
+  std::vector<Vec3> from, to;
+  for (Corner c : kCorners)
+    for (const TypePoint& t : r.layout.axle[int(axle_of(c))].points)
+      if (t.body == kChassis && t.point != Point::CHAS_TiePnt) {
+        from.push_back(test::position(r, a, t.point, c));
+        to.push_back(test::position(r, b, t.point, c));
       }
-      ++k;
-    }
-  return Eigen::Isometry3d(Eigen::umeyama(from, to, false));
+  const auto matrix = [](const std::vector<Vec3>& v) {
+    return Eigen::Matrix3Xd(Eigen::Map<const Eigen::Matrix3Xd>(v.data()->data(), 3, Eigen::Index(v.size())));
+  };
+  return Eigen::Isometry3d(Eigen::umeyama(matrix(from), matrix(to), false));
 }
 
 double angle_deg(const Eigen::Isometry3d& t) { return deg(Eigen::AngleAxisd(t.rotation()).angle()); }
@@ -100,33 +98,70 @@ void expect_turns_about_own_centres(const SweepResult& r, double step,
   }
 }
 
+// The front and rear roll centres of row k, at their axle's contact patches' mean x.
+std::array<Vec3, 2> roll_centres(const SweepResult& r, std::size_t k) {
+  std::array<Vec3, 2> c;
+  for (int a = 0; a < 2; ++a) {
+    const std::string axle = a == 0 ? "front" : "rear", l = a == 0 ? "fl" : "rl", rr = a == 0 ? "fr" : "rr";
+    c[a] = Vec3(0.5 * (value(r, k, "contact_patch_x_" + l) + value(r, k, "contact_patch_x_" + rr)),
+                value(r, k, "roll_centre_y_" + axle), value(r, k, "roll_centre_z_" + axle));
+  }
+  return c;
+}
+
+// The left and right pitch centres of row k, at their side's contact patches' mean y.
+std::array<Vec3, 2> pitch_centres(const SweepResult& r, std::size_t k) {
+  std::array<Vec3, 2> c;
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = s == 0 ? "left" : "right", f = s == 0 ? "fl" : "fr", b = s == 0 ? "rl" : "rr";
+    c[s] = Vec3(value(r, k, "pitch_centre_x_" + side),
+                0.5 * (value(r, k, "contact_patch_y_" + f) + value(r, k, "contact_patch_y_" + b)),
+                value(r, k, "pitch_centre_z_" + side));
+  }
+  return c;
+}
+
 TEST(InstantRollAxis, EveryStepTurnsAboutTheAxisThroughThatStepsOwnRollCentres) {
   const SweepResult r = sweep(test::gt3(), Motion::Roll, -3, 3, 0.5, true);
   ASSERT_TRUE(r.complete());
-  expect_turns_about_own_centres(r, 0.5, [&](std::size_t k) {
-    std::array<Vec3, 2> c;
-    for (int a = 0; a < 2; ++a) {
-      const std::string axle = a == 0 ? "front" : "rear", l = a == 0 ? "fl" : "rl", rr = a == 0 ? "fr" : "rr";
-      c[a] = Vec3(0.5 * (value(r, k, "contact_patch_x_" + l) + value(r, k, "contact_patch_x_" + rr)),
-                  value(r, k, "roll_centre_y_" + axle), value(r, k, "roll_centre_z_" + axle));
-    }
-    return c;
-  });
+  expect_turns_about_own_centres(r, 0.5, [&](std::size_t k) { return roll_centres(r, k); });
 }
 
 TEST(InstantPitchAxis, EveryStepTurnsAboutTheAxisThroughThatStepsOwnPitchCentres) {
   const SweepResult r = sweep(test::gt3(), Motion::Pitch, -1, 1, 0.25, false, true);
   ASSERT_TRUE(r.complete());
-  expect_turns_about_own_centres(r, 0.25, [&](std::size_t k) {
-    std::array<Vec3, 2> c;
-    for (int s = 0; s < 2; ++s) {
-      const std::string side = s == 0 ? "left" : "right", f = s == 0 ? "fl" : "fr", b = s == 0 ? "rl" : "rr";
-      c[s] = Vec3(value(r, k, "pitch_centre_x_" + side),
-                  0.5 * (value(r, k, "contact_patch_y_" + f) + value(r, k, "contact_patch_y_" + b)),
-                  value(r, k, "pitch_centre_z_" + side));
+  expect_turns_about_own_centres(r, 0.25, [&](std::size_t k) { return pitch_centres(r, k); });
+}
+
+// Every shipped two-axle example, about both instantaneous axes, over the range in which its
+// axes exist. The FSAE car's rear roll centre is low (11 mm) and runs sideways fast in roll:
+// the plain iteration (each guess the last position's centres) contracted by only 0.8 per
+// iteration and stopped 0.22 mm short at the first 0.5 deg step. Along the path its rear roll
+// centre then runs off sideways (232 mm at 0.5 deg, 1036 mm at 0.9 deg in 0.05 deg steps):
+// past about 0.95 deg the axis no longer exists. The Chrono car's two identical axles give
+// parallel side-view lines: no pitch centre even at static, so no instantaneous pitch axis.
+TEST(InstantAxes, SettleOnEveryShippedExample) {
+  struct Case {
+    std::string example;
+    double roll, pitch;  // +- range, deg; pitch 0: no pitch centre
+  };
+  for (const Case& c : {Case{"gt3/gt3.yaml", 3, 1.5}, {"macpherson/model.yaml", 3, 1.5}, {"fsae/model.yaml", 0.5, 1},
+                        {"fsae/model-tbar.yaml", 0.5, 1}, {"chrono/chrono.yaml", 3, 0}}) {
+    SCOPED_TRACE(c.example);
+    const Model m = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + c.example);
+    const SweepResult roll = sweep(m, Motion::Roll, -c.roll, c.roll, 0.5, true);
+    ASSERT_TRUE(roll.complete()) << roll.failures[0].message();
+    expect_turns_about_own_centres(roll, 0.5, [&](std::size_t k) { return roll_centres(roll, k); });
+    const SweepResult pitch = sweep(m, Motion::Pitch, -std::max(c.pitch, 0.25), std::max(c.pitch, 0.25), 0.25, false, true);
+    if (c.pitch == 0) {
+      ASSERT_FALSE(pitch.complete());
+      EXPECT_NE(pitch.failures[0].message().find("the instantaneous pitch axis is undefined (a pitch centre is at infinity)"),
+                std::string::npos) << pitch.failures[0].message();
+      continue;
     }
-    return c;
-  });
+    ASSERT_TRUE(pitch.complete()) << pitch.failures[0].message();
+    expect_turns_about_own_centres(pitch, 0.25, [&](std::size_t k) { return pitch_centres(pitch, k); });
+  }
 }
 
 // Turning about the kinematic roll centre leaves each contact patch, to first order, without
