@@ -91,6 +91,20 @@ struct Result {
   Summary summary;
 };
 
+// The stop rule of `options` that ends a run after the last generation of `log`, if any;
+// `offspring`: the evaluations the next generation would add.
+inline std::optional<StopReason> stop_reason(const Options& options, std::span<const GenerationLog> log,
+                                             std::size_t offspring) {
+  const GenerationLog& last = log.back();
+  if (options.max_generations > 0 && last.generation >= options.max_generations) return StopReason::generations;
+  if (options.max_evaluations > 0 && last.evaluations + offspring > options.max_evaluations)
+    return StopReason::evaluations;
+  if (options.max_seconds > 0.0 && last.elapsed_seconds >= options.max_seconds) return StopReason::wall_time;
+  if (options.stall_generations > 0 && stalled_generations(log) >= options.stall_generations)
+    return StopReason::stall;
+  return std::nullopt;
+}
+
 namespace detail {
 
 template <Problem P>
@@ -147,8 +161,11 @@ class Engine {
   }
 
   State<D> resume(const std::filesystem::path& path, std::uint64_t fingerprint) {
-    State<D> state = load_checkpoint<D>(path, options_.seed, fingerprint, loci_.size(), problem_.objective_count(),
-                                        options_.population_size);
+    return resume(load_checkpoint<D>(path, options_.seed, fingerprint, loci_.size(), problem_.objective_count(),
+                                     options_.population_size));
+  }
+  // Continues from a state read back (a checkpoint's): its ranks and its clock.
+  State<D> resume(State<D> state) {
     rank_(state.population);
     elapsed_before_ = state.log.back().elapsed_seconds;
     return state;
@@ -197,17 +214,7 @@ class Engine {
   }
 
   std::optional<StopReason> stop_reason(const State<D>& state) const {
-    const GenerationLog& last = state.log.back();
-    if (options_.max_generations > 0 && last.generation >= options_.max_generations)
-      return StopReason::generations;
-    if (options_.max_evaluations > 0 &&
-        last.evaluations + offspring_count(state.population, options_.replacement) > options_.max_evaluations)
-      return StopReason::evaluations;
-    if (options_.max_seconds > 0.0 && last.elapsed_seconds >= options_.max_seconds)
-      return StopReason::wall_time;
-    if (options_.stall_generations > 0 && stalled_generations(state.log) >= options_.stall_generations)
-      return StopReason::stall;
-    return std::nullopt;
+    return genetic::stop_reason(options_, state.log, offspring_count(state.population, options_.replacement));
   }
 
   double elapsed() const {
@@ -272,6 +279,24 @@ class Engine {
 
 }  // namespace detail
 
+// The result of a finished run from its last state (ranked), where the call began, its wall
+// time and why it stopped.
+template <std::size_t D>
+Result<D> result_of(State<D> state, std::size_t first_generation, double wall_seconds, StopReason reason) {
+  Result<D> result;
+  result.first_generation = first_generation;
+  const GenerationLog& converged = convergence(state.log);
+  result.convergence_generation = converged.generation;
+  result.convergence_seconds = converged.elapsed_seconds;
+  const GenerationLog& last = state.log.back();
+  result.summary = {last.evaluations, last.failed_evaluations, last.generation, wall_seconds, reason};
+  result.population = std::move(state.population);
+  for (std::size_t i = 0; i < result.population.size(); ++i)
+    if (result.population.feasible[i] && result.population.rank[i] == 1) result.pareto_set.push_back(i);
+  result.log = std::move(state.log);
+  return result;
+}
+
 // Runs the genetic algorithm until a stop rule of `options` (or the callback) ends it.
 // One seed fixes the run: any thread count or evaluator, and any checkpoint/resume, give
 // identical populations and logs (elapsed seconds aside). Evaluations go to `evaluator` when
@@ -301,19 +326,7 @@ Result<P::dimension> optimize(const P& problem, const Options& options,
     reason = after_generation();
   }
   if (!options.checkpoint_path.empty()) checkpoint();
-
-  Result<P::dimension> result;
-  result.first_generation = first_generation;
-  const GenerationLog& converged = convergence(state.log);
-  result.convergence_generation = converged.generation;
-  result.convergence_seconds = converged.elapsed_seconds;
-  const GenerationLog& last = state.log.back();
-  result.summary = {last.evaluations, last.failed_evaluations, last.generation, engine.elapsed(), *reason};
-  result.population = std::move(state.population);
-  for (std::size_t i = 0; i < result.population.size(); ++i)
-    if (result.population.feasible[i] && result.population.rank[i] == 1) result.pareto_set.push_back(i);
-  result.log = std::move(state.log);
-  return result;
+  return result_of(std::move(state), first_generation, engine.elapsed(), *reason);
 }
 
 }  // namespace genetic
