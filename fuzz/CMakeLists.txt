@@ -1,4 +1,5 @@
-# Fuzz targets for the readers of every file that comes in: model, study, .tir, run directory.
+# Fuzz targets for the readers of every file that comes in: model, study, .tir, run directory,
+# and the Chrono, Adams and CSV importers.
 # With HARDPOINT_FUZZ (clang; scripts/fuzz) they are libFuzzer binaries. Otherwise each gets a
 # replay main and a test that runs the seed corpus (the shipped files) through it once, so the
 # targets stay built and clean in the ordinary suite.
@@ -6,11 +7,17 @@ set(seeds_model ${PROJECT_SOURCE_DIR}/examples/gt3/gt3.yaml ${PROJECT_SOURCE_DIR
 set(seeds_study ${PROJECT_SOURCE_DIR}/examples/parametric/run01.yaml ${PROJECT_SOURCE_DIR}/examples/gt3/case-study.yaml)
 set(seeds_tir ${PROJECT_SOURCE_DIR}/examples/tires ${PROJECT_SOURCE_DIR}/tests/tire/data)
 set(seeds_run_dir ${PROJECT_SOURCE_DIR}/tests/report/fixtures/run)
+set(seeds_chrono ${PROJECT_SOURCE_DIR}/tests/io/data/chrono/DoubleWishbone.json)
+set(seeds_adams ${PROJECT_SOURCE_DIR}/tests/io/data/adams/gt3_front.sub)
+set(seeds_csv ${PROJECT_SOURCE_DIR}/tests/io/data/csv/gt3.csv)
 set(libs_model hp_io)
 set(libs_study hp_io hp_study)
 set(libs_tir hp_tire)
 set(libs_run_dir hp_io)
-foreach(target model study tir run_dir)
+set(libs_chrono hp_io)
+set(libs_adams hp_io)
+set(libs_csv hp_io)
+foreach(target model study tir run_dir chrono adams csv)
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
   target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fuzz_${target} PRIVATE HARDPOINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
