@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/output.hpp"
 #include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
 #include "io/run_dir.hpp"
@@ -20,6 +21,7 @@ namespace {
 struct DesignArgs {
   std::string study, design, csv;
   double step = study::SensitivityOptions{}.step;
+  bool quiet = false;
 };
 
 // The study's problem and the design's genome (a point outside its hard region is a warning).
@@ -29,7 +31,14 @@ struct Design {
 };
 
 Design read_design(const DesignArgs& a) {
-  Design d{study::StudyProblem(io::read_study(a.study)), {}};
+  Design d{[&] {
+              try {
+                return study::StudyProblem(io::read_study(a.study));
+              } catch (const study::StudyError& e) {
+                throw InputError(fmt::format("{}: {}", a.study, e.what()));
+              }
+            }(),
+            {}};
   d.genome = d.problem.genome_of(io::read_model_spec(a.design));
   for (std::size_t i = 0; i < d.genome.size(); ++i) {
     const auto& region = d.problem.loci()[i].region;
@@ -57,16 +66,17 @@ void evaluate(const DesignArgs& a) {
   for (const auto& c : curves) sum += c.fitness;
   const double overall = sum / double(curves.size());  // eq. 31
   std::string table = "objective,motion,channel,unit,scaling,fitness,share\n";
-  fmt::print("{:<28} {:<9} {:<24} {:>14} {:>8}\n", "objective", "motion", "channel", "fitness", "share %");
+  const People say({a.csv}, a.quiet);
+  say("{:<28} {:<9} {:<24} {:>14} {:>8}\n", "objective", "motion", "channel", "fitness", "share %");
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const study::Objective& o = s.objectives[i];
     const std::string motion(motion_name(s.evaluations[o.evaluation].sweep.swept));
     const double share = sum > 0 ? 100 * curves[i].fitness / sum : 0.0;
-    fmt::print("{:<28} {:<9} {:<24} {:>14.6g} {:>8.2f}\n", o.name, motion, o.channel, curves[i].fitness, share);
+    say("{:<28} {:<9} {:<24} {:>14.6g} {:>8.2f}\n", o.name, motion, o.channel, curves[i].fitness, share);
     table += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6g}\n", o.name, motion, o.channel, channel_unit(o.channel),
                          o.scaling, curves[i].fitness, share);
   }
-  fmt::print("overall fitness (eq. 31) {:.10g}\n", overall);
+  say("overall fitness (eq. 31) {:.10g}\n", overall);
   if (!a.csv.empty()) io::write_file(a.csv, table);
 }
 
@@ -79,12 +89,13 @@ void sensitivity(const DesignArgs& a) {
     cannot_evaluate(a, e);
   }
   const auto& objectives = d.problem.study().objectives;
-  fmt::print("d(fitness)/d(coordinate) per mm, central differences of +-{} mm\n", sens.step);
-  fmt::print("{:<34} {:>10} {:>9} {:>13}  {}\n", "coordinate", "value mm", "diff", "overall", "largest objective");
+  const People say({a.csv}, a.quiet);
+  say("d(fitness)/d(coordinate) per mm, central differences of +-{} mm\n", sens.step);
+  say("{:<34} {:>10} {:>9} {:>13}  {}\n", "coordinate", "value mm", "diff", "overall", "largest objective");
   for (const auto& r : sens.rows) {
     const auto top = std::max_element(r.objectives.begin(), r.objectives.end(),
                                       [](double x, double y) { return std::abs(x) < std::abs(y); });
-    fmt::print("{:<34} {:>10.3f} {:>9} {:>13.5g}  {} {:.5g}\n", r.coordinate, r.value,
+    say("{:<34} {:>10.3f} {:>9} {:>13.5g}  {} {:.5g}\n", r.coordinate, r.value,
                study::difference_name(r.difference), r.overall, objectives[std::size_t(top - r.objectives.begin())].name,
                *top);
   }
@@ -96,6 +107,7 @@ CLI::App* design_command(CLI::App& app, const char* name, const char* help, Desi
   cmd->add_option("study", a.study, "Study file (YAML)")->required();
   cmd->add_option("--design", a.design, "Model file of the design, e.g. a run's best.yaml")->required();
   cmd->add_option("--csv", a.csv, csv);
+  cmd->add_flag("--quiet", a.quiet, "No table on the terminal (warnings still on stderr)");
   return cmd;
 }
 

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/output.hpp"
+#include "io/atomic_file.hpp"
 #include "io/adams_file.hpp"
 #include "io/chrono_file.hpp"
 #include "io/model_file.hpp"
@@ -60,22 +62,23 @@ void import(const ImportArgs& a) {
   } else {
     throw std::invalid_argument(fmt::format("--format {}: expected chrono, adams or csv", format));
   }
+  const People say({a.out}, false);
+  std::vector<std::string> notes = ex.notes;
   // An axle the file does not describe comes from the template model.
   for (Axle ax : kAxles)
     if (ex.axle(ax).left.empty() && opt.base) {
       const io::Exchange base = io::from_model_spec(*opt.base);
       ex.axle(ax).left = base.axle(ax).left;
       ex.axle(ax).right = base.axle(ax).right;
-      fmt::print("{} axle: not in the file, taken from {}\n", axle_name(ax), a.template_model);
+      notes.push_back(fmt::format("{} axle: not in the file, taken from {}", axle_name(ax), a.template_model));
     }
-  std::vector<std::string> notes = ex.notes;
   const std::string source = fmt::format("{}", fmt::join(a.files, ", "));
   const ModelSpec spec = io::to_model_spec(ex, opt, source, notes);
   io::write_model_spec(spec, a.out);
-  for (const auto& u : ex.unknown) fmt::print("not imported (no counterpart in the model): {}\n", u);
-  for (const auto& n : notes) fmt::print("note: {}\n", n);
+  for (const auto& u : ex.unknown) say("not imported (no counterpart in the model): {}\n", u);
+  for (const auto& n : notes) say("note: {}\n", n);
   const Model model = build_model(spec);
-  fmt::print("{}: {} imported into {}: track {:.1f} / {:.1f} mm, wheelbase {:.1f} mm\n", source, format, a.out,
+  say("{}: {} imported into {}: track {:.1f} / {:.1f} mm, wheelbase {:.1f} mm\n", source, format, a.out,
              model.track(Axle::Front), model.track(Axle::Rear), model.wheelbase());
 }
 
@@ -87,12 +90,17 @@ void export_model(const std::string& model, const std::string& format, const std
   } catch (const ModelError& e) {
     throw io::InputError(fmt::format("{}: {}", model, e.what()));
   }
+  if (format != "csv" && (io::is_stdout(out) || out.starts_with("/dev/") || out.starts_with("/proc/")))
+    throw InputError(fmt::format("export --format {}: writes a set of files named after -o ({}); give a file name, "
+                                 "not '{}' (only --format csv writes to standard output)",
+                                 format, format == "adams" ? "NAME_front.sub, NAME_rear.sub" : "NAME.json and its siblings", out));
+  const People say({out}, false);
   std::vector<fs::path> written;
   if (format == "chrono") written = io::write_chrono(ex, out);
   else if (format == "adams") written = io::write_adams(ex, out);
   else if (format == "csv") io::write_point_table(ex, out), written = {out};
   else throw std::invalid_argument(fmt::format("--format {}: expected chrono, adams or csv", format));
-  for (const auto& f : written) fmt::print("wrote {}\n", f.string());
+  for (const auto& f : written) say("wrote {}\n", f.string());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/output.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
 #include "base/numbers.hpp"
@@ -22,6 +23,7 @@ struct SimulateArgs {
   std::string roll_axis, pitch_axis;
   std::string csv, json, plot, compare;
   bool positions = false;
+  bool quiet = false;
 };
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -108,7 +110,7 @@ SweepResult solved_static(const Model& model, const std::string& file) {
 }
 
 // Static values as three small tables: corners, axles, vehicle.
-void print_static(const Model& model, const SweepResult& r) {
+void print_static(const Model& model, const SweepResult& r, const People& say) {
   std::map<std::string, std::map<std::string, double>> corner, axle;
   std::vector<std::pair<std::string, double>> vehicle;
   std::vector<std::string> corner_order, axle_order;
@@ -123,7 +125,7 @@ void print_static(const Model& model, const SweepResult& r) {
     else if (!col->where.empty()) add(axle, axle_order);
     else vehicle.emplace_back(col->channel, r.at(0, c));
   }
-  fmt::print("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
+  say("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
              "fl", "fr", "rl", "rr");
   // The row label carries the unit from the channel registry.
   auto label = [](const std::string& name) {
@@ -137,14 +139,14 @@ void print_static(const Model& model, const SweepResult& r) {
                          : fmt::format("{:.3f}", std::abs(it->second) < 5e-4 ? 0.0 : it->second);
   };
   for (const auto& name : corner_order)
-    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
+    say("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
                cell(corner[name], "fr"), cell(corner[name], "rl"), cell(corner[name], "rr"));
-  fmt::print("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
+  say("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
   for (const auto& name : axle_order)
-    fmt::print("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
-  fmt::print("\n");
-  for (const auto& [name, v] : vehicle) fmt::print("{:<32}{:>12.3f}\n", label(name), v + 0.0);
-  fmt::print("\nChannel definitions: docs/channels.md.\n");
+    say("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
+  say("\n");
+  for (const auto& [name, v] : vehicle) say("{:<32}{:>12.3f}\n", label(name), v + 0.0);
+  say("\nChannel definitions: docs/channels.md.\n");
 }
 
 report::ChannelTable channel_table(const std::string& label, const SweepResult& r) {
@@ -158,7 +160,8 @@ report::ChannelTable channel_table(const std::string& label, const SweepResult& 
 void simulate(const SimulateArgs& a) {
   const SweepSpec spec = sweep_from_args(a);
   const Model model = io::load_model(a.model);
-  print_static(model, solved_static(model, a.model));
+  const People say({a.csv, a.json, a.plot}, a.quiet);
+  print_static(model, solved_static(model, a.model), say);
   SweepOptions opt;
   opt.positions = a.positions;
   const SweepResult r = run_sweep(model, spec, opt);
@@ -182,7 +185,7 @@ void simulate(const SimulateArgs& a) {
     }
     report::write_simulation_page(page, a.plot);
   }
-  fmt::print("\n{} sweep: {} of {} steps solved{}{}{}\n", motion_name(spec.swept), r.rows,
+  say("\n{} sweep: {} of {} steps solved{}{}{}\n", motion_name(spec.swept), r.rows,
              spec.count(), a.csv.empty() ? "" : ", written to " + a.csv,
              a.json.empty() ? "" : ", " + a.json, a.plot.empty() ? "" : ", plotted in " + a.plot);
   if (!incomplete.empty()) throw Incomplete(fmt::format("the sweep stopped early: {}", incomplete));
@@ -210,6 +213,7 @@ void add_simulate_commands(CLI::App& app) {
   sim->add_flag("--positions", args->positions, "Add every point's coordinates per step");
   sim->add_option("--plot", args->plot, "Write an HTML page plotting every channel and the three views");
   sim->add_option("--compare", args->compare, "A second model to overlay on the --plot page")->needs("--plot");
+  sim->add_flag("--quiet", args->quiet, "No static table or summary line (errors and warnings still on stderr)");
   sim->callback([args] { simulate(*args); });
 
   auto model = std::make_shared<std::string>();
@@ -217,7 +221,7 @@ void add_simulate_commands(CLI::App& app) {
   check->add_option("model", *model, "Model file (YAML)")->required();
   check->callback([model] {
     const Model m = io::load_model(*model);
-    print_static(m, solved_static(m, *model));
+    print_static(m, solved_static(m, *model), People({}, false));
   });
 }
 

@@ -1,6 +1,8 @@
 // `hardpoint tire` and `hardpoint loads`.
 #include "cli/tire_commands.hpp"
 
+#include "cli/output.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -26,7 +28,7 @@ namespace {
 using Rows = std::vector<std::vector<std::string>>;
 
 // Right-aligned columns, as wide as their widest cell.
-void print_table(const std::vector<std::string>& header, const Rows& rows) {
+void print_table(const std::vector<std::string>& header, const Rows& rows, const People& say) {
   std::vector<std::size_t> width(header.size());
   for (std::size_t i = 0; i < header.size(); ++i) width[i] = header[i].size();
   for (const auto& row : rows)
@@ -35,7 +37,7 @@ void print_table(const std::vector<std::string>& header, const Rows& rows) {
     std::string out;
     for (std::size_t i = 0; i < cells.size(); ++i)
       out += fmt::format("{}{:>{}}", i ? "  " : "", cells[i], width[i]);
-    fmt::print("{}\n", out);
+    say("{}\n", out);
   };
   line(header);
   for (const auto& row : rows) line(row);
@@ -51,6 +53,7 @@ struct TireArgs {
   std::vector<double> cambers{0};
   std::string wheel = "outside";
   std::string plot, csv;
+  bool quiet = false;
 };
 
 struct Summary {
@@ -149,13 +152,14 @@ void run_tire(const TireArgs& a) {
   const tire::Tire t = tire::read_tire(a.file);
   const tire::Wheel wheel = a.wheel == "inside" ? tire::Wheel::Inside : tire::Wheel::Outside;
   const Summary s = summarize(t, wheel, a);
-  fmt::print("tire {}\n", describe(t, wheel));
-  fmt::print("camber: chassis convention, negative = top of the wheel toward the car; "
-             "thesis inclination = {}camber\n\n",
-             wheel == tire::Wheel::Outside ? "-" : "");
-  print_table(s.peak_header, s.peaks);
-  fmt::print("\n");
-  print_table(s.best_header, s.best);
+  const People say({a.csv, a.plot}, a.quiet);
+  say("tire {}\n", describe(t, wheel));
+  say("camber: chassis convention, negative = top of the wheel toward the car; "
+      "thesis inclination = {}camber\n\n",
+      wheel == tire::Wheel::Outside ? "-" : "");
+  print_table(s.peak_header, s.peaks, say);
+  say("\n");
+  print_table(s.best_header, s.best, say);
   for (const std::string& n : t.notes) fmt::print(stderr, "note: {}\n", n);
   for (double fz : a.loads)
     if (t.fz_max > 0 && (fz < t.fz_min || fz > t.fz_max))
@@ -277,6 +281,7 @@ void add_tire_commands(CLI::App& app) {
       ->capture_default_str();
   t->add_option("--plot", ta->plot, "Write the curves as a self-contained HTML page with SVG plots");
   t->add_option("--csv", ta->csv, "Write the curves as CSV");
+  t->add_flag("--quiet", ta->quiet, "No tables (notes still on stderr)");
   t->callback([ta] { run_tire(*ta); });
 
   auto la = std::make_shared<LoadsArgs>();

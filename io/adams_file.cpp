@@ -235,11 +235,12 @@ Exchange read_adams(const std::vector<fs::path>& files) {
 }
 
 std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
-  std::vector<fs::path> written;
+  std::vector<std::pair<fs::path, std::string>> files;  // written together: both or none
   for (Axle a : kAxles) {
     const ExchangeAxle& x = ex.axle(a);
     const fs::path out = file.parent_path() / fmt::format("{}_{}.sub", file.stem().string(), axle_name(a));
-    write_atomically(out, [&](std::ostream& os) {
+    std::ostringstream os;
+    {
       auto title = [&](std::string_view name) {
         os << fmt::format("${:->79}\n[{}]\n", name, name);
       };
@@ -263,10 +264,11 @@ std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
       os << "{parameter_name  symmetry  type  value}\n"
          << fmt::format("'camber_angle'  'left/right'  'real'  {}\n", x.static_camber.value_or(0))
          << fmt::format("'toe_angle'  'left/right'  'real'  {}\n", x.static_toe.value_or(0));
-    });
-    written.push_back(out);
+    }
+    files.emplace_back(out, os.str());
   }
-  return written;
+  write_files(files);
+  return {files[0].first, files[1].first};
 }
 
 }  // namespace hardpoint::io

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 
+#include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
 #include "base/input_text.hpp"
 #include "base/numbers.hpp"
@@ -208,7 +210,8 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
   auto sibling = [&](const std::string& suffix) {
     return vehicle.parent_path() / (vehicle.stem().string() + suffix + ".json");
   };
-  std::vector<fs::path> written;
+  std::vector<std::pair<fs::path, std::string>> files;  // written together: all or none
+  const auto add = [&](const json& j, const fs::path& file) { files.emplace_back(file, j.dump(1) + "\n"); };
   json axles = json::array(), steering = json::array();
   for (Axle a : kAxles) {
     const ExchangeAxle& x = ex.axle(a);
@@ -228,8 +231,7 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
       s[m.block][m.key] = {p.x(), p.y(), p.z()};
     }
     const fs::path file = sibling("_" + name);
-    write_json(s, file);
-    written.push_back(file);
+    add(s, file);
     json tire = {{"Name", fmt::format("{} {} tyre", ex.name, name)},
                  {"Type", "Tire"},
                  {"Template", "TMeasyTire"},
@@ -237,9 +239,7 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
                   {{"Unloaded Radius [m]", x.tire_diameter.value_or(0) / 2 / kMm},
                    {"Width [m]", x.tire_width.value_or(0) / kMm},
                    {"Rim Radius [m]", x.rim_diameter.value_or(0) / 2 / kMm}}}};
-    const fs::path tire_file = sibling("_" + name + "_tire");
-    write_json(tire, tire_file);
-    written.push_back(tire_file);
+    add(tire, sibling("_" + name + "_tire"));
     json entry = {{"Suspension Input File", file.filename().string()},
                   {"Suspension Location", {location.x(), location.y(), location.z()}}};
     if (x.rack.value_or(false)) {
@@ -249,16 +249,18 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
                    {"Template", "RackPinion"},
                    {"Pinion", {{"Radius", x.c_factor.value_or(0) / (2 * std::numbers::pi) / kMm}}}};
       const fs::path rack_file = sibling("_" + name + "_steering");
-      write_json(rack, rack_file);
-      written.push_back(rack_file);
+      add(rack, rack_file);
       steering.push_back({{"Input File", rack_file.filename().string()}});
     }
     axles.push_back(entry);
   }
   json v = {{"Name", ex.name}, {"Type", "Vehicle"}, {"Template", "Vehicle"}, {"Axles", axles}};
   if (!steering.empty()) v["Steering Subsystems"] = steering;
-  write_json(v, vehicle);
-  written.insert(written.begin(), vehicle);
+  add(v, vehicle);
+  std::rotate(files.begin(), files.end() - 1, files.end());  // the vehicle file first
+  write_files(files);
+  std::vector<fs::path> written;
+  for (const auto& f : files) written.push_back(f.first);
   return written;
 }
 

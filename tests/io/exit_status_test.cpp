@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -67,11 +68,74 @@ TEST(ExitStatus, AFullDiskIsThreeAndSaysSo) {
   EXPECT_THAT(r.err, HasSubstr("error: /dev/full: cannot write: No space left on device"));
 }
 
-TEST(ExitStatus, DashIsStandardOutput) {
-  const Outcome r = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:5 --csv -");
-  EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("\nheave_mm,"));
+// With "-" standard output carries the data alone (it can be piped into a parser); the text
+// for people (the static table, the summary line, "wrote ...") goes to standard error.
+TEST(Outputs, DashIsStandardOutputWithTheDataAlone) {
+  const std::string run01 = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/run01.yaml";
+  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
+  const std::pair<std::string, std::string> cases[] = {
+      {"simulate " + kGt3 + " --motion heave --range -10:10:5 --csv -", "heave_mm,"},
+      {"simulate " + kGt3 + " --motion heave --range -10:10:5 --json -", "{"},
+      {"tire " + kTire + " --loads 2000 --csv -", "curve,load_N,"},
+      {"evaluate " + run01 + " --design " + model + " --csv -", "objective,motion,channel,unit,scaling,fitness,share\n"},
+      {"export " + kGt3 + " --format csv -o -", "name,axle,side,x,y,z\n"}};
+  for (const auto& [args, start] : cases) {
+    const Outcome r = hardpoint(args);
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.starts_with(start)) << args << ": standard output begins " << r.out.substr(0, 80);
+    EXPECT_FALSE(r.err.empty()) << args << ": the text for people goes to standard error";
+  }
+  const Outcome json = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:5 --json -");
+  EXPECT_TRUE(json.out.ends_with("}\n")) << json.out.substr(json.out.size() - 40);
   EXPECT_FALSE(fs::exists("-"));
+  const Outcome twice = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:5 --csv - --json -");
+  EXPECT_EQ(twice.status, 1);
+  EXPECT_THAT(twice.err, HasSubstr("only one output can be standard output"));
+}
+
+TEST(Outputs, QuietLeavesStandardOutputEmpty) {
+  const fs::path csv = fs::temp_directory_path() / ("hp_quiet_" + std::to_string(::getpid()) + ".csv");
+  const Outcome r = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:5 --quiet --csv " + csv.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(slurp(csv), HasSubstr("heave_mm,"));
+  fs::remove(csv);
+}
+
+// /dev/stdout is this process's own standard output, written directly, into a pipe too (it
+// used to be followed into /proc/self/fd, where no temporary can be made: exit 3).
+TEST(Outputs, DevStdoutIsWrittenDirectly) {
+  const Outcome file = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:5 --csv /dev/stdout");
+  EXPECT_EQ(file.status, 0) << file.err;
+  EXPECT_TRUE(file.out.starts_with("heave_mm,")) << file.out.substr(0, 80);
+  const fs::path piped = fs::temp_directory_path() / ("hp_piped_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(HARDPOINT_BINARY_DIR) + "/hardpoint simulate " + kGt3 +
+                          " --motion heave --range -10:10:5 --csv /dev/stdout 2>/dev/null | cat >" + piped.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string out = slurp(piped);
+  EXPECT_TRUE(out.starts_with("heave_mm,")) << out.substr(0, 80);
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 6);  // the header and 5 steps
+  fs::remove(piped);
+}
+
+// A format of several files cannot go to standard output, and a set of files appears whole or
+// not at all: an export whose vehicle file cannot be written leaves none of its siblings.
+TEST(Outputs, AMultiFileExportRefusesDashAndAppearsWholeOrNotAtAll) {
+  const fs::path dir = fs::temp_directory_path() / ("hp_export_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "car.json");  // the vehicle file's name is taken by a directory
+  for (const char* format : {"adams", "chrono"}) {
+    const Outcome dash = hardpoint("export " + kGt3 + " --format " + format + " -o -");
+    EXPECT_EQ(dash.status, 1) << format;
+    EXPECT_THAT(dash.err, HasSubstr("give a file name, not '-'")) << format;
+    EXPECT_EQ(dash.out, "") << format;
+  }
+  EXPECT_FALSE(fs::exists("-_front.sub"));
+  const Outcome r = hardpoint("export " + kGt3 + " --format chrono -o " + (dir / "car.json").string());
+  EXPECT_EQ(r.status, 3) << r.err;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  EXPECT_THAT(left, ::testing::ElementsAre("car.json")) << "only the directory that was there";
+  fs::remove_all(dir);
 }
 
 TEST(ExitStatus, CheckFailsOnAModelItCannotSolve) {
