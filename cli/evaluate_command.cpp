@@ -73,7 +73,7 @@ void evaluate(const DesignArgs& a) {
     const std::string motion(motion_name(s.evaluations[o.evaluation].sweep.swept));
     const double share = sum > 0 ? 100 * curves[i].fitness / sum : 0.0;
     say("{:<28} {:<9} {:<24} {:>14.6g} {:>8.2f}\n", o.name, motion, o.channel, curves[i].fitness, share);
-    table += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6g}\n", o.name, motion, o.channel, channel_unit(o.channel),
+    table += fmt::format("{},{},{},{},{},{},{:.6g}\n", o.name, motion, o.channel, channel_unit(o.channel),
                          o.scaling, curves[i].fitness, share);
   }
   say("overall fitness (eq. 31) {:.10g}\n", overall);

@@ -290,8 +290,11 @@ Model load_model(const std::filesystem::path& file) {
 }
 
 namespace {
+// The shortest text that reads back to the same double (60.4, not 60.399999999999999).
+std::string shortest(double v) { return fmt::format("{}", v); }
+
 void emit_vec(YAML::Emitter& out, const Vec3& v) {
-  out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+  out << YAML::Flow << YAML::BeginSeq << shortest(v.x()) << shortest(v.y()) << shortest(v.z()) << YAML::EndSeq;
 }
 void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layout) {
   out << YAML::BeginMap;
@@ -302,30 +305,29 @@ void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layo
   out << YAML::EndMap;
 }
 void emit_wheel(YAML::Emitter& out, const WheelSpec& w) {
-  out << YAML::BeginMap << YAML::Key << "half_track" << YAML::Value << w.half_track
-      << YAML::Key << "longitudinal_offset" << YAML::Value << w.longitudinal_offset
-      << YAML::Key << "lateral_offset" << YAML::Value << w.lateral_offset
-      << YAML::Key << "vertical_offset" << YAML::Value << w.vertical_offset
-      << YAML::Key << "static_camber" << YAML::Value << w.static_camber
-      << YAML::Key << "static_toe" << YAML::Value << w.static_toe
-      << YAML::Key << "rim_diameter" << YAML::Value << w.rim_diameter
-      << YAML::Key << "tire_diameter" << YAML::Value << w.tire_diameter
-      << YAML::Key << "tire_width" << YAML::Value << w.tire_width << YAML::EndMap;
+  out << YAML::BeginMap << YAML::Key << "half_track" << YAML::Value << shortest(w.half_track)
+      << YAML::Key << "longitudinal_offset" << YAML::Value << shortest(w.longitudinal_offset)
+      << YAML::Key << "lateral_offset" << YAML::Value << shortest(w.lateral_offset)
+      << YAML::Key << "vertical_offset" << YAML::Value << shortest(w.vertical_offset)
+      << YAML::Key << "static_camber" << YAML::Value << shortest(w.static_camber)
+      << YAML::Key << "static_toe" << YAML::Value << shortest(w.static_toe)
+      << YAML::Key << "rim_diameter" << YAML::Value << shortest(w.rim_diameter)
+      << YAML::Key << "tire_diameter" << YAML::Value << shortest(w.tire_diameter)
+      << YAML::Key << "tire_width" << YAML::Value << shortest(w.tire_width) << YAML::EndMap;
 }
 }  // namespace
 
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) {
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
   const VehicleSpec& v = spec.vehicle;
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name;
   out << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "mass" << YAML::Value << v.mass
-      << YAML::Key << "front_mass_fraction" << YAML::Value << v.front_mass_fraction
-      << YAML::Key << "cg_height" << YAML::Value << v.cg_height
-      << YAML::Key << "brake_front_fraction" << YAML::Value << v.brake_front_fraction
-      << YAML::Key << "drive_front_fraction" << YAML::Value << v.drive_front_fraction;
-  if (v.wheelbase > 0) out << YAML::Key << "wheelbase" << YAML::Value << v.wheelbase;
+      << YAML::Key << "mass" << YAML::Value << shortest(v.mass)
+      << YAML::Key << "front_mass_fraction" << YAML::Value << shortest(v.front_mass_fraction)
+      << YAML::Key << "cg_height" << YAML::Value << shortest(v.cg_height)
+      << YAML::Key << "brake_front_fraction" << YAML::Value << shortest(v.brake_front_fraction)
+      << YAML::Key << "drive_front_fraction" << YAML::Value << shortest(v.drive_front_fraction);
+  if (v.wheelbase > 0) out << YAML::Key << "wheelbase" << YAML::Value << shortest(v.wheelbase);
   out << YAML::EndMap;
   for (Axle a : kAxles) {
     if (!spec.has(a)) continue;
@@ -341,7 +343,7 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
     if (ax.bar.type != BarSpec::Type::None)
       out << YAML::Key << "anti_roll_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
           << std::string(bar_name(ax.bar.type)) << YAML::Key << "on" << YAML::Value << std::string(mount_name(ax.bar.on)) << YAML::Key
-          << "stiffness" << YAML::Value << ax.bar.stiffness << YAML::EndMap;
+          << "stiffness" << YAML::Value << shortest(ax.bar.stiffness) << YAML::EndMap;
     out << YAML::Key << "hardpoints" << YAML::Value;
     emit_points(out, ax.left, layout);
     if (ax.right) {
@@ -357,9 +359,9 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
     out << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "type"
         << YAML::Value << (ax.steering.type == SteeringSpec::Type::Rack ? "rack" : "fixed");
     if (ax.steering.type == SteeringSpec::Type::Rack)
-      out << YAML::Key << "c_factor" << YAML::Value << ax.steering.c_factor;
+      out << YAML::Key << "c_factor" << YAML::Value << shortest(ax.steering.c_factor);
     out << YAML::EndMap;
-    if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << *ax.spring_rate;
+    if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

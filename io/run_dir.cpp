@@ -44,9 +44,9 @@ std::string population_csv(const study::Study& s, const genetic::Population<3>& 
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (std::size_t i : which) {
-    out += fmt::format("{},{},{},{:.17g}", i, pop.rank[i], int(pop.feasible[i]), pop.fitness[i]);
-    for (const auto& g : pop.genome(i)) out += fmt::format(",{:.17g},{:.17g},{:.17g}", g[0], g[1], g[2]);
-    for (double f : pop.objectives_of(i)) out += fmt::format(",{:.17g}", f);
+    out += fmt::format("{},{},{},{}", i, pop.rank[i], int(pop.feasible[i]), pop.fitness[i]);
+    for (const auto& g : pop.genome(i)) out += fmt::format(",{},{},{}", g[0], g[1], g[2]);
+    for (double f : pop.objectives_of(i)) out += fmt::format(",{}", f);
     out += '\n';
   }
   return out;
@@ -216,7 +216,7 @@ std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sen
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (const auto& r : sens.rows)
-    out += fmt::format("{},{:.17g},{:.17g},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
+    out += fmt::format("{},{},{},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
                        study::difference_name(r.difference), r.overall, fmt::join(r.objectives, ","));
   return out;
 }
@@ -431,7 +431,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     const study::Objective& o = s.objectives[i];
     const SweepSpec& sweep = s.evaluations[o.evaluation].sweep;
-    objectives += fmt::format("{},{},{},{},{},{:.17g},{:.17g},{:.6g},{:.17g},{:.6g}\n", o.name,
+    objectives += fmt::format("{},{},{},{},{},{},{},{:.6g},{},{:.6g}\n", o.name,
                               motion_name(sweep.swept), o.channel, motion_column(sweep.swept), channel_unit(o.channel),
                               o.scaling, base_curves[i].fitness, share(base_curves[i].fitness, base_sum),
                               best_curves[i].fitness, share(best_curves[i].fitness, best_sum));

@@ -180,3 +180,31 @@ TEST(ReadInput, AByteOrderMarkIsNotPartOfTheFirstName) {
 
 }  // namespace
 }  // namespace hardpoint
+
+namespace hardpoint::io {
+namespace {
+
+// Model files are written with the shortest text that reads back to the same double (the one
+// writer behind optimize's best.yaml, import and Python's save): 60.4 stays 60.4, and
+// 0.1 + 0.2 keeps the 17 digits it needs.
+TEST(WriteModel, NumbersAreTheShortestThatReadBackTheSame) {
+  ModelSpec spec = read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
+  spec.axle(Axle::Front).steering.c_factor = 60.4;
+  spec.vehicle.mass = 1420;
+  const double x = 0.1 + 0.2;  // 0.30000000000000004, not 0.3
+  at(spec.axle(Axle::Front).left, Point::CHAS_LowFor).x() = x;
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("hp_shortest_" + std::to_string(::getpid()) + ".yaml");
+  write_model_spec(spec, file);
+  const std::string text = hardpoint::test::slurp(file);
+  EXPECT_THAT(text, ::testing::HasSubstr("c_factor: 60.4\n"));
+  EXPECT_THAT(text, ::testing::HasSubstr("mass: 1420\n"));
+  EXPECT_THAT(text, ::testing::HasSubstr("CHAS_LowFor: [0.30000000000000004, "));
+  const ModelSpec back = read_model_spec(file);
+  EXPECT_EQ(back.axle(Axle::Front).steering.c_factor, 60.4);
+  EXPECT_EQ(at(back.axle(Axle::Front).left, Point::CHAS_LowFor).x(), x);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace hardpoint::io
