@@ -90,7 +90,8 @@ void sensitivity(const DesignArgs& a) {
   }
   const auto& objectives = d.problem.study().objectives;
   const People say({a.csv}, a.quiet);
-  say("d(fitness)/d(coordinate) per mm, central differences of +-{} mm\n", sens.step);
+  say("d(fitness)/d(coordinate) per mm, central differences at +-{0} and +-{1} mm, extrapolated\n", sens.step,
+      sens.step / 2);
   say("{:<34} {:>10} {:>9} {:>13}  {}\n", "coordinate", "value mm", "diff", "overall", "largest objective");
   for (const auto& r : sens.rows) {
     const auto top = std::max_element(r.objectives.begin(), r.objectives.end(),
@@ -122,7 +123,7 @@ void add_evaluate_commands(CLI::App& app) {
   CLI::App* cmd = design_command(app, "sensitivity",
                                  "Derivatives of a design's objectives with respect to every design coordinate (docs/study.md)",
                                  *s, "Also write the table here (the columns of a run's sensitivity.csv)");
-  cmd->add_option("--step", s->step, "Finite-difference step, mm")->check(CLI::PositiveNumber);
+  cmd->add_option("--step", s->step, "Finite-difference step, mm (1e-4 to 10; differences at it and at half of it, extrapolated)");
   cmd->callback([s] { sensitivity(*s); });
 }
 

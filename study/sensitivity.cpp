@@ -11,8 +11,8 @@
 namespace hardpoint::study {
 
 void SensitivityOptions::validate() const {
-  if (!(step > 0) || !std::isfinite(step))
-    throw std::invalid_argument(fmt::format("sensitivity step must be a positive number of mm, got {}", step));
+  if (!(step >= kMinStep && step <= kMaxStep))
+    throw InputError(fmt::format("sensitivity step: expected {:g} to {:g} mm, got {:g}", kMinStep, kMaxStep, step));
 }
 
 std::string_view difference_name(Sensitivity::Difference d) {
@@ -41,6 +41,13 @@ bool objectives_of(const StudyProblem& p, std::span<const StudyProblem::Gene> ge
 
 double mean(const std::vector<double>& f) { return std::accumulate(f.begin(), f.end(), 0.0) / double(f.size()); }
 
+// Richardson extrapolation of a difference quotient taken at h and h/2: a central difference's
+// error is c2 h^2 + c4 h^4 + ..., so (4 D(h/2) - D(h)) / 3 cancels the h^2 term; a one-sided
+// one's is c1 h + c2 h^2 + ..., so 2 D(h/2) - D(h) cancels the h term.
+double extrapolated(double at_h, double at_half, bool central) {
+  return central ? (4 * at_half - at_h) / 3 : 2 * at_half - at_h;
+}
+
 }  // namespace
 
 Sensitivity sensitivity(const StudyProblem& p, std::span<const StudyProblem::Gene> genome,
@@ -48,7 +55,7 @@ Sensitivity sensitivity(const StudyProblem& p, std::span<const StudyProblem::Gen
   options.validate();
   using D = Sensitivity::Difference;
   StudyProblem::Workspace ws = p.make_workspace();
-  std::vector<double> centre, minus, plus;
+  std::vector<double> centre, minus, plus, half_minus, half_plus;
   centre.resize(p.objective_count());
   p.evaluate(genome, ws, centre);  // an Infeasible design throws here, with its reason
   if (!std::all_of(centre.begin(), centre.end(), [](double x) { return std::isfinite(x); }))
@@ -62,19 +69,27 @@ Sensitivity sensitivity(const StudyProblem& p, std::span<const StudyProblem::Gen
       Sensitivity::Row row;
       row.coordinate = fmt::format("{}_{}", p.loci()[l].key, "xyz"[c]);
       row.value = genome[l][c];
-      moved[l][c] = genome[l][c] - h;
-      const bool low = objectives_of(p, moved, ws, minus);
-      moved[l][c] = genome[l][c] + h;
-      const bool high = objectives_of(p, moved, ws, plus);
-      moved[l][c] = genome[l][c];
+      const auto at = [&](double offset, std::vector<double>& f) {
+        moved[l][c] = genome[l][c] + offset;
+        const bool ok = objectives_of(p, moved, ws, f);
+        moved[l][c] = genome[l][c];
+        return ok;
+      };
+      const bool low = at(-h, minus) && at(-h / 2, half_minus);
+      const bool high = at(h, plus) && at(h / 2, half_plus);
       row.difference = low && high ? D::Central : high ? D::Forward : low ? D::Backward : D::None;
-      const std::vector<double>& a = low ? minus : centre;
-      const std::vector<double>& b = high ? plus : centre;
-      const double span = row.difference == D::Central ? 2 * h : h;
+      const bool central = row.difference == D::Central;
+      // The quotient at step s from the values at -s (or 0) and +s (or 0).
+      const auto quotient = [&](double a, double b, double s) { return (b - a) / (central ? 2 * s : s); };
+      const auto derivative = [&](const auto& value) {  // value(f): f_i, or the mean of f
+        if (row.difference == D::None) return std::numeric_limits<double>::quiet_NaN();
+        const double a = value(low ? minus : centre), b = value(high ? plus : centre);
+        const double a2 = value(low ? half_minus : centre), b2 = value(high ? half_plus : centre);
+        return extrapolated(quotient(a, b, h), quotient(a2, b2, h / 2), central);
+      };
       for (std::size_t i = 0; i < centre.size(); ++i)
-        row.objectives.push_back(row.difference == D::None ? std::numeric_limits<double>::quiet_NaN()
-                                                           : (b[i] - a[i]) / span);
-      row.overall = row.difference == D::None ? std::numeric_limits<double>::quiet_NaN() : (mean(b) - mean(a)) / span;
+        row.objectives.push_back(derivative([&](const std::vector<double>& f) { return f[i]; }));
+      row.overall = derivative([&](const std::vector<double>& f) { return mean(f); });
       out.rows.push_back(std::move(row));
     }
   return out;

@@ -1,7 +1,8 @@
 #pragma once
 // Sensitivities of a design (docs/study.md "Sensitivities"): the derivative of every
 // objective's fitness, and of the overall fitness, with respect to every design coordinate,
-// by central finite differences: which points matter, which are free for packaging.
+// by central finite differences extrapolated (Richardson): which points matter, which are
+// free for packaging.
 #include <span>
 #include <string>
 #include <vector>
@@ -11,8 +12,13 @@
 namespace hardpoint::study {
 
 struct SensitivityOptions {
-  double step = 0.01;  // mm: each coordinate is moved by -step and +step in turn
-  void validate() const;  // throws std::invalid_argument naming the bad field
+  // mm: each coordinate is moved by -step, -step/2, +step/2 and +step in turn, and the
+  // differences extrapolated (Richardson) to an error of order step^4. At least 1e-4 mm: below,
+  // the solver's tolerance (1e-7 mm in studies) would be a visible part of the difference; at
+  // most 10 mm, past which the geometry is no longer local.
+  static constexpr double kMinStep = 1e-4, kMaxStep = 10;
+  double step = 0.01;
+  void validate() const;  // throws InputError naming the bad field
 };
 
 struct Sensitivity {

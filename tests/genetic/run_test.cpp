@@ -226,7 +226,7 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
   try {
     genetic::optimize(zdt1, other_seed, {}, start);
     ADD_FAILURE() << "a checkpoint of another seed was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string() + " line 2: expected seed 43, got 42"),
               std::string::npos)
         << e.what();
@@ -236,7 +236,7 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
   try {
     genetic::optimize(zdt1, zdt_options(1), {}, start);
     ADD_FAILURE() << "a truncated checkpoint was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("line 6: expected 'row' and 6 integers"), std::string::npos)
         << e.what();
   }

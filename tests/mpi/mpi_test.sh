@@ -51,9 +51,9 @@ same_results "$work/whole" "$work/killed"
 timeout 120 "${mpirun[@]}" "$hpmpi" optimize --resume "$work/killed-mpi" --quiet >/dev/null || fail "resume with MPI failed"
 same_results "$work/whole" "$work/killed-mpi"
 
-# 3. bad input
+# 3. a study that is not there: an input that cannot be read (exit 3)
 status=0
 timeout 60 "${mpirun[@]}" "$hpmpi" optimize "$work/missing.yaml" --out "$work/bad" >"$work/bad.out" 2>&1 || status=$?
-((status == 1)) || fail "bad input under mpirun: status $status, expected 1: $(cat "$work/bad.out")"
+((status == 3)) || fail "a missing study under mpirun: status $status, expected 3: $(cat "$work/bad.out")"
 grep -q "missing.yaml" "$work/bad.out" || fail "the error does not name the file: $(cat "$work/bad.out")"
 echo "mpi: identical to threads, a killed rank ends the run resumably, bad input exits 1"

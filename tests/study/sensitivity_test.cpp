@@ -2,6 +2,7 @@
 // double wishbone at its static position (tests/kinematics/test_models.hpp) is pure geometry
 // of the two ball joints, kpi = atan2(-(y_u - y_l), z_u - z_l) (docs/channels.md), so its
 // derivative with respect to the upper ball joint's coordinates is known in closed form.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,10 +52,26 @@ TEST(Sensitivity, KingpinInclinationMatchesItsDerivativeByHand) {
   EXPECT_EQ(s.step, 0.01);
 }
 
-TEST(Sensitivity, AStepMustBePositive) {
+// The differences are extrapolated (Richardson) to an error of order step^4: even a 5 mm step,
+// where a central difference is off by (5/300)^2-ish, stays within 1e-4 of the derivative by hand.
+TEST(Sensitivity, ExtrapolatedDifferencesHold1e4RelativeAtALargeStep) {
   const StudyProblem p(kpi_study());
-  EXPECT_THROW(sensitivity(p, p.baseline_genome(), {0}), std::invalid_argument);
-  EXPECT_THROW(sensitivity(p, p.baseline_genome(), {std::nan("")}), std::invalid_argument);
+  const Sensitivity s = sensitivity(p, p.baseline_genome(), {5});
+  const double deg = 180 / std::numbers::pi;
+  const double expected[3] = {0, -300.0 / 92500 * deg, -50.0 / 92500 * deg};  // as above
+  EXPECT_NEAR(s.rows[0].objectives[0], 0, 1e-9);
+  for (std::size_t c = 1; c < 3; ++c)
+    EXPECT_NEAR(s.rows[c].objectives[0], expected[c], 1e-4 * std::abs(expected[c])) << s.rows[c].coordinate;
+}
+
+// A step outside 1e-4..10 mm is refused with the range: 1e300 made every derivative NaN,
+// 1e-300 every one 0.
+TEST(Sensitivity, AStepMustBeInItsRange) {
+  const StudyProblem p(kpi_study());
+  for (double bad : {0.0, 1e-300, 1e-5, 11.0, 1e300, std::nan("")})
+    EXPECT_THAT([&] { sensitivity(p, p.baseline_genome(), {bad}); },
+                ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("sensitivity step: expected 0.0001 to 10 mm")))
+        << bad;
 }
 
 }  // namespace

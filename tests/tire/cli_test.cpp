@@ -103,7 +103,7 @@ TEST(TireCli, TireRejectsBadOptions) {
   const std::string file = tire::test::shipped("mf_185_80R14.tir").string();
   EXPECT_THROW(run("tire " + file + " --loads 2000,-5"), CLI::ValidationError);
   EXPECT_THROW(run("tire " + file + " --loads 2000 --wheel middle"), CLI::ValidationError);
-  EXPECT_THROW(run("tire /nonexistent.tir --loads 2000"), CLI::ValidationError);
+  EXPECT_THROW(run("tire /nonexistent.tir --loads 2000"), IoError);  // exit 3: an input that cannot be read
   for (const char* loads : {"1e308", "nan", "inf"})
     EXPECT_THROW(run("tire " + file + " --loads " + loads), CLI::ValidationError) << loads;
 }
