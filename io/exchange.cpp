@@ -84,8 +84,6 @@ void check_plausible(const ModelSpec& spec, const std::string& source) {
     for (Side s : {Side::Left, Side::Right}) track += ax.wheel(s).half_track + ax.wheel(s).lateral_offset;
     plausible(track, 500, 3500, source, name + " track");
     plausible(ax.wheel_left.tire_diameter, 200, 2500, source, name + " tyre diameter");
-    if (ax.steering.type == SteeringSpec::Type::Rack)
-      plausible(ax.steering.c_factor, 10, 500, source, name + " c-factor (rack travel per steering-wheel revolution)");
   }
   auto x = [&](Axle a) {
     return 0.5 * (spec.axle(a).wheel(Side::Left).longitudinal_offset + spec.axle(a).wheel(Side::Right).longitudinal_offset);

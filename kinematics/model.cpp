@@ -210,8 +210,14 @@ Linkage type_linkage(const CornerModel& m) {
 
 Model build_model(const ModelSpec& spec) {
   const VehicleSpec& v = spec.vehicle;
-  if (!(v.mass > 0)) throw ModelError("vehicle.mass must be positive (kg)");
-  if (!(v.cg_height > 0)) throw ModelError("vehicle.cg_height must be positive (mm)");
+  // The range a physical car can have: a value outside it is a unit or typing mistake (a
+  // cg_height of 1e-300 mm gave an anti-dive of 4.9e302 %), refused however the model was made.
+  const auto physical = [](double value, PhysicalRange r, const std::string& what) {
+    if (!(value >= r.lo && value <= r.hi))
+      throw ModelError(fmt::format("{}: expected {:g} to {:g} {}, got {:g}", what, r.lo, r.hi, r.unit, value));
+  };
+  physical(v.mass, kMassRange, "vehicle.mass");
+  physical(v.cg_height, kCgHeightRange, "vehicle.cg_height");
   for (auto [value, name] : {std::pair{v.front_mass_fraction, "front_mass_fraction"},
                              {v.brake_front_fraction, "brake_front_fraction"},
                              {v.drive_front_fraction, "drive_front_fraction"}})
@@ -246,9 +252,7 @@ Model build_model(const ModelSpec& spec) {
       throw ModelError(fmt::format(
           "{} axle: the left and right CHAS_TiePnt coincide; the rack axis runs through them",
           axle_name(a)));
-    if (!(st.c_factor > 0))
-      throw ModelError(fmt::format("{} axle: steering.c_factor must be positive (mm/rev)",
-                                   axle_name(a)));
+    physical(st.c_factor, kCFactorRange, fmt::format("{} axle: steering.c_factor", axle_name(a)));
     const Vec3 dir = rack.normalized();
     // Which way the rack moves for a left turn depends on whether the steering arm points
     // forward or rearward: a yaw rotation about the kingpin by +d moves UPRI_TiePnt by

@@ -68,6 +68,14 @@ struct ModelSpec {
   const AxleSpec& axle(Axle a) const { return axles[int(a)]; }
 };
 
+// The range a physical car can have, for the values no geometric check bounds (docs/model.md).
+struct PhysicalRange {
+  double lo, hi;
+  const char* unit;
+};
+inline constexpr PhysicalRange kMassRange{50, 50000, "kg"}, kCgHeightRange{50, 3000, "mm"},
+    kCFactorRange{10, 500, "mm per steering-wheel revolution"};
+
 // A model that cannot be built; the message names the axle, side and field.
 struct ModelError : InputError {
   using InputError::InputError;

@@ -1,5 +1,6 @@
 #include "kinematics/sweep.hpp"
 
+#include "base/numbers.hpp"
 #include "kinematics/symmetry.hpp"
 
 #include <Eigen/QR>
@@ -15,12 +16,17 @@ namespace hardpoint {
 void SweepSpec::validate() const {
   if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step))
     throw std::invalid_argument("sweep range: from, to and step must be finite numbers");
+  // The bound of every number read (base/numbers.hpp), for the Python module's sweeps as for
+  // the command line's --range.
+  for (double v : {from, to, step})
+    if (const std::string problem = number_problem(v); !problem.empty())
+      throw std::invalid_argument(fmt::format("sweep range: {}", problem));
   if (!(step > 0)) throw std::invalid_argument("sweep range: step must be positive");
   if (to < from) throw std::invalid_argument("sweep range: 'to' must not be below 'from'");
   if ((to - from) / step > 1e5) throw std::invalid_argument("sweep range: more than 100000 steps");
   for (Motion m : kMotions)
-    if (!std::isfinite(held[m]))
-      throw std::invalid_argument(fmt::format("held {} must be a finite number", motion_name(m)));
+    if (const std::string problem = number_problem(held[m]); !problem.empty())
+      throw std::invalid_argument(fmt::format("held {}: {}", motion_name(m), problem));
   for (const auto* axis : {&roll_axis, &pitch_axis})
     if (*axis && !((*axis)->direction.norm() > 0))
       throw std::invalid_argument("a motion axis needs a non-zero direction");

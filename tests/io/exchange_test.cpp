@@ -295,12 +295,13 @@ TEST(CsvImport, AnOpenQuoteOrARepeatedColumnIsRefused) {
               HasSubstr("c.csv:1: the column x is given twice"));
 }
 
-// A c-factor no rack has is refused where the model is made, with the range in the message.
+// A c-factor no rack has is refused where the model is made (build_model, as for every reader),
+// with the range in the message.
 TEST(Import, AnImplausibleCFactorIsRefused) {
   ImportOptions opt = tyre(620);
   opt.overrides[0].c_factor = 1e300;
   const std::string e = error_of([&] { import(read_chrono(kData / "chrono/DoubleWishbone.json", 2500.0), opt); });
-  EXPECT_THAT(e, HasSubstr("front c-factor (rack travel per steering-wheel revolution) is 1e+300 mm, expected 10-500 mm"));
+  EXPECT_THAT(e, HasSubstr("test: front axle: steering.c_factor: expected 10 to 500 mm per steering-wheel revolution, got 1e+300"));
 }
 
 std::string table(double scale, double sx, double sy) {

@@ -91,6 +91,17 @@ TEST(BadInput, NotANumber) {
   expect_error(hardpoint("check " + f), f + ":[0-9]+: vehicle.cg_height: expected a number, got 'tall'");
 }
 
+// Values no physical car has are refused with the range, however small (a cg_height of
+// 1e-300 mm gave an anti-dive of 4.9e302 %).
+TEST(BadInput, ValuesOutsideAPhysicalCarAreRefusedWithTheRange) {
+  expect_error(hardpoint("check " + variant("cg", "cg_height: 388", "cg_height: 1e-300")),
+               "vehicle.cg_height: expected 50 to 3000 mm, got 1e-300");
+  expect_error(hardpoint("check " + variant("mass", "mass: 1420", "mass: 0.001")),
+               "vehicle.mass: expected 50 to 50000 kg, got 0.001");
+  expect_error(hardpoint("check " + variant("cfactor", "c_factor: 60.4", "c_factor: 1e8")),
+               "front axle: steering.c_factor: expected 10 to 500 mm per steering-wheel revolution, got 1e\\+08");
+}
+
 TEST(BadInput, UnknownKey) {
   const std::string f = variant("unknown", "  half_track: 868.517", "  half_trak: 868.517");
   expect_error(hardpoint("check " + f), "unknown key front.wheel.half_trak");

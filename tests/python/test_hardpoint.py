@@ -172,6 +172,11 @@ class Errors(Scratch):
             m.simulate("heave", -10, 10, 5, hold={"yaw": 1})
         with self.assertRaises(ValueError):
             m.simulate("heave", -10, 10, 0)  # a zero step: SweepSpec::validate
+        # numbers beyond the bound of every input (1e9), as the CLI's --range refuses them
+        with self.assertRaisesRegex(hardpoint.InputError, "sweep range: -1e\\+12 is too large \\(numbers are at most 1e\\+09"):
+            m.simulate("heave", -1e12, 1e12, 1e11)
+        with self.assertRaisesRegex(hardpoint.InputError, "held roll: 1e\\+12 is too large"):
+            m.simulate("heave", -10, 10, 5, hold={"roll": 1e12})
         with self.assertRaisesRegex(ValueError, "roll_axis: expected 'instant' or"):
             m.simulate("roll", -1, 1, 1, roll_axis="instantaneous")
         with self.assertRaisesRegex(ValueError, "pitch_axis: expected 'instant' or"):
