@@ -31,8 +31,15 @@ YAML::Node YamlContext::load() const {
   }
 }
 
+std::string YamlContext::found(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "'" + n.Scalar() + "'";
+}
+
 std::string YamlContext::key(const YAML::Node& key, std::string_view path) const {
-  if (!key.IsScalar()) fail(key, fmt::format("{}: expected a name as the key, got a list or mapping", path));
+  if (!key.IsScalar() || key.IsNull()) fail(key, fmt::format("{}: expected a name as the key, got {}", path, found(key)));
   return key.Scalar();
 }
 
@@ -59,8 +66,7 @@ YAML::Node YamlContext::child(const YAML::Node& map, std::string_view key,
 double YamlContext::value(const YAML::Node& n, std::string_view what) const {
   double v = 0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
-    fail(n, fmt::format("{}: expected a number, got '{}'", what,
-                        n.IsScalar() ? n.Scalar() : std::string("a list or mapping")));
+    fail(n, fmt::format("{}: expected a number, got {}", what, found(n)));
   if (const std::string problem = number_problem(v); !problem.empty())
     fail(n, fmt::format("{}: {}", what, number_error(n.Scalar(), problem)));
   return v;

@@ -28,6 +28,7 @@ struct YamlContext {
   YAML::Node load() const;
   static constexpr std::size_t kMaxYamlBytes = std::size_t(4) << 20;
   std::string key(const YAML::Node& key, std::string_view path) const;  // a mapping key: a name
+  static std::string found(const YAML::Node& n);  // for messages: 'text', a list, a mapping, nothing
   // Rejects keys not in `allowed` (a typo would otherwise be silently ignored) and
   // duplicated keys.
   void check_keys(const YAML::Node& map, std::string_view name,

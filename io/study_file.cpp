@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 #include <map>
 #include <set>
 #include <type_traits>
@@ -314,6 +316,19 @@ std::size_t count(const YamlContext& ctx, const YAML::Node& map, std::string_vie
   return std::size_t(v);
 }
 
+// The seed as --seed takes it: any 64-bit whole number, in plain digits (a double would round
+// it past 2^53).
+std::uint64_t seed_of(const YamlContext& ctx, const YAML::Node& n, std::string_view path) {
+  const YAML::Node s = n["seed"];
+  const std::string text = s.IsScalar() ? s.Scalar() : "";
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+    ctx.fail(s, fmt::format("{}.seed: expected a whole number from 0 to {}, got {}", path,
+                            std::numeric_limits<std::uint64_t>::max(), ctx.found(s)));
+  return v;
+}
+
 // An operator value: {type: NAME, <its parameters>...}, plus `rate` for crossover and mutation.
 // Keys of another operator are refused, naming the type's own.
 template <class Family>
@@ -359,7 +374,7 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   if (n["evaluations"]) o.max_evaluations = count(ctx, n, "evaluations", "ga");
   o.max_seconds = ctx.number_or(n, "time_limit", "ga", 0);
   if (n["stall_generations"]) o.stall_generations = count(ctx, n, "stall_generations", "ga");
-  if (n["seed"]) o.seed = count(ctx, n, "seed", "ga");
+  if (n["seed"]) o.seed = seed_of(ctx, n, "ga");
   if (n["threads"]) o.threads = count(ctx, n, "threads", "ga");
   if (n["ordering"]) {
     try {

@@ -69,6 +69,16 @@ TEST(ReadInput, StudyTablesAndRegionsMustBeUsableNumbers) {
 }
 
 // A channel is checked against the registry where the study names it, with its line.
+// ga.seed takes what --seed takes: every 64-bit whole number, said with its range otherwise.
+TEST(ReadInput, AStudySeedIsA64BitWholeNumber) {
+  const Edited big(kRun1, "\n  seed: 1\n", "\n  seed: 18446744073709551615\n");
+  EXPECT_EQ(read_study(big.path).ga.seed, 18446744073709551615ull);
+  const Edited over(kRun1, "\n  seed: 1\n", "\n  seed: 18446744073709551616\n");
+  EXPECT_THAT([&] { read_study(over.path); },
+              ThrowsMessage<InputError>(HasSubstr("ga.seed: expected a whole number from 0 to 18446744073709551615, "
+                                                  "got '18446744073709551616'")));
+}
+
 TEST(ReadInput, StudyChannelsAreTheRegistrysChannels) {
   const Edited typo(kRun1, "channel: toe_fl", "channel: toee_fl");
   EXPECT_THAT([&] { read_study(typo.path); },
@@ -110,7 +120,11 @@ TEST(ReadInput, AKeyMustBeAName) {
   EXPECT_THAT([&] { read_model_spec(model.path); },
               ThrowsMessage<InputError>(HasSubstr(model.path.string() + ":")));
   EXPECT_THAT([&] { read_model_spec(model.path); },
-              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got a list or mapping")));
+              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got a list")));
+  // A null key (`~: 1`) is nothing, not "a list or mapping".
+  const Edited null_key(kModel, "\nname:", "\n~: 1\nname:");
+  EXPECT_THAT([&] { read_model_spec(null_key.path); },
+              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got nothing")));
   const Edited study(kRun1, "heave: \\{motion", "[x]: {motion");
   EXPECT_THAT([&] { read_study(study.path); },
               ThrowsMessage<InputError>(HasSubstr("evaluations: expected a name as the key")));
