@@ -122,7 +122,8 @@ fs::path resolve(const fs::path& from, const std::string& name, const Doc& doc) 
 void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
   const std::string tmpl = d.text(d.root, "Template");
   if (tmpl == "MacPhersonStrut")
-    d.fail("Template \"MacPhersonStrut\": the model has no MacPherson type yet; only \"DoubleWishbone\" is imported");
+    d.fail("Template \"MacPhersonStrut\": only \"DoubleWishbone\" is imported (a MacPherson axle is written as a "
+           "model file: docs/model.md)");
   if (tmpl != "DoubleWishbone") d.fail(fmt::format("Template \"{}\": only \"DoubleWishbone\" is imported", tmpl));
   for (const Mapped& m : kDoubleWishbone)
     axle.left[std::string(m.point)] =
