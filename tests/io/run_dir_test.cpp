@@ -180,6 +180,14 @@ TEST_F(RunDirTest, ResumeRefusesAMissingDamagedOrForeignCheckpoint) {
   };
   refused("optimize --resume run --seed 7", "--seed 7 differs from the run's 1");
   refused("optimize --resume run --population 20", "--population 20 differs from the run's 50");
+  // A fault of run.json is said as one, with its key and what was found, not blamed on the
+  // checkpoint or given in nlohmann's words.
+  const std::string record = slurp(dir_ / "run" / "run.json");
+  const auto seed = record.find("\"seed\": 1");
+  ASSERT_NE(seed, std::string::npos);
+  spit(dir_ / "run" / "run.json", std::string(record).replace(seed, 9, "\"seed\": \"one\""));
+  refused("optimize --resume run", "run/run.json: \"seed\": expected a whole number, got \"one\"");
+  spit(dir_ / "run" / "run.json", record);
 
   fs::remove(dir_ / "run" / "checkpoint.ga");
   refused("optimize --resume run", "run/checkpoint.ga: missing; the run cannot be resumed");
