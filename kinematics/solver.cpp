@@ -16,19 +16,26 @@ Pose perturbed(const CornerModel& m, const Pose& pose, const VecN& delta) {
   return perturbed(m.linkage, pose, delta);
 }
 
-VecN SolveReport::solve(const VecN& rhs) const {
+namespace {
+template <bool transposed>
+VecN solve_with(const SolveReport& r, const VecN& rhs) {
   return std::visit(
       [&](const auto& f) -> VecN {
         if constexpr (std::is_same_v<std::decay_t<decltype(f)>, std::monostate>)
           throw std::logic_error("SolveReport::solve: no factors (the solve did not converge)");
         else {
           using Vector = typename std::decay_t<decltype(f)>::Vector;
-          const Vector x = f.solve(Vector(rhs.head(f.jacobian.rows())));
+          const Vector b = rhs.head(f.jacobian.rows());
+          const Vector x = transposed ? f.solve_transposed(b) : f.solve(b);
           return x;
         }
       },
-      factors);
+      r.factors);
 }
+}  // namespace
+
+VecN SolveReport::solve(const VecN& rhs) const { return solve_with<false>(*this, rhs); }
+VecN SolveReport::solve_transposed(const VecN& rhs) const { return solve_with<true>(*this, rhs); }
 
 const VecN& SolveReport::bump_rate() const {
   if (bump.size() == 0) throw std::logic_error("SolveReport::bump_rate: no factors (the solve did not converge)");
@@ -141,6 +148,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       if (factored) rep.bump = factors.refined(Vec::Unit(l.ground_row), unrefined_bump, &factored);
       if (!factored) {
         if (!factor()) return rep;
+        factors.exact = true;
         rep.bump = lu.solve(Vec::Unit(l.ground_row));
       }
       // Reached from previous's pose by a ground step t: the bump rate's change per mm of it.

@@ -40,16 +40,28 @@ struct Factors {
   static constexpr double kRefinedError = 1e-12;  // relative, estimated
   Eigen::PartialPivLU<MatB<bodies>> lu;
   MatB<bodies> jacobian;
+  bool exact = false;  // lu is jacobian's own: factored at the returned pose
   Vector solve(const Vector& rhs) const { return refined(rhs, lu.solve(rhs)); }
+  // J^T x = rhs (the statics of the constraint forces, forces.hpp), refined the same way
+  // unless the factors are exact.
+  Vector solve_transposed(const Vector& rhs) const {
+    const Vector x = lu.transpose().solve(rhs);
+    return exact ? x : refined<true>(rhs, x);
+  }
   // x (lu's solution of rhs) refined until the error left is below kRefinedError, at most
   // kMaxRefinements times; `converged`, if given, says whether it got there. Each step shrinks
   // the error by a constant factor: after a step s (relative) the error left is about s times
   // that factor, which is s itself after the first step and s over the previous step after.
+  template <bool transposed = false>
   Vector refined(const Vector& rhs, Vector x, bool* converged = nullptr) const {
     double step2 = 1;  // squared relative size of the last step
     bool done = false;
     for (int k = 0; k < kMaxRefinements && !done; ++k) {
-      const Vector dx = lu.solve(rhs - jacobian * x);
+      Vector dx;
+      if constexpr (transposed)
+        dx = lu.transpose().solve(rhs - jacobian.transpose() * x);
+      else
+        dx = lu.solve(rhs - jacobian * x);
       x += dx;
       const double s2 = dx.squaredNorm() / x.squaredNorm();
       if (k > 0 && !(s2 < step2)) break;  // not shrinking: the factors are too far off
@@ -71,6 +83,7 @@ struct SolveReport {
   std::variant<std::monostate, Factors<1>, Factors<2>, Factors<3>> factors;
   bool ok() const { return status == SolveStatus::Converged; }
   VecN solve(const VecN& rhs) const;  // J^-1 rhs at the returned pose
+  VecN solve_transposed(const VecN& rhs) const;  // J^-T rhs there
   // The bump rate J^-1 e_ground: the pose's perturbation per mm of ground rise (the ground
   // row's residual has derivative -1 in the offset), solved once for the channels' rates and
   // the next solve's predictor.

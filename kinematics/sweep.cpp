@@ -472,4 +472,25 @@ SweepResult static_position(const Model& model, const SweepOptions& opt) {
   return run_sweep(model, SweepSpec{Motion::Heave, 0, 0, 1, {}, {}, {}}, opt);
 }
 
+SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOptions& opt) {
+  opt.validate();
+  const SweepSpec spec{Motion::Heave, 0, 0, 1, state, {}, {}};
+  spec.validate();
+  const ChannelLayout layout;  // no column: no geometry, no toe rates
+  Plan every;
+  for (Corner c : kCorners) every.solve[int(c)] = model.has(axle_of(c));
+  Car car;
+  car.axes = MotionAxes::defaults(model);
+  move_to(model, spec, opt, layout, every, car, state);
+  SolvedCar out;
+  out.state = state;
+  out.body = body_pose(state, car.axes);
+  out.pose = car.pose;
+  out.report = car.report;
+  for (Corner c : kCorners)
+    if (model.has(axle_of(c))) out.input[int(c)] = corner_input(model.corner(c), out.body, state);
+  out.failure = car.failed;  // its motion and value do not apply: the state is `state`
+  return out;
+}
+
 }  // namespace hardpoint

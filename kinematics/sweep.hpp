@@ -81,4 +81,17 @@ SweepResult run_sweep(const Model& model, const SweepSpec& spec, const SweepOpti
 // The static position alone (all motions zero), in the layout of a heave sweep.
 SweepResult static_position(const Model& model, const SweepOptions& opt = {});
 
+// The car at one motion state, every corner solved from the static position as a sweep steps
+// there (about the default axes): the poses in the body frame of `body`, each with its
+// report (the solve's factors) and input. What the forces read (forces.hpp).
+struct SolvedCar {
+  MotionState state;
+  BodyPose body;
+  std::array<Pose, 4> pose;
+  std::array<SolveReport, 4> report;
+  std::array<CornerInput, 4> input;
+  std::optional<SweepFailure> failure;  // the first corner that cannot be assembled (no motion, value)
+};
+SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOptions& opt = {});
+
 }  // namespace hardpoint

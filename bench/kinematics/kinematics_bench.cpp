@@ -2,9 +2,12 @@
 // channel); corner_step_macpherson_ns the same for a MacPherson strut corner;
 // corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
 // study, every channel (steering ratios included). tbar_step_ns: one axle's T-bar solve.
+// member_forces_step_ns: the member forces of the GT3 front-left corner at a solved pose
+// (kinematics/forces.hpp), for a contact-patch load.
 #include <benchmark/benchmark.h>
 
 #include "io/model_file.hpp"
+#include "kinematics/forces.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint {
@@ -70,6 +73,30 @@ void tbar_step(benchmark::State& state) {
   }
 }
 BENCHMARK(tbar_step);
+
+// Alternates between two poses 5 mm apart, each solved from the other as a sweep steps.
+void member_forces_step(benchmark::State& state) {
+  const CornerModel& m = gt3().corner(Corner::FL);
+  const CornerStatics statics = corner_statics(m);
+  std::array<Pose, 2> pose;
+  std::array<SolveReport, 2> rep;
+  std::array<CornerInput, 2> in{CornerInput{Vec3::UnitZ(), 0, 0}, CornerInput{Vec3::UnitZ(), 5, 0}};
+  const SolveReport rest = solve_corner(m, in[0], pose[0]);
+  pose[1] = pose[0];
+  rep[1] = solve_corner(m, in[1], pose[1], {}, &rest);
+  pose[0] = pose[1];
+  rep[0] = solve_corner(m, in[0], pose[0], {}, &rep[1]);
+  const BodyPose body;
+  const WheelLoad load{WheelLoad::At::ContactPatch, {-1500, 4200, 6000}, {0, 0, 30}};
+  int k = 0;
+  for (auto _ : state) {
+    k = 1 - k;
+    const Wrench w = wheel_wrench(m, in[k], pose[k], body, load);
+    const CornerForces f = corner_forces(m, statics, in[k], pose[k], body, rep[k], w);
+    benchmark::DoNotOptimize(f.members.item[0].force);
+  }
+}
+BENCHMARK(member_forces_step);
 
 void vehicle_evaluation(benchmark::State& state) {
   const Model& model = gt3();

@@ -1,0 +1,356 @@
+#include "kinematics/forces.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace hardpoint {
+
+namespace {
+
+using P = Point;
+
+// The upright's two-force members by their ends (upright, chassis).
+struct MemberName {
+  Point a, b;
+  std::string_view name;
+};
+constexpr MemberName kLegs[] = {{P::UPRI_LowPnt, P::CHAS_LowFor, "lower_front_leg"},
+                                {P::UPRI_LowPnt, P::CHAS_LowAft, "lower_rear_leg"},
+                                {P::UPRI_UppPnt, P::CHAS_UppFor, "upper_front_leg"},
+                                {P::UPRI_UppPnt, P::CHAS_UppAft, "upper_rear_leg"}};
+
+// The layout's point that is `p` (its body and static position), which the linkage was built from.
+Point point_of(const CornerModel& m, const BodyPoint& p) {
+  for (const TypePoint& t : m.layout.points)
+    if (t.body == p.body && m[t.point] == p.p) return t.point;
+  throw std::logic_error("corner_statics: a constraint's end is not a point of its layout");
+}
+
+const Stage* stage_of(const CornerModel& m, int body) {
+  for (const Stage& s : m.stage_list())
+    if (s.body == body) return &s;
+  return nullptr;
+}
+
+// A force on a body at a point, in the corner's body frame.
+struct PointForce {
+  int body = kChassis;
+  Vec3 at = Vec3::Zero(), force = Vec3::Zero();
+};
+using Loads = FixedList<PointForce, 8>;
+
+// The moment of `loads` on `body` about the axis through `pivot`.
+double axial_moment(const Loads& loads, int body, const Vec3& pivot, const Vec3& axis) {
+  double moment = 0;
+  for (const PointForce& f : loads)
+    if (f.body == body) moment += axis.dot((f.at - pivot).cross(f.force));
+  return moment;
+}
+
+// The bearings' forces on a body turning about the axis p1-p2 that balance its `loads` (whose
+// moment about the axis is zero): the force, and the moment about p1 across the axis, give the
+// radial parts; the thrust along the axis, which one cannot tell from the other, is shared equally.
+std::pair<Vec3, Vec3> bearings(const Loads& loads, int body, const Vec3& p1, const Vec3& p2) {
+  Vec3 sum = Vec3::Zero(), moment = Vec3::Zero();
+  for (const PointForce& f : loads)
+    if (f.body == body) {
+      sum += f.force;
+      moment += (f.at - p1).cross(f.force);
+    }
+  const Vec3 axis = p2 - p1;
+  const double length = axis.norm();
+  const Vec3 a = axis / length;
+  // (p2 - p1) x R2 = -moment across the axis: R2 radial = a x moment / length.
+  const Vec3 radial2 = a.cross(moment) / length;
+  const Vec3 thrust = -0.5 * sum.dot(a) * a;
+  const Vec3 radial1 = -(sum - sum.dot(a) * a) - radial2;
+  return {radial1 + thrust, radial2 + thrust};
+}
+
+// Adds a force (body frame) on the chassis at p to the pickups, in the ground frame.
+void add_pickup(CornerForces& out, const BodyPose& body, Point p, const Vec3& force_body) {
+  const Vec3 f = body.rotation * force_body;
+  for (std::size_t i = 0; i < out.pickups.count; ++i)
+    if (out.pickups.item[i].point == p) {
+      out.pickups.item[i].force += f;
+      return;
+    }
+  out.pickups.push({p, f});
+}
+
+// Of a lever's rotation about `axis`: a link's force along e at q has moment arm
+// axis.((q - pivot) x e); below this (mm) relative to |q - pivot| it cannot turn it.
+constexpr double kDeadPoint = 1e-9;
+
+}  // namespace
+
+std::string_view load_point_name(WheelLoad::At at) {
+  return at == WheelLoad::At::ContactPatch ? "contact_patch" : "wheel_centre";
+}
+
+Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
+                    const WheelLoad& load) {
+  const RigidPose& up = pose.upright();
+  const Vec3 centre = up.apply(m.wheel_centre);
+  const Vec3 axis = up.rotation * m.spin_axis;
+  const Vec3& n = in.ground_normal;
+  Wrench w;
+  // As corner_geometry places the contact patch: the wheel's lowest point.
+  w.point = load.at == WheelLoad::At::WheelCentre ? centre
+                                                   : Vec3(centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized());
+  w.force = body.rotation.transpose() * load.force;
+  w.moment = 1000 * (body.rotation.transpose() * load.moment);
+  return w;
+}
+
+CornerStatics corner_statics(const CornerModel& m) {
+  CornerStatics s;
+  using Member = CornerStatics::Member;
+  const Linkage& l = m.linkage;
+  int row = 0;
+  for (int k = 0; k < l.constraints; ++k) {
+    const Constraint& c = l.constraint[std::size_t(k)];
+    if (c.kind == Constraint::Kind::PointOnLine) s.top_mount_row = row;
+    if (c.kind == Constraint::Kind::Distance) {
+      Member mb{{}, point_of(m, c.a), point_of(m, c.b), c.a, c.b, row};
+      mb.name = mb.a == P::UPRI_TiePnt ? (m.rack_direction == Vec3::Zero() ? "toe_link" : "tie_rod") : "";
+      for (const MemberName& leg : kLegs)
+        if (leg.a == mb.a && leg.b == mb.b) mb.name = leg.name;
+      if (mb.name.empty()) throw std::logic_error("corner_statics: a link of the upright without a name");
+      s.members.push(mb);
+    }
+    row += c.rows();
+  }
+  const AxleLayout& layout = m.layout;
+  auto element = [&](int& index, std::string_view name, Point a, Point b) {
+    index = int(s.members.count);
+    s.members.push({name, a, b, m.body_point(a), m.body_point(b), -1});
+  };
+  if (layout.actuation.rocker()) element(s.rod, actuation_name(layout.actuation.type), mount_point(layout.actuation.rod_on, true), P::ROCK_RodPnt);
+  if (layout.bar.type != BarSpec::Type::None) {
+    const Point lower = mount_point(layout.bar.on, false);
+    const Point upper = layout.bar.type == BarSpec::Type::UBar ? P::BARA_LnkPnt : P::TBAR_LnkPnt;
+    element(s.drop_link, "drop_link", lower, upper);
+  }
+  element(s.spring, "spring", layout.spring.first, layout.spring.second);
+  if (layout.damper != layout.spring) element(s.damper, "damper", layout.damper.first, layout.damper.second);
+  s.arm_carries = {stage_of(m, kLowerArm) != nullptr, stage_of(m, kUpperArm) != nullptr};
+  return s;
+}
+
+const MemberForce* CornerForces::member(std::string_view name) const {
+  for (const MemberForce& f : members)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const PickupForce* CornerForces::pickup(Point p) const {
+  for (const PickupForce& f : pickups)
+    if (f.point == p) return &f;
+  return nullptr;
+}
+
+CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const CornerInput& in, const Pose& pose,
+                           const BodyPose& body, const SolveReport& solved, const Wrench& load, const BarLoad& bar) {
+  CornerForces out;
+  const Linkage& l = m.linkage;
+  const VecN& rate = solved.bump_rate();
+  const PointVelocities velocity(l, m.stage_list(), pose, rate);
+  const Vec3 centre = pose.upright().apply(l.reference[0]);
+  const Vec3 omega = rate.head<3>(), v0 = rate.segment<3>(3);
+  // Each member's ends now (the tie rod's chassis end moved by the rack), and its direction from b to a.
+  const Eigen::Matrix3d upright = pose.upright().rotation.toRotationMatrix();
+  auto place = [&](const BodyPoint& p) -> Vec3 {
+    if (p.body == kUpright) return upright * p.p + pose.upright().translation;
+    return pose.apply(p);
+  };
+  std::array<Vec3, 10> end_a, end_b, along;
+  for (std::size_t i = 0; i < s.members.count; ++i) {
+    const CornerStatics::Member& mb = s.members.item[i];
+    end_a[i] = place(mb.pa);
+    end_b[i] = mb.pb.body == kTBar        ? bar.link_end
+               : mb.b == P::CHAS_TiePnt ? Vec3(mb.pb.p + in.rack * m.rack_direction)
+                                        : place(mb.pb);
+    along[i] = (end_a[i] - end_b[i]).normalized();
+  }
+  std::array<double, 10> tension{};  // by member
+  Loads loads;  // on the moving bodies: the upright's and the stage bodies' besides the bearings
+  auto fail = [&](std::string_view why) {
+    out.problem = why;
+    return out;
+  };
+
+  // The anti-roll bar: the drop link's tension from the bar arm's balance about its axis (U-bar)
+  // or from the axle (T-bar); its force on the link's lower end, tension along the link.
+  double bar_power = 0;  // the drop link's on its lower end, along bump
+  if (s.drop_link >= 0) {
+    const std::size_t i = std::size_t(s.drop_link);
+    const CornerStatics::Member& d = s.members.item[i];
+    const Vec3 e = -along[i];  // from the lower end up
+    double t = bar.tension;
+    if (d.pb.body == kBarArm) {
+      const Stage& arm = *stage_of(m, kBarArm);
+      const Vec3 q = end_b[i] - arm.pivot;
+      const double lever = arm.axis.dot(q.cross(e));
+      if (!(std::abs(lever) > kDeadPoint * q.norm())) return fail("the drop link cannot turn the bar arm (a dead point)");
+      t = bar.torque / lever;  // the tube's torque and the link's -t e at q balance
+      out.bar_torque = bar.torque / 1000;
+    }
+    tension[std::size_t(s.drop_link)] = t;
+    loads.push({d.pa.body, end_a[i], t * e});
+    bar_power = t * e.dot(velocity(d.pa));
+  }
+
+  // The spring from the power of every load along bump: the loads' power and the spring's,
+  // -tension times its length rate, add to zero. The damper carries nothing quasi-statically.
+  const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
+  const Vec3& e_spring = along[std::size_t(s.spring)];
+  const double length_rate = e_spring.dot(velocity(spring.pa) - velocity(spring.pb));
+  const double power = load.force.dot(omega.cross(load.point - centre) + v0) + load.moment.dot(omega) + bar_power;
+  if (!(std::abs(length_rate) > kDeadPoint)) return fail("the spring cannot hold the corner in bump (motion ratio 0)");
+  const double spring_force = power / length_rate;
+  tension[std::size_t(s.spring)] = spring_force;
+  loads.push({spring.pa.body, end_a[std::size_t(s.spring)], -spring_force * e_spring});
+
+  // The rocker: the rod's tension balances the spring and the drop link about its axis.
+  std::pair<Vec3, Vec3> rocker{Vec3::Zero(), Vec3::Zero()};
+  if (s.rod >= 0) {
+    const std::size_t i = std::size_t(s.rod);
+    const CornerStatics::Member& rod = s.members.item[i];
+    const Stage& r = *stage_of(m, kRocker);
+    const Vec3 e = -along[i];  // from the outer end to the rocker
+    const Vec3 q = end_b[i] - r.pivot;
+    const double lever = r.axis.dot(q.cross(e));
+    if (!(std::abs(lever) > kDeadPoint * q.norm())) return fail("the rod cannot turn the rocker (a dead point)");
+    const double t = axial_moment(loads, kRocker, r.pivot, r.axis) / lever;
+    tension[std::size_t(s.rod)] = t;
+    loads.push({kRocker, end_b[i], -t * e});
+    rocker = bearings(loads, kRocker, m[P::CHAS_RocAx1], m[P::CHAS_RocAx2]);
+    loads.push({rod.pa.body, end_a[i], t * e});
+  }
+
+  // An A-arm carrying a rod or drop link turns about its pivots with its ball joint: what the
+  // joint passes on to the upright beyond the two legs' forces is a force along the joint's
+  // path about the axis, of the loads' moment about it over the joint's radius.
+  std::array<std::pair<Vec3, Vec3>, 2> arm{rocker, rocker};
+  for (int i = 0; i < 2; ++i) {
+    if (!s.arm_carries[std::size_t(i)]) continue;
+    const Stage& a = *stage_of(m, i == 0 ? kLowerArm : kUpperArm);
+    const Vec3 ball = pose.apply(a.driver), across = a.axis.cross(ball - a.pivot);
+    const double push = axial_moment(loads, a.body, a.pivot, a.axis) / across.norm();
+    const Vec3 on_upright = push * across.normalized();
+    loads.push({a.body, ball, -on_upright});
+    arm[std::size_t(i)] = bearings(loads, a.body, m[i == 0 ? P::CHAS_LowFor : P::CHAS_UppFor],
+                                   m[i == 0 ? P::CHAS_LowAft : P::CHAS_UppAft]);
+    loads.push({kUpright, ball, on_upright});
+  }
+
+  // The upright: J^T t = Q, Q the generalised force of the wheel load and of everything the
+  // elements and stage bodies put on it (per body: moment about its reference, then force).
+  VecN q = VecN::Zero(l.unknowns());
+  q.head<3>() = (load.point - centre).cross(load.force) + load.moment;
+  q.segment<3>(3) = load.force;
+  for (const PointForce& f : loads)
+    if (f.body == kUpright) {
+      q.head<3>() += (f.at - centre).cross(f.force);
+      q.segment<3>(3) += f.force;
+    }
+  out.row = solved.solve_transposed(q);
+  out.unbalanced = out.row[l.ground_row];
+
+  // Members, and the chassis' side of every joint.
+  auto on_chassis = [&](Point p, const Vec3& force_body) { add_pickup(out, body, p, force_body); };
+  for (std::size_t i = 0; i < s.members.count; ++i) {
+    const CornerStatics::Member& mb = s.members.item[i];
+    const double t = mb.row >= 0 ? out.row[mb.row] : tension[i];
+    out.members.push({mb.name, mb.a, mb.b, t});
+    // A tension pulls the chassis end towards the other.
+    if (mb.pb.body == kChassis) on_chassis(mb.b, t * along[i]);
+  }
+  if (s.top_mount_row >= 0) {
+    // The strut's rows hold the top mount on the strut axis with t_j n_j on the upright.
+    const Constraint* c = nullptr;
+    for (int k = 0; k < l.constraints; ++k)
+      if (l.constraint[std::size_t(k)].kind == Constraint::Kind::PointOnLine) c = &l.constraint[std::size_t(k)];
+    on_chassis(P::CHAS_StrPnt, -(out.row[s.top_mount_row] * (upright * c->normal1) +
+                                 out.row[s.top_mount_row + 1] * (upright * c->normal2)));
+  }
+  if (s.rod >= 0) {
+    on_chassis(P::CHAS_RocAx1, -rocker.first);
+    on_chassis(P::CHAS_RocAx2, -rocker.second);
+  }
+  for (int i = 0; i < 2; ++i)
+    if (s.arm_carries[std::size_t(i)]) {
+      on_chassis(i == 0 ? P::CHAS_LowFor : P::CHAS_UppFor, -arm[std::size_t(i)].first);
+      on_chassis(i == 0 ? P::CHAS_LowAft : P::CHAS_UppAft, -arm[std::size_t(i)].second);
+    }
+  return out;
+}
+
+std::optional<std::array<BarLoad, 2>> bar_loads(const Model& model, Axle a, const Pose& left, const Pose& right,
+                                                TBarPose& tbar) {
+  const BarSpec& bar = model.spec.axle(a).bar;
+  // N mm per rad of twist, from N m per deg.
+  const double k = 1000 * bar.stiffness / rad(1);
+  std::array<BarLoad, 2> out{};
+  if (bar.type == BarSpec::Type::UBar) {
+    // Both arms turn about the same axis (through both bearings); the twist is left minus right.
+    const std::size_t slot = std::size_t(kBarArm - kMaxBodies);
+    const double twist = left.angle[slot] - right.angle[slot];
+    out[0].torque = -k * twist;
+    out[1].torque = k * twist;
+  } else if (bar.type == BarSpec::Type::TBar) {
+    const TBar& t = *model.tbar(a);
+    const std::array<const Pose*, 2> pose{&left, &right};
+    std::array<Vec3, 2> lower;
+    for (int i = 0; i < 2; ++i)
+      lower[std::size_t(i)] = pose[std::size_t(i)]->apply(model.corner(corner_of(a, Side(i))).body_point(t.lower));
+    const std::optional<TBarPose> solved = solve_tbar(t, lower, tbar);
+    if (!solved) return std::nullopt;
+    tbar = *solved;
+    // The links' forces on the T balance its elastic torque about the shaft, its heave free:
+    // J^T tension = (0, -k twist), J the links' length rates in (heave, twist).
+    Eigen::Matrix2d j;
+    tbar_residual(t, tbar, lower, &j);
+    const Eigen::Vector2d tension = j.transpose().partialPivLu().solve(Eigen::Vector2d(0, -k * tbar.twist));
+    for (int i = 0; i < 2; ++i)
+      out[std::size_t(i)] = {0, tension[i], tbar_point(t, tbar, t.end[std::size_t(i)])};
+  }
+  return out;
+}
+
+std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads) {
+  std::array<CornerForces, 4> out;
+  for (Axle a : kAxles) {
+    if (!model.has(a)) continue;
+    const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+    TBarPose tbar;
+    const std::optional<std::array<BarLoad, 2>> bar = bar_loads(model, a, car.pose[l], car.pose[r], tbar);
+    if (!bar) {
+      out[l].problem = "the T-bar cannot be assembled on the solved corners";
+      continue;
+    }
+    Loads tube;  // a U-bar's drop links on its arms, which turn with the tube in its two bearings
+    for (int i : {l, r}) {
+      const CornerModel& m = model.corner(Corner(i));
+      const CornerStatics s = corner_statics(m);
+      const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, loads[i]);
+      out[i] = corner_forces(m, s, car.input[i], car.pose[i], car.body, car.report[i], w, (*bar)[std::size_t(i - l)]);
+      if (s.drop_link < 0 || s.members.item[std::size_t(s.drop_link)].pb.body != kBarArm || !out[i].problem.empty())
+        continue;
+      const CornerStatics::Member& d = s.members.item[std::size_t(s.drop_link)];
+      // In the left corner's body frame, which is the right one's (the car's body frame).
+      const Vec3 end = car.pose[i].apply(d.pb), e = (end - car.pose[i].apply(d.pa)).normalized();
+      tube.push({kBarArm, end, -out[i].members.item[std::size_t(s.drop_link)].force * e});
+    }
+    if (tube.count == 2) {
+      const auto [left, right] = bearings(tube, kBarArm, model.corner(Corner(l))[P::CHAS_BarPnt],
+                                          model.corner(Corner(r))[P::CHAS_BarPnt]);
+      add_pickup(out[l], car.body, P::CHAS_BarPnt, -left);
+      add_pickup(out[r], car.body, P::CHAS_BarPnt, -right);
+    }
+  }
+  return out;
+}
+
+}  // namespace hardpoint

@@ -1,0 +1,99 @@
+#pragma once
+// Member forces at a solved pose (docs/forces.md). A corner's one free motion, bump, is held by
+// its spring: the spring's force is the loads' power along the bump rate over the spring's
+// length rate (virtual work). The rocker, the bar arm and an A-arm carrying a rod or drop link
+// are then balanced about their pivot axes in closed form, as the kinematics solves them
+// (rocker.hpp), and what reaches the upright is balanced by the two-force members holding it
+// with the solve's own Jacobian: J^T t = Q, t their tensions, one transposed solve with the
+// kept factors (solver.hpp). Nothing is allocated.
+#include <string_view>
+
+#include "kinematics/sweep.hpp"
+
+namespace hardpoint {
+
+// A load on a wheel in the ground frame (ISO 8855), from the road on the tyre. At the contact
+// patch the wheel is held to the upright about its spin axis (an outboard brake); at the wheel
+// centre it is not (traction through a driveshaft, an inboard brake).
+struct WheelLoad {
+  enum class At { ContactPatch, WheelCentre };
+  At at = At::ContactPatch;
+  Vec3 force = Vec3::Zero();   // N
+  Vec3 moment = Vec3::Zero();  // N m, about the point of application
+};
+std::string_view load_point_name(WheelLoad::At at);  // contact_patch, wheel_centre
+
+// A force and a moment on the upright in the corner's body frame: N at `point` (mm), N mm.
+struct Wrench {
+  Vec3 point = Vec3::Zero(), force = Vec3::Zero(), moment = Vec3::Zero();
+};
+// The wheel load on the upright at a solved pose (body: the vehicle body's pose).
+Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
+                    const WheelLoad& load);
+
+// What the anti-roll bar puts into a corner at the pose, from its twist (bar_loads()).
+struct BarLoad {
+  double torque = 0;               // U-bar: N mm from the tube on this side's arm, about its axis
+  double tension = 0;              // T-bar: the drop link's tension, N
+  Vec3 link_end = Vec3::Zero();    // T-bar: the drop link's upper end TBAR_LnkPnt, body frame
+};
+
+// A corner's two-force members and elements, found once from its model: which constraint row
+// of the linkage each is, and the bodies a rod, drop link, spring and damper join.
+struct CornerStatics {
+  struct Member {
+    std::string_view name;
+    Point a = Point::CHAS_LowFor, b = Point::CHAS_LowFor;  // the outer (or lower) end, the inner
+    BodyPoint pa, pb;
+    int row = -1;  // the upright's constraint row it is, or -1 (rod, drop link, spring, damper)
+  };
+  FixedList<Member, 10> members;
+  int spring = -1, damper = -1, rod = -1, drop_link = -1;  // indices into members
+  int top_mount_row = -1;  // MacPherson: the two rows holding the top mount on the strut axis
+  std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
+};
+CornerStatics corner_statics(const CornerModel& m);
+
+struct MemberForce {
+  std::string_view name;  // docs/forces.md lists them
+  Point a = Point::CHAS_LowFor, b = Point::CHAS_LowFor;
+  double force = 0;  // N, tension positive
+};
+struct PickupForce {
+  Point point = Point::CHAS_LowFor;
+  Vec3 force = Vec3::Zero();  // N on the chassis, ground frame
+};
+
+struct CornerForces {
+  FixedList<MemberForce, 10> members;  // in the order of CornerStatics::members
+  FixedList<PickupForce, 14> pickups;  // every chassis point that carries a load
+  double bar_torque = 0;               // N m, U-bar: the tube on this side's arm
+  // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
+  // carry along bump; rounding only (tests read it).
+  double unbalanced = 0;
+  VecN row;  // the multiplier of each row of the upright's constraints (tensions, N)
+  // Empty, or why the pose cannot carry the loads (a spring at a dead point: motion ratio 0).
+  std::string_view problem;
+  const MemberForce* member(std::string_view name) const;
+  const PickupForce* pickup(Point p) const;
+};
+
+// `solved` is the converged report at `pose`; the load is on this corner's upright.
+CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const CornerInput& in, const Pose& pose,
+                           const BodyPose& body, const SolveReport& solved, const Wrench& load,
+                           const BarLoad& bar = {});
+
+// The anti-roll bar's load on both corners of an axle (left, right) at their solved poses:
+// a U-bar's tube torque from its twist, a T-bar's drop-link tensions from its twist with its
+// heave free (solved from `tbar`, which it updates). nullopt: a T-bar that cannot be assembled.
+std::optional<std::array<BarLoad, 2>> bar_loads(const Model& model, Axle a, const Pose& left, const Pose& right,
+                                                TBarPose& tbar);
+
+// Every corner's forces on a solved car (`car.failure` empty) under one load per corner, the
+// bars' loads from their twist there, and a U-bar's bearings (CHAS_BarPnt, which corner_forces
+// leaves out): the tube is one body in both, so each takes a share of both drop links' pulls.
+// A corner whose pose cannot carry its load says why (CornerForces::problem), a T-bar that
+// cannot be assembled on its axle's left corner.
+std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads);
+
+}  // namespace hardpoint

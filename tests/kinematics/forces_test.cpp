@@ -1,0 +1,294 @@
+// Member forces (kinematics/forces.hpp) against a hand statics solution, virtual work, the
+// balance of the whole corner, mirror symmetry and a load along one link.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "kinematics/forces.hpp"
+#include "tests/kinematics/test_models.hpp"
+
+namespace hardpoint {
+namespace {
+
+using test::Planar;
+
+SolvedCar solved(const Model& model, MotionState state = {}) {
+  const SolvedCar car = solve_car(model, state);
+  EXPECT_FALSE(car.failure) << car.failure->message();
+  return car;
+}
+
+CornerForces forces(const Model& model, const SolvedCar& car, Corner c, const WheelLoad& load, const BarLoad& bar = {}) {
+  const CornerModel& m = model.corner(c);
+  const int i = int(c);
+  return corner_forces(m, corner_statics(m), car.input[i], car.pose[i], car.body, car.report[i],
+                       wheel_wrench(m, car.input[i], car.pose[i], car.body, load), bar);
+}
+
+double member(const CornerForces& f, std::string_view name) {
+  const MemberForce* m = f.member(name);
+  EXPECT_TRUE(m) << name;
+  return m ? m->force : NAN;
+}
+
+// The planar double wishbone (tests/kinematics/test_models.hpp) at static, in its front view:
+// the lower legs and the tie rod lie in the plane z = 150, the upper legs in z = 450, so only
+// the coil-over (680, 250) -> (400, 600) carries a vertical load. Forces on the upright, with
+// each member's unit vector e from its chassis end: -t e. Loads at the contact patch
+// C = (0, 800, 0). Components of the balance, with D_L = (t_LF - t_LA) 100 / |lower leg| and
+// D_U likewise the legs' x forces, L = (t_LF + t_LA) 500 / |lower leg| and U = (t_UF + t_UA)
+// 350 / |upper leg| their pulls along -y, s_y = 280 / |spring|, s_z = 350 / |spring|:
+//   z:   s_z F_s + Fz = 0                                (the spring alone)
+//   x:   D_L + D_U + Fx = 0
+//   M_y about the origin: 150 D_L + 450 D_U = 0          (the tie rod and C lie at z = 0 / x-free)
+//   M_z: -700 D_L - 650 D_U - 150 t_T - 800 Fx = 0      (t_T the tie rod, at x = 150)
+//   y:   -L - U - t_T - s_y F_s + Fy = 0
+//   M_x: 150 L + 450 U + 150 t_T + (680 s_z + 250 s_y) F_s + 800 Fz = 0
+TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
+  const Model model = build_model(Planar{}.spec());
+  const SolvedCar car = solved(model);
+  const double Fx = -1500, Fy = 2500, Fz = 4000;
+  const CornerForces f = forces(model, car, Corner::FL, {WheelLoad::At::ContactPatch, {Fx, Fy, Fz}, Vec3::Zero()});
+  ASSERT_TRUE(f.problem.empty()) << f.problem;
+
+  const double lower = std::sqrt(100.0 * 100 + 500 * 500), upper = std::sqrt(100.0 * 100 + 350 * 350);
+  const double spring = std::sqrt(280.0 * 280 + 350 * 350), s_y = 280 / spring, s_z = 350 / spring;
+  const double F_s = -Fz / s_z;
+  const double D_U = Fx / 2, D_L = -3 * D_U;  // x and M_y
+  const double t_T = (-700 * D_L - 650 * D_U - 800 * Fx) / 150;
+  // y and M_x: L + U = Fy - t_T - s_y F_s; 150 L + 450 U = -150 t_T - (680 s_z + 250 s_y) F_s - 800 Fz.
+  const double sum = Fy - t_T - s_y * F_s;
+  const double moment = -150 * t_T - (680 * s_z + 250 * s_y) * F_s - 800 * Fz;
+  const double U = (moment - 150 * sum) / 300, L = sum - U;
+  const double t_LF = 0.5 * (L * lower / 500 + D_L * lower / 100), t_LA = 0.5 * (L * lower / 500 - D_L * lower / 100);
+  const double t_UF = 0.5 * (U * upper / 350 + D_U * upper / 100), t_UA = 0.5 * (U * upper / 350 - D_U * upper / 100);
+
+  const double tol = 1e-7 * Fz;
+  EXPECT_NEAR(member(f, "spring"), F_s, tol);
+  EXPECT_NEAR(member(f, "tie_rod"), t_T, tol);
+  EXPECT_NEAR(member(f, "lower_front_leg"), t_LF, tol);
+  EXPECT_NEAR(member(f, "lower_rear_leg"), t_LA, tol);
+  EXPECT_NEAR(member(f, "upper_front_leg"), t_UF, tol);
+  EXPECT_NEAR(member(f, "upper_rear_leg"), t_UA, tol);
+  EXPECT_LT(std::abs(f.unbalanced), 1e-9 * Fz);
+  // The chassis pickups: each link pulls its pickup towards the upright by its tension.
+  const Vec3 toward = Vec3(-100, 500, 0) / lower;
+  EXPECT_LT((f.pickup(Point::CHAS_LowFor)->force - t_LF * toward).norm(), tol);
+  EXPECT_LT((f.pickup(Point::CHAS_AttPnt)->force - F_s * Vec3(0, s_y, -s_z)).norm(), tol);
+}
+
+// The whole corner is balanced: the chassis takes the wheel's load (forces, and moments about
+// the origin); a T-bar's drop link adds its pull. An axle with a U-bar is balanced as a whole:
+// its tube is one body in two bearings, which take both sides' drop links.
+void expect_balanced(const Model& model, const SolvedCar& car, std::initializer_list<Corner> corners,
+                     const std::array<WheelLoad, 4>& loads, const std::array<CornerForces, 4>& f,
+                     const Vec3& bar_force = Vec3::Zero(), const Vec3& bar_force_at = Vec3::Zero()) {
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), expected_force = bar_force,
+       expected_moment = bar_force_at.cross(bar_force);
+  double scale = 1;
+  for (Corner c : corners) {
+    const int i = int(c);
+    ASSERT_TRUE(f[i].problem.empty()) << f[i].problem;
+    const CornerModel& m = model.corner(c);
+    const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, loads[i]);
+    expected_force += loads[i].force;
+    expected_moment += 1000 * loads[i].moment + car.body.to_ground(w.point).cross(loads[i].force);
+    scale += loads[i].force.norm();
+    for (const PickupForce& p : f[i].pickups) {
+      const Vec3 rack = p.point == Point::CHAS_TiePnt ? Vec3(car.input[i].rack * m.rack_direction) : Vec3::Zero();
+      force += p.force;
+      moment += car.body.to_ground(m[p.point] + rack).cross(p.force);
+    }
+    EXPECT_LT(std::abs(f[i].unbalanced), 1e-9 * scale) << corner_name(c);
+  }
+  EXPECT_LT((force - expected_force).norm(), 1e-9 * scale) << corner_name(*corners.begin());
+  EXPECT_LT((moment - expected_moment).norm(), 1e-9 * scale * 1000) << corner_name(*corners.begin());
+}
+
+TEST(MemberForces, EveryExampleCornerIsBalancedByItsPickups) {
+  const WheelLoad cornering{WheelLoad::At::ContactPatch, {-800, 3000, 4200}, {15, -20, 40}};
+  const WheelLoad traction{WheelLoad::At::WheelCentre, {2000, -500, 3000}, {0, 0, 10}};
+  MotionState rolled;
+  rolled[Motion::Roll] = 1.2;
+  rolled[Motion::Steer] = 40;
+  rolled[Motion::Heave] = -8;
+  for (const std::string file : {"gt3/gt3.yaml", "macpherson/model.yaml", "fsae/model.yaml"}) {
+    const Model model = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
+    for (const MotionState& state : {MotionState{}, rolled}) {
+      SCOPED_TRACE(file);
+      const SolvedCar car = solved(model, state);
+      const std::array<WheelLoad, 4> loads{cornering, traction, traction, cornering};
+      const std::array<CornerForces, 4> f = car_forces(model, car, loads);
+      for (Axle a : kAxles) {
+        const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
+        if (model.spec.axle(a).bar.type == BarSpec::Type::UBar) {
+          expect_balanced(model, car, {l, r}, loads, f);
+        } else {
+          expect_balanced(model, car, {l}, loads, f);
+          expect_balanced(model, car, {r}, loads, f);
+        }
+      }
+    }
+  }
+}
+
+TEST(MemberForces, TBarCornersAreBalancedWithTheDropLinksPull) {
+  const Model model = test::fsae_tbar();
+  MotionState rolled;
+  rolled[Motion::Roll] = 1.0;
+  const SolvedCar car = solved(model, rolled);
+  const WheelLoad load{WheelLoad::At::ContactPatch, {0, 2500, 3000}, Vec3::Zero()};
+  const std::array<WheelLoad, 4> loads{load, load, load, load};
+  const std::array<CornerForces, 4> f = car_forces(model, car, loads);
+  TBarPose tbar;
+  const auto bar = bar_loads(model, Axle::Front, car.pose[0], car.pose[1], tbar);
+  ASSERT_TRUE(bar);
+  // The T's balance: the links' pulls on it have no moment about its pivot axis (its heave is
+  // free) and one about its shaft that the lever's twist stiffness holds: stiffness N m/deg is
+  // 1000 N mm per pi/180 rad.
+  const TBar& t = *model.tbar(Axle::Front);
+  const Vec3 shaft = Eigen::AngleAxisd(tbar.heave, t.axis) * t.shaft;
+  double about_axis = 0, about_shaft = 0;
+  for (Corner c : {Corner::FL, Corner::FR}) {
+    const BarLoad& b = (*bar)[int(side_of(c))];
+    const Vec3 lower = car.pose[int(c)].apply(model.corner(c).body_point(t.lower));
+    const Vec3 on_t = b.tension * (lower - b.link_end).normalized();
+    about_axis += t.axis.dot((b.link_end - t.pivot).cross(on_t));
+    about_shaft += shaft.dot((b.link_end - t.pivot).cross(on_t));
+  }
+  const double stiffness = 1000 * model.spec.axle(Axle::Front).bar.stiffness / (kPi / 180);
+  EXPECT_NEAR(about_axis, 0, 1e-9 * std::abs(about_shaft));
+  EXPECT_NEAR(about_shaft, stiffness * tbar.twist, 1e-9 * std::abs(about_shaft));
+  for (Corner c : {Corner::FL, Corner::FR}) {
+    const CornerModel& m = model.corner(c);
+    const BarLoad& b = (*bar)[int(side_of(c))];
+    // The T-bar pulls the link's lower end towards its upper end by the link's tension.
+    const Vec3 lower = car.pose[int(c)].apply(m.body_point(model.tbar(Axle::Front)->lower));
+    const Vec3 pull = car.body.rotation * ((b.link_end - lower).normalized() * b.tension);
+    EXPECT_GT(std::abs(b.tension), 1.0) << "the rolled T-bar is twisted";
+    expect_balanced(model, car, {c}, loads, f, pull, car.body.to_ground(lower));
+  }
+}
+
+// Virtual work: for a small motion of the upright (any of its 6 freedoms), the load's work
+// equals the sum of each constraint row's force times that row's change (the links' length
+// changes, the strut's top mount off its axis; the ground row none), plus the spring's force
+// times its length change.
+// Central differences of the actual positions, relative 1e-6.
+TEST(MemberForces, VirtualWorkOfTheLoadEqualsTheMembersForcesTimesTheirLengthChanges) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const std::string file : {"gt3/gt3.yaml", "macpherson/model.yaml"}) {
+    const Model model = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
+    const SolvedCar car = solved(model);
+    const CornerModel& m = model.corner(Corner::FL);
+    const WheelLoad load{WheelLoad::At::ContactPatch, {u(rng) * 2000, u(rng) * 3000, 4000}, {u(rng) * 50, u(rng) * 50, u(rng) * 50}};
+    const CornerForces f = forces(model, car, Corner::FL, load);
+    ASSERT_TRUE(f.problem.empty());
+    const Pose& pose = car.pose[0];
+    const CornerInput& in = car.input[0];
+    const Wrench w = wheel_wrench(m, in, pose, car.body, load);
+    const Vec3 contact_static = pose.upright().rotation.inverse() * (w.point - pose.upright().translation);
+    const CornerStatics s = corner_statics(m);
+    const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
+    for (int trial = 0; trial < 5; ++trial) {
+      VecN delta(6);
+      for (int k = 0; k < 6; ++k) delta[k] = u(rng) * (k < 3 ? 1e-3 : 1.0);
+      const double h = 1e-4;
+      const Pose plus = perturbed(m, pose, h * delta), minus = perturbed(m, pose, -h * delta);
+      const Vec3 moved = plus.upright().apply(contact_static) - minus.upright().apply(contact_static);
+      const double load_work = (w.force.dot(moved) + w.moment.dot(2 * h * delta.head<3>())) / (2 * h);
+      const VecN rows = (residual(m, in, plus) - residual(m, in, minus)) / (2 * h);
+      auto spring_length = [&](const Pose& p) { return (p.apply(spring.pa) - p.apply(spring.pb)).norm(); };
+      VecN members = f.row;
+      members[m.linkage.ground_row] = 0;  // the ground holds nothing: the load is the road's
+      double member_work = members.dot(rows) + member(f, "spring") * (spring_length(plus) - spring_length(minus)) / (2 * h);
+      EXPECT_NEAR(member_work, load_work, 1e-6 * (std::abs(load_work) + w.force.norm())) << file << " trial " << trial;
+    }
+  }
+}
+
+// Along bump the rocker, rod, bar arm and drop link move with the upright: the load's work per
+// mm equals the spring's force times its length change plus the bar's torque times the twist
+// change (FSAE front: push rod, rocker, U-bar on the rockers; rear: pull rod on the upper arm,
+// bar on the lower arm), from poses solved 0.01 mm up and down.
+TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
+  const Model model = test::fsae();
+  const SolvedCar car = solved(model);
+  for (Corner c : {Corner::FL, Corner::RL}) {
+    const CornerModel& m = model.corner(c);
+    const int i = int(c);
+    const WheelLoad load{WheelLoad::At::ContactPatch, {-300, 900, 1200}, {5, 0, 8}};
+    const BarLoad bar{25'000, 0, Vec3::Zero()};  // N mm on this arm
+    const CornerForces f = forces(model, car, c, load, bar);
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, load);
+    const RigidPose& up = car.pose[i].upright();
+    const Vec3 contact_static = up.rotation.inverse() * (w.point - up.translation);
+    const double h = 0.01;
+    std::array<Pose, 2> p{car.pose[i], car.pose[i]};
+    for (int k = 0; k < 2; ++k) {
+      CornerInput in = car.input[i];
+      in.ground_offset += k == 0 ? h : -h;
+      ASSERT_TRUE(solve_corner(m, in, p[k]).ok());
+    }
+    const CornerStatics s = corner_statics(m);
+    auto length = [&](const CornerStatics::Member& mb, const Pose& q) { return (q.apply(mb.pa) - q.apply(mb.pb)).norm(); };
+    const Vec3 moved = p[0].upright().apply(contact_static) - p[1].upright().apply(contact_static);
+    const Eigen::AngleAxisd turn(p[0].upright().rotation * p[1].upright().rotation.inverse());
+    const double load_work = (w.force.dot(moved) + w.moment.dot(turn.angle() * turn.axis())) / (2 * h);
+    const std::size_t arm = std::size_t(kBarArm - kMaxBodies);
+    double member_work = 0;
+    for (std::size_t k = 0; k < s.members.count; ++k) {
+      const CornerStatics::Member& mb = s.members.item[k];
+      member_work += f.members.item[k].force * (length(mb, p[0]) - length(mb, p[1])) / (2 * h);
+    }
+    // The tube's torque T on the arm does work T dangle on the mechanism, as the load does.
+    member_work -= bar.torque * (p[0].angle[arm] - p[1].angle[arm]) / (2 * h);
+    EXPECT_NEAR(member_work, load_work, 1e-6 * w.force.norm()) << corner_name(c);
+    EXPECT_NE(member(f, "drop_link"), 0.0);
+  }
+}
+
+TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
+  for (const Model& model : {test::gt3(), test::fsae()}) {
+    const SolvedCar car = solved(model);
+    const WheelLoad left{WheelLoad::At::ContactPatch, {-900, 2600, 3900}, {12, -30, 45}};
+    // The mirror image (y -> -y): a force's y and a moment's x and z change sign.
+    const WheelLoad right{WheelLoad::At::ContactPatch, {-900, -2600, 3900}, {-12, -30, -45}};
+    const std::array<CornerForces, 4> f = car_forces(model, car, {left, right, left, right});
+    for (Axle a : kAxles) {
+      const CornerForces &l = f[int(corner_of(a, Side::Left))], &r = f[int(corner_of(a, Side::Right))];
+      ASSERT_EQ(l.members.count, r.members.count);
+      for (std::size_t k = 0; k < l.members.count; ++k)
+        EXPECT_NEAR(l.members.item[k].force, r.members.item[k].force, 1e-9 * 3900) << l.members.item[k].name;
+      for (const PickupForce& p : l.pickups)
+        EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << point_name(p.point);
+    }
+  }
+}
+
+// A force on the upright at a link's outer end along that link is carried by that link alone.
+TEST(MemberForces, ALoadAlongALinkGivesThatLinksForceAndNoOther) {
+  const Model model = test::gt3();
+  const SolvedCar car = solved(model);
+  const CornerModel& m = model.corner(Corner::FL);
+  const CornerStatics s = corner_statics(m);
+  for (std::size_t k = 0; k < s.members.count; ++k) {
+    const CornerStatics::Member& along = s.members.item[k];
+    if (along.row < 0 && int(k) != s.spring) continue;
+    const Vec3 a = car.pose[0].apply(along.pa), b = along.b == Point::CHAS_TiePnt
+                                                      ? Vec3(along.pb.p + car.input[0].rack * m.rack_direction)
+                                                      : car.pose[0].apply(along.pb);
+    const double pull = 1234;  // N, outward: the link holds it in tension
+    const Wrench w{a, pull * (a - b).normalized(), Vec3::Zero()};
+    const CornerForces f = corner_forces(m, s, car.input[0], car.pose[0], car.body, car.report[0], w);
+    for (std::size_t j = 0; j < f.members.count; ++j)
+      EXPECT_NEAR(f.members.item[j].force, j == k ? pull : 0.0, 1e-9 * pull)
+          << "load along " << along.name << ", " << f.members.item[j].name;
+  }
+}
+
+}  // namespace
+}  // namespace hardpoint
