@@ -5,6 +5,7 @@
 // The caller's fingerprint of its problem is written in and checked on load (a checkpoint of
 // another problem of the same shape is refused), and a checksum of the whole text ends the
 // file (a truncated or altered file is refused).
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
@@ -81,6 +82,10 @@ class CheckpointReader {
     text_ = text.str();
     in_.str(text_);
   }
+  // A checkpoint's text from elsewhere (a part of a file, a message); `name` stands for the file.
+  CheckpointReader(std::string name, std::string text) : path_(std::move(name)), text_(std::move(text)) {
+    in_.str(text_);
+  }
   // Starts the next line, which must begin with `keyword` (nothing to check when empty).
   void line(std::string_view keyword, std::string_view expected) {
     std::string text;
@@ -106,6 +111,15 @@ class CheckpointReader {
     if (fields_ >> rest || in_ >> rest) fail("the end of the file after the checksum", "'" + rest + "'");
   }
   std::size_t size() const { return text_.size(); }
+  std::string name() const { return path_.string(); }
+  // The next `bytes` bytes as they are, after the current line (e.g. an embedded checkpoint).
+  std::string take(std::size_t bytes) {
+    std::string out(std::min(bytes, text_.size()), '\0');
+    in_.read(out.data(), static_cast<std::streamsize>(out.size()));
+    if (static_cast<std::size_t>(in_.gcount()) != bytes) fail(std::to_string(bytes) + " bytes", "end of file");
+    number_ += static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n'));
+    return out;
+  }
   std::string word() {
     std::string w;
     if (!(fields_ >> w)) fail(what_, "a missing field");
@@ -137,6 +151,13 @@ class CheckpointReader {
   std::size_t number_ = 0;
 };
 
+// text followed by its checksum line.
+inline std::string with_checksum(const std::string& text) {
+  char hex[17];
+  const auto end = std::to_chars(hex, hex + 16, checksum(text), 16).ptr;
+  return text + "checksum " + std::string(hex, end) + '\n';
+}
+
 }  // namespace detail
 
 // The checkpoint text of a state.
@@ -162,10 +183,7 @@ std::string checkpoint_text(std::uint64_t seed, std::uint64_t fingerprint, const
     for (double f : pop.objectives_of(i)) detail::put(out, f);
     out << '\n';
   }
-  std::string text = out.str();
-  char hex[17];
-  const auto end = std::to_chars(hex, hex + 16, detail::checksum(text), 16).ptr;
-  return text + "checksum " + std::string(hex, end) + '\n';
+  return detail::with_checksum(out.str());
 }
 
 // Writes the state whole or not at all, with `write` or else to a temporary renamed over path.
@@ -176,12 +194,12 @@ void save_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std:
   write ? write(path, text) : detail::write_replacing(path, text);
 }
 
-// Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
-// CheckpointError naming the file, line and what was expected otherwise.
+namespace detail {
+
+// The state in a checkpoint's text, checked as load_checkpoint() says.
 template <std::size_t D>
-State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
-                         std::size_t loci, std::size_t objectives, std::size_t population_size) {
-  detail::CheckpointReader in(path);
+State<D> read_checkpoint(CheckpointReader& in, std::uint64_t seed, std::uint64_t fingerprint, std::size_t loci,
+                         std::size_t objectives, std::size_t population_size) {
   const auto expect = [&](std::string_view field, std::uint64_t wanted) {
     const auto got = in.number<std::uint64_t>();
     if (got != wanted) in.fail(std::string(field) + " " + std::to_string(wanted), std::to_string(got));
@@ -193,7 +211,7 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   in.line("problem", "'problem <fingerprint>'");
   const auto got = in.number<std::uint64_t>();
   if (got != fingerprint)
-    throw CheckpointError("checkpoint " + path.string() +
+    throw CheckpointError("checkpoint " + in.name() +
                           " was written for another problem (another study, other design variables)");
   in.line("shape", "'shape <dimension> <loci> <objectives> <population_size>'");
   expect("dimension", D);
@@ -228,6 +246,17 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   }
   in.verify_checksum();
   return state;
+}
+
+}  // namespace detail
+
+// Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
+// CheckpointError naming the file, line and what was expected otherwise.
+template <std::size_t D>
+State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
+                         std::size_t loci, std::size_t objectives, std::size_t population_size) {
+  detail::CheckpointReader in(path);
+  return detail::read_checkpoint<D>(in, seed, fingerprint, loci, objectives, population_size);
 }
 
 }  // namespace genetic

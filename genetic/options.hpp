@@ -3,7 +3,10 @@
 // stop rules.
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <variant>
 
 #include "genetic/crossover.hpp"
@@ -14,6 +17,22 @@
 #include "genetic/selection.hpp"
 
 namespace genetic {
+
+// Which islands send migrants to which (genetic/islands.hpp): ring, island k - 1 to k;
+// fully_connected, every island to every other.
+enum class Topology { ring, fully_connected };
+constexpr auto names(Topology) {
+  return std::to_array<std::pair<std::string_view, Topology>>(
+      {{"ring", Topology::ring}, {"fully_connected", Topology::fully_connected}});
+}
+
+// Several populations evolving apart (genetic/islands.hpp); one island is the plain run.
+struct Islands {
+  std::size_t count = 1;                // islands, each a population of population_size
+  std::size_t migration_interval = 10;  // generations between migrations (after 10, 20, ...)
+  std::size_t migrants = 2;             // the best individuals each island sends at a migration
+  Topology topology = Topology::ring;
+};
 
 struct Options {
   std::size_t population_size = 100;
@@ -37,6 +56,8 @@ struct Options {
   std::string checkpoint_path;  // written at the end and every checkpoint_every generations
   std::size_t checkpoint_every = 0;
 
+  Islands islands;  // genetic::optimize_islands() only
+
   // Throws std::invalid_argument naming the first bad field (an operator's as family.key,
   // e.g. selection.tournament).
   void validate() const {
@@ -59,6 +80,10 @@ struct Options {
             "0 or at least population_size (" + std::to_string(n) + ")", max_evaluations);
     require(checkpoint_every == 0 || !checkpoint_path.empty(), "checkpoint_path",
             "set when checkpoint_every is set", "\"\"");
+    require(islands.count >= 1 && islands.count <= 100000, "islands.count", "1 to 100000", islands.count);
+    require(islands.migration_interval >= 1, "islands.migration_interval", "at least 1", islands.migration_interval);
+    require(islands.migrants >= 1 && islands.migrants < n, "islands.migrants",
+            "at least 1 and below population_size (" + std::to_string(n) + ")", islands.migrants);
   }
 };
 

@@ -12,12 +12,14 @@
 #include "genetic/problems/benchmarks.hpp"
 #include "genetic/problems/setups.hpp"
 #include "tests/genetic/region_targets.hpp"
+#include "tests/genetic/same_run.hpp"
 #include "tests/genetic/solids.hpp"
 
 namespace {
 
 using genetic::Gene;
 using genetic::Options;
+using test::expect_same_run;
 
 // The shape of the suspension study: 3-D genes keyed by name in boxes and spheres, a
 // per-thread workspace, an exception for designs that cannot be evaluated. Objective i is
@@ -98,26 +100,6 @@ Options zdt_options(std::size_t threads) {
   o.max_evaluations = 0;
   o.max_generations = 15;
   return o;
-}
-
-// Everything but the clock.
-template <std::size_t D>
-void expect_same_run(const genetic::Result<D>& a, const genetic::Result<D>& b) {
-  EXPECT_EQ(a.population.genes, b.population.genes);
-  EXPECT_EQ(a.population.objective_values, b.population.objective_values);
-  EXPECT_EQ(a.population.rank, b.population.rank);
-  EXPECT_EQ(a.pareto_set, b.pareto_set);
-  ASSERT_EQ(a.log.size(), b.log.size());
-  for (std::size_t g = 0; g < a.log.size(); ++g) {
-    EXPECT_EQ(a.log[g].evaluations, b.log[g].evaluations);
-    EXPECT_EQ(a.log[g].failed_evaluations, b.log[g].failed_evaluations);
-    EXPECT_EQ(a.log[g].best_fitness, b.log[g].best_fitness);
-    EXPECT_EQ(a.log[g].mean_fitness, b.log[g].mean_fitness);
-    EXPECT_EQ(a.log[g].fitness_std, b.log[g].fitness_std);
-    EXPECT_EQ(a.log[g].rank1_size, b.log[g].rank1_size);
-  }
-  EXPECT_EQ(a.convergence_generation, b.convergence_generation);
-  EXPECT_EQ(a.summary.evaluations, b.summary.evaluations);
 }
 
 // NSGA-III (random parents, SBX, reference-direction niching) on DTLZ2 with 5 objectives.
