@@ -1,4 +1,4 @@
-# The 19-objective case study of the thesis (chapter 5) on the GT3 baseline: design space of
+# The 20-objective case study of the thesis (chapter 5) on the GT3 baseline: design space of
 # Tables 15-18, GA set-up of Table 19, objectives and scaling factors of Table 21, targets
 # from the text of section 5.7. Where the thesis shows a target only in a figure, the value
 # chosen here is said in a comment. docs/study.md documents every key.
