@@ -48,6 +48,8 @@ if(HARDPOINT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(cmake/Embed.cmake)     # hardpoint_embed: page scripts compiled into a library
+
 # Libraries, innermost first: kinematics and genetic know nothing of files or of each other.
 add_subdirectory(kinematics)   # compiled kinematics core
 add_subdirectory(genetic)      # header-only genetic algorithm library
@@ -55,6 +57,7 @@ add_subdirectory(tire)         # Magic Formula tire model and load transfer
 add_subdirectory(io)           # model, study and tire files; CSV and JSON output
 add_subdirectory(study)        # suspension optimization: kinematics + genetic
 add_subdirectory(report)       # SVG plots and HTML reports
+add_subdirectory(studio)       # the design studio: a local web server and its page
 add_subdirectory(cli)          # the hardpoint command
 add_subdirectory(tools)        # ga-problems: the GA library on standard test problems
 if(HARDPOINT_WITH_MPI)

@@ -116,9 +116,9 @@ std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3
   return {"", n};
 }
 
-json geometry(const study::StudyProblem& p, const ModelSpec& best) {
-  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
-  const Geometry opt = static_geometry(build_model(best), "best");
+}  // namespace
+
+json region_json(const study::StudyProblem& p) {
   // Regions are in hardpoint coordinates; the drawings, like every output, put the ground at z = 0.
   const double ground = p.study().baseline.axle(Axle::Front).wheel(Side::Left).vertical_offset;
   auto lowered = [&](genetic::Gene<3> g) {
@@ -153,6 +153,15 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
     add(v.region.shape(), false);
     for (const auto& e : v.region.exclusions()) add(e, true);
   }
+  return regions;
+}
+
+namespace {
+
+json geometry(const study::StudyProblem& p, const ModelSpec& best) {
+  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
+  const Geometry opt = static_geometry(build_model(best), "best");
+  const json regions = region_json(p);
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/drawing.hpp"
 #include "study/infeasible.hpp"
 #include "study/sensitivity.hpp"
@@ -70,6 +72,10 @@ RunRecord read_record(const std::filesystem::path& dir);
 
 // The index of the feasible individual with the lowest overall fitness.
 std::size_t best_individual(const genetic::Population<3>& pop);
+
+// The study's design regions as geometry.json gives them (docs/report.md): point, axle, corner,
+// type and its numbers, the ground at z = 0; a keep-out solid follows its region, "exclude".
+nlohmann::json region_json(const study::StudyProblem& problem);
 
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);

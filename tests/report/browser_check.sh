@@ -19,7 +19,7 @@ check() {
     "file://$out/$page.html" >>"$out/$page.log" 2>&1 || status=$?
   rm -rf "$profile"
   if ((status)); then echo "$page: chromium failed ($status)"; cat "$out/$page.log"; return 1; fi
-  if grep -F 'CONSOLE' "$out/$page.log"; then echo "$page: console messages (above)"; return 1; fi
+  if console_messages "$out/$page.log"; then echo "$page: console messages (above)"; return 1; fi
   local found
   found=$(grep -o 'class="frame"' "$out/$page.dom" | wc -l)
   if ((found != frames)); then echo "$page: $found plot frames in the DOM, expected $frames"; return 1; fi

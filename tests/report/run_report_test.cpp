@@ -222,8 +222,16 @@ TEST(RunReport, HoldsEveryPart) {
                            "steering wheel angle [deg]", "anti_dive_fl [%]", "f ackerman_front [-]",
                            "Top view", "CHAS_TiePnt_l", "design region"})
     EXPECT_THAT(page, HasSubstr(text));
-  // self-contained: nothing to fetch; the one script is the 3-D view's, inline
-  EXPECT_FALSE(std::regex_search(page, std::regex(R"((src|href)\s*=)")));
-  EXPECT_EQ(count(page, "<script>"), 1u);
+  // Self-contained: no tag fetches anything (no src or href attribute); the scripts are inline:
+  // three.js (its licence notice kept), the 3-D view and the line that starts it.
+  for (const char* tag : {"<script", "<link", "<img", "<iframe"})
+    for (auto at = page.find(tag); at != std::string::npos; at = page.find(tag, at + 1)) {
+      const std::string open = page.substr(at, page.find('>', at) - at);
+      EXPECT_EQ(open.find("src="), std::string::npos) << open;
+      EXPECT_EQ(open.find("href="), std::string::npos) << open;
+    }
+  EXPECT_EQ(count(page, "<script>"), 3u);
+  EXPECT_THAT(page, HasSubstr("Copyright 2010-2026 Three.js Authors"));
+  EXPECT_THAT(page, HasSubstr("SPDX-License-Identifier: MIT"));
   EXPECT_THAT(page, HasSubstr("id=\"hp3d\""));
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The 3-D view of a `simulate --plot` page in headless Chromium: no console messages, the
-# canvas is not blank, two steps of the slider give different screenshots, and the points the
-# view draws at a step are the CSV's positions of that step (`simulate --positions --csv`).
+# canvas is not blank, two steps of the slider give different screenshots, a step outside the
+# sweep is ignored, a point's name shows on hover, and the points the view draws at a step are
+# the CSV's positions of that step (`simulate --positions --csv`).
 # Usage: view3d_check.sh HARDPOINT SOURCE_DIR OUT_DIR
 set -euo pipefail
 hardpoint=$1 src=$2 out=$3
@@ -24,8 +25,13 @@ document.getElementById('f').addEventListener('load', () => {
   const shown = new URLSearchParams(location.search).get('step');
   w.document.getElementById('hp3d').scrollIntoView();
   if (shown !== null) { view.setStep(+shown); return; }
+  // The view draws with WebGL: its pixels through a 2-D copy.
   const pixels = () => {
-    const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    const copy = w.document.createElement('canvas');
+    copy.width = canvas.width, copy.height = canvas.height;
+    const c2 = copy.getContext('2d');
+    c2.drawImage(canvas, 0, 0);
+    const d = c2.getImageData(0, 0, canvas.width, canvas.height).data;
     let ink = 0;
     for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) ++ink;
     return ink;
@@ -37,6 +43,14 @@ document.getElementById('f').addEventListener('load', () => {
   view.setStep(view.steps() - 1);
   lines.push('moved ' + (canvas.toDataURL() !== first ? 1 : 0));
   view.setStep($step);
+  view.setStep(view.steps());   // outside the sweep: ignored
+  view.setStep(-1);
+  view.setStep(0.5);
+  lines.push('kept ' + view.step());
+  // A point's name on hover: the pointer over UPRI_UppPnt_fl.
+  const [x, y] = view.client('UPRI_UppPnt_fl');
+  canvas.dispatchEvent(new w.PointerEvent('pointermove', {clientX: x, clientY: y, bubbles: true}));
+  lines.push('tip ' + w.document.querySelector('#hp3d .hp3d-tip').textContent.split('\n')[0]);
   for (const p of view.drawn())
     if (p.design === 0) lines.push('point ' + p.key + ' ' + p.world.join(' ') + ' ' + p.screen.join(' '));
   document.getElementById('result').textContent = '\n' + lines.join('\n') + '\n';
@@ -52,7 +66,7 @@ run() {  # run NAME ARGS...: one Chromium run with its own profile, its log in O
   "$browser" "${flags[@]}" --user-data-dir="$profile" --enable-logging=stderr --v=0 "$@" 2>"$out/$name.log" || status=$?
   rm -rf "$profile"
   if ((status)); then echo "$name: chromium failed ($status)"; cat "$out/$name.log"; exit 1; fi
-  if grep -F 'CONSOLE' "$out/$name.log"; then echo "$name: console messages (above)"; exit 1; fi
+  if console_messages "$out/$name.log"; then echo "$name: console messages (above)"; exit 1; fi
 }
 # The three runs at once (each mostly waits for Chromium to start); step 6 is the last of 7.
 pids=()
@@ -68,6 +82,8 @@ grep -q '^steps 7$' "$out/view3d.dom" || fail "expected 7 steps (heave -30:30:10
 ink=$(awk '/^ink /{print $2}' "$out/view3d.dom")
 ((ink > 2000)) || fail "the canvas is blank ($ink drawn pixels)"
 grep -q '^moved 1$' "$out/view3d.dom" || fail "the first and last steps draw the same picture"
+grep -q "^kept $step\$" "$out/view3d.dom" || fail "setStep outside the sweep moved the view: $(grep '^kept' "$out/view3d.dom")"
+grep -q '^tip UPRI_UppPnt_fl' "$out/view3d.dom" || fail "no label on hover: $(grep '^tip' "$out/view3d.dom")"
 cmp -s "$out/view3d-step0.png" "$out/view3d-last.png" && fail "the screenshots of the first and last steps are identical"
 
 # The drawn points of step $step against the CSV row of that step (the CSV's row 1 + $step).

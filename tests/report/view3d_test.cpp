@@ -22,6 +22,8 @@ hp::Geometry geometry() {
   g.links = {{"UPRI_LowPnt_fl", "UPRI_UppPnt_fl"}, {"ROCK_Pivot_fl", "ROCK_PushPnt_fl"},
              {"ROCK_PushPnt_fl", "UPRI_LowPnt_fl"}, {"UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   g.wheels["fl"] = {{0, 800, 300}, {0, 1, 0}, 600, 250};
+  g.elements = {{hardpoint::io::Element::Kind::coilover, "ROCK_PushPnt_fl", "ROCK_Pivot_fl"},
+                {hardpoint::io::Element::Kind::damper, "UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   return g;
 }
 
@@ -55,6 +57,12 @@ TEST(View3d, DrawsEveryPointAndLinkTheSweepGivesPositionsFor) {
   EXPECT_EQ(a.wheels[0].centre, 2);
   EXPECT_EQ(a.wheels[0].carrier, (std::array<int, 2>{3, 5}));
   EXPECT_EQ(a.wheels[0].diameter, 600);
+  // The coil-over between ROCK_PushPnt_fl (1) and ROCK_Pivot_fl (0); the damper to a point that
+  // does not exist is left out.
+  ASSERT_EQ(a.elements.size(), 1u);
+  EXPECT_EQ(a.elements[0].kind, "coilover");
+  EXPECT_EQ(a.elements[0].from, 1);
+  EXPECT_EQ(a.elements[0].to, 0);
 }
 
 TEST(View3d, WithoutPositionColumnsTheStaticGeometry) {
@@ -65,7 +73,11 @@ TEST(View3d, WithoutPositionColumnsTheStaticGeometry) {
   const std::string html = hp::view3d_html({{"heave [mm]", {a}}});
   EXPECT_THAT(html, HasSubstr("id=\"hp3d\""));
   EXPECT_THAT(html, HasSubstr("ROCK_PushPnt_fl"));
-  EXPECT_EQ(html.find("<select>"), std::string::npos);  // one sweep: no selector
+  EXPECT_EQ(html.find("<select"), std::string::npos);  // one sweep: no selector
+  // three.js and the view inline, nothing fetched.
+  EXPECT_THAT(html, HasSubstr("var THREE="));
+  EXPECT_THAT(html, HasSubstr("window.hardpointView3d = create"));
+  EXPECT_EQ(html.find(" src="), std::string::npos);
 }
 
 TEST(View3d, LabelsCannotCloseTheScript) {

@@ -1,0 +1,2 @@
+hardpoint_add_benchmark(studio_bench studio_bench.cpp)
+target_link_libraries(studio_bench PRIVATE hp_studio)
