@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/drawing.hpp"
 #include "study/infeasible.hpp"
 #include "study/run.hpp"
@@ -68,6 +70,10 @@ std::uint64_t study_fingerprint(const std::filesystem::path& study_file, const s
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);
 RunRecord read_record(const std::filesystem::path& dir);
+
+// The study's design regions as geometry.json gives them (docs/report.md): point, axle, corner,
+// type and its numbers, the ground at z = 0; a keep-out solid follows its region, "exclude".
+nlohmann::json region_json(const study::StudyProblem& problem);
 
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);
