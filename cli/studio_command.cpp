@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 #include "studio/server.hpp"
 
 namespace hardpoint::cli {
