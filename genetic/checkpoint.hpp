@@ -24,6 +24,9 @@ template <std::size_t D>
 struct State {
   Population<D> population;
   std::vector<GenerationLog> log;
+  Population<D> best;              // the best feasible design evaluated so far (0 or 1: archive.hpp)
+  std::size_t best_generation = 0;  // the generation that evaluated it
+  Population<D> archive;           // the non-dominated feasible designs evaluated so far
 };
 
 // A checkpoint that cannot be read, is corrupt or belongs to another run.
@@ -37,7 +40,7 @@ using FileWriter = std::function<void(const std::filesystem::path&, const std::s
 namespace detail {
 
 inline constexpr std::string_view checkpoint_magic = "hardpoint-genetic-checkpoint";
-inline constexpr std::uint64_t checkpoint_version = 2;
+inline constexpr std::uint64_t checkpoint_version = 3;
 
 // FNV-1a, 64 bits: enough to tell a damaged file, not a defence against a forged one.
 inline std::uint64_t checksum(std::string_view text) {
@@ -139,29 +142,45 @@ class CheckpointReader {
 
 }  // namespace detail
 
+namespace detail {
+
+// One line per individual: "individual <evaluated>", its genes, objectives and constraints.
+template <std::size_t D>
+void put_individuals(std::ostream& out, const Population<D>& pop) {
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    out << "individual " << int{pop.evaluated[i]};
+    for (const auto& gene : pop.genome(i))
+      for (double x : gene) put(out, x);
+    for (double f : pop.objectives_of(i)) put(out, f);
+    for (double g : pop.constraints_of(i)) put(out, g);
+    out << '\n';
+  }
+}
+
+}  // namespace detail
+
 // The checkpoint text of a state.
 template <std::size_t D>
 std::string checkpoint_text(std::uint64_t seed, std::uint64_t fingerprint, const State<D>& state) {
   const auto& pop = state.population;
   std::ostringstream out;
   out << detail::checkpoint_magic << ' ' << detail::checkpoint_version << "\nseed " << seed << "\nproblem "
-      << fingerprint << "\nshape " << D << ' ' << pop.loci << ' ' << pop.objectives << ' ' << pop.size()
-      << "\nlog " << state.log.size() << '\n';
+      << fingerprint << "\nshape " << D << ' ' << pop.loci << ' ' << pop.objectives << ' ' << pop.constraints << ' '
+      << pop.size() << "\nlog " << state.log.size() << '\n';
   for (const auto& r : state.log) {
     out << "row";
     for (std::uint64_t v : {r.generation, r.evaluations, r.failed_evaluations, r.feasible, r.ranks, r.rank1_size})
       detail::put(out, v);
-    for (double v : {r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure, r.elapsed_seconds})
+    for (double v :
+         {r.best_fitness, r.best_ever_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure, r.elapsed_seconds})
       detail::put(out, v);
     out << '\n';
   }
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    out << "individual " << int{pop.feasible[i]};
-    for (const auto& gene : pop.genome(i))
-      for (double x : gene) detail::put(out, x);
-    for (double f : pop.objectives_of(i)) detail::put(out, f);
-    out << '\n';
-  }
+  detail::put_individuals(out, pop);
+  out << "best " << state.best.size() << ' ' << state.best_generation << '\n';
+  detail::put_individuals(out, state.best);
+  out << "archive " << state.archive.size() << '\n';
+  detail::put_individuals(out, state.archive);
   std::string text = out.str();
   char hex[17];
   const auto end = std::to_chars(hex, hex + 16, detail::checksum(text), 16).ptr;
@@ -176,17 +195,38 @@ void save_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std:
   write ? write(path, text) : detail::write_replacing(path, text);
 }
 
+namespace detail {
+
+// `count` individual lines into pop (whose shape is set).
+template <std::size_t D>
+void read_individuals(CheckpointReader& in, Population<D>& pop, std::size_t count) {
+  pop.resize(count);
+  const std::size_t values = pop.loci * D + pop.objectives + pop.constraints;
+  for (std::size_t i = 0; i < count; ++i) {
+    in.line("individual", "'individual <0|1>' and " + std::to_string(values) + " hexfloats");
+    pop.evaluated[i] = in.number<std::uint8_t>() != 0;
+    for (auto& gene : pop.genome(i))
+      for (double& x : gene) x = in.number<double>();
+    for (double& f : pop.objectives_of(i)) f = in.number<double>();
+    for (double& g : pop.constraints_of(i)) g = in.number<double>();
+  }
+}
+
+}  // namespace detail
+
 // Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
-// CheckpointError naming the file, line and what was expected otherwise.
+// CheckpointError naming the file, line and what was expected otherwise. The caller assesses
+// the populations (fitness, violation, feasibility are not stored).
 template <std::size_t D>
 State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
-                         std::size_t loci, std::size_t objectives, std::size_t population_size) {
+                         std::size_t loci, std::size_t objectives, std::size_t population_size,
+                         std::size_t constraints = 0) {
   detail::CheckpointReader in(path);
   const auto expect = [&](std::string_view field, std::uint64_t wanted) {
     const auto got = in.number<std::uint64_t>();
     if (got != wanted) in.fail(std::string(field) + " " + std::to_string(wanted), std::to_string(got));
   };
-  in.line(detail::checkpoint_magic, "'hardpoint-genetic-checkpoint 2'");
+  in.line(detail::checkpoint_magic, "'hardpoint-genetic-checkpoint 3'");
   expect("version", detail::checkpoint_version);
   in.line("seed", "'seed <the options' seed>'");
   expect("seed", seed);
@@ -195,10 +235,11 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   if (got != fingerprint)
     throw CheckpointError("checkpoint " + path.string() +
                           " was written for another problem (another study, other design variables)");
-  in.line("shape", "'shape <dimension> <loci> <objectives> <population_size>'");
+  in.line("shape", "'shape <dimension> <loci> <objectives> <constraints> <population_size>'");
   expect("dimension", D);
   expect("loci", loci);
   expect("objectives", objectives);
+  expect("constraints", constraints);
   expect("population_size", population_size);
   in.line("log", "'log <rows>'");
   State<D> state;
@@ -207,25 +248,29 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   state.log.resize(rows);
   if (state.log.empty()) in.fail("at least one log row", "0");
   for (auto& r : state.log) {
-    in.line("row", "'row' and 6 integers and 5 hexfloats");
+    in.line("row", "'row' and 6 integers and 6 hexfloats");
     for (std::size_t* v :
          {&r.generation, &r.evaluations, &r.failed_evaluations, &r.feasible, &r.ranks, &r.rank1_size})
       *v = in.number<std::size_t>();
-    for (double* v :
-         {&r.best_fitness, &r.mean_fitness, &r.fitness_std, &r.selection_pressure, &r.elapsed_seconds})
+    for (double* v : {&r.best_fitness, &r.best_ever_fitness, &r.mean_fitness, &r.fitness_std,
+                      &r.selection_pressure, &r.elapsed_seconds})
       *v = in.number<double>();
   }
-  auto& pop = state.population;
-  pop.loci = loci;
-  pop.objectives = objectives;
-  pop.resize(population_size);
-  for (std::size_t i = 0; i < population_size; ++i) {
-    in.line("individual", "'individual <0|1>' and " + std::to_string(loci * D + objectives) + " hexfloats");
-    pop.feasible[i] = in.number<std::uint8_t>() != 0;
-    for (auto& gene : pop.genome(i))
-      for (double& x : gene) x = in.number<double>();
-    for (double& f : pop.objectives_of(i)) f = in.number<double>();
+  for (auto* pop : {&state.population, &state.best, &state.archive}) {
+    pop->loci = loci;
+    pop->objectives = objectives;
+    pop->constraints = constraints;
   }
+  detail::read_individuals(in, state.population, population_size);
+  in.line("best", "'best <0|1> <generation>'");
+  const auto best = in.number<std::size_t>();
+  if (best > 1) in.fail("'best <0|1> <generation>'", std::to_string(best));
+  state.best_generation = in.number<std::size_t>();
+  detail::read_individuals(in, state.best, best);
+  in.line("archive", "'archive <members>'");
+  const auto members = in.number<std::size_t>();
+  if (members > in.size()) in.fail("a member count the file can hold", std::to_string(members));
+  detail::read_individuals(in, state.archive, members);
   in.verify_checksum();
   return state;
 }

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <exception>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -28,8 +30,9 @@ inline constexpr std::uint32_t non_finite = 2;  // an objective is not finite
 inline constexpr std::uint32_t problem = 3;
 }  // namespace failure
 
-// n genomes of `loci` genes in; n * objectives values and n feasibility flags out
-// (individual-major, as in Population), and with `failure` (empty: not asked) n failure codes.
+// n genomes of `loci` genes in; n * objectives values, n * constraints constraint values and n
+// flags "the evaluation succeeded" (`feasible`: infinite values otherwise) out, individual-major
+// as in Population, and with `failure` (empty: not asked) n failure codes.
 template <std::size_t D>
 struct Batch {
   std::size_t loci = 0, objectives = 0;
@@ -37,23 +40,41 @@ struct Batch {
   std::span<double> objective_values;
   std::span<std::uint8_t> feasible;
   std::span<std::uint32_t> failure{};
+  std::size_t constraints = 0;
+  std::span<double> constraint_values{};
 
   std::size_t size() const { return feasible.size(); }
   std::span<const Gene<D>> genome(std::size_t i) const { return genes.subspan(i * loci, loci); }
   std::span<double> objectives_of(std::size_t i) const {
     return objective_values.subspan(i * objectives, objectives);
   }
+  std::span<double> constraints_of(std::size_t i) const {
+    return constraint_values.subspan(i * constraints, constraints);
+  }
   // Individuals [first, first + count).
   Batch slice(std::size_t first, std::size_t count) const {
-    return {loci, objectives, genes.subspan(first * loci, count * loci),
-            objective_values.subspan(first * objectives, count * objectives), feasible.subspan(first, count),
-            failure.empty() ? failure : failure.subspan(first, count)};
+    return {loci,
+            objectives,
+            genes.subspan(first * loci, count * loci),
+            objective_values.subspan(first * objectives, count * objectives),
+            feasible.subspan(first, count),
+            failure.empty() ? failure : failure.subspan(first, count),
+            constraints,
+            constraint_values.subspan(first * constraints, count * constraints)};
   }
 };
 
 template <std::size_t D>
 Batch<D> batch_of(Population<D>& pop) {
-  return {pop.loci, pop.objectives, pop.genes, pop.objective_values, pop.feasible};
+  return {pop.loci, pop.objectives, pop.genes, pop.objective_values, pop.evaluated, {}, pop.constraints,
+          pop.constraint_values};
+}
+
+// A problem's constraints (0 for a problem without constraint_count()).
+template <class P>
+std::size_t constraint_count(const P& problem) {
+  if constexpr (requires { problem.constraint_count(); }) return problem.constraint_count();
+  else return 0;
 }
 
 template <class P>
@@ -65,22 +86,32 @@ class Evaluator {
   virtual void evaluate(const Batch<P::dimension>& batch) = 0;
 };
 
-// One individual. The problem's EvaluationError, or a non-finite objective, makes it
-// infeasible with infinite objectives; returns its failure code (failure::none: feasible). A
-// problem with `std::uint32_t failure_code(const EvaluationError&) const` names its errors.
+// One individual. The problem's EvaluationError, or a non-finite objective or constraint value,
+// makes it fail with infinite values; returns its failure code (failure::none: evaluated). A
+// problem with `std::uint32_t failure_code(const EvaluationError&) const` names its errors; one
+// with constraint_count() is called with the constraint values as a fourth argument.
 template <class P>
 std::uint32_t evaluate_one(const P& problem, std::span<const Gene<P::dimension>> genome,
-                           typename P::Workspace& workspace, std::span<double> objectives) {
+                           typename P::Workspace& workspace, std::span<double> objectives,
+                           std::span<double> constraints = {}) {
   std::uint32_t code = failure::none;
   try {
-    problem.evaluate(genome, workspace, objectives);
+    if constexpr (requires { problem.constraint_count(); })
+      problem.evaluate(genome, workspace, objectives, constraints);
+    else
+      problem.evaluate(genome, workspace, objectives);
   } catch (const typename P::EvaluationError& e) {
     if constexpr (requires { problem.failure_code(e); }) code = failure::problem + problem.failure_code(e);
     else code = failure::error;
   }
-  if (code == failure::none && !std::all_of(objectives.begin(), objectives.end(), [](double f) { return std::isfinite(f); }))
-    code = failure::non_finite;
-  if (code != failure::none) std::fill(objectives.begin(), objectives.end(), infinity);
+  const auto finite = [](std::span<const double> v) {
+    return std::all_of(v.begin(), v.end(), [](double f) { return std::isfinite(f); });
+  };
+  if (code == failure::none && !(finite(objectives) && finite(constraints))) code = failure::non_finite;
+  if (code != failure::none) {
+    std::fill(objectives.begin(), objectives.end(), infinity);
+    std::fill(constraints.begin(), constraints.end(), infinity);
+  }
   return code;
 }
 
@@ -97,11 +128,15 @@ class ThreadEvaluator final : public Evaluator<P> {
   void evaluate(const Batch<P::dimension>& batch) override {
     std::atomic<std::size_t> next{0};
     const std::size_t n = batch.size();
+    if (batch.constraints != constraint_count(problem_) || batch.constraint_values.size() != n * batch.constraints)
+      throw std::logic_error("genetic::ThreadEvaluator: a batch of " + std::to_string(batch.constraints) +
+                             " constraints for a problem of " + std::to_string(constraint_count(problem_)));
     std::vector<std::exception_ptr> errors(workspaces_.size());
     const auto work = [&](std::size_t thread) {
       try {
         for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < n;) {
-          const std::uint32_t code = evaluate_one(problem_, batch.genome(i), workspaces_[thread], batch.objectives_of(i));
+          const std::uint32_t code =
+              evaluate_one(problem_, batch.genome(i), workspaces_[thread], batch.objectives_of(i), batch.constraints_of(i));
           batch.feasible[i] = code == failure::none;
           if (!batch.failure.empty()) batch.failure[i] = code;
         }

@@ -19,6 +19,7 @@
 #include <variant>
 #include <vector>
 
+#include "genetic/archive.hpp"
 #include "genetic/checkpoint.hpp"
 #include "genetic/evaluator.hpp"
 #include "genetic/fitness.hpp"
@@ -32,7 +33,9 @@
 namespace genetic {
 
 // What the library needs from a problem (thesis Table 1). evaluate() must be const and
-// thread-safe given its own Workspace; it writes objective_count() values to minimise.
+// thread-safe given its own Workspace; it writes objective_count() values to minimise, and a
+// problem with constraint_count() also that many constraint values g (satisfied at g <= 0;
+// Deb's feasibility rules rank by their total violation, population.hpp).
 // Throwing EvaluationError makes the individual infeasible; any other exception ends the run.
 template <class P>
 concept Problem = requires {
@@ -46,8 +49,14 @@ concept Problem = requires {
   { p.objective_count() } -> std::convertible_to<std::size_t>;
   { p.loci() } -> std::convertible_to<const std::vector<Locus<P::dimension>>&>;
   { p.make_workspace() } -> std::convertible_to<typename P::Workspace>;
-  p.evaluate(genome, w, objectives);
-};
+}
+&&(requires(const P& p, typename P::Workspace& w, std::span<const Gene<P::dimension>> genome,
+            std::span<double> values) { p.evaluate(genome, w, values); } ||
+   requires(const P& p, typename P::Workspace& w, std::span<const Gene<P::dimension>> genome,
+            std::span<double> values) {
+     { p.constraint_count() } -> std::convertible_to<std::size_t>;
+     p.evaluate(genome, w, values, values);
+   });
 
 // Genome `index` of a fresh initial population under `seed` (every locus drawn in its region),
 // as optimize() draws it; e.g. for a caller that wants the initial population's spread.
@@ -84,6 +93,11 @@ template <std::size_t D>
 struct Result {
   Population<D> population;             // final population with fitness, rank, feasibility
   std::vector<std::size_t> pareto_set;  // indices of its feasible rank-1 individuals
+  // The best feasible design of all those evaluated (0 or 1 individual: none feasible) and the
+  // generation that evaluated it; the archive of the non-dominated feasible ones (archive.hpp).
+  Population<D> best;
+  std::size_t best_generation = 0;
+  Population<D> archive;
   std::vector<GenerationLog> log;
   std::size_t first_generation = 0;     // where this call began: 0, or the checkpoint's generation
   std::size_t convergence_generation = 0;
@@ -103,8 +117,10 @@ class Engine {
       : problem_(problem),
         options_(options),
         loci_(problem.loci()),
+        rank_(options.overall),
         start_(std::chrono::steady_clock::now()) {
     options.validate();
+    options.overall.validate(problem.objective_count());
     if (loci_.empty()) throw std::invalid_argument("genetic: the problem has no loci");
     if (problem.objective_count() < 1) throw std::invalid_argument("genetic: the problem has no objectives");
     std::set<std::string> keys;
@@ -124,7 +140,8 @@ class Engine {
       throw std::invalid_argument("genetic: " + std::to_string(genomes.size()) +
                                   " initial genomes for a population of " +
                                   std::to_string(options_.population_size));
-    State<D> state{empty_population(), {}};
+    State<D> state;
+    state.population = state.best = state.archive = empty_population();
     auto& pop = state.population;
     pop.resize(options_.population_size);
     for (std::size_t i = 0; i < pop.size(); ++i) {
@@ -142,14 +159,17 @@ class Engine {
     }
     const std::size_t failed = evaluate(pop);
     rank_(pop);
-    state.log.push_back(row(pop, 0, pop.size(), failed));
+    keep(state, pop, 0);
+    state.log.push_back(row(state, 0, pop.size(), failed));
     return state;
   }
 
   State<D> resume(const std::filesystem::path& path, std::uint64_t fingerprint) {
     State<D> state = load_checkpoint<D>(path, options_.seed, fingerprint, loci_.size(), problem_.objective_count(),
-                                        options_.population_size);
+                                        options_.population_size, constraint_count(problem_));
     rank_(state.population);
+    assess(state.best, options_.overall);
+    assess(state.archive, options_.overall);
     elapsed_before_ = state.log.back().elapsed_seconds;
     return state;
   }
@@ -177,10 +197,13 @@ class Engine {
       breed(pop.genome(group_[a]), pop.genome(group_[b]), random, offspring_.genome(i));
     }
     const std::size_t failed = evaluate(offspring_);
+    assess(offspring_, options_.overall);
+    keep(state, offspring_, generation);
+    const std::size_t evaluations = last.evaluations + count, failed_evaluations = last.failed_evaluations + failed;
     Random replacement(options_.seed, generation, 0, Stream::replacement);
     replace(pop, offspring_, options_.replacement, options_.ordering, rank_, scratch_, replacement);
     rank_(pop);
-    state.log.push_back(row(pop, generation, last.evaluations + count, last.failed_evaluations + failed));
+    state.log.push_back(row(state, generation, evaluations, failed_evaluations));
   }
 
   // A child equal to a parent would waste its evaluation and crowd the population: it is
@@ -219,18 +242,27 @@ class Engine {
     Population<D> pop;
     pop.loci = loci_.size();
     pop.objectives = problem_.objective_count();
+    pop.constraints = constraint_count(problem_);
     return pop;
   }
 
   // Evaluates every individual of pop; returns how many failed.
   std::size_t evaluate(Population<D>& pop) {
     evaluator_->evaluate(batch_of(pop));
-    return static_cast<std::size_t>(std::count(pop.feasible.begin(), pop.feasible.end(), 0));
+    return static_cast<std::size_t>(std::count(pop.evaluated.begin(), pop.evaluated.end(), 0));
   }
 
-  GenerationLog row(const Population<D>& pop, std::size_t generation, std::size_t evaluations,
+  // The best design and the archive take in a batch just evaluated (and assessed).
+  void keep(State<D>& state, const Population<D>& batch, std::size_t generation) {
+    if (keep_best(state.best, batch)) state.best_generation = generation;
+    update_archive(state.archive, batch, options_.archive_size, rank_, archive_scratch_, members_);
+  }
+
+  GenerationLog row(const State<D>& state, std::size_t generation, std::size_t evaluations,
                     std::size_t failed) const {
+    const Population<D>& pop = state.population;
     GenerationLog r;
+    r.best_ever_fitness = state.best.size() ? state.best.fitness[0] : infinity;
     r.generation = generation;
     r.evaluations = evaluations;
     r.failed_evaluations = failed;
@@ -265,7 +297,8 @@ class Engine {
   Ranker rank_;
   Population<D> offspring_;
   ReplacementScratch<D> scratch_;
-  std::vector<std::size_t> order_, group_;
+  Population<D> archive_scratch_;
+  std::vector<std::size_t> order_, group_, members_;
   std::chrono::steady_clock::time_point start_;
   double elapsed_before_ = 0.0;  // elapsed seconds of the run before a resume
 };
@@ -313,6 +346,9 @@ Result<P::dimension> optimize(const P& problem, const Options& options,
   for (std::size_t i = 0; i < result.population.size(); ++i)
     if (result.population.feasible[i] && result.population.rank[i] == 1) result.pareto_set.push_back(i);
   result.log = std::move(state.log);
+  result.best = std::move(state.best);
+  result.best_generation = state.best_generation;
+  result.archive = std::move(state.archive);
   return result;
 }
 

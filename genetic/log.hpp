@@ -15,7 +15,8 @@ struct GenerationLog {
   std::size_t evaluations = 0;         // cumulative, initial population included
   std::size_t failed_evaluations = 0;  // cumulative: evaluations that made an individual infeasible
   std::size_t feasible = 0;            // feasible individuals in the population
-  double best_fitness = 0.0;           // lowest overall fitness (eq. 31)
+  double best_fitness = 0.0;           // lowest overall fitness (eq. 31) in the population
+  double best_ever_fitness = 0.0;      // lowest of any feasible design evaluated so far
   double mean_fitness = 0.0;
   double fitness_std = 0.0;         // population standard deviation
   double selection_pressure = 0.0;  // eq. 29: best / mean (1 when the mean is 0)
@@ -42,20 +43,20 @@ constexpr std::string_view name(StopReason r) {
   return "?";
 }
 
-// Thesis 3.6.5: the first logged generation whose best overall fitness is within 101 % of the
-// final best (|best - final| <= 1 % of |final|, which also reads right for negative fitness).
+// Thesis 3.6.5: the first logged generation whose best overall fitness ever is within 101 % of
+// the final best (|best - final| <= 1 % of |final|, which also reads right for negative fitness).
 inline const GenerationLog& convergence(std::span<const GenerationLog> log) {
-  const double final_best = log.back().best_fitness;
+  const double final_best = log.back().best_ever_fitness;
   for (const auto& row : log)
-    if (std::abs(row.best_fitness - final_best) <= 0.01 * std::abs(final_best)) return row;
+    if (std::abs(row.best_ever_fitness - final_best) <= 0.01 * std::abs(final_best)) return row;
   return log.back();
 }
 
-// Generations since the best overall fitness last improved.
+// Generations since the best overall fitness ever last improved.
 inline std::size_t stalled_generations(std::span<const GenerationLog> log) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < log.size(); ++i)
-    if (log[i].best_fitness < log[best].best_fitness) best = i;
+    if (log[i].best_ever_fitness < log[best].best_ever_fitness) best = i;
   return log.back().generation - log[best].generation;
 }
 

@@ -9,6 +9,7 @@
 #include "genetic/crossover.hpp"
 #include "genetic/mutation.hpp"
 #include "genetic/operator.hpp"
+#include "genetic/overall.hpp"
 #include "genetic/population.hpp"
 #include "genetic/replacement.hpp"
 #include "genetic/selection.hpp"
@@ -20,6 +21,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::size_t threads = 1;  // evaluation threads; results do not depend on it
 
+  Overall overall;  // how the objectives combine into the overall fitness (mean: eq. 31)
   Ordering ordering = Ordering::overall;
   Selection selection = Tournament{};
   Replacement replacement = Generational{};
@@ -33,6 +35,10 @@ struct Options {
   std::size_t max_evaluations = 0;  // a generation that would exceed it is not started
   double max_seconds = 0.0;
   std::size_t stall_generations = 0;  // stop when the best overall fitness has not improved
+
+  // The archive (genetic/archive.hpp): at most this many non-dominated feasible designs of all
+  // those evaluated; 0 keeps none.
+  std::size_t archive_size = 0;
 
   std::string checkpoint_path;  // written at the end and every checkpoint_every generations
   std::size_t checkpoint_every = 0;
@@ -57,6 +63,8 @@ struct Options {
             "set (or max_evaluations or max_seconds) so the run can end", max_generations);
     require(max_evaluations == 0 || max_evaluations >= n, "max_evaluations",
             "0 or at least population_size (" + std::to_string(n) + ")", max_evaluations);
+    overall.validate();
+    require(archive_size <= 100000, "archive_size", "at most 100000", archive_size);
     require(checkpoint_every == 0 || !checkpoint_path.empty(), "checkpoint_path",
             "set when checkpoint_every is set", "\"\"");
   }

@@ -1,6 +1,7 @@
 #pragma once
-// Flat population storage, overall fitness (thesis eq. 31), Pareto ranks by fast
-// non-dominated sorting and crowding distance (Deb et al. 2002).
+// Flat population storage, overall fitness (thesis eq. 31, or another Overall), Pareto ranks
+// by fast non-dominated sorting and crowding distance (Deb et al. 2002), constrained by Deb's
+// feasibility rules (2000): feasible before infeasible, infeasible by total violation.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "genetic/overall.hpp"
 #include "genetic/region.hpp"
 
 namespace genetic {
@@ -28,29 +30,44 @@ constexpr auto names(Ordering) {
       {{"overall", Ordering::overall}, {"pareto", Ordering::pareto}});
 }
 
-// Individual-major flat arrays: individual i owns genes [i * loci, (i + 1) * loci) and
-// objective values [i * objectives, (i + 1) * objectives).
-// An infeasible individual (its evaluation threw the problem's EvaluationError, or returned a
-// non-finite value) has infinite objectives and fitness and ranks after every feasible one.
+// Individual-major flat arrays: individual i owns genes [i * loci, (i + 1) * loci), objective
+// values [i * objectives, (i + 1) * objectives) and constraint values [i * constraints, ...).
+// A constraint value g is satisfied at g <= 0; the total violation is the sum of max(0, g).
+// An individual whose evaluation failed (the problem's EvaluationError, or a non-finite value)
+// is not `evaluated`: infinite objectives, fitness and violation. `feasible`: evaluated with no
+// violation. assess() derives fitness, violation and feasible from the evaluation.
 template <std::size_t D>
 struct Population {
   std::size_t loci = 0;
   std::size_t objectives = 0;
+  std::size_t constraints = 0;
   std::vector<Gene<D>> genes;
   std::vector<double> objective_values;
-  std::vector<double> fitness;    // overall fitness: the mean of the objectives
-  std::vector<std::size_t> rank;  // Pareto rank, 1 = non-dominated
+  std::vector<double> constraint_values;
+  std::vector<double> fitness;    // overall fitness (Overall: the mean of the objectives by default)
+  std::vector<double> violation;  // total constraint violation: 0 feasible, infinity not evaluated
+  std::vector<std::size_t> rank;  // Pareto rank, 1 = non-dominated; infeasible ones after, by violation
   std::vector<double> crowding;   // crowding distance inside the rank
+  std::vector<std::uint8_t> evaluated;
   std::vector<std::uint8_t> feasible;
 
   std::size_t size() const { return fitness.size(); }
   void resize(std::size_t n) {
     genes.resize(n * loci);
     objective_values.resize(n * objectives);
+    constraint_values.resize(n * constraints);
     fitness.resize(n);
+    violation.resize(n);
     rank.resize(n);
     crowding.resize(n);
+    evaluated.resize(n);
     feasible.resize(n);
+  }
+  // An empty population of the same shape.
+  Population shape() const {
+    Population p;
+    p.loci = loci, p.objectives = objectives, p.constraints = constraints;
+    return p;
   }
   std::span<Gene<D>> genome(std::size_t i) { return {genes.data() + i * loci, loci}; }
   std::span<const Gene<D>> genome(std::size_t i) const { return {genes.data() + i * loci, loci}; }
@@ -60,14 +77,48 @@ struct Population {
   std::span<const double> objectives_of(std::size_t i) const {
     return {objective_values.data() + i * objectives, objectives};
   }
-  // Copies genome, objectives and feasibility of src's individual i into slot j.
+  std::span<double> constraints_of(std::size_t i) {
+    return {constraint_values.data() + i * constraints, constraints};
+  }
+  std::span<const double> constraints_of(std::size_t i) const {
+    return {constraint_values.data() + i * constraints, constraints};
+  }
+  // Copies src's individual i (its evaluation and what assess() derived from it) into slot j.
   void copy_from(const Population& src, std::size_t i, std::size_t j) {
     std::copy_n(src.genes.begin() + i * loci, loci, genes.begin() + j * loci);
     std::copy_n(src.objective_values.begin() + i * objectives, objectives,
                 objective_values.begin() + j * objectives);
+    std::copy_n(src.constraint_values.begin() + i * constraints, constraints,
+                constraint_values.begin() + j * constraints);
+    evaluated[j] = src.evaluated[i];
+    fitness[j] = src.fitness[i];
+    violation[j] = src.violation[i];
     feasible[j] = src.feasible[i];
   }
+  // Appends src's individual i.
+  void push_back(const Population& src, std::size_t i) {
+    resize(size() + 1);
+    copy_from(src, i, size() - 1);
+  }
 };
+
+// The total violation of constraint values (g <= 0 satisfied).
+inline double total_violation(std::span<const double> constraints) {
+  double v = 0.0;
+  for (double g : constraints) v += std::max(g, 0.0);
+  return v;
+}
+
+// Fitness, violation and feasibility of every individual from its evaluation.
+template <std::size_t D>
+void assess(Population<D>& pop, const Overall& overall) {
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    const bool ok = pop.evaluated[i];
+    pop.fitness[i] = ok ? overall(pop.objectives_of(i)) : infinity;
+    pop.violation[i] = ok ? total_violation(pop.constraints_of(i)) : infinity;
+    pop.feasible[i] = ok && pop.violation[i] == 0.0;
+  }
+}
 
 // a Pareto-dominates b (minimisation): no worse everywhere, better somewhere.
 inline bool dominates(std::span<const double> a, std::span<const double> b) {
@@ -79,19 +130,21 @@ inline bool dominates(std::span<const double> a, std::span<const double> b) {
   return better;
 }
 
-// Computes fitness, rank and crowding of every individual from objectives and feasibility.
-// Keeps its buffers between calls so the generation loop does not allocate.
+// Computes fitness, rank and crowding of every individual from its evaluation (assess()).
+// The feasible ones are sorted into non-dominated fronts 1..R; the infeasible ones follow,
+// one rank per distinct total violation, least first (Deb's constrained domination: a
+// feasible individual dominates every infeasible one, an infeasible one every other of larger
+// violation), and those not evaluated share the last rank. Keeps its buffers between calls so
+// the generation loop does not allocate.
 class Ranker {
  public:
+  explicit Ranker(Overall overall = {}) : overall_(std::move(overall)) {}
+  const Overall& overall() const { return overall_; }
+
   template <std::size_t D>
   void operator()(Population<D>& pop) {
     const std::size_t n = pop.size();
-    const std::size_t m = pop.objectives;
-    for (std::size_t i = 0; i < n; ++i) {
-      double sum = 0.0;
-      for (double f : pop.objectives_of(i)) sum += f / static_cast<double>(m);
-      pop.fitness[i] = pop.feasible[i] ? sum : infinity;
-    }
+    assess(pop, overall_);
 
     feasible_.clear();
     for (std::size_t i = 0; i < n; ++i)
@@ -131,11 +184,18 @@ class Ranker {
       std::swap(front_, next_);
     }
     ranks_ = rank;
+    infeasible_.clear();
     for (std::size_t i = 0; i < n; ++i)
-      if (!pop.feasible[i]) {
-        pop.rank[i] = rank + 1;
-        pop.crowding[i] = 0.0;
-      }
+      if (!pop.feasible[i]) infeasible_.push_back(i);
+    std::sort(infeasible_.begin(), infeasible_.end(), [&](std::size_t a, std::size_t b) {
+      return pop.violation[a] < pop.violation[b] || (pop.violation[a] == pop.violation[b] && a < b);
+    });
+    for (std::size_t k = 0; k < infeasible_.size(); ++k) {
+      const std::size_t i = infeasible_[k];
+      rank += k == 0 || pop.violation[i] != pop.violation[infeasible_[k - 1]];
+      pop.rank[i] = rank;
+      pop.crowding[i] = 0.0;
+    }
   }
 
   // Number of Pareto ranks among the feasible individuals at the last call.
@@ -220,18 +280,20 @@ class Ranker {
     }
   }
 
-  std::vector<std::size_t> feasible_, dominated_by_, front_, next_, members_, previous_, next_in_, sorted_;
+  Overall overall_;
+  std::vector<std::size_t> feasible_, infeasible_, dominated_by_, front_, next_, members_, previous_, next_in_, sorted_;
   std::vector<double> distance_, spans_;
   std::vector<std::uint8_t> alive_;
   std::vector<std::vector<std::size_t>> dominates_;
   std::size_t ranks_ = 0;
 };
 
-// Strict "i is better than j"; feasible before infeasible, the index breaks remaining ties so
-// every ordering is total and reproducible.
+// Strict "i is better than j" by Deb's feasibility rules: the smaller total violation first
+// (so feasible before infeasible, and a failed evaluation last), then by `ordering`; the index
+// breaks remaining ties so every ordering is total and reproducible.
 template <std::size_t D>
 bool better(const Population<D>& pop, Ordering ordering, std::size_t i, std::size_t j) {
-  if (pop.feasible[i] != pop.feasible[j]) return pop.feasible[i] > pop.feasible[j];
+  if (pop.violation[i] != pop.violation[j]) return pop.violation[i] < pop.violation[j];
   if (ordering == Ordering::overall) {
     if (pop.fitness[i] != pop.fitness[j]) return pop.fitness[i] < pop.fitness[j];
   } else {

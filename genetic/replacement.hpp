@@ -41,6 +41,7 @@ std::pair<std::size_t, std::size_t> merge_fronts(const Population<D>& pop, const
   auto& order = scratch.order;
   merged.loci = pop.loci;
   merged.objectives = pop.objectives;
+  merged.constraints = pop.constraints;
   merged.resize(n + count);
   for (std::size_t i = 0; i < n; ++i) merged.copy_from(pop, i, i);
   for (std::size_t i = 0; i < count; ++i) merged.copy_from(offspring, i, n + i);

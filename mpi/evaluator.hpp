@@ -7,8 +7,8 @@
 //
 // Messages (MPI_COMM_WORLD, rank 0 <-> worker): kSlice: uint64 count (0 ends the run) then,
 // when count > 0, kGenes: count * loci * D doubles. Back, kResult: one status byte (0 ok,
-// 1 the problem threw: the message follows) then count * objectives doubles, count
-// feasibility bytes and count uint32 failure codes (genetic::Batch::failure: why each
+// 1 the problem threw: the message follows) then count * objectives doubles, count *
+// constraints doubles (genetic::Batch::constraint_values), count feasibility bytes and count uint32 failure codes (genetic::Batch::failure: why each
 // infeasible one failed, so rank 0 need not evaluate it again to count it). Errors are MPI's
 // default (fatal): a rank that dies makes mpirun end every rank, and the run directory keeps
 // its last checkpoint (docs/scaling.md).
@@ -107,11 +107,14 @@ class Evaluator final : public genetic::Evaluator<P> {
   // Copies a worker's reply in buffer_ into its slice; returns what went wrong, if anything.
   std::string unpack(const genetic::Batch<D>& out) const {
     if (!buffer_.empty() && buffer_[0] == 1) return std::string(buffer_.begin() + 1, buffer_.end());
-    const std::size_t values = out.objective_values.size() * sizeof(double), codes = out.size() * sizeof(std::uint32_t);
+    const std::size_t objectives = out.objective_values.size() * sizeof(double),
+                      values = objectives + out.constraint_values.size() * sizeof(double),
+                      codes = out.size() * sizeof(std::uint32_t);
     if (buffer_.size() != 1 + values + out.size() + codes || buffer_[0] != 0)
       return "a reply of " + std::to_string(buffer_.size()) + " bytes, expected " +
              std::to_string(1 + values + out.size() + codes);
-    std::memcpy(out.objective_values.data(), buffer_.data() + 1, values);
+    std::memcpy(out.objective_values.data(), buffer_.data() + 1, objectives);
+    std::memcpy(out.constraint_values.data(), buffer_.data() + 1 + objectives, values - objectives);
     std::memcpy(out.feasible.data(), buffer_.data() + 1 + values, out.size());
     if (!out.failure.empty()) std::memcpy(out.failure.data(), buffer_.data() + 1 + values + out.size(), codes);
     return {};
@@ -129,9 +132,10 @@ template <class P>
 void serve(const P& problem, std::size_t threads) {
   constexpr std::size_t D = P::dimension;
   genetic::ThreadEvaluator<P> local(problem, threads);
-  const std::size_t loci = problem.loci().size(), objectives = problem.objective_count();
+  const std::size_t loci = problem.loci().size(), objectives = problem.objective_count(),
+                    constraints = genetic::constraint_count(problem);
   std::vector<genetic::Gene<D>> genes;
-  std::vector<double> values;
+  std::vector<double> values;  // every objective value, then every constraint value
   std::vector<std::uint8_t> feasible;
   std::vector<std::uint32_t> failure;
   std::vector<char> reply;
@@ -142,11 +146,13 @@ void serve(const P& problem, std::size_t threads) {
     genes.resize(count * loci);
     MPI_Recv(genes.data(), static_cast<int>(genes.size() * D), MPI_DOUBLE, 0, kGenes, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    values.resize(count * objectives);
+    values.resize(count * (objectives + constraints));
     feasible.resize(count);
     failure.resize(count);
     try {
-      local.evaluate({loci, objectives, genes, values, feasible, failure});
+      const std::span<double> all(values);
+      local.evaluate({loci, objectives, genes, all.first(count * objectives), feasible, failure, constraints,
+                      all.subspan(count * objectives)});
       const std::size_t bytes = values.size() * sizeof(double);
       reply.assign(1 + bytes + count + count * sizeof(std::uint32_t), 0);
       std::memcpy(reply.data() + 1, values.data(), bytes);

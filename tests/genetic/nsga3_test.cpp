@@ -22,7 +22,7 @@ Population<1> population(const std::vector<std::vector<double>>& objectives) {
   pop.resize(objectives.size());
   for (std::size_t i = 0; i < objectives.size(); ++i) {
     std::copy(objectives[i].begin(), objectives[i].end(), pop.objectives_of(i).begin());
-    pop.feasible[i] = 1;
+    pop.evaluated[i] = pop.feasible[i] = 1;
   }
   return pop;
 }

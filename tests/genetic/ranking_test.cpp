@@ -26,7 +26,7 @@ Population<1> hand_made() {
   for (std::size_t i = 0; i < 7; ++i) {
     pop.objective_values[2 * i] = f[i][0];
     pop.objective_values[2 * i + 1] = f[i][1];
-    pop.feasible[i] = i != 6;
+    pop.evaluated[i] = i != 6;
   }
   genetic::Ranker rank;
   rank(pop);
@@ -133,7 +133,7 @@ TEST(Ranking, PruningRemovesTheMostCrowdedOneAtATime) {
   for (std::size_t i = 0; i < 5; ++i) {
     pop.objective_values[2 * i] = f1[i];
     pop.objective_values[2 * i + 1] = 3 - f1[i];
-    pop.feasible[i] = 1;
+    pop.evaluated[i] = pop.feasible[i] = 1;
   }
   genetic::Ranker ranker;
   std::vector<std::size_t> members{0, 1, 2, 3, 4};

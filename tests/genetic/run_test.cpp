@@ -232,7 +232,7 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
         << e.what();
   }
 
-  std::ofstream(path) << "hardpoint-genetic-checkpoint 2\nseed 42\nproblem 0\nshape 1 30 2 100\nlog 1\nrow 0 x\n";
+  std::ofstream(path) << "hardpoint-genetic-checkpoint 3\nseed 42\nproblem 0\nshape 1 30 2 0 100\nlog 1\nrow 0 x\n";
   try {
     genetic::optimize(zdt1, zdt_options(1), {}, start);
     ADD_FAILURE() << "a truncated checkpoint was accepted";
@@ -366,7 +366,7 @@ TEST(Run, ConvergenceIsTheFirstGenerationWithinOnePercentOfTheFinalBest) {
   const double best[] = {10, 5, 1.011, 1.009, 1.0};
   for (std::size_t g = 0; g < 5; ++g) {
     log[g].generation = g;
-    log[g].best_fitness = best[g];
+    log[g].best_ever_fitness = best[g];
   }
   EXPECT_EQ(genetic::convergence(log).generation, 3u);  // 1.009 <= 1.01 * 1.0 < 1.011
   EXPECT_EQ(genetic::stalled_generations(log), 0u);
