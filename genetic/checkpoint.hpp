@@ -5,6 +5,7 @@
 // The caller's fingerprint of its problem is written in and checked on load (a checkpoint of
 // another problem of the same shape is refused), and a checksum of the whole text ends the
 // file (a truncated or altered file is refused).
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
@@ -84,6 +85,10 @@ class CheckpointReader {
     text_ = text.str();
     in_.str(text_);
   }
+  // A checkpoint's text from elsewhere (a part of a file, a message); `name` stands for the file.
+  CheckpointReader(std::string name, std::string text) : path_(std::move(name)), text_(std::move(text)) {
+    in_.str(text_);
+  }
   // Starts the next line, which must begin with `keyword` (nothing to check when empty).
   void line(std::string_view keyword, std::string_view expected) {
     std::string text;
@@ -109,6 +114,15 @@ class CheckpointReader {
     if (fields_ >> rest || in_ >> rest) fail("the end of the file after the checksum", "'" + rest + "'");
   }
   std::size_t size() const { return text_.size(); }
+  std::string name() const { return path_.string(); }
+  // The next `bytes` bytes as they are, after the current line (e.g. an embedded checkpoint).
+  std::string take(std::size_t bytes) {
+    std::string out(std::min(bytes, text_.size()), '\0');
+    in_.read(out.data(), static_cast<std::streamsize>(out.size()));
+    if (static_cast<std::size_t>(in_.gcount()) != bytes) fail(std::to_string(bytes) + " bytes", "end of file");
+    number_ += static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n'));
+    return out;
+  }
   std::string word() {
     std::string w;
     if (!(fields_ >> w)) fail(what_, "a missing field");
@@ -139,6 +153,13 @@ class CheckpointReader {
   std::string what_;
   std::size_t number_ = 0;
 };
+
+// text followed by its checksum line.
+inline std::string with_checksum(const std::string& text) {
+  char hex[17];
+  const auto end = std::to_chars(hex, hex + 16, checksum(text), 16).ptr;
+  return text + "checksum " + std::string(hex, end) + '\n';
+}
 
 }  // namespace detail
 
@@ -181,10 +202,7 @@ std::string checkpoint_text(std::uint64_t seed, std::uint64_t fingerprint, const
   detail::put_individuals(out, state.best);
   out << "archive " << state.archive.size() << '\n';
   detail::put_individuals(out, state.archive);
-  std::string text = out.str();
-  char hex[17];
-  const auto end = std::to_chars(hex, hex + 16, detail::checksum(text), 16).ptr;
-  return text + "checksum " + std::string(hex, end) + '\n';
+  return detail::with_checksum(out.str());
 }
 
 // Writes the state whole or not at all, with `write` or else to a temporary renamed over path.
@@ -212,16 +230,11 @@ void read_individuals(CheckpointReader& in, Population<D>& pop, std::size_t coun
   }
 }
 
-}  // namespace detail
-
-// Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
-// CheckpointError naming the file, line and what was expected otherwise. The caller assesses
-// the populations (fitness, violation, feasibility are not stored).
+// The state in a checkpoint's text, checked as load_checkpoint() says. The caller assesses the
+// populations (fitness, violation and feasibility are not stored).
 template <std::size_t D>
-State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
-                         std::size_t loci, std::size_t objectives, std::size_t population_size,
-                         std::size_t constraints = 0) {
-  detail::CheckpointReader in(path);
+State<D> read_checkpoint(CheckpointReader& in, std::uint64_t seed, std::uint64_t fingerprint, std::size_t loci,
+                         std::size_t objectives, std::size_t population_size, std::size_t constraints = 0) {
   const auto expect = [&](std::string_view field, std::uint64_t wanted) {
     const auto got = in.number<std::uint64_t>();
     if (got != wanted) in.fail(std::string(field) + " " + std::to_string(wanted), std::to_string(got));
@@ -233,7 +246,7 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   in.line("problem", "'problem <fingerprint>'");
   const auto got = in.number<std::uint64_t>();
   if (got != fingerprint)
-    throw CheckpointError("checkpoint " + path.string() +
+    throw CheckpointError("checkpoint " + in.name() +
                           " was written for another problem (another study, other design variables)");
   in.line("shape", "'shape <dimension> <loci> <objectives> <constraints> <population_size>'");
   expect("dimension", D);
@@ -273,6 +286,18 @@ State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, 
   detail::read_individuals(in, state.archive, members);
   in.verify_checksum();
   return state;
+}
+
+}  // namespace detail
+
+// Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
+// CheckpointError naming the file, line and what was expected otherwise.
+template <std::size_t D>
+State<D> load_checkpoint(const std::filesystem::path& path, std::uint64_t seed, std::uint64_t fingerprint,
+                         std::size_t loci, std::size_t objectives, std::size_t population_size,
+                         std::size_t constraints = 0) {
+  detail::CheckpointReader in(path);
+  return detail::read_checkpoint<D>(in, seed, fingerprint, loci, objectives, population_size, constraints);
 }
 
 }  // namespace genetic
