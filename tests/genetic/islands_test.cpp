@@ -71,7 +71,7 @@ Population<1> population(std::vector<double> fitness, double tag) {
   for (std::size_t i = 0; i < fitness.size(); ++i) {
     p.genes[i] = {tag + double(i)};
     p.objective_values[i] = fitness[i];
-    p.feasible[i] = 1;
+    p.evaluated[i] = 1;
   }
   genetic::Ranker rank;
   rank(p);
@@ -115,7 +115,7 @@ TEST(Islands, MigrationUnderParetoOrderingKeepsTheNonDominated) {
   island.resize(3);
   island.objective_values = {2, 3, 1, 1, 4, 4};
   island.genes = {{0}, {1}, {2}};
-  island.feasible = {1, 1, 1};
+  island.evaluated = {1, 1, 1};
   genetic::Ranker rank;
   rank(island);
   Population<1> arrival;
@@ -124,7 +124,7 @@ TEST(Islands, MigrationUnderParetoOrderingKeepsTheNonDominated) {
   arrival.resize(1);
   arrival.objective_values = {0, 5};
   arrival.genes = {{9}};
-  arrival.feasible = {1};
+  arrival.evaluated = {1};
   const Population<1> arrivals[] = {arrival};
   EXPECT_EQ(genetic::immigrate(island, std::span<const Population<1>>(arrivals), genetic::Ordering::pareto, rank),
             (std::vector<std::size_t>{1}));
