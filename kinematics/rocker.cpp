@@ -23,24 +23,41 @@ RigidPose turned(const Vec3& pivot, const Vec3& axis, double angle) {
 // Relative slack allowed in |c| <= hypot(a, b): rounding at a link's static (exact) length.
 constexpr double kReachSlack = 1e-12;
 
+// a cos t + b sin t = c of link_angle, r = hypot(a, b), and |d|^2 + |e1|^2 (= length^2 - c).
+struct LinkCircle {
+  double a, b, c, r, mean;
+  LinkCircle(const Vec3& pivot, const Vec3& axis, const Vec3& own, const Vec3& target, double length) {
+    const Vec3 q = own - pivot;
+    const Vec3 axial = q.dot(axis) * axis;
+    const Vec3 e1 = q - axial, e2 = axis.cross(e1);
+    const Vec3 d = pivot + axial - target;
+    a = 2 * d.dot(e1), b = 2 * d.dot(e2);
+    mean = d.squaredNorm() + e1.squaredNorm();
+    c = length * length - d.squaredNorm() - e1.squaredNorm();  // not length^2 - mean: link_angle's rounding as it was
+    r = std::sqrt(a * a + b * b);  // mm^2-sized: std::hypot's overflow care costs, buys nothing
+  }
+  bool reaches() const { return r > 0 && std::abs(c) <= r * (1 + kReachSlack); }
+};
+
 }  // namespace
 
 std::optional<double> link_angle(const Vec3& pivot, const Vec3& axis, const Vec3& own,
                                  const Vec3& target, double length, double previous) {
-  const Vec3 q = own - pivot;
-  const Vec3 axial = q.dot(axis) * axis;
-  const Vec3 e1 = q - axial, e2 = axis.cross(e1);
-  const Vec3 d = pivot + axial - target;
-  const double a = 2 * d.dot(e1), b = 2 * d.dot(e2);
-  const double c = length * length - d.squaredNorm() - e1.squaredNorm();
-  const double r = std::sqrt(a * a + b * b);  // mm^2-sized: std::hypot's overflow care costs, buys nothing
-  if (!(r > 0) || std::abs(c) > r * (1 + kReachSlack)) return std::nullopt;
+  const LinkCircle k(pivot, axis, own, target, length);
+  if (!k.reaches()) return std::nullopt;
+  const double a = k.a, b = k.b, c = k.c, r = k.r;
   const double base = std::atan2(b, a), half = std::acos(std::clamp(c / r, -1.0, 1.0));
   const double t1 = nearest_turn(base + half, previous), t2 = nearest_turn(base - half, previous);
   return std::abs(t1 - previous) <= std::abs(t2 - previous) ? t1 : t2;
 }
 
-std::optional<std::size_t> solve_stages(std::span<const Stage> stages, Pose& pose) {
+double link_misfit(const Vec3& pivot, const Vec3& axis, const Vec3& own, const Vec3& target, double length) {
+  const LinkCircle k(pivot, axis, own, target, length);
+  if (k.reaches()) return 0;
+  return length - std::sqrt(std::max(0.0, k.c > 0 ? k.mean + k.r : k.mean - k.r));
+}
+
+std::optional<StageFailure> solve_stages(std::span<const Stage> stages, Pose& pose) {
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& s = stages[i];
     const std::size_t slot = std::size_t(s.body - kMaxBodies);
@@ -53,7 +70,7 @@ std::optional<std::size_t> solve_stages(std::span<const Stage> stages, Pose& pos
       angle = nearest_turn(std::atan2(s.axis.dot(p0.cross(p)), p0.dot(p)), pose.angle[slot]);
     } else {
       const std::optional<double> t = link_angle(s.pivot, s.axis, s.own, target, s.length, pose.angle[slot]);
-      if (!t) return i;
+      if (!t) return StageFailure{i, link_misfit(s.pivot, s.axis, s.own, target, s.length)};
       angle = *t;
     }
     pose.angle[slot] = angle;

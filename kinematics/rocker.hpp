@@ -31,9 +31,21 @@ struct Stage {
 std::optional<double> link_angle(const Vec3& pivot, const Vec3& axis, const Vec3& own,
                                  const Vec3& target, double length, double previous);
 
-// Sets every stage body's angle and pose from the bodies before it. Returns the index of the
-// first stage that cannot be assembled (its link cannot reach), or nullopt.
-std::optional<std::size_t> solve_stages(std::span<const Stage> stages, Pose& pose);
+// By how much (mm) the link misses where link_angle has no root: `length` less the largest
+// distance from `target` that `own` turned about the axis comes to (positive: the link is too
+// long at every angle), or less the least (negative: too short); 0 where it reaches. The
+// distance squared is |d|^2 + |e1|^2 + a cos t + b sin t, between that sum -+ hypot(a, b).
+double link_misfit(const Vec3& pivot, const Vec3& axis, const Vec3& own, const Vec3& target, double length);
+
+// The first stage that could not be assembled, and its link's misfit (link_misfit).
+struct StageFailure {
+  std::size_t stage = 0;
+  double misfit = 0;
+};
+
+// Sets every stage body's angle and pose from the bodies before it; the first stage that
+// cannot be assembled (its link cannot reach), or nullopt.
+std::optional<StageFailure> solve_stages(std::span<const Stage> stages, Pose& pose);
 
 // Velocities of the corner's points per unit of the Newton bodies' generalised rate `rate`
 // (6 per body, as point_velocity): each stage body turns at the rate its driver imposes.

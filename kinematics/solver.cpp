@@ -186,7 +186,12 @@ SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose
                          const SolverOptions& opt, const SolveReport* previous) {
   SolveReport r = solve_newton(m, in, pose, opt, previous);
   // The bodies turned about chassis axes follow the upright in closed form (rocker.hpp).
-  if (r.ok() && solve_stages(m.stage_list(), pose)) r.status = SolveStatus::Unreachable;
+  if (!r.ok()) return r;
+  if (const std::optional<StageFailure> f = solve_stages(m.stage_list(), pose)) {
+    r.status = SolveStatus::Unreachable;
+    r.unreachable_body = m.stage[f->stage].body;
+    r.misfit = f->misfit;
+  }
   return r;
 }
 

@@ -77,6 +77,10 @@ struct SolveReport {
   SolveStatus status = SolveStatus::NotConverged;
   int iterations = 0;
   double residual = 0;  // max |residual| at the returned pose, mm
+  // Unreachable: the stage body (suspension.hpp's kRocker, kBarArm, ...) whose rod or drop link
+  // cannot reach, and by how much it misses (mm, rocker.hpp's link_misfit).
+  int unreachable_body = -1;
+  double misfit = 0;
   double rack = 0;      // the input's rack travel, mm
   // When converged: the steering ratio's rates and the next solve's predictor use them
   // through solve().

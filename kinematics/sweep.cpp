@@ -68,8 +68,16 @@ std::string SweepFailure::message() const {
                              step, motion_name(*axis), residual)
                : fmt::format("{}: the instantaneous {} axis is undefined (a {} centre is at infinity)", step,
                              motion_name(*axis), *axis == Motion::Roll ? "roll" : "pitch");
-  return fmt::format("{}: corner {} could not be assembled: {} (residual {:.3g} mm)", step, corner_name(corner),
-                     describe(status), residual);
+  const std::string where = fmt::format("{}: corner {} could not be assembled", step, corner_name(corner));
+  if (status != SolveStatus::Unreachable || body < 0)
+    return fmt::format("{}: {} (residual {:.3g} mm)", where, describe(status), residual);
+  const std::string by = fmt::format("{:.3g} mm too {}", std::abs(misfit), misfit > 0 ? "long" : "short");
+  if (body == kRocker) return fmt::format("{}: the rocker's rod cannot reach: it is {} at every rocker angle", where, by);
+  if (body == kBarArm)
+    return fmt::format("{}: the anti-roll bar arm's drop link cannot reach: it is {} at every bar angle", where, by);
+  if (misfit == 0) return fmt::format("{}: the T-bar is at a dead point (its drop links' Jacobian is singular)", where);
+  return fmt::format("{}: the T-bar cannot be assembled: at the nearest pose found its {} drop link is {}", where,
+                     link == Side::Left ? "left" : "right", by);
 }
 
 namespace {
@@ -110,6 +118,8 @@ Failure corner_failure(Corner c, const SolveReport& r) {
   f.corner = c;
   f.status = r.status;
   f.residual = r.residual;
+  f.body = r.unreachable_body;
+  f.misfit = r.misfit;
   return f;
 }
 
@@ -420,10 +430,16 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
       // The T-bar's points and twist go into both corners' geometry: into copies.
       for (int i : {l, r})
         if (geo[i] != &image[i]) geo[i] = &(image[i] = *geo[i]);
-      SweepFailure tbar;
-      tbar.status = SolveStatus::Unreachable;
-      if (!solve_axle_tbar(*t, body_pose(car.state, car.axes), car.tbar[int(a)], image[l], image[r], tbar.residual))
+      Eigen::Vector2d misfit;
+      if (!solve_axle_tbar(*t, body_pose(car.state, car.axes), car.tbar[int(a)], image[l], image[r], misfit)) {
+        SweepFailure tbar;
+        tbar.status = SolveStatus::Unreachable;
+        tbar.body = kTBar;
+        tbar.link = std::abs(misfit[1]) > std::abs(misfit[0]) ? Side::Right : Side::Left;
+        tbar.misfit = misfit[int(tbar.link)];
+        tbar.residual = std::abs(tbar.misfit);
         return as(Corner(l), tbar);
+      }
     }
     const AxleSpec& spec = model.spec.axle(a);
     const bool wheels = layout.corner_channels[l] && layout.corner_channels[r];

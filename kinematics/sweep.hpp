@@ -54,6 +54,12 @@ struct SweepFailure {
   Corner corner{};
   SolveStatus status{};
   double residual = 0;  // mm, at the last iterate; for an axis, its last move
+  // Unreachable: the body that could not follow (kRocker, kBarArm, kTBar: suspension.hpp) and
+  // by how much its rod or drop link misses (mm, positive: too long; SolveReport::misfit), for
+  // a T-bar the drop link of side `link` (zero at a dead point).
+  int body = -1;
+  double misfit = 0;
+  Side link = Side::Left;
   // Roll or Pitch: the corners assembled, but that motion's instantaneous axis did not settle
   // (or a centre is at infinity); corner and status do not apply.
   std::optional<Motion> axis;

@@ -45,12 +45,16 @@ Eigen::Vector2d tbar_residual(const TBar& t, const TBarPose& pose, const std::ar
 }
 
 std::optional<TBarPose> solve_tbar(const TBar& t, const std::array<Vec3, 2>& lower, TBarPose pose,
-                                   double* residual) {
+                                   Eigen::Vector2d* misfit) {
+  double nearest = HUGE_VAL;
   for (int k = 0; k <= kTBarIterations; ++k) {
     Eigen::Matrix2d j;
     const Eigen::Vector2d f = tbar_residual(t, pose, lower, &j);
-    if (residual) *residual = f.cwiseAbs().maxCoeff();
     if (!f.allFinite()) return std::nullopt;
+    if (misfit && f.cwiseAbs().maxCoeff() < nearest) {
+      nearest = f.cwiseAbs().maxCoeff();
+      *misfit = -f;
+    }
     if (f.cwiseAbs().maxCoeff() < kTBarTolerance) return pose;
     if (k == kTBarIterations || !regular(j)) return std::nullopt;
     Eigen::Vector2d step = -j.inverse() * f;
@@ -62,13 +66,15 @@ std::optional<TBarPose> solve_tbar(const TBar& t, const std::array<Vec3, 2>& low
 }
 
 bool solve_axle_tbar(const TBar& t, const BodyPose& body, TBarPose& pose, CornerGeometry& left,
-                     CornerGeometry& right, double& residual) {
+                     CornerGeometry& right, Eigen::Vector2d& misfit) {
   const BodyPose to_body = body.inverse();
   const std::array<CornerGeometry*, 2> side{&left, &right};
   std::array<Vec3, 2> lower;
   for (int i = 0; i < 2; ++i) lower[i] = to_body.to_ground((*side[i])[t.lower]);
-  const std::optional<TBarPose> solved = solve_tbar(t, lower, pose, &residual);
+  misfit.setZero();
+  const std::optional<TBarPose> solved = solve_tbar(t, lower, pose, &misfit);
   if (!solved) return false;
+  misfit.setZero();
   // Rates: J d(heave, twist) = (u_i . v_i dz_i), v_i the velocity of side i's lower end per
   // mm of its own bump, u_i its drop link's unit vector.
   Eigen::Matrix2d j;

@@ -40,17 +40,18 @@ Eigen::Vector2d tbar_residual(const TBar& t, const TBarPose& pose, const std::ar
                               Eigen::Matrix2d* jacobian = nullptr);
 
 // Newton from `start` (the previous step's pose): nullopt if it does not converge to
-// kTBarTolerance (a drop link cannot reach, or the T is at a dead point); `residual` gets the
-// largest link error (mm) at the last iterate.
+// kTBarTolerance (a drop link cannot reach, or the T is at a dead point); `misfit` gets each
+// drop link's length less the distance of its ends (mm, by side; positive: too long) at the
+// iterate whose largest error was least, the nearest to assembled Newton came.
 std::optional<TBarPose> solve_tbar(const TBar& t, const std::array<Vec3, 2>& lower, TBarPose start,
-                                   double* residual = nullptr);
+                                   Eigen::Vector2d* misfit = nullptr);
 inline constexpr double kTBarTolerance = 1e-10;  // mm, on each drop link's length
 
 // Solves the axle's T-bar from its two corners (ground frame, `body` the vehicle body's pose),
 // from and into `pose`; sets the T's points in both geometries and their bar_angle/bar_rate so
 // that the axle's bar_twist and bar_motion_ratio read the T-bar's twist. False if it cannot be
-// assembled (`pose` unchanged, `residual` as solve_tbar's).
+// assembled (`pose` unchanged, `misfit` as solve_tbar's; zero at a dead point).
 bool solve_axle_tbar(const TBar& t, const BodyPose& body, TBarPose& pose, CornerGeometry& left,
-                     CornerGeometry& right, double& residual);
+                     CornerGeometry& right, Eigen::Vector2d& misfit);
 
 }  // namespace hardpoint

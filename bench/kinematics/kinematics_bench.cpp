@@ -63,12 +63,12 @@ void tbar_step(benchmark::State& state) {
       at[k][int(s)] = corner_geometry(m, in, pose, BodyPose{}, rep);
     }
   TBarPose pose;
-  double residual = 0;
+  Eigen::Vector2d misfit;
   int k = 0;
   for (auto _ : state) {
     k = 1 - k;
     std::array<CornerGeometry, 2> g = at[k];
-    benchmark::DoNotOptimize(solve_axle_tbar(*model.tbar(Axle::Front), BodyPose{}, pose, g[0], g[1], residual));
+    benchmark::DoNotOptimize(solve_axle_tbar(*model.tbar(Axle::Front), BodyPose{}, pose, g[0], g[1], misfit));
     benchmark::DoNotOptimize(g[0].bar_rate);
   }
 }

@@ -245,8 +245,9 @@ TEST(BadInput, RockerThatCannotReachStopsTheSweepAndSaysWhere) {
   const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + kFsae;
   const Outcome r = hardpoint("simulate " + model + " --motion heave --range -100:0:5");
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave -[0-9]+ mm: corner r[lr] could not be assembled: a rocker or "
-                                                  "anti-roll-bar arm cannot be assembled")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave -[0-9.]+ mm: corner r[lr] could not be assembled: the rocker's "
+                                                  "rod cannot reach: it is [0-9.e-]+ mm too (long|short) at every rocker "
+                                                  "angle")))
       << r.err;
 }
 
@@ -290,8 +291,9 @@ TEST(BadInput, TBarThatCannotReachStopsTheSweepAndSaysWhere) {
                                    "TBAR_LnkPnt: [-90.0, 160.0, 480.0]");
   const Outcome r = hardpoint("simulate " + f + " --motion heave --range -60:60:2");
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave [-+][0-9]+ mm: corner fl could not be assembled: a rocker or "
-                                                  "anti-roll-bar arm cannot be assembled")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave [-+][0-9.]+ mm: corner fl could not be assembled: the T-bar "
+                                                  "cannot be assembled: at the nearest pose found its (left|right) drop "
+                                                  "link is [0-9.e-]+ mm too (long|short)")))
       << r.err;
 }
 

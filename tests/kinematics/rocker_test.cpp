@@ -35,6 +35,19 @@ TEST(LinkAngle, TheRootKeepsTheLinkLengthAndIsTheOneNearestThePreviousAngle) {
   }
 }
 
+TEST(LinkMisfit, ALinkThatCannotReachMissesByTheGapToItsNearestOrFarthestReach) {
+  // `own` turns on a circle of radius 30 about the z axis; the target is 100 mm out from the
+  // axis and 40 mm along it: the two ends are between hypot(40, 100 - 30) and hypot(40, 100 +
+  // 30) apart.
+  const Vec3 pivot = Vec3::Zero(), axis = Vec3::UnitZ(), own(0, 30, 0), target(100, 0, 40);
+  const double nearest = std::hypot(40.0, 70.0), farthest = std::hypot(40.0, 130.0);
+  for (double length : {150.0, 50.0, 100.0, nearest + 1e-6, farthest - 1e-6}) {
+    const double expected = length > farthest ? length - farthest : length < nearest ? length - nearest : 0;
+    EXPECT_NEAR(link_misfit(pivot, axis, own, target, length), expected, 1e-9) << length;
+    EXPECT_EQ(link_angle(pivot, axis, own, target, length, 0).has_value(), expected == 0) << length;
+  }
+}
+
 // The planar double wishbone (every pivot axis along x) with a push rod from the lower arm to
 // a rocker turning about x, and a U-bar whose drop link hangs from the lower arm.
 ModelSpec planar_rocker(Mount bar_on) {
@@ -112,6 +125,30 @@ TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
     EXPECT_NEAR(test::value(r, i, "rocker_angle_fr"), expected, 1e-9) << "heave " << r.at(i, 0);
   }
   EXPECT_GT(std::abs(test::value(r, 0, "rocker_angle_fl")), 5.0);  // the rocker did turn
+}
+
+TEST(PlanarRocker, ARodThatCannotReachIsReportedWithByHowMuch) {
+  // In bump the lower arm lifts the rod's end R towards the rocker axis O: once |R - O| +
+  // the rocker radius is less than the rod, the rod is too long at every rocker angle by the
+  // difference (front view: every point at x0 but the axis's ends, which are on the axis).
+  const Model model = build_model(planar_rocker(Mount::LowerArm));
+  const CornerModel& m = model.corner(Corner::FL);
+  auto yz = [](const Vec3& p) { return Eigen::Vector2d(p.y(), p.z()); };
+  const Eigen::Vector2d O = yz(m[P::CHAS_RocAx1]), P0 = yz(m[P::CHAS_LowFor]), R0 = yz(m[P::LOWA_RodPnt]);
+  const double radius = (yz(m[P::ROCK_RodPnt]) - O).norm(), rod = (yz(m[P::ROCK_RodPnt]) - R0).norm();
+  for (double bump : {110.0, 130.0}) {
+    Pose pose;
+    const SolveReport rep = solve_corner(m, CornerInput{Vec3::UnitZ(), bump, 0}, pose);
+    ASSERT_EQ(rep.status, SolveStatus::Unreachable) << bump;
+    EXPECT_EQ(rep.unreachable_body, kRocker);
+    // The arm's turn, from its ball joint on the converged upright.
+    const Eigen::Vector2d b0 = yz(m[P::UPRI_LowPnt]) - P0, b = yz(pose.upright().apply(m[P::UPRI_LowPnt])) - P0;
+    const double turn = std::atan2(b.y(), b.x()) - std::atan2(b0.y(), b0.x());
+    const Eigen::Vector2d R = P0 + Eigen::Rotation2Dd(turn) * (R0 - P0);
+    const double d = (R - O).norm();
+    ASSERT_LT(d + radius, rod) << bump;  // the case worked out above
+    EXPECT_NEAR(rep.misfit, rod - (d + radius), 1e-9) << bump;
+  }
 }
 
 // The U-bar arm end E turns about the bar axis (along y, through C) in the plane y = C_y; the
@@ -249,8 +286,13 @@ TEST(TBarByHand, OppositeEndsTwistTheLeverByAsinDOverRAndEqualOnesTurnTheT) {
     EXPECT_NEAR(p->heave, std::asin(h / 100), 1e-12) << h;
     EXPECT_NEAR(p->twist, 0.0, 1e-12) << h;
   }
-  // Link ends farther than the lever can follow.
-  EXPECT_FALSE(solve_tbar(t, {Vec3(100, r, -L - 400), Vec3(100, -r, -L)}, {}));
+  // Link ends farther than the lever can follow. The left end is |(100, r, 0)| from the pivot
+  // at every pose (both turns are about axes through it), its link's lower end |(100, r, -L -
+  // 400)|: the link is too short by at least their difference less L.
+  Eigen::Vector2d misfit;
+  EXPECT_FALSE(solve_tbar(t, {Vec3(100, r, -L - 400), Vec3(100, -r, -L)}, {}, &misfit));
+  EXPECT_LE(misfit[0], L - (Vec3(100, r, -L - 400).norm() - Vec3(100, r, 0).norm()));
+  EXPECT_GT(std::abs(misfit[0]), std::abs(misfit[1]));
 }
 
 TEST(TBarByHand, JacobianEqualsCentralDifferences) {
