@@ -171,6 +171,8 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
     const Vec3& p = centre[int(axle_of(c))][int(side_of(c))];
     if (side_of(c) == Side::Left || spec.axle(axle_of(c)).wheel_right) w.half_track = std::abs(p.y()), w.longitudinal_offset = p.x();
   }
+  // A file in other units than it says: said as such before build_model refuses its far points.
+  check_plausible(spec, source);
   Model provisional;
   try {
     provisional = build_model(spec);

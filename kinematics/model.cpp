@@ -131,6 +131,12 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.wheel_centre = contact + m.wheel_radius * up;
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
+  // No car has a suspension point farther from its wheel (a file in metres read as mm puts them
+  // 1000 times farther out).
+  for (const TypePoint& t : layout.points)
+    if (const double d = (at(h, t.point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
+      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t.point), kPointReach.lo,
+                                    kPointReach.hi, kPointReach.unit, d));
   Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
   other_bar.z() -= ground_z;
   add_stages(m, other_bar);

@@ -74,7 +74,8 @@ struct PhysicalRange {
   const char* unit;
 };
 inline constexpr PhysicalRange kMassRange{50, 50000, "kg"}, kCgHeightRange{50, 3000, "mm"},
-    kCFactorRange{10, 500, "mm per steering-wheel revolution"};
+    kCFactorRange{10, 500, "mm per steering-wheel revolution"},
+    kPointReach{0, 5000, "mm from the corner's wheel centre"};  // every hardpoint of a corner
 
 // A model that cannot be built; the message names the axle, side and field.
 struct ModelError : InputError {

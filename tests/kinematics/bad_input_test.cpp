@@ -100,6 +100,10 @@ TEST(BadInput, ValuesOutsideAPhysicalCarAreRefusedWithTheRange) {
                "vehicle.mass: expected 50 to 50000 kg, got 0.001");
   expect_error(hardpoint("check " + variant("cfactor", "c_factor: 60.4", "c_factor: 1e8")),
                "front axle: steering.c_factor: expected 10 to 500 mm per steering-wheel revolution, got 1e\\+08");
+  // 137 m ahead of its wheel: the wheel centre is 868.517 mm out and half the 663 mm tyre up, so
+  // the point is sqrt(137456^2 + 451.567^2 + 221.458^2) = 137456.9 mm from it.
+  expect_error(hardpoint("check " + variant("far", "CHAS_LowFor: [137.456,", "CHAS_LowFor: [137456,")),
+               "front axle, left side: CHAS_LowFor: expected 0 to 5000 mm from the corner's wheel centre, got 137457");
 }
 
 TEST(BadInput, UnknownKey) {
