@@ -15,6 +15,7 @@
 
 #include "base/input_text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_file.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
 #include "io/table.hpp"
@@ -303,18 +304,16 @@ json overrides_json(const study::Overrides& o) {
 template <class T>
 T field(const json& j, const fs::path& file, const char* key, const char* expected) {
   if (!j.contains(key)) throw InputError(fmt::format("{}: \"{}\" is missing; expected {}", file.string(), key, expected));
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw InputError(fmt::format("{}: \"{}\": expected {}, got {}", file.string(), key, expected, j.at(key).dump()));
-  }
+  if (const std::optional<T> v = json_as<T>(j.at(key))) return *v;
+  throw InputError(fmt::format("{}: \"{}\": expected {}, got {}", file.string(), key, expected, j.at(key).dump()));
 }
 
 study::Overrides overrides_of(const json& j, const fs::path& file) {
   study::Overrides o;
   const auto get = [&](const char* key, auto& value) {
     using T = typename std::remove_reference_t<decltype(value)>::value_type;
-    if (j.contains(key)) value = field<T>(j, file, key, std::is_same_v<T, bool> ? "true or false" : "a number");
+    if (j.contains(key))
+      value = field<T>(j, file, key, std::is_same_v<T, bool> ? "true or false" : std::is_integral_v<T> ? "a whole number" : "a number");
   };
   get("threads", o.threads), get("seed", o.seed), get("population", o.population), get("generations", o.generations);
   get("evaluations", o.evaluations), get("time_limit", o.time_limit), get("polish", o.polish);
@@ -339,12 +338,7 @@ void write_record(const fs::path& dir, const RunRecord& r) {
 RunRecord read_record(const fs::path& dir) {
   const fs::path file = dir / "run.json";
   if (!fs::exists(file)) throw IoError(fmt::format("{}: no such file; is {} a run directory?", file.string(), dir.string()));
-  json j;
-  try {
-    j = json::parse(read_input(file, kMaxInputBytes, "a run record"));
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON at byte {}", file.string(), e.byte));
-  }
+  const json j = read_json(file, kMaxInputBytes, "a run record");
   if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object, got {}", file.string(), j.type_name()));
   RunRecord r;
   r.study_file = field<std::string>(j, file, "study_file", "the study file's path");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_text.hpp"
+#include "io/json_file.hpp"
 
 namespace hardpoint::io {
 namespace {
@@ -100,23 +101,29 @@ const json& member(const json& j, const char* key, const std::string& where) {
   return j[key];
 }
 
+// What was found, for a message: the value as JSON, cut short.
+std::string brief(const json& v) {
+  const std::string text = v.dump();
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
+// `expected` says what a compound T should be; a scalar's is known.
 template <class T>
-T get(const json& j, const char* key, const std::string& where) {
+T get(const json& j, const char* key, const std::string& where, const char* expected = nullptr) {
   const json& value = member(j, key, where);
-  try {
-    return value.get<T>();
-  } catch (const json::exception&) {
-    throw error(where, fmt::format("\"{}\" has the wrong type ({})", key, value.type_name()));
-  }
+  if (const std::optional<T> v = json_as<T>(value)) return *v;
+  if (!expected)
+    expected = std::is_same_v<T, bool>          ? "true or false"
+               : std::is_unsigned_v<T>          ? "a whole number >= 0"
+               : std::is_integral_v<T>          ? "a whole number"
+               : std::is_floating_point_v<T>    ? "a number"
+               : std::is_same_v<T, std::string> ? "a string"
+                                                : "another type";
+  throw error(where, fmt::format("\"{}\": expected {}, got {}", key, expected, brief(value)));
 }
 
 json read_json(const std::filesystem::path& file) {
-  const std::string text = read_input(file, kMaxRunFileBytes, "a run directory's JSON file");
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw error(file.string(), fmt::format("not valid JSON ({})", e.what()));
-  }
+  return io::read_json(file, kMaxRunFileBytes, "a run directory's JSON file");
 }
 
 Summary read_summary(const std::filesystem::path& file) {
@@ -125,14 +132,14 @@ Summary read_summary(const std::filesystem::path& file) {
   Summary s;
   s.study = get<std::string>(j, "study", w);
   s.seed = get<std::uint64_t>(j, "seed", w);
-  s.threads = get<long long>(j, "threads", w);
-  s.population = get<long long>(j, "population", w);
-  s.generations = get<long long>(j, "generations", w);
-  s.evaluations = get<long long>(j, "evaluations", w);
-  s.failed_evaluations = get<long long>(j, "failed_evaluations", w);
+  s.threads = get<std::size_t>(j, "threads", w);
+  s.population = get<std::size_t>(j, "population", w);
+  s.generations = get<std::size_t>(j, "generations", w);
+  s.evaluations = get<std::size_t>(j, "evaluations", w);
+  s.failed_evaluations = get<std::size_t>(j, "failed_evaluations", w);
   s.evaluations_per_second = get<double>(j, "evaluations_per_second", w);
   s.wall_seconds = get<double>(j, "wall_seconds", w);
-  s.convergence_generation = get<long long>(j, "convergence_generation", w);
+  s.convergence_generation = get<std::size_t>(j, "convergence_generation", w);
   s.best_overall_fitness = get<double>(j, "best_overall_fitness", w);
   s.baseline_overall_fitness = get<double>(j, "baseline_overall_fitness", w);
   s.complete = get<bool>(j, "complete", w);
@@ -146,7 +153,7 @@ Summary read_summary(const std::filesystem::path& file) {
     for (const auto& [name, factor] : factors.items())
       s.normalization.emplace_back(name, get<double>(factors, name.c_str(), w + " normalization.factors"));
   }
-  if (j.contains("rows")) s.rows = get<std::map<std::string, long long>>(j, "rows", w);
+  if (j.contains("rows")) s.rows = get<std::map<std::string, long long>>(j, "rows", w, "an object of row counts");
   return s;
 }
 
@@ -164,8 +171,8 @@ Polish read_polish(const std::filesystem::path& dir) {
   const std::string w = file.string() + " polish";
   const json& s = j["polish"];
   p.present = true;
-  p.evaluations = get<long long>(s, "evaluations", w);
-  p.failed_evaluations = get<long long>(s, "failed_evaluations", w);
+  p.evaluations = get<std::size_t>(s, "evaluations", w);
+  p.failed_evaluations = get<std::size_t>(s, "failed_evaluations", w);
   p.ga_best_overall_fitness = get<double>(s, "ga_best_overall_fitness", w);
   p.best_overall_fitness = get<double>(s, "best_overall_fitness", w);
   p.wall_seconds = get<double>(s, "wall_seconds", w);
@@ -183,12 +190,12 @@ Infeasible read_infeasible(const std::filesystem::path& file) {
   const std::string w = file.string() + " infeasible";
   const json& f = j["infeasible"];
   out.present = true;
-  out.total = get<long long>(f, "total", w);
+  out.total = get<std::size_t>(f, "total", w);
   for (const json& r : member(f, "reasons", w))
     out.reasons.push_back({get<std::string>(r, "kind", w), get<std::string>(r, "evaluation", w),
                            r.contains("step") ? get<std::string>(r, "step", w) : "",  // absent before steps were logged
                            get<std::string>(r, "corner", w), get<std::string>(r, "status", w),
-                           get<long long>(r, "count", w)});
+                           static_cast<long long>(get<std::size_t>(r, "count", w))});
   return out;
 }
 
@@ -258,12 +265,17 @@ Individuals read_individuals(const std::filesystem::path& file, const std::vecto
   return out;
 }
 
-Point3 vec3(const json& j, const char* key, const std::string& where) { return get<Point3>(j, key, where); }
+Point3 vec3(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (v.is_array() && v.size() == 3 && std::ranges::all_of(v, [](const json& x) { return x.is_number(); }))
+    return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  throw error(where, fmt::format("\"{}\": expected [x, y, z], got {}", key, brief(v)));
+}
 
 void read_geometry(const std::filesystem::path& file, RunDir& run) {
   const json j = read_json(file);
   const std::string w = file.string();
-  const auto links = get<std::vector<std::pair<std::string, std::string>>>(j, "links", w);
+  const auto links = get<std::vector<std::pair<std::string, std::string>>>(j, "links", w, "a list of [from, to] point keys");
   std::vector<Element> elements;  // optional: older run directories draw them as links
   if (j.contains("elements")) {
     const json& list = j.at("elements");
@@ -283,7 +295,9 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
     const std::string where = fmt::format("{} designs[{}]", w, d);
     Geometry g;
     g.label = get<std::string>(designs[d], "label", where);
-    g.points = get<std::map<std::string, Point3>>(designs[d], "points", where);
+    const json& points = member(designs[d], "points", where);
+    if (!points.is_object()) throw error(where, fmt::format("\"points\": expected an object of [x, y, z], got {}", brief(points)));
+    for (const auto& [key, p] : points.items()) g.points[key] = vec3(points, key.c_str(), where + " points");
     g.links = links;
     g.elements = elements;
     for (const auto& [corner, wheel] : member(designs[d], "wheels", where).items()) {
@@ -299,8 +313,9 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
     for (size_t i = 0; i < sweeps.size(); ++i) {
       const std::string where = fmt::format("{} sweeps[{}]", w, i);
       SweepPositions s{get<std::string>(sweeps[i], "name", where),
-                       get<std::vector<std::string>>(sweeps[i], "columns", where),
-                       get<std::vector<std::vector<std::vector<double>>>>(sweeps[i], "designs", where)};
+                       get<std::vector<std::string>>(sweeps[i], "columns", where, "a list of column names"),
+                       get<std::vector<std::vector<std::vector<double>>>>(sweeps[i], "designs", where,
+                                                                           "per design, a list of rows of numbers")};
       for (size_t d = 0; d < s.designs.size(); ++d)
         for (const auto& row : s.designs[d])
           if (row.size() != s.columns.size())
@@ -325,7 +340,7 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
       region.radius = get<double>(r, "radius", where);
     } else if (type == "cylinder") {
       region.shape = Region::Shape::cylinder;
-      const auto ends = get<std::vector<std::vector<double>>>(r, "ends", where);
+      const auto ends = get<std::vector<std::vector<double>>>(r, "ends", where, "two points [[x, y, z], [x, y, z]]");
       if (ends.size() != 2 || ends[0].size() != 3 || ends[1].size() != 3)
         throw error(where, "\"ends\" must be two points [[x, y, z], [x, y, z]]");
       for (std::size_t e = 0; e < 2; ++e) region.ends[e] = {ends[e][0], ends[e][1], ends[e][2]};

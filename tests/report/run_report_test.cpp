@@ -112,12 +112,12 @@ TEST_F(BrokenRun, MissingKeyIsNamed) {
 
 TEST_F(BrokenRun, WrongJsonTypeIsNamed) {
   replace("geometry.json", "\"diameter\": 680.0", "\"diameter\": \"big\"");
-  EXPECT_THAT(error(), HasSubstr("geometry.json designs[0] wheels.fl: \"diameter\" has the wrong type"));
+  EXPECT_THAT(error(), HasSubstr("geometry.json designs[0] wheels.fl: \"diameter\": expected a number, got \"big\""));
 }
 
 TEST_F(BrokenRun, InvalidJsonIsNamed) {
   spit(dir / "summary.json", "{\"study\": ");
-  EXPECT_THAT(error(), HasSubstr("summary.json: not valid JSON"));
+  EXPECT_THAT(error(), HasSubstr("summary.json:1: invalid JSON: "));
 }
 
 TEST_F(BrokenRun, BadNumberIsNamed) {
