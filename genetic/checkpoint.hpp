@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -113,6 +114,17 @@ class CheckpointReader {
                             ": the checksum does not match the content; the file is damaged");
     std::string rest;
     if (fields_ >> rest || in_ >> rest) fail("the end of the file after the checksum", "'" + rest + "'");
+  }
+  // Whether the last line is the checksum of everything before it (verify_checksum, from the end).
+  bool intact() const {
+    const std::size_t last = text_.rfind("\nchecksum ");
+    if (last == std::string::npos) return false;
+    std::string_view hex = std::string_view(text_).substr(last + 10);
+    if (!hex.empty() && hex.back() == '\n') hex.remove_suffix(1);
+    std::uint64_t stored = 0;
+    const auto r = std::from_chars(hex.data(), hex.data() + hex.size(), stored, 16);
+    return r.ec == std::errc{} && r.ptr == hex.data() + hex.size() &&
+           stored == checksum(std::string_view(text_).substr(0, last + 1));
   }
   std::size_t size() const { return text_.size(); }
   std::string name() const { return path_.string(); }
@@ -290,6 +302,31 @@ State<D> read_checkpoint(CheckpointReader& in, std::uint64_t seed, std::uint64_t
 }
 
 }  // namespace detail
+
+// The seed and population size an intact checkpoint was written with (its checksum matches);
+// nullopt for a file that is not an intact checkpoint of one population. For a caller that
+// records them elsewhere too (a run record), to tell which of the two files is off.
+struct CheckpointHeader {
+  std::uint64_t seed = 0;
+  std::size_t population_size = 0;
+};
+inline std::optional<CheckpointHeader> checkpoint_header(const std::filesystem::path& path) {
+  try {
+    detail::CheckpointReader in(path);
+    if (!in.intact()) return std::nullopt;
+    CheckpointHeader h;
+    in.line(detail::checkpoint_magic, "");
+    in.line("seed", "");
+    h.seed = in.number<std::uint64_t>();
+    in.line("problem", "");
+    in.line("shape", "");
+    for (int field = 0; field < 4; ++field) in.number<std::size_t>();  // dimension, loci, objectives, constraints
+    h.population_size = in.number<std::size_t>();
+    return h;
+  } catch (const CheckpointError&) {
+    return std::nullopt;
+  }
+}
 
 // Reads a checkpoint written for the same seed, problem fingerprint and shape; throws
 // CheckpointError naming the file, line and what was expected otherwise.

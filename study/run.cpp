@@ -152,6 +152,17 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
   if (resuming && !fs::exists(checkpoint))
     throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",
                                  checkpoint.string()));
+  if (resuming)  // run.json and the checkpoint both hold the seed and population: run.json's fault if an intact one disagrees
+    if (const std::optional<genetic::CheckpointHeader> h = genetic::checkpoint_header(checkpoint))
+      for (auto [key, used, written, overridden] :
+           {std::tuple{"seed", ga.seed, h->seed, record.overrides.seed.has_value()},
+            {"population", std::uint64_t(ga.population_size), std::uint64_t(h->population_size),
+             record.overrides.population.has_value()}})
+        if (used != written)
+          throw InputError(fmt::format("{}: \"{}{}\": expected {}, the value its run's checkpoint {} was written with, "
+                                       "got {}; run.json was edited or is another run's",
+                                       (dir / "run.json").string(), overridden ? "overrides." : "", key, written,
+                                       checkpoint.string(), used));
   if (!resuming) io::clear_run(dir);  // a finished run's files, curves/ included, do not linger
   record.study_file = study_file.string();
   record.hardpoint_version = HARDPOINT_VERSION;

@@ -187,6 +187,14 @@ TEST_F(RunDirTest, ResumeRefusesAMissingDamagedOrForeignCheckpoint) {
   ASSERT_NE(seed, std::string::npos);
   spit(dir_ / "run" / "run.json", std::string(record).replace(seed, 9, "\"seed\": \"one\""));
   refused("optimize --resume run", "run/run.json: \"seed\": expected a whole number, got \"one\"");
+  // Another valid seed or population in run.json: the intact checkpoint was written with 1 and
+  // 50, so run.json is the file that changed.
+  spit(dir_ / "run" / "run.json", std::string(record).replace(seed, 9, "\"seed\": 2"));
+  refused("optimize --resume run", "run/run.json: \"seed\": expected 1, the value its run's checkpoint");
+  const auto population = record.find("\"population\": 50");
+  ASSERT_NE(population, std::string::npos);
+  spit(dir_ / "run" / "run.json", std::string(record).replace(population, 16, "\"population\": 60"));
+  refused("optimize --resume run", "run/run.json: \"population\": expected 50, the value its run's checkpoint");
   spit(dir_ / "run" / "run.json", record);
 
   fs::remove(dir_ / "run" / "checkpoint.ga");
