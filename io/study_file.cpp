@@ -13,7 +13,7 @@
 #include "io/run_dir.hpp"
 #include "kinematics/registry.hpp"
 
-#include "tire/peaks.hpp"
+#include "tire/tir_file.hpp"
 
 namespace hardpoint::io {
 namespace {
@@ -184,37 +184,36 @@ study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, co
   return e;
 }
 
-// A constant target from a tire file (thesis 5.7): the camber that maximizes the outside
-// wheel's peak cornering force at a load, or the Ackerman angle that puts both front tires
-// at their peak-force slip angle together. {file: F.tir, camber: {load: N}} or
-// {file: F.tir, ackerman: {inside_load: N, outside_load: N}}; F relative to the study file.
-double tire_target(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
-                   std::vector<std::string>& warnings) {
+// A target from a tire file (study::TireTarget; its value is computed when the study is
+// prepared): {file: F.tir, camber: {load: N}} or {file: F.tir, ackerman: {inside_load: N,
+// outside_load: N}}; F relative to the study file.
+study::TireTarget tire_target(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path, {"file", "camber", "ackerman"});
   if (bool(n["camber"]) == bool(n["ackerman"])) ctx.fail(n, path + ": give exactly one of camber or ackerman");
-  const std::filesystem::path file = std::filesystem::path(ctx.file).parent_path() / ctx.text(n, "file", path);
-  try {
-    const tire::Tire t = tire::read_tire(file);
-    warnings.insert(warnings.end(), t.notes.begin(), t.notes.end());
-    if (n["camber"]) {
-      ctx.check_keys(n["camber"], path + ".camber", {"load"});
-      const tire::BestCamber best =
-          tire::best_camber(t, tire::Wheel::Outside, ctx.number(n["camber"], "load", path + ".camber"));
-      if (best.at_limit)
-        warnings.push_back(fmt::format("{}: {}: the best camber ({:.2f} deg) lies at the limit of the tire file's "
-                                       "inclination range; the tire asks for more than the fit covers",
-                                       ctx.where(n), path, best.camber_deg));
-      return best.camber_deg;
-    }
+  study::TireTarget t;
+  t.where = fmt::format("{}: {}", ctx.where(n), path);
+  const auto load = [&](const YAML::Node& map, const char* key, const std::string& in) {
+    const double v = ctx.number(map, key, in);
+    if (!(v > 0)) ctx.fail(map[key], fmt::format("{}.{}: expected a positive tire load in N, got {}", in, key, v));
+    return v;
+  };
+  if (const YAML::Node c = n["camber"]) {
+    ctx.check_keys(c, path + ".camber", {"load"});
+    t.load = load(c, "load", path + ".camber");
+  } else {
     const YAML::Node a = n["ackerman"];
     ctx.check_keys(a, path + ".ackerman", {"inside_load", "outside_load"});
-    return tire::ackerman_target(t, {ctx.number(a, "inside_load", path + ".ackerman"), 0},
-                                 {ctx.number(a, "outside_load", path + ".ackerman"), 0});
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    ctx.fail(n, fmt::format("{}: {}", path, e.what()));
+    t.of = study::TireTarget::Of::Ackerman;
+    t.inside_load = load(a, "inside_load", path + ".ackerman");
+    t.outside_load = load(a, "outside_load", path + ".ackerman");
   }
+  const std::filesystem::path file = std::filesystem::path(ctx.file).parent_path() / ctx.text(n, "file", path);
+  try {
+    t.tire = tire::read_tire(file);
+  } catch (const IoError& e) {  // still an I/O failure (exit 3), said with the study's line
+    throw IoError(fmt::format("{}: {}.file: {}", ctx.where(n["file"]), path, e.what()));
+  }
+  return t;
 }
 
 // A channel column as a study names it, checked against the channel registry where it is read
@@ -232,8 +231,7 @@ std::string channel(const YamlContext& ctx, const YAML::Node& map, const std::st
 
 // target: 0 | {table: [[x, y], ...]} | {baseline: offset} | {baseline_static: offset}
 //         | {static: offset} | {channel: NAME, offset: d} | {tire: {...}}
-Target target(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
-              std::vector<std::string>& warnings) {
+Target target(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   Target t;
   if (n.IsScalar()) {
     t.value = ctx.value(n, path);
@@ -244,7 +242,8 @@ Target target(const YamlContext& ctx, const YAML::Node& n, const std::string& pa
     ctx.fail(n, fmt::format("{}: expected a number, {{table: ...}}, {{baseline: offset}}, "
                             "{{baseline_static: offset}}, {{static: offset}}, {{channel: NAME, offset: d}} or {{tire: ...}}", path));
   if (n["tire"]) {
-    t.value = tire_target(ctx, n["tire"], path + ".tire", warnings);
+    t.kind = Target::Kind::Tire;
+    t.tire = tire_target(ctx, n["tire"], path + ".tire");
   } else if (n["table"]) {
     t.kind = Target::Kind::Table;
     t.table = table(ctx, n["table"], path + ".table");
@@ -285,7 +284,7 @@ Weight weight(const YamlContext& ctx, const YAML::Node& n, const std::string& pa
 }
 
 Objective objective(const YamlContext& ctx, const YAML::Node& n, std::size_t i,
-                    const std::vector<study::Evaluation>& evaluations, std::vector<std::string>& warnings) {
+                    const std::vector<study::Evaluation>& evaluations) {
   const std::string path = fmt::format("objectives[{}]", i);
   ctx.check_keys(n, path, {"name", "evaluation", "channel", "target", "weight", "scaling", "penalty"});
   Objective o;
@@ -295,7 +294,7 @@ Objective objective(const YamlContext& ctx, const YAML::Node& n, std::size_t i,
   if (it == evaluations.end()) ctx.fail(n["evaluation"], fmt::format("{}.evaluation: no evaluation named '{}'", path, ev));
   o.evaluation = std::size_t(it - evaluations.begin());
   o.channel = channel(ctx, n, path);
-  o.target = target(ctx, ctx.child(n, "target", path), path + ".target", warnings);
+  o.target = target(ctx, ctx.child(n, "target", path), path + ".target");
   if (n["weight"]) o.weight = weight(ctx, n["weight"], path + ".weight");
   o.scaling = ctx.number_or(n, "scaling", path, 1);
   if (!(o.scaling >= 0)) ctx.fail(n["scaling"], fmt::format("{}.scaling must be >= 0", path));
@@ -449,7 +448,7 @@ study::Study read_study(const std::filesystem::path& file) {
   names.clear();
   std::map<std::string, std::size_t> curve_files;  // each objective's curves/ file, by name
   for (std::size_t i = 0; i < objs.size(); ++i) {
-    s.objectives.push_back(objective(ctx, objs[i], i, s.evaluations, s.warnings));
+    s.objectives.push_back(objective(ctx, objs[i], i, s.evaluations));
     const std::string& name = s.objectives.back().name;
     if (!names.insert(name).second)
       ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' is used twice", i, name));

@@ -1,6 +1,6 @@
 add_library(hp_study STATIC study.cpp infeasible.cpp sensitivity.cpp)
 target_include_directories(hp_study PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hp_study PUBLIC hp_kinematics hp_genetic fmt::fmt NLopt::nlopt)
+target_link_libraries(hp_study PUBLIC hp_kinematics hp_genetic hp_tire fmt::fmt NLopt::nlopt)
 # hp_run: the run's life cycle (study/run.hpp) over the study library and the run directory's
 # files (io/), for the CLI, hardpoint-mpi and the Python module.
 add_library(hp_run STATIC run.cpp)

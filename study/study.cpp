@@ -1,5 +1,7 @@
 #include "study/study.hpp"
 
+#include "tire/peaks.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -55,9 +57,29 @@ void EvaluationOptions::validate() const {
         fmt::format("solver_tolerance must be positive and at most {} mm, got {}", max_solver_tolerance, solver_tolerance));
 }
 
+namespace {
+
+// The value of a tire target (thesis 5.7), with a warning when the camber optimum lies at the
+// limit of what the tire file's fit covers.
+double tire_target(const TireTarget& t, std::vector<std::string>& warnings) {
+  warnings.insert(warnings.end(), t.tire.notes.begin(), t.tire.notes.end());
+  if (t.of == TireTarget::Of::Ackerman)
+    return tire::ackerman_target(t.tire, {t.inside_load, 0}, {t.outside_load, 0});
+  const tire::BestCamber best = tire::best_camber(t.tire, tire::Wheel::Outside, t.load);
+  if (best.at_limit)
+    warnings.push_back(fmt::format("{}: the best camber ({:.2f} deg) lies at the limit of the tire file's inclination "
+                                   "range; the tire asks for more than the fit covers",
+                                   t.where, best.camber_deg));
+  return best.camber_deg;
+}
+
+}  // namespace
+
 StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
   const Study& s = study_;
   warnings_ = s.warnings;
+  for (Objective& o : study_.objectives)
+    if (o.target.kind == Target::Kind::Tire) o.target.value = tire_target(*o.target.tire, warnings_);
   try {
     s.evaluation.validate();
   } catch (const std::invalid_argument& e) {

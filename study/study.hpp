@@ -18,6 +18,7 @@
 #include "genetic/ga.hpp"
 #include "kinematics/sweep.hpp"
 #include "study/polish.hpp"
+#include "tire/magic_formula.hpp"
 
 namespace hardpoint::study {
 
@@ -36,10 +37,21 @@ struct Evaluation {
   SweepSpec sweep;
 };
 
+// A constant target from a tire (thesis 5.7), computed when the study is prepared
+// (StudyProblem): the camber that maximizes the outside wheel's peak cornering force at `load`,
+// or the Ackerman angle that puts both front tires at their peak-force slip angle together.
+struct TireTarget {
+  tire::Tire tire;
+  enum class Of { Camber, Ackerman } of = Of::Camber;
+  double load = 0, inside_load = 0, outside_load = 0;  // N: the camber's; the Ackerman angle's
+  std::string where;  // "file:line: objectives[i].target.tire", for its warnings
+};
+
 // What an objective's channel should be at each step.
 struct Target {
   enum class Kind {
     Constant,     // value
+    Tire,         // value, computed from `tire` by StudyProblem
     Table,        // (input, value) pairs, linear interpolation
     Baseline,     // the baseline design's own curve + value
     BaselineStatic,  // the baseline design's value at the static step + value, at every step
@@ -50,6 +62,7 @@ struct Target {
   double value = 0;
   std::vector<std::pair<double, double>> table;
   std::string channel;
+  std::optional<TireTarget> tire;
 };
 
 struct Weight {

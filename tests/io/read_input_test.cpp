@@ -13,6 +13,7 @@
 #include "genetic/checkpoint.hpp"
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
+#include "tire/peaks.hpp"
 #include "tests/files.hpp"
 
 namespace hardpoint::io {
@@ -22,6 +23,7 @@ namespace fs = std::filesystem;
 using hardpoint::test::slurp;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
+using ::testing::Contains;
 
 const fs::path kExamples = fs::path(HARDPOINT_SOURCE_DIR) / "examples";
 
@@ -91,6 +93,37 @@ TEST(ReadInput, StudyChannelsAreTheRegistrysChannels) {
               ThrowsMessage<InputError>(HasSubstr("objectives[0].target.channel: 'roll_centre_z' is not a channel")));
   const Edited axle(kRun1, "target: 0", "target: {channel: toe_fr}");
   EXPECT_NO_THROW(read_study(axle.path));
+}
+
+// A tire target is read as the tire file and its loads; its value is the tire library's optimum
+// (tire/peaks.hpp), computed when the study is prepared, not by the reader.
+TEST(ReadInput, ATireTargetIsTheTiresOptimumComputedWhenTheStudyIsPrepared) {
+  const fs::path tir = kExamples / "tires" / "mf_185_80R14.tir";
+  const tire::Tire tyre = tire::read_tire(tir);
+  const auto with = [&](const std::string& target) {
+    return Edited(kRun1, "target: 0", "target: {tire: {file: " + tir.string() + ", " + target + "}}");
+  };
+  const Edited ackerman = with("ackerman: {inside_load: 645.6, outside_load: 6225.6}");
+  const study::Study read = read_study(ackerman.path);
+  ASSERT_EQ(read.objectives[0].target.kind, study::Target::Kind::Tire);
+  EXPECT_EQ(read.objectives[0].target.value, 0);
+  EXPECT_EQ(study::StudyProblem(read).study().objectives[0].target.value,
+            tire::ackerman_target(tyre, {645.6, 0}, {6225.6, 0}));
+  // This tire's camber optimum lies at its file's inclination limit, which a warning says.
+  const Edited camber = with("camber: {load: 6225.6}");
+  const study::StudyProblem p(read_study(camber.path));
+  EXPECT_EQ(p.study().objectives[0].target.value, tire::best_camber(tyre, tire::Wheel::Outside, 6225.6).camber_deg);
+  EXPECT_EQ(std::abs(p.study().objectives[0].target.value), tyre.inclination_limit);
+  EXPECT_THAT(p.warnings(), Contains(HasSubstr("run01.yaml:13: objectives[0].target.tire: the best camber (-15.00 deg) "
+                                               "lies at the limit of the tire file's inclination range")));
+  const Edited negative = with("ackerman: {inside_load: 645.6, outside_load: -5}");
+  EXPECT_THAT([&] { read_study(negative.path); },
+              ThrowsMessage<InputError>(HasSubstr("run01.yaml:13: objectives[0].target.tire.ackerman.outside_load: "
+                                                  "expected a positive tire load in N, got -5")));
+  // A tire file that cannot be read is an I/O failure (exit 3), said with the study's line.
+  const Edited missing(kRun1, "target: 0", "target: {tire: {file: /nonexistent.tir, camber: {load: 3000}}}");
+  EXPECT_THAT([&] { read_study(missing.path); },
+              ThrowsMessage<IoError>(HasSubstr("run01.yaml:13: objectives[0].target.tire.file: /nonexistent.tir")));
 }
 
 // roll_axis / pitch_axis: a fixed axis or `instant`, which needs both axles (run01's model has one).
