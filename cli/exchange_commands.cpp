@@ -1,6 +1,8 @@
 // `hardpoint import` and `hardpoint export`: Chrono, Adams/Car and CSV hardpoints (docs/import.md).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
 #include "io/atomic_file.hpp"
@@ -64,6 +66,13 @@ void import(const ImportArgs& a) {
   }
   const People say({a.out}, false);
   std::vector<std::string> notes = ex.notes;
+  // A file without one point of the model (a table of its header alone, or of other names) is
+  // no import, even where a template could give every axle.
+  if (std::ranges::all_of(kAxles, [&](Axle ax) { return ex.axle(ax).left.empty() && ex.axle(ax).right.empty(); }))
+    throw InputError(fmt::format("{}: no point of the model in the file{} (the model's points: {})",
+                                 fmt::join(a.files, ", "),
+                                 ex.unknown.empty() ? "" : fmt::format("; not points of the model: {}", fmt::join(ex.unknown, ", ")),
+                                 fmt::join(io::exchange_point_names(), ", ")));
   // An axle the file does not describe comes from the template model.
   for (Axle ax : kAxles)
     if (ex.axle(ax).left.empty() && opt.base) {

@@ -22,6 +22,13 @@ int main(int argc, char** argv) {
   cli::add_tire_commands(app);
   cli::add_exchange_commands(app);
   cli::add_studio_command(app);
+  // An empty value (`--csv ''`, a file name from an unset shell variable) is never meant, and
+  // an empty file name would read as an option not given: refused for every option that takes one.
+  const CLI::Validator given([](std::string& v) { return v.empty() ? std::string("an empty value") : std::string(); },
+                             "");
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* option : command->get_options())
+      if (option->get_type_size_max() > 0) option->check(given);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -335,7 +335,8 @@ PYBIND11_MODULE(hardpoint, m) {
   });
   // Registered after it, so tried first: kinds of those above.
   py::register_exception<ModelError>(m, "ModelError", input_error.ptr());
-  py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
+  // A design that cannot be swept: bad input, as `hardpoint evaluate` says it (exit 1).
+  py::register_exception<study::Infeasible>(m, "Infeasible", input_error.ptr());
 
   py::class_<Table>(m, "SweepResult", "A sweep: one numpy array per column (the CSV's names), units in `units`")
       .def_readonly("motion", &Table::motion)

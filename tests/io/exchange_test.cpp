@@ -376,6 +376,15 @@ TEST(ImportCommand, ListsWhatIsNotImportedAndNamesWhatIsMissing) {
   const std::string alone = (kData / "chrono/DoubleWishbone.json").string();
   EXPECT_EQ(run("import " + alone + " --tire-diameter 620 -o " + model, out), 1);
   EXPECT_THAT(out, HasSubstr(alone + ": a suspension template describes one axle: give --wheelbase MM"));
+  // A table of its header alone (or of names the model has not) gives no point: refused, not
+  // made into the template's car.
+  const std::string gt3 = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml";
+  const std::string header = write("header.csv", "name,axle,side,x,y,z\n").string();
+  EXPECT_EQ(run("import " + header + " --template " + gt3 + " -o " + model, out), 1);
+  EXPECT_THAT(out, HasSubstr(header + ": no point of the model in the file (the model's points: CHAS_LowFor, "));
+  const std::string other = write("other.csv", "name,x,y,z\nUNKNOWN_Pnt,1,2,3\n").string();
+  EXPECT_EQ(run("import " + other + " --template " + gt3 + " -o " + model, out), 1);
+  EXPECT_THAT(out, HasSubstr("no point of the model in the file; not points of the model: " + other + ":2: UNKNOWN_Pnt"));
 }
 
 }  // namespace

@@ -146,6 +146,8 @@ class Errors(Scratch):
         # docs/errors.md: 1 InputError (ValueError), 2 Incomplete, 3 IoError (OSError), 4 InternalError.
         self.assertTrue(issubclass(hardpoint.InputError, ValueError))
         self.assertTrue(issubclass(hardpoint.ModelError, hardpoint.InputError))
+        # A design that cannot be swept: `hardpoint evaluate` exits 1 for it.
+        self.assertTrue(issubclass(hardpoint.Infeasible, hardpoint.InputError))
         self.assertTrue(issubclass(hardpoint.Incomplete, RuntimeError))
         self.assertTrue(issubclass(hardpoint.IoError, OSError))
         self.assertTrue(issubclass(hardpoint.InternalError, RuntimeError))
