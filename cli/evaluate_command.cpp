@@ -44,6 +44,29 @@ Design read_design(const DesignArgs& a) {
   throw InputError(fmt::format("{}: the design cannot be evaluated under {}: {}", a.design, a.study, e.what()));
 }
 
+// Every constraint's value and violation, and the packaging checks beyond their limits.
+void print_constraints(const Design& d) {
+  const std::vector<std::string> names = d.problem.constraint_names();
+  if (names.empty()) return;
+  const auto values = d.problem.constraint_values(d.genome);
+  std::size_t broken = 0;
+  fmt::print("\n{:<28} {:<5} {:>12}  {}\n", "constraint", "type", "violation", "value");
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    broken += d.problem.hard(k) && values[k].violation > 0;
+    fmt::print("{:<28} {:<5} {:>12.6g}  {}\n", names[k], d.problem.hard(k) ? "hard" : "soft", values[k].violation,
+               d.problem.describe(k, values[k]));
+  }
+  const study::Study& s = d.problem.study();
+  for (const auto& [e, v] : d.problem.packaging_violations(d.genome)) {
+    const SweepSpec& sweep = s.evaluations[e].sweep;
+    fmt::print("packaging, {} {}: {} by {:.2f} mm {}\n", s.evaluations[e].name, corner_name(v.corner), v.parts, v.by,
+               v.step ? "at " + motion_step_name(sweep.swept, sweep.value(*v.step)) : "at every step");
+  }
+  fmt::print("{}\n", broken == 0 ? "every hard constraint kept: a feasible design"
+                                  : fmt::format("{} hard constraint{} broken: an infeasible design", broken,
+                                                broken == 1 ? "" : "s"));
+}
+
 void evaluate(const DesignArgs& a) {
   const Design d = read_design(a);
   const study::Study& s = d.problem.study();
@@ -54,8 +77,9 @@ void evaluate(const DesignArgs& a) {
     cannot_evaluate(a, e);
   }
   double sum = 0;
-  for (const auto& c : curves) sum += c.fitness;
-  const double overall = sum / double(curves.size());  // eq. 31
+  std::vector<double> fitness;
+  for (const auto& c : curves) sum += c.fitness, fitness.push_back(c.fitness);
+  const double overall = s.ga.overall(fitness);  // eq. 31 unless the study's overall says otherwise
   std::string table = "objective,motion,channel,unit,scaling,fitness,share\n";
   fmt::print("{:<28} {:<9} {:<24} {:>14} {:>8}\n", "objective", "motion", "channel", "fitness", "share %");
   for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -66,7 +90,9 @@ void evaluate(const DesignArgs& a) {
     table += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6g}\n", o.name, motion, o.channel, channel_unit(o.channel),
                          o.scaling, curves[i].fitness, share);
   }
-  fmt::print("overall fitness (eq. 31) {:.10g}\n", overall);
+  fmt::print("overall fitness ({}) {:.10g}\n",
+             s.ga.overall.kind == genetic::Overall::Kind::mean ? "mean, eq. 31" : genetic::name(s.ga.overall.kind), overall);
+  print_constraints(d);
   if (!a.csv.empty()) io::write_file(a.csv, table);
 }
 

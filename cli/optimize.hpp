@@ -41,6 +41,7 @@ struct OptimizeOutcome {
     double wall_seconds = 0, before = 0, after = 0;  // best overall fitness before and after
   };
   std::optional<Polish> polish;  // when the study's polish stage ran
+  std::string violated_most;     // without a feasible design: what the least infeasible breaks most
 };
 
 // Runs (or resumes) the study and writes its run directory; throws std::invalid_argument

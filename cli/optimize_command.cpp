@@ -195,7 +195,7 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
     for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
     if (!a.quiet) fmt::print(stderr, "polish: BOBYQA from {} design{}, up to {} evaluations each\n", starts.size(),
                              starts.size() == 1 ? "" : "s", polish.evaluations);
-    polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); });
+    polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); }, problem->study().ga.overall);
     record.complete = !polished->stopped;
   }
   if (a.handle_signals) {
@@ -215,6 +215,11 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
                     feasible,
                     std::nullopt,
                     std::nullopt};
+  if (!feasible) {  // the least infeasible design (Deb's rules: the least violation) says why
+    std::vector<std::size_t> order;
+    genetic::sort_best_first(result.population, genetic::Ordering::overall, order);
+    if (result.population.evaluated[order[0]]) o.violated_most = problem->violated_most(result.population.genome(order[0]));
+  }
   if (resuming)  // the log has a row per generation, from 0
     o.resumed = OptimizeOutcome::Resumed{result.first_generation,
                                          result.summary.evaluations - result.log.at(result.first_generation).evaluations};
@@ -245,8 +250,10 @@ void optimize(const OptimizeArgs& a) {
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  o.dir.string()));
   if (!o.feasible)
-    throw Incomplete(fmt::format("no feasible design in the final population; the run is written with the baseline "
-                                 "as its best design and no best.yaml ({})", o.dir.string()));
+    throw Incomplete(fmt::format("no feasible design in the final population{}; the run is written with the baseline "
+                                 "as its best design and no best.yaml ({})",
+                                 o.violated_most.empty() ? "" : "; the least infeasible breaks " + o.violated_most,
+                                 o.dir.string()));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "io/model_file.hpp"
 #include "io/numbers.hpp"
 #include "io/table.hpp"
+#include "kinematics/packaging.hpp"
 #include "report/channels.hpp"
 #include "report/simulation_page.hpp"
 
@@ -147,6 +148,30 @@ void print_static(const Model& model, const SweepResult& r) {
   fmt::print("\nChannel definitions: docs/channels.md.\n");
 }
 
+// The model's packaging checks (docs/model.md "Packaging") through a sweep of `motion` with
+// every position (none: the static position): each part or pair beyond its limit, at its worst
+// step, or that every check is kept.
+void print_packaging(const Model& model, const SweepResult& r, std::optional<Motion> motion) {
+  if (!model.spec.packaging.present) return;
+  const Packaging packaging(model);
+  const auto violations = packaging.violations(model, r);
+  const PackagingSpec& p = model.spec.packaging;
+  const std::string limits = fmt::format("upright and links {:g} mm inside the rim{}", p.rim_clearance,
+                                         p.link_distance > 0 ? fmt::format(", links {:g} mm apart", p.link_distance) : "");
+  if (violations.empty()) {
+    fmt::print("\npackaging: kept ({})\n", limits);
+    return;
+  }
+  fmt::print("\npackaging: {} part{} beyond the limits ({}):\n", violations.size(), violations.size() == 1 ? "" : "s",
+             limits);
+  for (const PackagingViolation& v : violations) {
+    const std::string step = !v.step ? "at every step"
+                             : motion  ? "at " + motion_step_name(*motion, r.at(*v.step, 0))
+                                       : "at the static position";
+    fmt::print("  {}: {} by {:.2f} mm {}\n", corner_name(v.corner), v.parts, v.by, step);
+  }
+}
+
 report::ChannelTable channel_table(const std::string& label, const SweepResult& r) {
   report::ChannelTable t{label, r.layout.columns, {}};
   const std::size_t width = r.layout.columns.size();
@@ -165,6 +190,11 @@ void simulate(const SimulateArgs& a) {
   if (!a.csv.empty()) io::write_csv(r, a.csv);
   if (!a.json.empty()) io::write_json(io::to_json(r), a.json);
   std::string incomplete = r.complete() ? "" : failures(r);
+  if (model.spec.packaging.present) {
+    SweepOptions with_positions = opt;
+    with_positions.positions = true;
+    print_packaging(model, a.positions ? r : run_sweep(model, spec, with_positions), spec.swept);
+  }
   if (!a.plot.empty()) {
     // The page's 3-D view needs every point at every step.
     SweepOptions with_positions = opt;
@@ -218,6 +248,9 @@ void add_simulate_commands(CLI::App& app) {
   check->callback([model] {
     const Model m = io::load_model(*model);
     print_static(m, solved_static(m, *model));
+    SweepOptions with_positions;
+    with_positions.positions = true;
+    if (m.spec.packaging.present) print_packaging(m, static_position(m, with_positions), std::nullopt);
   });
 }
 

@@ -200,7 +200,8 @@ BarSpec read_bar(const YamlContext& ctx, const YAML::Node& n, const std::string&
 WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path,
                  {"half_track", "longitudinal_offset", "lateral_offset", "vertical_offset",
-                  "static_camber", "static_toe", "rim_diameter", "tire_diameter", "tire_width"});
+                  "static_camber", "static_toe", "rim_diameter", "tire_diameter", "tire_width", "rim_width",
+                  "rim_offset"});
   WheelSpec w;
   w.half_track = ctx.number(n, "half_track", path);
   w.longitudinal_offset = ctx.number_or(n, "longitudinal_offset", path, 0);
@@ -211,7 +212,36 @@ WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::str
   w.rim_diameter = ctx.number(n, "rim_diameter", path);
   w.tire_diameter = ctx.number(n, "tire_diameter", path);
   w.tire_width = ctx.number(n, "tire_width", path);
+  w.rim_width = ctx.number_or(n, "rim_width", path, 0);
+  if (n["rim_width"] && !(w.rim_width > 0))
+    ctx.fail(n["rim_width"], fmt::format("{}.rim_width: expected a positive width (mm), got {}", path, w.rim_width));
+  w.rim_offset = ctx.number_or(n, "rim_offset", path, 0);
   return w;
+}
+
+// packaging: {rim_clearance: mm, link_distance: mm} (kinematics/packaging.hpp); the rim's
+// width (and offset) must then be given for every wheel.
+PackagingSpec read_packaging(const YamlContext& ctx, const YAML::Node& n, const YAML::Node& root, const ModelSpec& spec) {
+  ctx.check_keys(n, "packaging", {"rim_clearance", "link_distance"});
+  PackagingSpec p;
+  p.present = true;
+  p.rim_clearance = ctx.number_or(n, "rim_clearance", "packaging", p.rim_clearance);
+  p.link_distance = ctx.number_or(n, "link_distance", "packaging", p.link_distance);
+  for (const char* key : {"rim_clearance", "link_distance"})
+    if (n[key] && !(ctx.number(n, key, "packaging") >= 0))
+      ctx.fail(n[key], fmt::format("packaging.{}: expected a distance >= 0 (mm), got {}", key, ctx.number(n, key, "packaging")));
+  for (Axle a : kAxles) {
+    if (!spec.has(a)) continue;
+    for (Side s : {Side::Left, Side::Right}) {
+      const char* key = s == Side::Right && spec.axle(a).wheel_right ? "wheel_right" : "wheel";
+      if (!(spec.axle(a).wheel(s).rim_width > 0))
+        ctx.fail(root[std::string(axle_name(a))][key],
+                 fmt::format("missing key {}.{}.rim_width (mm): packaging checks the rim, which needs its width "
+                             "(and rim_offset, the mounting face outboard of the rim's centre plane, default 0)",
+                             axle_name(a), key));
+    }
+  }
+  return p;
 }
 
 SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
@@ -270,7 +300,7 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
 ModelSpec read_model_spec(const std::filesystem::path& file) {
   const YamlContext ctx{file.string()};
   const YAML::Node root = ctx.load();
-  ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear"});
+  ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear", "packaging"});
   ModelSpec spec;
   spec.name = root["name"] ? ctx.text(root, "name", "model") : file.stem().string();
   const YAML::Node v = ctx.child(root, "vehicle", "model");
@@ -291,6 +321,7 @@ ModelSpec read_model_spec(const std::filesystem::path& file) {
     ctx.fail(root, "model: missing key model.front or model.rear (at least one axle)");
   if (!(spec.has(Axle::Front) && spec.has(Axle::Rear)) && !v["wheelbase"])
     ctx.fail(v, "missing key vehicle.wheelbase (mm): a model with one axle must give it");
+  if (root["packaging"]) spec.packaging = read_packaging(ctx, root["packaging"], root, spec);
   return spec;
 }
 
@@ -324,7 +355,11 @@ void emit_wheel(YAML::Emitter& out, const WheelSpec& w) {
       << YAML::Key << "static_toe" << YAML::Value << w.static_toe
       << YAML::Key << "rim_diameter" << YAML::Value << w.rim_diameter
       << YAML::Key << "tire_diameter" << YAML::Value << w.tire_diameter
-      << YAML::Key << "tire_width" << YAML::Value << w.tire_width << YAML::EndMap;
+      << YAML::Key << "tire_width" << YAML::Value << w.tire_width;
+  if (w.rim_width > 0)
+    out << YAML::Key << "rim_width" << YAML::Value << w.rim_width << YAML::Key << "rim_offset" << YAML::Value
+        << w.rim_offset;
+  out << YAML::EndMap;
 }
 }  // namespace
 
@@ -376,6 +411,10 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << *ax.spring_rate;
     out << YAML::EndMap;
   }
+  if (spec.packaging.present)
+    out << YAML::Key << "packaging" << YAML::Value << YAML::BeginMap << YAML::Key << "rim_clearance" << YAML::Value
+        << spec.packaging.rim_clearance << YAML::Key << "link_distance" << YAML::Value << spec.packaging.link_distance
+        << YAML::EndMap;
   out << YAML::EndMap;
   write_atomically(file, [&](std::ostream& os) { os << out.c_str() << '\n'; });
 }

@@ -307,6 +307,123 @@ Objective objective(const YamlContext& ctx, const YAML::Node& n, std::size_t i,
   return o;
 }
 
+// constraints: a list of {name, evaluation, channel, statistic, at, min, max, type, penalty,
+// scale}, or {objective: NAME, min, max, type, penalty, scale}: that objective leaves the
+// objectives and its fitness is bounded instead (docs/study.md "Constraints").
+void read_constraints(const YamlContext& ctx, const YAML::Node& list, study::Study& s) {
+  using study::Constraint;
+  if (!list.IsSequence()) ctx.fail(list, "constraints: expected a list");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node n = list[i];
+    const std::string path = fmt::format("constraints[{}]", i);
+    ctx.check_keys(n, path, {"name", "evaluation", "channel", "statistic", "at", "min", "max", "type", "penalty",
+                             "scale", "objective"});
+    Constraint c;
+    if (n["objective"]) {
+      for (const char* key : {"evaluation", "channel", "statistic", "at"})
+        if (n[key])
+          ctx.fail(n[key], fmt::format("{}.{}: not a key of a constraint on an objective (it bounds the objective's "
+                                       "fitness; its keys: objective, name, min, max, type, penalty, scale)",
+                                       path, key));
+      const std::string objective = ctx.text(n, "objective", path);
+      const auto it = std::find_if(s.objectives.begin(), s.objectives.end(),
+                                   [&](const study::Objective& o) { return o.name == objective; });
+      if (it == s.objectives.end())
+        ctx.fail(n["objective"], fmt::format("{}.objective: no objective named '{}'{}", path, objective,
+                                             std::any_of(s.bounded.begin(), s.bounded.end(),
+                                                         [&](const auto& o) { return o.name == objective; })
+                                                 ? " left (it is a constraint already)"
+                                                 : ""));
+      c.objective = s.bounded.size();
+      s.bounded.push_back(*it);
+      s.objectives.erase(it);
+      c.name = n["name"] ? ctx.text(n, "name", path) : objective;
+    } else {
+      c.name = ctx.text(n, "name", path);
+      const std::string ev = ctx.text(n, "evaluation", path);
+      const auto it = std::find_if(s.evaluations.begin(), s.evaluations.end(), [&](const auto& e) { return e.name == ev; });
+      if (it == s.evaluations.end()) ctx.fail(n["evaluation"], fmt::format("{}.evaluation: no evaluation named '{}'", path, ev));
+      c.evaluation = std::size_t(it - s.evaluations.begin());
+      c.channel = channel(ctx, n, path);
+      if (n["statistic"]) {
+        try {
+          c.statistic = genetic::parse<Constraint::Statistic>(ctx.text(n, "statistic", path), path + ".statistic");
+        } catch (const std::invalid_argument& e) {
+          ctx.fail(n["statistic"], e.what());
+        }
+      }
+      if (const YAML::Node at = n["at"]) {
+        if (c.statistic == Constraint::Statistic::max_abs || c.statistic == Constraint::Statistic::range)
+          ctx.fail(at, fmt::format("{}.at: a {} covers every step; at applies to value and slope", path,
+                                   genetic::name(c.statistic)));
+        if (at.IsScalar() && at.Scalar() == "static") {
+          c.at = Constraint::At::static_position;
+        } else {
+          c.at = Constraint::At::input;
+          c.input = ctx.value(at, path + ".at (static or an input value of the evaluation)");
+        }
+      } else if (c.statistic == Constraint::Statistic::slope) {
+        c.at = Constraint::At::static_position;
+      }
+    }
+    if (!names.insert(c.name).second) ctx.fail(n, fmt::format("{}: the name '{}' is used twice", path, c.name));
+    if (n["min"]) c.min = ctx.number(n, "min", path);
+    if (n["max"]) c.max = ctx.number(n, "max", path);
+    if (!c.min && !c.max) ctx.fail(n, fmt::format("{}: give min, max or both", path));
+    if (c.min && c.max && *c.min > *c.max)
+      ctx.fail(n["min"], fmt::format("{}: min {:g} is above max {:g}; no design can keep it", path, *c.min, *c.max));
+    const std::string type = n["type"] ? ctx.text(n, "type", path) : "hard";
+    if (type != "hard" && type != "soft")
+      ctx.fail(n["type"], fmt::format("{}.type: expected hard or soft, got '{}'", path, type));
+    c.hard = type == "hard";
+    if (c.hard && n["penalty"])
+      ctx.fail(n["penalty"], fmt::format("{}.penalty: a hard constraint has no penalty (type: soft has)", path));
+    if (!c.hard) {
+      c.penalty = ctx.number(n, "penalty", path);
+      if (!(c.penalty > 0)) ctx.fail(n["penalty"], fmt::format("{}.penalty must be positive, got {:g}", path, c.penalty));
+    }
+    c.scale = ctx.number_or(n, "scale", path, 1);
+    if (!(c.scale > 0)) ctx.fail(n["scale"], fmt::format("{}.scale must be positive, got {:g}", path, c.scale));
+    s.constraints.push_back(std::move(c));
+  }
+}
+
+// overall: mean | max | chebyshev | {type: chebyshev, weights: {OBJECTIVE: w, ...}, rho: r}
+genetic::Overall overall(const YamlContext& ctx, const YAML::Node& n, const std::vector<study::Objective>& objectives) {
+  genetic::Overall o;
+  const YAML::Node type = n.IsMap() ? ctx.child(n, "type", "overall") : n;
+  try {
+    o.kind = genetic::parse<genetic::Overall::Kind>(type.IsScalar() ? type.Scalar() : "", "overall");
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(type, e.what());
+  }
+  if (!n.IsMap()) return o;
+  ctx.check_keys(n, "overall", {"type", "weights", "rho"});
+  if (o.kind != genetic::Overall::Kind::chebyshev && n.size() > 1)
+    ctx.fail(n, fmt::format("overall: {} takes no weights or rho (chebyshev does)", genetic::name(o.kind)));
+  o.rho = ctx.number_or(n, "rho", "overall", o.rho);
+  if (!(o.rho >= 0)) ctx.fail(n["rho"], fmt::format("overall.rho must be >= 0, got {:g}", o.rho));
+  if (const YAML::Node w = n["weights"]) {
+    if (!w.IsMap()) ctx.fail(w, "overall.weights: expected a mapping of objective names to weights");
+    o.weights.assign(objectives.size(), 1.0);
+    for (const auto& kv : w) {
+      const std::string name = ctx.key(kv.first, "overall.weights");
+      const auto it = std::find_if(objectives.begin(), objectives.end(), [&](const auto& x) { return x.name == name; });
+      if (it == objectives.end()) ctx.fail(kv.first, fmt::format("overall.weights: no objective named '{}'", name));
+      double& weight = o.weights[std::size_t(it - objectives.begin())];
+      weight = ctx.value(kv.second, "overall.weights." + name);
+      if (!(weight >= 0)) ctx.fail(kv.second, fmt::format("overall.weights.{} must be >= 0, got {:g}", name, weight));
+    }
+  }
+  try {
+    o.validate(objectives.size());
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(n, e.what());
+  }
+  return o;
+}
+
 std::size_t count(const YamlContext& ctx, const YAML::Node& map, std::string_view key, std::string_view path) {
   const double v = ctx.number(map, key, path);
   if (!(v >= 0 && v == std::floor(v) && v < 1e12))
@@ -353,7 +470,9 @@ Family op(const YamlContext& ctx, const YAML::Node& map, const std::string& path
 genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   genetic::Options o;
   ctx.check_keys(n, "ga", {"population", "generations", "evaluations", "time_limit", "stall_generations",
-                           "seed", "threads", "ordering", "selection", "replacement", "crossover", "mutation"});
+                           "seed", "threads", "ordering", "selection", "replacement", "crossover", "mutation",
+                           "archive"});
+  o.archive_size = n["archive"] ? count(ctx, n, "archive", "ga") : 100;
   if (n["population"]) o.population_size = count(ctx, n, "population", "ga");
   o.max_generations = n["generations"] ? count(ctx, n, "generations", "ga") : 0;
   if (n["evaluations"]) o.max_evaluations = count(ctx, n, "evaluations", "ga");
@@ -411,7 +530,7 @@ study::Study read_study(const std::filesystem::path& file) {
   const YamlContext ctx{file.string()};
   const YAML::Node root = ctx.load();
   ctx.check_keys(root, "study", {"name", "model", "include_baseline", "design", "evaluations", "objectives", "ga", "polish",
-                                   "normalize", "solver_tolerance"});
+                                   "normalize", "solver_tolerance", "constraints", "overall", "packaging"});
   study::Study s;
   s.name = root["name"] ? ctx.text(root, "name", "study") : file.stem().string();
   const std::filesystem::path model = file.parent_path() / ctx.text(root, "model", "study");
@@ -443,7 +562,11 @@ study::Study read_study(const std::filesystem::path& file) {
       ctx.fail(objs[i], fmt::format("objectives[{}]: the name '{}' and objectives[{}]'s '{}' both write curves/{}", i,
                                     name, it->second, s.objectives[it->second].name, it->first));
   }
+  if (root["constraints"]) read_constraints(ctx, root["constraints"], s);
   s.ga = ga_options(ctx, ctx.child(root, "ga", "study"));
+  if (root["overall"]) s.ga.overall = overall(ctx, root["overall"], s.objectives);
+  if (const YAML::Node p = root["packaging"]; p && !YAML::convert<bool>::decode(p, s.packaging))
+    ctx.fail(p, "packaging: expected true (the model's packaging limits are hard constraints, the default) or false");
   if (root["polish"]) s.polish = polish_options(ctx, root["polish"]);
   s.evaluation.solver_tolerance = ctx.number_or(root, "solver_tolerance", "study", s.evaluation.solver_tolerance);
   try {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "kinematics/packaging.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -22,6 +23,8 @@ struct WheelSpec {
   double rim_diameter = 0;
   double tire_diameter = 0;
   double tire_width = 0;
+  double rim_width = 0;   // packaging only (kinematics/packaging.hpp); 0: not given
+  double rim_offset = 0;  // the mounting face outboard of the rim's centre plane (ET), packaging only
 };
 
 struct SteeringSpec {
@@ -62,6 +65,7 @@ struct ModelSpec {
   VehicleSpec vehicle;
   std::array<AxleSpec, 2> axles;
   std::array<bool, 2> present{true, true};  // a single-axle model has one of them only
+  PackagingSpec packaging;                  // the wheel and the links as solids (packaging.hpp)
   bool has(Axle a) const { return present[int(a)]; }
   AxleSpec& axle(Axle a) { return axles[int(a)]; }
   const AxleSpec& axle(Axle a) const { return axles[int(a)]; }

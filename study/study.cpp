@@ -64,7 +64,7 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     throw StudyError(e.what());
   }
   if (s.design.empty()) throw StudyError("design: no design variables");
-  if (s.objectives.empty()) throw StudyError("objectives: none given");
+  if (s.objectives.empty()) throw StudyError("objectives: none given (every objective is a constraint)");
   if (s.evaluations.size() > max_evaluations)
     throw StudyError(fmt::format("evaluations: {} given, at most {} (an infeasible design's reason code has 8 bits "
                                  "for its evaluation)",
@@ -100,6 +100,11 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
   } catch (const ModelError& e) {
     throw StudyError(fmt::format("baseline model: {}", e.what()));
   }
+  if (s.packaging && s.baseline.packaging.present) {
+    packaging_.emplace(baseline);
+    if (!packaging_->empty()) packaging_names_.push_back("packaging_rim");
+    if (!packaging_->empty() && packaging_->checks_links()) packaging_names_.push_back("packaging_links");
+  }
   for (const Evaluation& e : s.evaluations) {
     SweepOptions opt;
     opt.solver.tolerance = s.evaluation.solver_tolerance;
@@ -114,17 +119,21 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
                                    s.evaluations[e].name, ws.results[e].failures[0].message()));
   }
 
-  for (const Objective& o : s.objectives) {
+  // The column of a channel in evaluation e's sweep; `what` names the objective or constraint.
+  const auto column_of = [&](std::size_t e, const std::string& name, const std::string& what) {
+    const SweepResult& r = ws.results[e];
+    const auto c = r.layout.find(name);
+    if (!c || *c == 0)
+      throw StudyError(fmt::format("{}: unknown channel '{}' in evaluation {} (valid: {})", what, name,
+                                   s.evaluations[e].name,
+                                   fmt::join(r.layout.columns.begin() + 1, r.layout.columns.end(), ", ")));
+    return *c;
+  };
+  for (std::size_t t = 0; t < s.objectives.size() + s.bounded.size(); ++t) {
+    const Objective& o = term(t);
     const Evaluation& e = s.evaluations.at(o.evaluation);
     const SweepResult& r = ws.results[o.evaluation];
-    auto column = [&](const std::string& name) {
-      const auto c = r.layout.find(name);
-      if (!c || *c == 0)
-        throw StudyError(fmt::format(
-            "objective {}: unknown channel '{}' in evaluation {} (valid: {})", o.name, name, e.name,
-            fmt::join(r.layout.columns.begin() + 1, r.layout.columns.end(), ", ")));
-      return *c;
-    };
+    auto column = [&](const std::string& name) { return column_of(o.evaluation, name, "objective " + o.name); };
     column_.push_back(column(o.channel));
     target_column_.push_back(o.target.kind == Target::Kind::Channel ? column(o.target.channel) : 0);
     if (!(o.scaling >= 0)) throw StudyError(fmt::format("objective {}: scaling must be >= 0", o.name));
@@ -167,24 +176,59 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     fixed_target_.push_back(std::move(target));
     weight_.push_back(std::move(weight));
   }
+  for (std::size_t k = 0; k < s.constraints.size(); ++k) {
+    const Constraint& c = s.constraints[k];
+    (c.hard ? hard_ : soft_).push_back(k);
+    constraint_column_.push_back(0);
+    constraint_step_.push_back(0);
+    if (c.objective) continue;
+    const SweepSpec& sweep = s.evaluations.at(c.evaluation).sweep;
+    const std::string what = "constraint " + c.name;
+    constraint_column_.back() = column_of(c.evaluation, c.channel, what);
+    if (c.at == Constraint::At::static_position) constraint_step_.back() = sweep.static_step();
+    if (c.at == Constraint::At::input) {
+      const double i = std::round((c.input - sweep.from) / sweep.step);
+      if (!(i >= 0 && i < double(sweep.count()) && std::abs(sweep.value(std::size_t(i)) - c.input) <= 1e-9 * (1 + std::abs(c.input))))
+        throw StudyError(fmt::format("{}: at {} is not a step of evaluation {} ({} to {} by {})", what, c.input,
+                                     s.evaluations[c.evaluation].name, sweep.from, sweep.to, sweep.step));
+      constraint_step_.back() = std::size_t(i);
+    }
+    if (c.statistic == Constraint::Statistic::slope && sweep.count() < 2)
+      throw StudyError(fmt::format("{}: a slope needs at least two steps; evaluation {} has one", what,
+                                   s.evaluations[c.evaluation].name));
+  }
 
   // From here on the sweeps compute only the columns the objectives read (corners nothing reads
   // are not solved): the baseline is swept once more so the column indices are the narrow ones.
   for (std::size_t e = 0; e < s.evaluations.size(); ++e) {
     std::vector<std::string>& read = sweep_options_[e].columns;
-    for (const Objective& o : s.objectives)
-      if (o.evaluation == e)
-        for (const std::string& c : {o.channel, o.target.kind == Target::Kind::Channel ? o.target.channel : ""})
-          if (!c.empty() && std::find(read.begin(), read.end(), c) == read.end()) read.push_back(c);
-    if (read.empty()) continue;  // an evaluation no objective reads: keep every column
+    const auto add = [&](const std::string& c) {
+      if (!c.empty() && std::find(read.begin(), read.end(), c) == read.end()) read.push_back(c);
+    };
+    for (std::size_t t = 0; t < column_.size(); ++t)
+      if (term(t).evaluation == e)
+        for (const std::string& c : {term(t).channel, term(t).target.kind == Target::Kind::Channel ? term(t).target.channel : ""})
+          add(c);
+    for (const Constraint& c : s.constraints)
+      if (!c.objective && c.evaluation == e) add(c.channel);
+    if (!packaging_names_.empty()) {
+      sweep_options_[e].positions = true;
+      for (const std::string& c : packaging_->columns()) add(c);
+    }
+    if (read.empty()) continue;  // an evaluation nothing reads: keep every column
     run_sweep(baseline, s.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
   }
-  for (std::size_t i = 0; i < s.objectives.size(); ++i) {
-    const Objective& o = s.objectives[i];
+  for (std::size_t i = 0; i < column_.size(); ++i) {
+    const Objective& o = term(i);
     const ChannelLayout& layout = ws.results[o.evaluation].layout;
     column_[i] = *layout.find(o.channel);
     if (o.target.kind == Target::Kind::Channel) target_column_[i] = *layout.find(o.target.channel);
   }
+  for (std::size_t k = 0; k < s.constraints.size(); ++k)
+    if (!s.constraints[k].objective)
+      constraint_column_[k] = *ws.results[s.constraints[k].evaluation].layout.find(s.constraints[k].channel);
+  if (!packaging_names_.empty())
+    for (const SweepResult& r : ws.results) packaging_at_.push_back(packaging_->locate(r.layout));
   if (study_.normalize != Normalize::none) normalize();
 }
 
@@ -213,7 +257,12 @@ void StudyProblem::normalize() {
   Workspace ws = make_workspace();
   const std::size_t n = objective_count();
   std::vector<double> baseline(n);
-  evaluate(baseline_genome(), ws, baseline);  // the constructor has swept the baseline already
+  // Without the soft constraints' penalties: the factors scale the objectives alone.
+  const auto score = [&](std::span<const Gene> genome, std::vector<double>& f) {
+    sweep_all(genome, ws);
+    for (std::size_t i = 0; i < n; ++i) f[i] = fitness(i, ws);
+  };
+  score(baseline_genome(), baseline);
   std::vector<std::vector<double>> sample{baseline};
   std::vector<Gene> genome(loci_.size());
   if (study_.normalize == Normalize::initial_spread)
@@ -221,7 +270,7 @@ void StudyProblem::normalize() {
       genetic::sample_genome(loci_, 0, k, std::span(genome));
       std::vector<double> f(n);
       try {
-        evaluate(genome, ws, f);
+        score(genome, f);
       } catch (const Infeasible&) {
         continue;  // the spread is over feasible designs
       }
@@ -238,7 +287,16 @@ void StudyProblem::normalize() {
 }
 
 StudyProblem::Workspace StudyProblem::make_workspace() const {
-  return {study_.baseline, std::vector<SweepResult>(study_.evaluations.size()), {}, {}, {}};
+  Workspace ws;
+  ws.spec = study_.baseline;
+  ws.results.resize(study_.evaluations.size());
+  ws.constraints.resize(constraint_count());
+  return ws;
+}
+
+const Objective& StudyProblem::term(std::size_t i) const {
+  const std::size_t n = study_.objectives.size();
+  return i < n ? study_.objectives[i] : study_.bounded[i - n];
 }
 
 std::vector<StudyProblem::Gene> StudyProblem::baseline_genome() const { return genome_of(study_.baseline); }
@@ -257,14 +315,13 @@ ModelSpec StudyProblem::design(std::span<const Gene> genome) const {
 
 void StudyProblem::sweep_all(std::span<const Gene> genome, Workspace& ws) const {
   for (std::size_t i = 0; i < study_.design.size(); ++i) apply(study_.design[i], genome[i], ws.spec);
-  Model model;
   try {
-    model = build_model(ws.spec);
+    ws.model = build_model(ws.spec);
   } catch (const ModelError& e) {
     throw Infeasible(e.what(), {});
   }
   for (std::size_t e = 0; e < study_.evaluations.size(); ++e) {
-    run_sweep(model, study_.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
+    run_sweep(ws.model, study_.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
     if (!ws.results[e].complete()) {
       const SweepFailure& f = ws.results[e].failures[0];
       const std::string what = fmt::format("{}: {}", study_.evaluations[e].name, f.message());
@@ -277,7 +334,7 @@ void StudyProblem::sweep_all(std::span<const Gene> genome, Workspace& ws) const 
 }
 
 double StudyProblem::fitness(std::size_t i, Workspace& ws) const {
-  const Objective& o = study_.objectives[i];
+  const Objective& o = term(i);
   const SweepResult& r = ws.results[o.evaluation];
   const std::size_t k = r.rows, column = column_[i];
   ws.output.resize(k);
@@ -299,10 +356,125 @@ double StudyProblem::fitness(std::size_t i, Workspace& ws) const {
   return genetic::objective_fitness(ws.output, ws.counted, weight_[i], o.scaling);  // eq. 30
 }
 
-void StudyProblem::evaluate(std::span<const Gene> genome, Workspace& ws,
-                            std::span<double> objectives) const {
+ConstraintValue StudyProblem::constraint_value(std::size_t k, Workspace& ws) const {
+  const Constraint& c = study_.constraints[k];
+  if (c.objective) {
+    const double f = fitness(objective_count() + *c.objective, ws);
+    return {f, violation(c, f), std::nullopt};
+  }
+  const SweepResult& r = ws.results[c.evaluation];
+  if (c.statistic == Constraint::Statistic::value && c.at == Constraint::At::every_step) {
+    // The tightest step: the one nearest its bound, or furthest beyond it.
+    ConstraintValue worst{0, 0, 0};
+    double margin = -genetic::infinity;
+    for (std::size_t i = 0; i < r.rows; ++i) {
+      const double v = r.at(i, constraint_column_[k]);
+      const double m = std::max(c.max ? v - *c.max : -genetic::infinity, c.min ? *c.min - v : -genetic::infinity);
+      if (m > margin) margin = m, worst = {v, violation(c, v), i};
+    }
+    return worst;
+  }
+  ws.input.resize(r.rows);
+  ws.channel.resize(r.rows);
+  for (std::size_t i = 0; i < r.rows; ++i) ws.input[i] = r.at(i, 0), ws.channel[i] = r.at(i, constraint_column_[k]);
+  const double v = statistic(c.statistic, ws.input, ws.channel, constraint_step_[k]);
+  const bool one_step = c.statistic == Constraint::Statistic::value || c.statistic == Constraint::Statistic::slope;
+  return {v, violation(c, v), one_step ? std::optional(constraint_step_[k]) : std::nullopt};
+}
+
+void StudyProblem::evaluate(std::span<const Gene> genome, Workspace& ws, std::span<double> objectives,
+                            std::span<double> constraints) const {
   sweep_all(genome, ws);
-  for (std::size_t i = 0; i < objectives.size(); ++i) objectives[i] = fitness(i, ws);
+  double penalty = 0;
+  for (std::size_t k : soft_) penalty += study_.constraints[k].penalty * constraint_value(k, ws).violation;
+  for (std::size_t i = 0; i < objectives.size(); ++i) objectives[i] = fitness(i, ws) + penalty;
+  for (std::size_t h = 0; h < hard_.size(); ++h) constraints[h] = constraint_value(hard_[h], ws).violation;
+  if (packaging_names_.empty()) return;
+  const Packaging::Excess e = packaging_excess(ws);
+  constraints[hard_.size()] = e.rim;
+  if (packaging_names_.size() > 1) constraints[hard_.size() + 1] = e.links;
+}
+
+// A check with nothing to check (no pair of links apart) is kept.
+Packaging::Excess StudyProblem::packaging_excess(const Workspace& ws) const {
+  Packaging::Excess worst{-1e9, -1e9};
+  for (std::size_t e = 0; e < ws.results.size(); ++e) {
+    const Packaging::Excess x = packaging_->excess(ws.model, ws.results[e], packaging_at_[e]);
+    worst.rim = std::max(worst.rim, x.rim);
+    worst.links = std::max(worst.links, x.links);
+  }
+  return worst;
+}
+
+std::vector<std::string> StudyProblem::constraint_names() const {
+  std::vector<std::string> names;
+  for (const Constraint& c : study_.constraints) names.push_back(c.name);
+  names.insert(names.end(), packaging_names_.begin(), packaging_names_.end());
+  return names;
+}
+
+std::string StudyProblem::violated_most(std::span<const Gene> genome) const {
+  const auto values = constraint_values(genome);
+  std::optional<std::size_t> worst;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (hard(k) && values[k].violation > 0 && (!worst || values[k].violation > values[*worst].violation)) worst = k;
+  if (!worst) return "";
+  return fmt::format("{}: {}", constraint_names()[*worst], describe(*worst, values[*worst]));
+}
+
+bool StudyProblem::hard(std::size_t k) const { return k >= study_.constraints.size() || study_.constraints[k].hard; }
+
+std::vector<std::pair<std::size_t, PackagingViolation>> StudyProblem::packaging_violations(std::span<const Gene> genome) const {
+  std::vector<std::pair<std::size_t, PackagingViolation>> out;
+  if (packaging_names_.empty()) return out;
+  Workspace ws = make_workspace();
+  sweep_all(genome, ws);
+  for (std::size_t e = 0; e < ws.results.size(); ++e)
+    for (PackagingViolation& v : packaging_->violations(ws.model, ws.results[e])) out.emplace_back(e, std::move(v));
+  return out;
+}
+
+void StudyProblem::evaluate(std::span<const Gene> genome, Workspace& ws, std::span<double> objectives) const {
+  evaluate(genome, ws, objectives, ws.constraints);
+}
+
+std::vector<ConstraintValue> StudyProblem::constraint_values(std::span<const Gene> genome) const {
+  Workspace ws = make_workspace();
+  sweep_all(genome, ws);
+  std::vector<ConstraintValue> out;
+  for (std::size_t k = 0; k < study_.constraints.size(); ++k) out.push_back(constraint_value(k, ws));
+  if (packaging_names_.empty()) return out;
+  const Packaging::Excess e = packaging_excess(ws);
+  for (double x : {e.rim, e.links}) {
+    if (out.size() == study_.constraints.size() + packaging_names_.size()) break;
+    out.push_back({x, std::max(x, 0.0), std::nullopt});
+  }
+  return out;
+}
+
+std::string StudyProblem::describe(std::size_t k, const ConstraintValue& v) const {
+  if (k >= study_.constraints.size()) {
+    const PackagingSpec& p = packaging_->spec();
+    return k == study_.constraints.size()
+               ? fmt::format("the upright and the links reach {:.3g} mm beyond the rim's inside less {:g} mm (at most 0)",
+                             v.value, p.rim_clearance)
+               : fmt::format("two links come {:.3g} mm closer than {:g} mm (at most 0)", v.value, p.link_distance);
+  }
+  const Constraint& c = study_.constraints[k];
+  std::string bounds;
+  if (c.min) bounds += fmt::format("min {:g}", *c.min);
+  if (c.max) bounds += fmt::format("{}max {:g}", c.min ? ", " : "", *c.max);
+  if (c.objective) return fmt::format("objective {}'s fitness {:.6g} ({})", study_.bounded[*c.objective].name, v.value, bounds);
+  const SweepSpec& sweep = study_.evaluations[c.evaluation].sweep;
+  const std::string unit(channel_unit(c.channel));
+  std::string what = c.channel;
+  if (c.statistic == Constraint::Statistic::slope)
+    what = fmt::format("d {} / d {}", c.channel, motion_name(sweep.swept));
+  else if (c.statistic != Constraint::Statistic::value)
+    what = fmt::format("{} of {}", genetic::name(c.statistic), c.channel);
+  const std::string where = v.step ? fmt::format(" at {}", motion_step_name(sweep.swept, sweep.value(*v.step))) : "";
+  return fmt::format("{}{} = {:.6g} {}({})", what, where, v.value,
+                     c.statistic == Constraint::Statistic::slope ? "" : unit.empty() ? "" : unit + " ", bounds);
 }
 
 std::optional<FailureReason> StudyProblem::failure(std::span<const Gene> genome, Workspace& ws) const {
@@ -335,9 +507,11 @@ std::vector<ObjectiveCurve> StudyProblem::curves(std::span<const Gene> genome) c
   Workspace ws = make_workspace();
   sweep_all(genome, ws);
   std::vector<ObjectiveCurve> out;
+  double penalty = 0;  // the soft constraints' (evaluate() adds it to every objective)
+  for (std::size_t k : soft_) penalty += study_.constraints[k].penalty * constraint_value(k, ws).violation;
   for (std::size_t i = 0; i < study_.objectives.size(); ++i) {
     ObjectiveCurve c;
-    c.fitness = fitness(i, ws);
+    c.fitness = fitness(i, ws) + penalty;
     const SweepResult& r = ws.results[study_.objectives[i].evaluation];
     for (std::size_t s = 0; s < r.rows; ++s) c.input.push_back(r.at(s, 0));
     c.output = ws.output;

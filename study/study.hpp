@@ -16,7 +16,9 @@
 #include "genetic/fitness.hpp"
 #include "io/errors.hpp"
 #include "genetic/ga.hpp"
+#include "kinematics/packaging.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/constraints.hpp"
 #include "study/polish.hpp"
 
 namespace hardpoint::study {
@@ -111,10 +113,15 @@ struct Study {
   std::vector<DesignVariable> design;
   std::vector<Evaluation> evaluations;
   std::vector<Objective> objectives;
+  std::vector<Constraint> constraints;  // docs/study.md "Constraints"
+  std::vector<Objective> bounded;       // objectives turned into constraints (Constraint::objective)
   genetic::Options ga;
   PolishOptions polish;  // local refinement after the GA (off unless the study file asks)
   EvaluationOptions evaluation;
   Normalize normalize = Normalize::none;
+  // The baseline model's packaging limits (kinematics/packaging.hpp) as hard constraints; false
+  // leaves them out (a study of kinematics alone).
+  bool packaging = true;
   bool include_baseline = true;  // the baseline design is one of the initial individuals
   std::vector<std::string> warnings;  // found while reading the study (see StudyProblem::warnings)
 };
@@ -157,6 +164,13 @@ struct ObjectiveCurve {
   double fitness = 0;
 };
 
+// One constraint at a design: the value it bounds (at the tightest step when it bounds every
+// step: `step`, an index into the evaluation's steps) and its violation (0: kept).
+struct ConstraintValue {
+  double value = 0, violation = 0;
+  std::optional<std::size_t> step;
+};
+
 class StudyProblem {
  public:
   static constexpr std::size_t dimension = 3;
@@ -165,6 +179,9 @@ class StudyProblem {
     ModelSpec spec;
     std::vector<SweepResult> results;
     std::vector<double> output, target, counted;  // one objective's steps (fitness())
+    std::vector<double> constraints;              // evaluate() without constraint values asked
+    std::vector<double> input, channel;           // one constraint's curve
+    Model model;                                  // the design swept last
   };
   using EvaluationError = Infeasible;
 
@@ -173,9 +190,29 @@ class StudyProblem {
   explicit StudyProblem(Study study);
 
   std::size_t objective_count() const { return study_.objectives.size(); }
+  // The hard constraints (Deb's rules in the genetic library): the study's, then the model's
+  // packaging (packaging_rim, packaging_links); the soft ones are penalties on the objectives.
+  std::size_t constraint_count() const { return hard_.size() + packaging_names_.size(); }
   const std::vector<genetic::Locus<3>>& loci() const { return loci_; }
   Workspace make_workspace() const;
+  // The objectives (each with the soft constraints' penalties) and the hard constraints'
+  // violations (0: kept), in the order of hard_constraints().
+  void evaluate(std::span<const Gene> genome, Workspace& ws, std::span<double> objectives,
+                std::span<double> constraints) const;
   void evaluate(std::span<const Gene> genome, Workspace& ws, std::span<double> objectives) const;
+  // Every constraint: the study's (Study::constraints), then the packaging ones. Their names,
+  // whether each is hard, their values and violations at a design (throws Infeasible like
+  // evaluate()), and the value as a phrase ("roll_centre_z_rear at heave +0 mm = 342.1 mm (min
+  // 60, max 110)").
+  std::vector<std::string> constraint_names() const;
+  bool hard(std::size_t constraint) const;
+  std::vector<ConstraintValue> constraint_values(std::span<const Gene> genome) const;
+  std::string describe(std::size_t constraint, const ConstraintValue& v) const;
+  // The hard constraint a design breaks most (by its violation), as describe() says it with its
+  // name; empty when it keeps them all. For "no feasible design" messages.
+  std::string violated_most(std::span<const Gene> genome) const;
+  // The packaging checks beyond their limits at a design, per evaluation index.
+  std::vector<std::pair<std::size_t, PackagingViolation>> packaging_violations(std::span<const Gene> genome) const;
   // Why evaluate() threw, for the genetic library to pass back with the batch (reason_of()).
   std::uint32_t failure_code(const Infeasible& e) const { return code_of(e.reason); }
 
@@ -195,16 +232,27 @@ class StudyProblem {
 
  private:
   void sweep_all(std::span<const Gene> genome, Workspace& ws) const;
-  // Fitness of objective i (eq. 30) from the sweeps in ws; fills ws.output and ws.target.
+  // Fitness (eq. 30) of term i from the sweeps in ws; fills ws.output and ws.target. The terms
+  // are the objectives, then the bounded objectives (Study::bounded).
   double fitness(std::size_t i, Workspace& ws) const;
+  const Objective& term(std::size_t i) const;
+  // Constraint k at the design swept into ws.
+  ConstraintValue constraint_value(std::size_t k, Workspace& ws) const;
   // Computes normalization_ and multiplies the scalings by it (study_.normalize).
   void normalize();
 
   Study study_;
   std::vector<genetic::Locus<3>> loci_;
   std::vector<SweepOptions> sweep_options_;           // per evaluation
-  std::vector<std::size_t> column_, target_column_;   // per objective
-  std::vector<std::vector<double>> fixed_target_, weight_;  // per objective, per step
+  std::vector<std::size_t> column_, target_column_;   // per term
+  std::vector<std::vector<double>> fixed_target_, weight_;  // per term, per step
+  std::vector<std::size_t> constraint_column_, constraint_step_;  // per constraint
+  std::vector<std::size_t> hard_, soft_;              // indices into study_.constraints
+  std::optional<Packaging> packaging_;                // the baseline's checks, when the study keeps them
+  std::vector<std::string> packaging_names_;          // its constraints
+  std::vector<std::vector<std::size_t>> packaging_at_;  // per evaluation: its columns (Packaging::locate)
+  // The packaging's excess over every evaluation of the design swept into ws.
+  Packaging::Excess packaging_excess(const Workspace& ws) const;
   std::vector<std::vector<double>> grid_;             // per evaluation
   std::vector<std::string> warnings_;
   std::vector<double> normalization_;

@@ -5,6 +5,7 @@
 name: GT3 case study (thesis chapter 5)
 model: gt3.yaml
 include_baseline: true
+packaging: false   # the thesis's study has no packaging limits; case-study-constrained.yaml keeps the model's
 
 design:   # symmetric: the left point varies, the right one mirrors it; hard boundaries
   # Front (Tables 15-16). The thesis's CHAS_TiePnt box has a fixed y (472.4).

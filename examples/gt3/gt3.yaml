@@ -32,6 +32,8 @@ front:
     rim_diameter: 457.2
     tire_diameter: 663.0
     tire_width: 300.0
+    rim_width: 317.5          # 12.5 in x 18 in; the thesis gives no rim width or offset: assumed,
+    rim_offset: 20.0          # as for the rear (docs/model.md, "Packaging")
   steering:
     type: rack
     c_factor: 60.4            # mm of rack per steering-wheel revolution ("Steering Ratio" in Figure 79)
@@ -57,5 +59,10 @@ rear:
     rim_diameter: 457.2
     tire_diameter: 690.6
     tire_width: 310.0
+    rim_width: 330.2          # 13 in x 18 in
+    rim_offset: 20.0          # mm: the mounting face outboard of the rim's centre plane (ET)
   steering:
     type: fixed               # toe link to a fixed chassis point
+packaging:                    # the wheel and the links as solids (docs/model.md, "Packaging")
+  rim_clearance: 10           # mm: every upright point and link inside the rim's barrel and inboard of its face
+  link_distance: 15           # mm between the centre lines of links without a common joint

@@ -82,6 +82,32 @@ TEST(ReadInput, StudyChannelsAreTheRegistrysChannels) {
 }
 
 // roll_axis / pitch_axis: a fixed axis or `instant`, which needs both axles (run01's model has one).
+// constraints: (docs/study.md "Constraints"): every refusal names the file, the line and the key.
+TEST(ReadInput, StudyConstraintsAreRefusedClearly) {
+  const auto refused = [&](const std::string& constraint, const std::string& message) {
+    const Edited s(kRun1, "ga:", "constraints:\n  - " + constraint + "\nga:");
+    EXPECT_THAT([&] { read_study(s.path); }, ThrowsMessage<InputError>(HasSubstr(message))) << constraint;
+    EXPECT_THAT([&] { read_study(s.path); }, ThrowsMessage<InputError>(HasSubstr(s.path.string() + ":")));
+  };
+  refused("{name: c, evaluation: heave, channel: toee_fl, max: 1}", "constraints[0].channel: 'toee_fl' is not a channel");
+  refused("{name: c, evaluation: heave, channel: toe_fl, statistic: mean, max: 1}",
+          "unknown constraints[0].statistic 'mean'; valid: value, max_abs, range, slope");
+  refused("{name: c, evaluation: heave, channel: toe_fl, min: 2, max: 1}", "constraints[0]: min 2 is above max 1");
+  refused("{name: c, evaluation: heave, channel: toe_fl, max: .nan}", "constraints[0].max: expected a number, got '.nan'");
+  refused("{name: c, evaluation: heave, channel: toe_fl, min: -.inf}", "constraints[0].min: expected a number, got '-.inf'");
+  refused("{name: c, evaluation: heave, channel: toe_fl}", "constraints[0]: give min, max or both");
+  refused("{name: c, evaluation: heave, channel: toe_fl, statistic: range, at: static, max: 1}",
+          "constraints[0].at: a range covers every step");
+  refused("{name: c, evaluation: heave, channel: toe_fl, max: 1, type: soft}", "missing key constraints[0].penalty");
+  refused("{name: c, evaluation: heave, channel: toe_fl, max: 1, penalty: 2}", "a hard constraint has no penalty");
+  refused("{objective: nothing, max: 1}", "constraints[0].objective: no objective named 'nothing'");
+  refused("{objective: bump_steer, channel: toe_fl, max: 1}", "constraints[0].channel: not a key of a constraint on an objective");
+  // At a step the evaluation does not have: refused when the study is prepared.
+  const Edited at(kRun1, "ga:", "constraints:\n  - {name: c, evaluation: heave, channel: toe_fl, at: 12, max: 1}\nga:");
+  EXPECT_THAT([&] { study::StudyProblem(read_study(at.path)); },
+              ThrowsMessage<study::StudyError>(HasSubstr("constraint c: at 12 is not a step of evaluation heave")));
+}
+
 TEST(ReadInput, StudyMotionAxesAreFixedOrInstantWithBothAxles) {
   const Edited instant(kRun1, "range: \\[-50, 50, 5\\]", "range: [-50, 50, 5], pitch_axis: instant");
   EXPECT_THAT([&] { read_study(instant.path); },

@@ -136,5 +136,52 @@ TEST(Polish, KeepsCylindersEllipsoidsAndExclusionsAndReachesTheirOptima) {
   EXPECT_NEAR(s.after, (2.5 * 2.5 + 2.75 * 2.75 + 0.2 * 0.2) / 3, 1e-3);
 }
 
+// One point, one objective and one hard constraint: f = (a0 - 2)^2 + (a1 - 2)^2 + (a2 - 0.5)^2
+// with a0 + a1 <= 2 (g = a0 + a1 - 2), a in the hard box [-3, 3]^3. The unconstrained optimum
+// (2, 2, 0.5) breaks it; the constrained one lies on the boundary at (1, 1, 0.5), f = 2 (the
+// nearest point of the line a0 + a1 = 2 to (2, 2)).
+struct ConstrainedQuadratic {
+  static constexpr std::size_t dimension = 3;
+  struct Workspace {};
+  struct EvaluationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  std::vector<genetic::Locus<3>> loci_{{"a", Region<3>::box({-3, -3, -3}, {3, 3, 3})}};
+  std::size_t objective_count() const { return 1; }
+  std::size_t constraint_count() const { return 1; }
+  const std::vector<genetic::Locus<3>>& loci() const { return loci_; }
+  Workspace make_workspace() const { return {}; }
+  void evaluate(std::span<const Gene<3>> g, Workspace&, std::span<double> f, std::span<double> c) const {
+    const Gene<3>& a = g[0];
+    f[0] = std::pow(a[0] - 2, 2) + std::pow(a[1] - 2, 2) + std::pow(a[2] - 0.5, 2);
+    c[0] = a[0] + a[1] - 2;
+  }
+};
+
+TEST(Polish, ReachesAConstrainedOptimumOnTheBoundaryAndNeverReturnsAnInfeasibleDesign) {
+  const ConstrainedQuadratic problem;
+  PolishOptions o;
+  o.enabled = true;
+  o.evaluations = 3000;
+  o.initial_step = 0.5;
+  o.tolerance = 1e-9;
+  const std::vector<std::vector<Gene<3>>> starts{{{-1, 0, 0}}};  // feasible: g = -3
+  const auto r = polish(problem, starts, o);
+  const auto& s = r.starts.at(0);
+  EXPECT_NEAR(s.after, 2.0, 1e-6);
+  EXPECT_NEAR(s.genome[0][0], 1.0, 1e-6);
+  EXPECT_NEAR(s.genome[0][1], 1.0, 1e-6);
+  EXPECT_NEAR(s.genome[0][2], 0.5, 1e-6);
+  EXPECT_LE(s.genome[0][0] + s.genome[0][1] - 2, 0.0);  // the design returned keeps the constraint
+  // Every best so far keeps it too: the rows mark the designs that break it, and none of them
+  // ever lowered the best.
+  double best = genetic::infinity;
+  for (const auto& row : r.rows) {
+    if (row.feasible) best = std::min(best, row.fitness);
+    EXPECT_EQ(row.best, best);
+  }
+  EXPECT_GT(s.infeasible, 0u);  // COBYLA does step outside, and is not believed there
+}
+
 }  // namespace
 }  // namespace hardpoint::study

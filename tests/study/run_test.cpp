@@ -255,6 +255,29 @@ TEST(StudyFileErrors, NameTheFileLineAndKey) {
   expect(write_with("range: [-50, 50, 5]", "range: [-50, 50, 0]"), "evaluations.heave: sweep range: step must be positive");
 }
 
+// A constraint no design can meet (a range below 0): the run is written, ends with exit status 2
+// and "no feasible design", and says what the least infeasible design broke most.
+TEST(Constraints, NoFeasibleDesignEndsTheRunSayingWhatWasViolatedMost) {
+  const fs::path dir = scratch("infeasible");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir / "model.yaml");
+  std::string text = slurp(kRun01);
+  text.replace(text.find("ga:"), 3,
+               "constraints:\n"
+               "  - {name: loose, evaluation: heave, channel: toe_fl, max: 100}\n"
+               "  - {name: impossible, evaluation: heave, channel: toe_fl, statistic: range, max: -1}\nga:");
+  std::ofstream(dir / "study.yaml") << text;
+  const std::string err = (dir / "stderr.txt").string();
+  const int raw = std::system((kHardpoint + " optimize " + (dir / "study.yaml").string() + " --out " +
+                               (dir / "run").string() + " --generations 3 --quiet >/dev/null 2>" + err).c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2);
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("no feasible design"), std::string::npos) << message;
+  EXPECT_NE(message.find("the least infeasible breaks impossible: range of toe_fl"), std::string::npos) << message;
+  EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "run" / "best.yaml"));
+}
+
 // `hardpoint optimize` on a study with a bad region: exit status 1 and a message naming the
 // file, line and key, and what was expected.
 TEST(StudyFileErrors, RegionShapesAreCheckedThroughTheCommandLine) {
