@@ -181,18 +181,19 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
   // an interrupted polish resumes to the same result.
   std::optional<study::PolishResult<3>> polished;
   const study::PolishOptions& polish = problem->study().polish;
-  const bool any_feasible = result.population.feasible[io::best_individual(result.population)];
+  const bool any_feasible = result.best.size() > 0;
   if (record.complete && polish.enabled && !a.no_polish && any_feasible) {
+    // From the best design ever evaluated, or from every rank-1 member of the final population.
     const auto& pop = result.population;
-    std::vector<std::size_t> from{io::best_individual(pop)};
+    std::vector<std::vector<genetic::Gene<3>>> starts{{result.best.genome(0).begin(), result.best.genome(0).end()}};
     if (polish.from == study::PolishOptions::From::rank1) {
-      from = result.pareto_set;
+      std::vector<std::size_t> from = result.pareto_set;
       std::sort(from.begin(), from.end(), [&](std::size_t i, std::size_t j) {
         return pop.fitness[i] < pop.fitness[j] || (pop.fitness[i] == pop.fitness[j] && i < j);
       });
+      starts.clear();
+      for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
     }
-    std::vector<std::vector<genetic::Gene<3>>> starts;
-    for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
     if (!a.quiet) fmt::print(stderr, "polish: BOBYQA from {} design{}, up to {} evaluations each\n", starts.size(),
                              starts.size() == 1 ? "" : "s", polish.evaluations);
     polished = study::polish(*problem, starts, polish, [] { return g_stop.load(); }, problem->study().ga.overall);
@@ -209,7 +210,7 @@ OptimizeOutcome run_optimize(const OptimizeArgs& a) {
                     evaluation.where,
                     dir,
                     result.summary,
-                    result.population.fitness[io::best_individual(result.population)],
+                    any_feasible ? result.best.fitness[0] : genetic::infinity,
                     result.convergence_generation,
                     record.complete,
                     feasible,

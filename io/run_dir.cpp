@@ -215,6 +215,30 @@ std::string failures_csv(const study::Study& s, const std::vector<study::Failure
   return out;
 }
 
+// How the objectives combine: {"kind": "mean" | "max" | "chebyshev", with chebyshev its weights
+// by objective and rho}.
+json overall_json(const study::Study& s) {
+  const genetic::Overall& o = s.ga.overall;
+  json j = {{"kind", genetic::name(o.kind)}};
+  if (o.kind != genetic::Overall::Kind::chebyshev) return j;
+  j["rho"] = o.rho;
+  j["weights"] = json::object();
+  for (std::size_t i = 0; i < s.objectives.size(); ++i) j["weights"][s.objectives[i].name] = o.weights.empty() ? 1.0 : o.weights[i];
+  return j;
+}
+
+// Every constraint at the best design: name, hard, value, violation and the phrase.
+json constraints_json(const study::StudyProblem& p, const Genome& best) {
+  json out = json::array();
+  const auto names = p.constraint_names();
+  if (names.empty()) return out;
+  const auto values = p.constraint_values(best);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out.push_back({{"name", names[k]}, {"hard", p.hard(k)}, {"value", values[k].value},
+                   {"violation", values[k].violation}, {"text", p.describe(k, values[k])}});
+  return out;
+}
+
 std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
@@ -283,13 +307,6 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
   return genetic::detail::checksum(text.str());
 }
 
-std::size_t best_individual(const genetic::Population<3>& pop) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < pop.size(); ++i)
-    if (pop.feasible[i] && (!pop.feasible[best] || pop.fitness[i] < pop.fitness[best])) best = i;
-  return best;
-}
-
 void write_record(const fs::path& dir, const RunRecord& r) {
   const genetic::Options& o = r.ga;
   const json j = {{"study_file", r.study_file},
@@ -339,7 +356,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
 
   const FailureColumns columns(s);
   std::string conv = fmt::format(
-      "generation,evaluations,failed_evaluations,best,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
+      "generation,evaluations,failed_evaluations,best,best_ever,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
       fmt::join(columns.names, ","));
   std::vector<std::size_t> counts(columns.names.size());
   for (std::size_t g = 0; g < result.log.size(); ++g) {
@@ -347,9 +364,10 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     std::fill(counts.begin(), counts.end(), 0);
     for (const auto& [reason, n] : failures[g])
       for (std::size_t c : columns.of(s, reason)) counts[c] += n;
-    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation, r.evaluations,
-                        r.failed_evaluations, r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure,
-                        r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
+    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation,
+                        r.evaluations, r.failed_evaluations, r.best_fitness, r.best_ever_fitness, r.mean_fitness,
+                        r.fitness_std, r.selection_pressure, r.ranks, r.rank1_size, r.elapsed_seconds,
+                        fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
   tables.write("infeasible.csv", failures_csv(s, failures));
@@ -358,15 +376,21 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   std::iota(all.begin(), all.end(), 0);
   tables.write("population.csv", population_csv(s, pop, all));
   tables.write("pareto.csv", population_csv(s, pop, result.pareto_set));
+  // The archive: every member is non-dominated by the others (rank 1 among them).
+  genetic::Population<3> archive = result.archive;
+  std::fill(archive.rank.begin(), archive.rank.end(), 1);
+  std::vector<std::size_t> members(archive.size());
+  std::iota(members.begin(), members.end(), 0);
+  tables.write("archive.csv", population_csv(s, archive, members));
 
-  const std::size_t best = best_individual(pop);
-  const bool feasible = pop.feasible[best];
-  const double ga_best = pop.fitness[best];
+  // The best feasible design of all those evaluated, whatever the replacement kept.
+  const bool feasible = result.best.size() > 0;
+  const double ga_best = feasible ? result.best.fitness[0] : genetic::infinity;
   const study::PolishStart<3>* polished =
       polish && !polish->starts.empty() && polish->starts[polish->best].after < ga_best ? &polish->starts[polish->best]
                                                                                          : nullptr;
   const Genome base_genome = p.baseline_genome();
-  const Genome best_genome = polished ? polished->genome : feasible ? genome_of(pop, best) : base_genome;
+  const Genome best_genome = polished ? polished->genome : feasible ? genome_of(result.best, 0) : base_genome;
   json polish_json = nullptr;
   if (polish) {
     std::string rows = "start,evaluation,fitness,best,feasible,elapsed_s\n";
@@ -378,7 +402,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     for (const auto& st : polish->starts)
       starts.push_back({{"before", st.before}, {"after", st.after}, {"evaluations", st.evaluations},
                         {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
-    polish_json = {{"algorithm", "BOBYQA (NLopt)"},
+    polish_json = {{"algorithm", p.constraint_count() > 0 ? "COBYLA (NLopt)" : "BOBYQA (NLopt)"},
                    {"ga_best_overall_fitness", ga_best},
                    {"best_overall_fitness", polished ? polished->after : ga_best},
                    {"evaluations", polish->evaluations},
@@ -397,10 +421,13 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
 
   const auto base_curves = p.curves(base_genome), best_curves = p.curves(best_genome);
   double base_sum = 0, best_sum = 0;
+  std::vector<double> base_fitness;
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     base_sum += base_curves[i].fitness;
     best_sum += best_curves[i].fitness;
+    base_fitness.push_back(base_curves[i].fitness);
   }
+  const double base_overall = s.ga.overall(base_fitness);
   auto share = [](double f, double sum) { return sum > 0 ? 100 * f / sum : 0.0; };
   std::string objectives = "objective,motion,channel,input,unit,scaling,baseline_fitness,baseline_share,best_fitness,best_share\n";
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
@@ -452,12 +479,16 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"wall_seconds", sum.wall_seconds},
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
-      {"best_overall_fitness", polished ? polished->after : feasible ? ga_best : base_sum / double(s.objectives.size())},
+      {"best_overall_fitness", polished ? polished->after : feasible ? ga_best : base_overall},
+      {"best_generation", feasible ? json(result.best_generation) : json(nullptr)},
+      {"overall", overall_json(s)},
+      {"constraints", constraints_json(p, best_genome)},
+      {"archive", archive.size()},
       {"feasible", feasible},
       {"polish", polish_json},
       {"normalization", normalization},
       {"infeasible", failures_json(s, failures)},
-      {"baseline_overall_fitness", base_sum / double(s.objectives.size())},
+      {"baseline_overall_fitness", base_overall},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},
       {"hardpoint_version", record.hardpoint_version},

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,9 +69,6 @@ std::uint64_t study_fingerprint(const std::filesystem::path& study_file, const s
 void write_record(const std::filesystem::path& dir, const RunRecord& record);
 RunRecord read_record(const std::filesystem::path& dir);
 
-// The index of the feasible individual with the lowest overall fitness.
-std::size_t best_individual(const genetic::Population<3>& pop);
-
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);
 
@@ -82,6 +80,8 @@ struct Summary {
             convergence_generation = 0;
   double evaluations_per_second = 0, wall_seconds = 0, best_overall_fitness = 0, baseline_overall_fitness = 0;
   bool complete = false;
+  std::string overall = "mean";                                   // how the objectives combine (summary.json "overall")
+  std::optional<long long> best_generation;                       // the generation that evaluated the best design
   std::string normalize = "none";                                 // the study's automatic normalization
   std::vector<std::pair<std::string, double>> normalization;     // its factor per objective
   // Data rows of each table (population.csv, curves/toe.csv, ...), as written; empty for a run
@@ -121,6 +121,7 @@ struct Sensitivity {
 
 struct Convergence {
   std::vector<double> generation, failed_evaluations, best, mean, selection_pressure;
+  std::vector<double> best_ever;  // the best of every design evaluated so far (best, before it was logged)
 };
 
 struct Curve {
@@ -141,11 +142,15 @@ struct PickupPoint {
   double distance;
 };
 
-// population.csv or pareto.csv: the fitness f_i of every objective per individual.
+// population.csv, pareto.csv or archive.csv: the fitness f_i of every objective per individual,
+// its overall fitness and its design coordinates (<POINT>_<axle>_x|y|z, as the header names them).
 struct Individuals {
   std::vector<long long> rank;
   std::vector<bool> feasible;
   std::map<std::string, std::vector<double>> fitness;   // by objective name
+  std::vector<double> overall;
+  std::vector<std::string> coordinate_names;
+  std::vector<std::vector<double>> coordinates;  // per individual
 };
 
 // Positions per step of one of the study's sweeps (geometry.json "sweeps"), baseline then best.
@@ -164,6 +169,7 @@ struct RunDir {
   std::vector<Objective> objectives;   // in the order of objectives.csv
   std::vector<PickupPoint> points;
   Individuals population, pareto;
+  Individuals archive;                 // the non-dominated feasible designs of the run (empty before archives)
   std::vector<Geometry> designs;       // baseline, best
   std::vector<Region> regions;
   std::vector<SweepPositions> sweeps;          // empty for run directories written before them

@@ -41,6 +41,7 @@ class CsvTable {
   const std::string& text(size_t row, size_t column) const { return cells_[row][column]; }
   double number(size_t row, size_t column) const;
   std::vector<double> numbers(std::string_view column) const;
+  const std::vector<std::string>& columns() const { return columns_; }
 
  private:
   std::string file_;
@@ -145,13 +146,16 @@ Summary read_summary(const std::filesystem::path& file) {
       s.normalization.emplace_back(name, get<double>(factors, name.c_str(), w + " normalization.factors"));
   }
   if (j.contains("rows")) s.rows = get<std::map<std::string, long long>>(j, "rows", w);
+  if (j.contains("overall")) s.overall = get<std::string>(member(j, "overall", w), "kind", w + " overall");
+  if (j.contains("best_generation") && !j["best_generation"].is_null())
+    s.best_generation = get<long long>(j, "best_generation", w);
   return s;
 }
 
 Convergence read_convergence(const std::filesystem::path& file) {
   const CsvTable t = CsvTable::read(file);
   return {t.numbers("generation"), t.numbers("failed_evaluations"), t.numbers("best"), t.numbers("mean"),
-          t.numbers("selection_pressure")};
+          t.numbers("selection_pressure"), t.numbers(t.has("best_ever") ? "best_ever" : "best")};
 }
 
 Polish read_polish(const std::filesystem::path& dir) {
@@ -253,6 +257,14 @@ Individuals read_individuals(const std::filesystem::path& file, const std::vecto
   for (double r : t.numbers("rank")) out.rank.push_back(static_cast<long long>(r));
   for (double f : t.numbers("feasible")) out.feasible.push_back(f != 0);
   for (const auto& o : objectives) out.fitness[o.name] = t.numbers("f_" + o.name);
+  out.overall = t.numbers("overall_fitness");
+  // The coordinates lie between overall_fitness and the first f_ column.
+  const auto& columns = t.columns();
+  for (std::size_t c = t.column("overall_fitness") + 1; c < columns.size() && !columns[c].starts_with("f_"); ++c)
+    out.coordinate_names.push_back(columns[c]);
+  out.coordinates.resize(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    for (const auto& name : out.coordinate_names) out.coordinates[r].push_back(t.number(r, t.column(name)));
   return out;
 }
 
@@ -354,6 +366,7 @@ void check_rows(const std::filesystem::path& dir, const RunDir& run) {
   // Counted only by the runs that write them (older run directories have no count).
   std::map<std::string, std::size_t> later;
   if (run.sensitivity.present) later["sensitivity.csv"] = run.sensitivity.coordinates.size();
+  if (std::filesystem::exists(dir / "archive.csv")) later["archive.csv"] = run.archive.rank.size();
   if (std::filesystem::exists(dir / "infeasible.csv"))
     later["infeasible.csv"] = CsvTable::read(dir / "infeasible.csv").rows();
   for (const auto& [name, rows] : later)
@@ -431,6 +444,7 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   run.points = read_points(dir / "points.csv");
   run.population = read_individuals(dir / "population.csv", run.objectives);
   run.pareto = read_individuals(dir / "pareto.csv", run.objectives);
+  if (std::filesystem::exists(dir / "archive.csv")) run.archive = read_individuals(dir / "archive.csv", run.objectives);
   read_geometry(dir / "geometry.json", run);
   check_rows(dir, run);
   return run;

@@ -48,6 +48,8 @@ std::string header(const Summary& s) {
       {"convergence generation", std::to_string(s.convergence_generation)},
       {"overall fitness",
        fmt::format("baseline {:.4g}, optimized {:.4g}{}", s.baseline_overall_fitness, s.best_overall_fitness, change)},
+      {"objectives combined by", s.overall == "mean" ? "mean (eq. 31)" : s.overall},
+      {"best design evaluated at generation", s.best_generation ? std::to_string(*s.best_generation) : "-"},
       {"stop reason", s.stop_reason},
       {"hardpoint", s.hardpoint_version},
   });
@@ -60,6 +62,7 @@ std::string convergence_section(const RunDir& run) {
   Plot fitness{"Overall fitness", generation, Axis{"overall fitness [-]", Scale::log}};
   fitness.series = {
       Series{"best", c.generation, c.best, Style{style::optimized}},
+      Series{"best ever", c.generation, c.best_ever, Style{style::optimized, 1.2, "2 2"}},
       Series{"mean", c.generation, c.mean, Style{"#666666", 1.2}},
   };
   if (!c.generation.empty())
@@ -264,6 +267,82 @@ std::pair<std::vector<double>, std::vector<double>> scatter(const Individuals& s
   return out;
 }
 
+// The archive's designs in parallel coordinates: one vertical axis per objective (its fitness,
+// scaled from the archive's least to its largest), each design a line, the one of least overall
+// fitness drawn over the others; then each design's pickup points.
+std::string parallel_coordinates(const RunDir& run) {
+  const Individuals& a = run.archive;
+  const std::size_t n = a.overall.size(), m = run.objectives.size();
+  if (n == 0 || m < 2) return "";
+  const double left = 60, right = 30, top = 36, height = 260, bottom = 160;
+  const double step = std::max(44.0, 760.0 / double(m - 1)), width = left + right + step * double(m - 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> range(m, {inf, -inf});
+  for (std::size_t j = 0; j < m; ++j)
+    for (double f : a.fitness.at(run.objectives[j].name)) range[j] = {std::min(range[j].first, f), std::max(range[j].second, f)};
+  const auto x = [&](std::size_t j) { return left + step * double(j); };
+  // Logarithmic where the archive spans more than a factor 100 (the fitness of one outlier would
+  // flatten every other line), linear otherwise.
+  std::vector<bool> log(m);
+  for (std::size_t j = 0; j < m; ++j) log[j] = range[j].first > 0 && range[j].second > 100 * range[j].first;
+  const auto y = [&](std::size_t j, double f) {
+    const auto at = [&](double v) { return log[j] ? std::log(v) : v; };
+    const double span = at(range[j].second) - at(range[j].first);
+    return top + height * (span > 0 ? 1 - (at(f) - at(range[j].first)) / span : 0.5);
+  };
+  const std::size_t best = std::size_t(std::min_element(a.overall.begin(), a.overall.end()) - a.overall.begin());
+  std::string svg = fmt::format(
+      "<svg class=\"parallel\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {:.0f} {:.0f}\" width=\"{:.0f}\" "
+      "font-family=\"sans-serif\" font-size=\"11\">\n",
+      width, top + height + bottom, width);
+  const auto line = [&](std::size_t i, const std::string& colour, double stroke, double opacity) {
+    std::string points;
+    for (std::size_t j = 0; j < m; ++j)
+      points += fmt::format("{:.1f},{:.1f} ", x(j), y(j, a.fitness.at(run.objectives[j].name)[i]));
+    return fmt::format(
+        "<polyline data-design=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
+        "stroke-opacity=\"{}\"><title>design {}: overall fitness {:.5g}</title></polyline>\n",
+        i, points, colour, stroke, opacity, i, a.overall[i]);
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (i != best) svg += line(i, style::baseline, 1.2, 0.35);
+  svg += line(best, style::optimized, 3, 1);
+  for (std::size_t j = 0; j < m; ++j) {
+    svg += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#333\"/>\n", x(j), top,
+                       top + height);
+    // The limits staggered on two rows, so that neighbours' do not overlap; "log" under a log axis.
+    const double stagger = j % 2 ? 12 : 0;
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.3g}</text>\n", x(j), top - 6 - stagger,
+                       range[j].second);
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.3g}{}</text>\n", x(j),
+                       top + height + 14 + stagger, range[j].first, log[j] ? " log" : "");
+    svg += fmt::format("<text transform=\"translate({:.1f},{:.1f}) rotate(-50)\" text-anchor=\"end\">{}</text>\n", x(j) + 4,
+                       top + height + 40, escape(run.objectives[j].name));
+  }
+  svg += "</svg>\n";
+  std::string out = fmt::format(
+      "<h3>The archive in parallel coordinates</h3>\n<p class=\"note\">The {} non-dominated feasible designs kept from "
+      "all those evaluated (archive.csv): one axis per objective, its fitness from the archive's least (bottom) to its "
+      "largest (top), logarithmic where they differ more than 100 times; each design a line, design {} (the least overall fitness of the archive) in red. "
+      "<code>hardpoint pick RUN --design N -o design.yaml</code> writes design N as a model file.</p>\n",
+      n, best);
+  out += "<div class=\"figure\">" + svg + "</div>\n";
+  // Each design's overall fitness and pickup points (coordinates x, y, z of each varied point).
+  std::string points;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t c = 0; c + 2 < a.coordinate_names.size(); c += 3) {
+      const std::string& name = a.coordinate_names[c];
+      rows.push_back({name.substr(0, name.size() - 2), fmt::format("{:.1f}", a.coordinates[i][c]),
+                      fmt::format("{:.1f}", a.coordinates[i][c + 1]), fmt::format("{:.1f}", a.coordinates[i][c + 2])});
+    }
+    points += fmt::format("<details data-design=\"{}\"><summary>design {}{}: overall fitness {:.5g}</summary>\n{}</details>\n",
+                          i, i, i == best ? " (least overall fitness)" : "", a.overall[i],
+                          html::table({"point", "X", "Y", "Z"}, rows));
+  }
+  return out + points;
+}
+
 std::string pareto_section(const RunDir& run) {
   std::string out = "<h2>Pareto set</h2>\n";
   std::vector<const Objective*> chosen;
@@ -287,7 +366,7 @@ std::string pareto_section(const RunDir& run) {
          fmt::format("<p class=\"note\">Fitness of pairs of the {} objectives with the largest shares of the optimized "
                      "overall fitness; {} infeasible individuals of the population are not shown.</p>\n",
                      chosen.size(), infeasible) +
-         html::figures(svgs);
+         html::figures(svgs) + parallel_coordinates(run);
 }
 
 std::string geometry_section(const RunDir& run) {

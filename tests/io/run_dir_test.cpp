@@ -313,7 +313,7 @@ ga:
     const std::string last = row.substr(row.rfind(',') + 1);
     std::istringstream fields(row);
     std::string field;
-    for (int i = 0; i <= 10; ++i) std::getline(fields, field, ',');  // 11th column: infeasible
+    for (int i = 0; i <= 11; ++i) std::getline(fields, field, ',');  // 12th column: infeasible
     EXPECT_EQ(last, field) << row;
     EXPECT_NE(last, "0") << row;
   }

@@ -8,7 +8,8 @@ source "$(dirname "$0")/chromium.sh"
 mkdir -p "$out"
 "$tool" "$run_dir" "$out/run-report.html" "$out/simulation.html"
 
-# page, then the number of plot frames it must show (counted by hand from the fixtures)
+# page, then the number of plot frames it must show (counted by hand from the fixtures), then
+# the number of archive designs it must draw
 check() {
   local page=$1 frames=$2 profile status=0
   profile=$(mktemp -d)
@@ -24,10 +25,17 @@ check() {
   found=$(grep -o 'class="frame"' "$out/$page.dom" | wc -l)
   if ((found != frames)); then echo "$page: $found plot frames in the DOM, expected $frames"; return 1; fi
   if [[ ! -s "$out/$page.png" ]]; then echo "$page: no screenshot"; return 1; fi
+  # The archive in parallel coordinates: a line and a point table per design of archive.csv.
+  local lines tables
+  lines=$(grep -o '<polyline data-design=' "$out/$page.dom" | wc -l || true)
+  tables=$(grep -o '<details data-design=' "$out/$page.dom" | wc -l || true)
+  if ((lines != $3 || tables != $3)); then
+    echo "$page: $lines archive lines and $tables point tables in the DOM, expected $3"; return 1
+  fi
   echo "$page: $found plots, no console messages, screenshot $out/$page.png"
 }
 
 # run report: 3 convergence, 1 shares chart, 6 curves, 6 Pareto pairs, 4 views
-check run-report 20
+check run-report 20 4   # and the 4 designs of fixtures/run/archive.csv
 # simulation page: toe, camber, scrub_radius, mechanical_trail, roll_centre_z, wheelbase_left; 4 views
-check simulation 10
+check simulation 10 0

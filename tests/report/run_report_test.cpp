@@ -90,6 +90,7 @@ TEST_F(BrokenRun, CurveFileNameIsTheObjectiveMadeSafe) {
   replace("objectives.csv", "\ntoe_fl,heave", "\ntoe:fl,heave");
   replace("population.csv", "f_toe_fl", "f_toe:fl");
   replace("pareto.csv", "f_toe_fl", "f_toe:fl");
+  replace("archive.csv", "f_toe_fl", "f_toe:fl");
   const hardpoint::io::RunDir run = hardpoint::io::read_run_dir(dir);   // reads curves/toe_fl.csv
   EXPECT_EQ(run.objectives[1].name, "toe:fl");
   EXPECT_EQ(run.objectives[1].curve.x.size(), 21u);

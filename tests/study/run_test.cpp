@@ -255,6 +255,46 @@ TEST(StudyFileErrors, NameTheFileLineAndKey) {
   expect(write_with("range: [-50, 50, 5]", "range: [-50, 50, 0]"), "evaluations.heave: sweep range: step must be positive");
 }
 
+// `hardpoint pick RUN --design N`: the model it writes evaluates to the archive's row N (every
+// objective and the overall fitness), and --best OBJECTIVE picks the archive's least of it.
+TEST(Archive, PickWritesAModelThatEvaluatesToItsArchiveRow) {
+  const fs::path dir = scratch("pick");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml", dir / "model.yaml");
+  std::string text = slurp(kRun01);
+  const std::string objective = "  - {name: bump_steer, evaluation: heave, channel: toe_fl, target: 0}\n";
+  text.replace(text.find(objective), objective.size(),
+               objective + "  - {name: camber, evaluation: heave, channel: camber_fl, target: 0}\n");
+  std::ofstream(dir / "study.yaml") << text;
+  ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 8 --quiet", (dir / "study.yaml").string(),
+                            (dir / "run").string())), 0);
+  const io::RunDir r = io::read_run_dir(dir / "run");
+  const std::size_t n = r.archive.overall.size();
+  ASSERT_GT(n, 2u);
+  const study::StudyProblem problem(io::read_study(dir / "study.yaml"));
+  const auto evaluated = [&](const fs::path& model) {
+    const auto genome = problem.genome_of(io::read_model_spec(model));
+    auto ws = problem.make_workspace();
+    std::vector<double> f(problem.objective_count());
+    problem.evaluate(genome, ws, f);
+    return f;
+  };
+  for (std::size_t k : {std::size_t(0), n / 2, n - 1}) {
+    const fs::path model = dir / fmt::format("pick{}.yaml", k);
+    ASSERT_EQ(run(fmt::format("pick {} --design {} -o {}", (dir / "run").string(), k, model.string())), 0);
+    const auto f = evaluated(model);
+    EXPECT_DOUBLE_EQ(f[0], r.archive.fitness.at("bump_steer")[k]) << k;
+    EXPECT_DOUBLE_EQ(f[1], r.archive.fitness.at("camber")[k]) << k;
+    EXPECT_DOUBLE_EQ((f[0] + f[1]) / 2, r.archive.overall[k]) << k;  // eq. 31
+  }
+  const fs::path least = dir / "least_camber.yaml";
+  ASSERT_EQ(run(fmt::format("pick {} --best camber -o {}", (dir / "run").string(), least.string())), 0);
+  const auto& camber = r.archive.fitness.at("camber");
+  EXPECT_DOUBLE_EQ(evaluated(least)[1], *std::min_element(camber.begin(), camber.end()));
+  EXPECT_EQ(run(fmt::format("pick {} --design {} -o {}", (dir / "run").string(), n, least.string())), 1);
+  EXPECT_EQ(run(fmt::format("pick {} --best toe -o {}", (dir / "run").string(), least.string())), 1);
+}
+
 // A constraint no design can meet (a range below 0): the run is written, ends with exit status 2
 // and "no feasible design", and says what the least infeasible design broke most.
 TEST(Constraints, NoFeasibleDesignEndsTheRunSayingWhatWasViolatedMost) {
