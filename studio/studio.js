@@ -109,7 +109,10 @@
     };
     overlays.forEach(o => add(o, 0.35, o.label));
     add(state, 1, 'current');
-    const w = canvas.width = canvas.clientWidth || 300, h = canvas.height = canvas.clientHeight || 190;
+    // A canvas keeps its backing store while its size stays (resizing reallocates it).
+    const w = canvas.clientWidth || 300, h = canvas.clientHeight || 190;
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
     const ctx = canvas.getContext('2d');
     ctx.clearRect(0, 0, w, h);
     const box = {l: 46, r: w - 8, t: 18, b: h - 30};
@@ -296,31 +299,48 @@
     $('redo').disabled = !redo.length;
   }
 
+  // The study's panel: its table made once per study (and opened design), its numbers and the
+  // region messages set with every move.
+  let panelKey = null;
   function studyPanel() {
     const s = state.header.study, el = $('study');
     if (!s) { el.innerHTML = ''; return; }
     const esc = t => String(t).replace(/[&<>"]/g, c => '&#' + c.charCodeAt(0) + ';');
-    let html = `<div><b>study</b> ${esc(s.name)} <span class="dim">${esc(s.file)}</span></div>`;
-    const outside = s.regions.filter(r => r.violated && !r.exclude);
-    for (const r of outside)
-      html += `<div class="violation">${esc(r.point)} (${esc(r.axle)}, ${esc(r.corner)}) is outside its ${r.hard ? 'hard' : 'soft'} design region</div>`;
-    if (s.error) html += `<div class="violation">${esc(s.error)}</div>`;
-    else {
-      const start = overlays.length && overlays[0].header.study;
-      html += `<div class="overall">overall fitness <b id="overall">${fmt(s.overall)}</b>` +
-        (start && start.overall !== undefined ? ` <span class="dim">(opened: ${fmt(start.overall)})</span>` : '') + '</div>';
-      html += '<table><tr><th>objective</th><th>motion</th><th>channel</th><th>fitness</th><th>share %</th><th>opened</th></tr>';
-      s.objectives.forEach((o, i) => {
-        const was = start && start.objectives ? start.objectives[i].fitness : NaN;
-        html += `<tr><td>${esc(o.name)}</td><td>${esc(o.motion)}</td><td>${esc(o.channel)} [${esc(o.unit)}]</td>` +
-          `<td>${fmt(o.fitness)}</td><td>${o.share.toFixed(1)}</td><td class="dim">${isFinite(was) ? fmt(was) : ''}</td></tr>`;
-      });
-      html += '</table>';
+    const start = overlays.length && overlays[0].header.study;
+    const key = s.file + (s.objectives || []).map(o => o.name).join() + (start && start.overall);
+    if (key !== panelKey) {
+      panelKey = key;
+      let html = `<div><b>study</b> ${esc(s.name)} <span class="dim">${esc(s.file)}</span></div><div id="study-notes"></div>`;
+      if (s.objectives) {
+        html += `<div class="overall">overall fitness <b id="overall"></b>` +
+          (start && start.overall !== undefined ? ` <span class="dim">(opened: ${fmt(start.overall)})</span>` : '') + '</div>';
+        html += '<table><tr><th>objective</th><th>motion</th><th>channel</th><th>fitness</th><th>share %</th><th>opened</th></tr>';
+        s.objectives.forEach((o, i) => {
+          const was = start && start.objectives ? start.objectives[i].fitness : NaN;
+          html += `<tr><td>${esc(o.name)}</td><td>${esc(o.motion)}</td><td>${esc(o.channel)} [${esc(o.unit)}]</td>` +
+            `<td id="fitness-${i}"></td><td id="share-${i}"></td><td class="dim">${isFinite(was) ? fmt(was) : ''}</td></tr>`;
+        });
+        html += '</table>';
+      }
+      el.innerHTML = html;
     }
-    el.innerHTML = html;
+    let notes = '';
+    for (const r of s.regions.filter(r => r.violated && !r.exclude))
+      notes += `<div class="violation">${esc(r.point)} (${esc(r.axle)}, ${esc(r.corner)}) is outside its ${r.hard ? 'hard' : 'soft'} design region</div>`;
+    if (s.error) notes += `<div class="violation">${esc(s.error)}</div>`;
+    if ($('study-notes').innerHTML !== notes) $('study-notes').innerHTML = notes;
+    if (!s.objectives || !$('overall')) return;
+    $('overall').textContent = fmt(s.overall);
+    s.objectives.forEach((o, i) => {
+      $('fitness-' + i).textContent = fmt(o.fitness);
+      $('share-' + i).textContent = o.share.toFixed(1);
+    });
   }
+  let overlayKey = null;
   function overlayList() {
-    const el = $('overlays');
+    const el = $('overlays'), key = overlays.map(o => o.label).join('\n');
+    if (key === overlayKey) return;
+    overlayKey = key;
     el.innerHTML = overlays.length ? '<b>compared</b> (faint curves, dashed linkage): ' : '';
     overlays.forEach((o, i) => {
       const b = document.createElement('button');
@@ -370,9 +390,10 @@
         adopt(r);
         // Timings of the move (the benchmark's): from the pointer event to the curves and
         // panels drawn, and to the 3-D view drawn; the request's round trip, the server's time.
-        const t = {server: r.server, request: answered - sent};
+        const t = {server: r.server, input: sent - job.since, request: answered - sent};
         redraw(() => { t.view = performance.now() - job.since; });
         t.total = performance.now() - job.since;
+        t.page = performance.now() - answered;
         timings.push(t);
         if (state.header.file_error) say(state.header.file_error, 'error');
         else say('');

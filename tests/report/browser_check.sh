@@ -27,7 +27,12 @@ check() {
   echo "$page: $found plots, no console messages, screenshot $out/$page.png"
 }
 
+# The two pages at once (each mostly waits for Chromium and the 3-D view's script).
 # run report: 3 convergence, 1 shares chart, 6 curves, 6 Pareto pairs, 4 views
-check run-report 20
+check run-report 20 & report=$!
 # simulation page: toe, camber, scrub_radius, mechanical_trail, roll_centre_z, wheelbase_left; 4 views
-check simulation 10
+check simulation 10 & simulation=$!
+status=0
+wait "$report" || status=1
+wait "$simulation" || status=1
+exit "$status"

@@ -92,6 +92,24 @@ def set_point(text, axle, point, xyz):
     return text[:at] + f"    {point}: [{xyz[0]!r}, {xyz[1]!r}, {xyz[2]!r}]" + text[end:]
 
 
+@check("bad command lines: exit 1 (bad input) or 3 (the port), with the reason")
+def _():
+    fsae = os.path.join(source, "examples/fsae/model.yaml")
+    for args, status, words in (
+            ([fsae, "--sweep", "steer=-300:300:10"], 1, "the steer sweep cannot be completed"),
+            ([model, "--sweep", "yaw=-1:1:1"], 1, "--sweep yaw=-1:1:1: expected MOTION=FROM:TO:STEP"),
+            ([model, "--sweep", "heave=-1:x:1"], 1, "expected a number, got 'x'"),
+            ([model, "--sweep", "heave=1:-1:1"], 1, "")):
+        r = subprocess.run([hardpoint, "studio", *args], capture_output=True, text=True, timeout=60)
+        expect(r.returncode == status and words in r.stderr, f"{args}: {r.returncode} {r.stderr.strip()}")
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        r = subprocess.run([hardpoint, "studio", model, "--port", str(port)], capture_output=True, text=True, timeout=60)
+        expect(r.returncode == 3 and "cannot listen" in r.stderr, f"port taken: {r.returncode} {r.stderr.strip()}")
+
+
 server = devtools.Studio(hardpoint, model, "--study", study, "--port", "0")
 original = open(model).read()
 state0, values0 = server.decode(server.request("/api/state")[2])
