@@ -412,6 +412,11 @@
       legend.innerHTML = parts.join(' ');
     }
     function load(keepCamera) {
+      // The designs' own geometries and materials go with them (the unit tube is shared).
+      world.traverse(o => {
+        if (o.geometry && o.geometry !== tube) o.geometry.dispose();
+        if (o.material) o.material.dispose();
+      });
       world.clear();
       designs = sweeps[sweep].designs.map((d, i) => build(d, i));
       for (const g of designs) world.add(g.group);
@@ -427,7 +432,10 @@
     // Regions (the studio's --study): wireframes, purple, a keep-out solid grey, a point
     // outside its hard region red.
     function setRegions(regions) {
-      if (regionGroup) scene.remove(regionGroup);
+      if (regionGroup) {
+        scene.remove(regionGroup);
+        regionGroup.traverse(o => { if (o.geometry) o.geometry.dispose(); if (o.material) o.material.dispose(); });
+      }
       regionGroup = new T.Group();
       for (const r of regions || []) {
         let geometry, place = new T.Object3D();

@@ -236,6 +236,7 @@
     list[0] = Object.assign({}, list[0], {label: 'current'});
     return list;
   }
+  let drawnRegions = '';
   function drawView(rendered) {
     const list = animations();
     if (!view) {
@@ -252,7 +253,11 @@
         onDrag: dragged,
       });
     } else view.setDesigns(list, rendered);
-    if (state.header.study) view.setRegions(state.header.study.regions);
+    const regions = state.header.study ? JSON.stringify(state.header.study.regions) : '';
+    if (regions !== drawnRegions) {
+      drawnRegions = regions;
+      view.setRegions(state.header.study ? state.header.study.regions : []);
+    }
   }
   function pick(key) {
     selected = key;
