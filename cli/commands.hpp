@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 
 namespace hardpoint::cli {
 
@@ -14,7 +14,7 @@ void add_exchange_commands(CLI::App& app);  // import, export
 void add_studio_command(CLI::App& app);     // the design studio's server
 
 // A command that ran but could not finish (a sweep that stopped early) throws Incomplete
-// (io/errors.hpp) after writing what it did finish: exit status 2.
+// (base/errors.hpp) after writing what it did finish: exit status 2.
 using hardpoint::Incomplete;
 
 }  // namespace hardpoint::cli

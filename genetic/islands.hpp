@@ -82,9 +82,7 @@ template <std::size_t D>
 Population<D> emigrants(const Population<D>& pop, Ordering ordering, std::size_t migrants) {
   std::vector<std::size_t> order;
   sort_best_first(pop, ordering, order);
-  Population<D> out;
-  out.loci = pop.loci;
-  out.objectives = pop.objectives;
+  Population<D> out = pop.shape();
   out.resize(std::min(migrants, pop.size()));
   for (std::size_t j = 0; j < out.size(); ++j) out.copy_from(pop, order[j], j);
   return out;
@@ -140,14 +138,14 @@ struct Migration {
   bool operator==(const Migration&) const = default;
 };
 
-// The archipelago's row of a generation from its islands' rows: counts summed, best the
-// lowest, mean and spread of all feasible individuals, ranks the most of an island and
+// The archipelago's row of a generation from its islands' rows: counts summed, best (and best
+// ever) the lowest, mean and spread of all feasible individuals, ranks the most of an island and
 // rank1_size the islands' rank-1 individuals together, elapsed the latest.
 inline GenerationLog combined_row(std::span<const GenerationLog> rows) {
   if (rows.size() == 1) return rows[0];
   GenerationLog r;
   r.generation = rows[0].generation;
-  r.best_fitness = r.mean_fitness = infinity;
+  r.best_fitness = r.best_ever_fitness = r.mean_fitness = infinity;
   double sum = 0.0;
   for (const auto& x : rows) {
     r.evaluations += x.evaluations;
@@ -156,6 +154,7 @@ inline GenerationLog combined_row(std::span<const GenerationLog> rows) {
     r.ranks = std::max(r.ranks, x.ranks);
     r.rank1_size += x.rank1_size;
     r.best_fitness = std::min(r.best_fitness, x.best_fitness);
+    r.best_ever_fitness = std::min(r.best_ever_fitness, x.best_ever_fitness);
     r.elapsed_seconds = std::max(r.elapsed_seconds, x.elapsed_seconds);
     if (x.feasible > 0) sum += x.mean_fitness * static_cast<double>(x.feasible);
   }
@@ -244,25 +243,34 @@ struct Bytes {
   }
 };
 
+// A population's evaluations (genes, objective and constraint values, evaluated); the receiver
+// assesses it (a Ranker).
 template <std::size_t D>
 void put_population(Bytes& b, const Population<D>& pop) {
   b.put(pop.loci);
   b.put(pop.objectives);
+  b.put(pop.constraints);
   b.put_span(std::span<const Gene<D>>(pop.genes));
   b.put_span(std::span<const double>(pop.objective_values));
-  b.put_span(std::span<const std::uint8_t>(pop.feasible));
+  b.put_span(std::span<const double>(pop.constraint_values));
+  b.put_span(std::span<const std::uint8_t>(pop.evaluated));
 }
 template <std::size_t D>
 Population<D> get_population(Bytes& b) {
   Population<D> pop;
   pop.loci = b.get<std::size_t>();
   pop.objectives = b.get<std::size_t>();
+  pop.constraints = b.get<std::size_t>();
   b.get_vector(pop.genes);
   b.get_vector(pop.objective_values);
-  b.get_vector(pop.feasible);
-  pop.fitness.resize(pop.feasible.size());
-  pop.rank.resize(pop.feasible.size());
-  pop.crowding.resize(pop.feasible.size());
+  b.get_vector(pop.constraint_values);
+  b.get_vector(pop.evaluated);
+  const std::size_t n = pop.evaluated.size();
+  pop.fitness.resize(n);
+  pop.violation.resize(n);
+  pop.rank.resize(n);
+  pop.crowding.resize(n);
+  pop.feasible.resize(n);
   return pop;
 }
 
@@ -288,12 +296,13 @@ inline std::string islands_checkpoint_text(std::span<const std::string> islands,
 template <std::size_t D>
 std::vector<State<D>> load_islands_checkpoint(const std::filesystem::path& path, const Options& options,
                                               std::uint64_t fingerprint, std::size_t loci, std::size_t objectives,
-                                              std::vector<Migration>& migrations) {
+                                              std::size_t constraints, std::vector<Migration>& migrations) {
   const std::size_t count = options.islands.count;
   std::vector<State<D>> states;
   migrations.clear();
   if (count == 1) {
-    states.push_back(load_checkpoint<D>(path, options.seed, fingerprint, loci, objectives, options.population_size));
+    states.push_back(
+        load_checkpoint<D>(path, options.seed, fingerprint, loci, objectives, options.population_size, constraints));
     return states;
   }
   CheckpointReader in(path);
@@ -310,7 +319,7 @@ std::vector<State<D>> load_islands_checkpoint(const std::filesystem::path& path,
     expect("island", k);
     CheckpointReader island(path.string() + " island " + std::to_string(k), in.take(in.number<std::size_t>()));
     states.push_back(read_checkpoint<D>(island, island_seed(options.seed, k), fingerprint, loci, objectives,
-                                        options.population_size));
+                                        options.population_size, constraints));
   }
   in.line("migrations", "'migrations <count>'");
   const auto m = in.number<std::size_t>();
@@ -333,7 +342,8 @@ class Archipelago {
 
   Archipelago(const P& problem, const Options& options, const Start<D>& start, const IslandSetup<P>& setup)
       : problem_(problem), options_(options), start_(start), setup_(setup),
-        network_(setup.network ? setup.network : &local_), clock_(std::chrono::steady_clock::now()) {
+        network_(setup.network ? setup.network : &local_), rank_(options.overall),
+        clock_(std::chrono::steady_clock::now()) {
     options.validate();
     count_ = options.islands.count;
     const IslandBlock block = island_block(count_, network_->rank(), network_->size());
@@ -361,7 +371,8 @@ class Archipelago {
     if (resumed) {
       std::vector<Migration> migrations;
       auto states = load_islands_checkpoint<D>(start_.resume_from, options_, start_.fingerprint,
-                                               problem_.loci().size(), problem_.objective_count(), migrations);
+                                               problem_.loci().size(), problem_.objective_count(),
+                                               constraint_count(problem_), migrations);
       for (auto& island : islands_) {
         island->state = island->engine->resume(std::move(states[island->index]));
         for (const auto& m : migrations)
@@ -579,17 +590,28 @@ class Archipelago {
     IslandsResult<D> out;
     out.leader = network_->rank() == 0;
     if (!out.leader) return out;
-    State<D> whole{{}, log_};
+    State<D> whole;
+    whole.log = log_;
     whole.population.loci = problem_.loci().size();
     whole.population.objectives = problem_.objective_count();
+    whole.population.constraints = constraint_count(problem_);
+    whole.best = whole.archive = whole.population.shape();
+    // The islands' best designs and archives as the run's: the best of the bests (the first
+    // island's of equals), their archives merged in island order.
+    Population<D> scratch;
+    std::vector<std::size_t> members;
     for (std::size_t k = 0; k < count_; ++k) {
       CheckpointReader in("island " + std::to_string(k), texts[k]);
-      const State<D> island = read_checkpoint<D>(in, island_seed(options_.seed, k), start_.fingerprint,
-                                                 problem_.loci().size(), problem_.objective_count(),
-                                                 options_.population_size);
+      State<D> island = read_checkpoint<D>(in, island_seed(options_.seed, k), start_.fingerprint,
+                                           problem_.loci().size(), problem_.objective_count(),
+                                           options_.population_size, constraint_count(problem_));
+      rank_(island.population);
+      for (auto* pop : {&island.best, &island.archive}) assess(*pop, options_.overall);
       const std::size_t n = whole.population.size();
       whole.population.resize(n + island.population.size());
       for (std::size_t i = 0; i < island.population.size(); ++i) whole.population.copy_from(island.population, i, n + i);
+      if (keep_best(whole.best, island.best)) whole.best_generation = island.best_generation;
+      update_archive(whole.archive, island.archive, options_.archive_size, rank_, scratch, members);
     }
     rank_(whole.population);
     out.result = result_of(std::move(whole), first_generation_, elapsed(), reason);

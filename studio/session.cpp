@@ -7,7 +7,7 @@
 
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 #include "io/run_dir.hpp"   // region_json
 #include "io/study_file.hpp"
 #include "kinematics/registry.hpp"
