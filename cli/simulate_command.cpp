@@ -5,9 +5,10 @@
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/output.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 #include "io/table.hpp"
 #include "kinematics/packaging.hpp"
 #include "report/channels.hpp"
@@ -23,6 +24,7 @@ struct SimulateArgs {
   std::string roll_axis, pitch_axis;
   std::string csv, json, plot, compare;
   bool positions = false;
+  bool quiet = false;
 };
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -109,7 +111,7 @@ SweepResult solved_static(const Model& model, const std::string& file) {
 }
 
 // Static values as three small tables: corners, axles, vehicle.
-void print_static(const Model& model, const SweepResult& r) {
+void print_static(const Model& model, const SweepResult& r, const People& say) {
   std::map<std::string, std::map<std::string, double>> corner, axle;
   std::vector<std::pair<std::string, double>> vehicle;
   std::vector<std::string> corner_order, axle_order;
@@ -124,7 +126,7 @@ void print_static(const Model& model, const SweepResult& r) {
     else if (!col->where.empty()) add(axle, axle_order);
     else vehicle.emplace_back(col->channel, r.at(0, c));
   }
-  fmt::print("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
+  say("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
              "fl", "fr", "rl", "rr");
   // The row label carries the unit from the channel registry.
   auto label = [](const std::string& name) {
@@ -138,20 +140,20 @@ void print_static(const Model& model, const SweepResult& r) {
                          : fmt::format("{:.3f}", std::abs(it->second) < 5e-4 ? 0.0 : it->second);
   };
   for (const auto& name : corner_order)
-    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
+    say("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
                cell(corner[name], "fr"), cell(corner[name], "rl"), cell(corner[name], "rr"));
-  fmt::print("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
+  say("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
   for (const auto& name : axle_order)
-    fmt::print("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
-  fmt::print("\n");
-  for (const auto& [name, v] : vehicle) fmt::print("{:<32}{:>12.3f}\n", label(name), v + 0.0);
-  fmt::print("\nChannel definitions: docs/channels.md.\n");
+    say("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
+  say("\n");
+  for (const auto& [name, v] : vehicle) say("{:<32}{:>12.3f}\n", label(name), v + 0.0);
+  say("\nChannel definitions: docs/channels.md.\n");
 }
 
 // The model's packaging checks (docs/model.md "Packaging") through a sweep of `motion` with
 // every position (none: the static position): each part or pair beyond its limit, at its worst
 // step, or that every check is kept.
-void print_packaging(const Model& model, const SweepResult& r, std::optional<Motion> motion) {
+void print_packaging(const Model& model, const SweepResult& r, std::optional<Motion> motion, const People& say) {
   if (!model.spec.packaging.present) return;
   const Packaging packaging(model);
   const auto violations = packaging.violations(model, r);
@@ -159,16 +161,15 @@ void print_packaging(const Model& model, const SweepResult& r, std::optional<Mot
   const std::string limits = fmt::format("upright and links {:g} mm inside the rim{}", p.rim_clearance,
                                          p.link_distance > 0 ? fmt::format(", links {:g} mm apart", p.link_distance) : "");
   if (violations.empty()) {
-    fmt::print("\npackaging: kept ({})\n", limits);
+    say("\npackaging: kept ({})\n", limits);
     return;
   }
-  fmt::print("\npackaging: {} part{} beyond the limits ({}):\n", violations.size(), violations.size() == 1 ? "" : "s",
-             limits);
+  say("\npackaging: {} part{} beyond the limits ({}):\n", violations.size(), violations.size() == 1 ? "" : "s", limits);
   for (const PackagingViolation& v : violations) {
     const std::string step = !v.step ? "at every step"
                              : motion  ? "at " + motion_step_name(*motion, r.at(*v.step, 0))
                                        : "at the static position";
-    fmt::print("  {}: {} by {:.2f} mm {}\n", corner_name(v.corner), v.parts, v.by, step);
+    say("  {}: {} by {:.2f} mm {}\n", corner_name(v.corner), v.parts, v.by, step);
   }
 }
 
@@ -183,7 +184,8 @@ report::ChannelTable channel_table(const std::string& label, const SweepResult& 
 void simulate(const SimulateArgs& a) {
   const SweepSpec spec = sweep_from_args(a);
   const Model model = io::load_model(a.model);
-  print_static(model, solved_static(model, a.model));
+  const People say({a.csv, a.json, a.plot}, a.quiet);
+  print_static(model, solved_static(model, a.model), say);
   SweepOptions opt;
   opt.positions = a.positions;
   const SweepResult r = run_sweep(model, spec, opt);
@@ -193,7 +195,7 @@ void simulate(const SimulateArgs& a) {
   if (model.spec.packaging.present) {
     SweepOptions with_positions = opt;
     with_positions.positions = true;
-    print_packaging(model, a.positions ? r : run_sweep(model, spec, with_positions), spec.swept);
+    print_packaging(model, a.positions ? r : run_sweep(model, spec, with_positions), spec.swept, say);
   }
   if (!a.plot.empty()) {
     // The page's 3-D view needs every point at every step.
@@ -212,7 +214,7 @@ void simulate(const SimulateArgs& a) {
     }
     report::write_simulation_page(page, a.plot);
   }
-  fmt::print("\n{} sweep: {} of {} steps solved{}{}{}\n", motion_name(spec.swept), r.rows,
+  say("\n{} sweep: {} of {} steps solved{}{}{}\n", motion_name(spec.swept), r.rows,
              spec.count(), a.csv.empty() ? "" : ", written to " + a.csv,
              a.json.empty() ? "" : ", " + a.json, a.plot.empty() ? "" : ", plotted in " + a.plot);
   if (!incomplete.empty()) throw Incomplete(fmt::format("the sweep stopped early: {}", incomplete));
@@ -240,6 +242,7 @@ void add_simulate_commands(CLI::App& app) {
   sim->add_flag("--positions", args->positions, "Add every point's coordinates per step");
   sim->add_option("--plot", args->plot, "Write an HTML page plotting every channel and the three views");
   sim->add_option("--compare", args->compare, "A second model to overlay on the --plot page")->needs("--plot");
+  sim->add_flag("--quiet", args->quiet, "No static table or summary line (errors and warnings still on stderr)");
   sim->callback([args] { simulate(*args); });
 
   auto model = std::make_shared<std::string>();
@@ -247,10 +250,11 @@ void add_simulate_commands(CLI::App& app) {
   check->add_option("model", *model, "Model file (YAML)")->required();
   check->callback([model] {
     const Model m = io::load_model(*model);
-    print_static(m, solved_static(m, *model));
+    const People say({}, false);
+    print_static(m, solved_static(m, *model), say);
     SweepOptions with_positions;
     with_positions.positions = true;
-    if (m.spec.packaging.present) print_packaging(m, static_position(m, with_positions), std::nullopt);
+    if (m.spec.packaging.present) print_packaging(m, static_position(m, with_positions), std::nullopt, say);
   });
 }
 

@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <algorithm>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
+#include <set>
 
+#include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
-#include "io/numbers.hpp"
+#include "base/input_text.hpp"
+#include "base/numbers.hpp"
 #include "io/table.hpp"
 
 namespace hardpoint::io {
@@ -51,7 +54,7 @@ struct Doc {
   }
   double number(const json& obj, const std::string& key, const std::string& path) const {
     const json& v = at(obj, key, path);
-    if (!v.is_number()) fail(fmt::format("\"{}.{}\": expected a number", path, key));
+    if (!v.is_number()) fail(fmt::format("\"{}\": expected a number, got {}", path.empty() ? key : path + "." + key, v.dump()));
     return checked(v.get<double>(), fmt::format("{}.{}", path, key));
   }
   double checked(double x, const std::string& path) const {
@@ -60,28 +63,50 @@ struct Doc {
   }
   Vec3 vec3(const json& v, const std::string& path) const {
     if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-      fail(fmt::format("\"{}\": expected [x, y, z] in metres", path));
+      fail(fmt::format("\"{}\": expected [x, y, z] in metres, got {}", path, v.dump()));
     return {checked(v[0].get<double>(), path), checked(v[1].get<double>(), path), checked(v[2].get<double>(), path)};
   }
   std::string text(const json& obj, const std::string& key) const {
     const json& v = at(obj, key, "");
-    if (!v.is_string()) fail(fmt::format("\"{}\": expected a string", key));
+    if (!v.is_string()) fail(fmt::format("\"{}\": expected a string, got {}", key, v.dump()));
     return v.get<std::string>();
   }
 };
 
+// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+std::string untagged(const json::exception& e) {
+  std::string what = e.what();
+  if (what.starts_with("[json.exception.")) what.erase(0, what.find("] ") + 2);
+  return what;
+}
+
+// Parses the file, refusing a key given twice in one object (nlohmann keeps the last one).
 Doc load(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: no such file", file.string()));
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string text = s.str();
+  const std::string text = read_input(file, kMaxInputBytes, "a Chrono vehicle JSON file");
+  std::vector<std::pair<std::set<std::string>, std::string>> open;  // per open object: its keys, the last one
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) open.emplace_back();
+    else if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    else if (event == json::parse_event_t::key && !open.empty()) {
+      const std::string key = parsed.get<std::string>();
+      if (!open.back().first.insert(key).second) {
+        std::vector<std::string> path;
+        for (std::size_t i = 0; i + 1 < open.size(); ++i) path.push_back(open[i].second);
+        path.push_back(key);
+        throw InputError(fmt::format("{}: \"{}\" is given twice in one object", file.string(), fmt::join(path, ".")));
+      }
+      open.back().second = key;
+    }
+    return true;
+  };
   try {
-    return {file, json::parse(text)};
+    return {file, json::parse(text, check)};
   } catch (const json::parse_error& e) {
     const auto upto = text.begin() + std::min<std::size_t>(e.byte, text.size());
     throw InputError(fmt::format("{}:{}: invalid JSON: {}", file.string(), 1 + std::count(text.begin(), upto, '\n'),
-                                 e.what()));
+                                 untagged(e)));
+  } catch (const json::out_of_range& e) {  // a number beyond a double's range, where it is parsed
+    throw InputError(fmt::format("{}: invalid JSON: {}", file.string(), untagged(e)));
   }
 }
 
@@ -97,7 +122,8 @@ fs::path resolve(const fs::path& from, const std::string& name, const Doc& doc) 
 void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
   const std::string tmpl = d.text(d.root, "Template");
   if (tmpl == "MacPhersonStrut")
-    d.fail("Template \"MacPhersonStrut\": the model has no MacPherson type yet; only \"DoubleWishbone\" is imported");
+    d.fail("Template \"MacPhersonStrut\": only \"DoubleWishbone\" is imported (a MacPherson axle is written as a "
+           "model file: docs/model.md)");
   if (tmpl != "DoubleWishbone") d.fail(fmt::format("Template \"{}\": only \"DoubleWishbone\" is imported", tmpl));
   for (const Mapped& m : kDoubleWishbone)
     axle.left[std::string(m.point)] =
@@ -146,8 +172,11 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
     if (!*axle.rack) continue;
     // Rack travel per pinion revolution: the circumference of the pinion.
     const json& steering = d.at(d.root, "Steering Subsystems", "");
-    const auto index = entry.at("Steering Index").get<std::size_t>();
-    if (!steering.is_array() || index >= steering.size()) d.fail(fmt::format("{}.Steering Index: no such steering subsystem", path));
+    const json& given = entry.at("Steering Index");
+    if (!given.is_number_unsigned() || !steering.is_array() || given.get<std::size_t>() >= steering.size())
+      d.fail(fmt::format("\"{}.Steering Index\": expected the index of one of the {} \"Steering Subsystems\", got {}", path,
+                         steering.is_array() ? steering.size() : 0, given.dump()));
+    const auto index = given.get<std::size_t>();
     const Doc st = load(resolve(file, d.text(steering[index], "Input File"), d));
     if (d.text(st.root, "Template") == "RackPinion")
       axle.c_factor = 2 * std::numbers::pi * kMm * st.number(st.at(st.root, "Pinion", ""), "Radius", "Pinion");
@@ -182,7 +211,8 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
   auto sibling = [&](const std::string& suffix) {
     return vehicle.parent_path() / (vehicle.stem().string() + suffix + ".json");
   };
-  std::vector<fs::path> written;
+  std::vector<std::pair<fs::path, std::string>> files;  // written together: all or none
+  const auto add = [&](const json& j, const fs::path& file) { files.emplace_back(file, j.dump(1) + "\n"); };
   json axles = json::array(), steering = json::array();
   for (Axle a : kAxles) {
     const ExchangeAxle& x = ex.axle(a);
@@ -202,8 +232,7 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
       s[m.block][m.key] = {p.x(), p.y(), p.z()};
     }
     const fs::path file = sibling("_" + name);
-    write_json(s, file);
-    written.push_back(file);
+    add(s, file);
     json tire = {{"Name", fmt::format("{} {} tyre", ex.name, name)},
                  {"Type", "Tire"},
                  {"Template", "TMeasyTire"},
@@ -211,9 +240,7 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
                   {{"Unloaded Radius [m]", x.tire_diameter.value_or(0) / 2 / kMm},
                    {"Width [m]", x.tire_width.value_or(0) / kMm},
                    {"Rim Radius [m]", x.rim_diameter.value_or(0) / 2 / kMm}}}};
-    const fs::path tire_file = sibling("_" + name + "_tire");
-    write_json(tire, tire_file);
-    written.push_back(tire_file);
+    add(tire, sibling("_" + name + "_tire"));
     json entry = {{"Suspension Input File", file.filename().string()},
                   {"Suspension Location", {location.x(), location.y(), location.z()}}};
     if (x.rack.value_or(false)) {
@@ -223,16 +250,18 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
                    {"Template", "RackPinion"},
                    {"Pinion", {{"Radius", x.c_factor.value_or(0) / (2 * std::numbers::pi) / kMm}}}};
       const fs::path rack_file = sibling("_" + name + "_steering");
-      write_json(rack, rack_file);
-      written.push_back(rack_file);
+      add(rack, rack_file);
       steering.push_back({{"Input File", rack_file.filename().string()}});
     }
     axles.push_back(entry);
   }
   json v = {{"Name", ex.name}, {"Type", "Vehicle"}, {"Template", "Vehicle"}, {"Axles", axles}};
   if (!steering.empty()) v["Steering Subsystems"] = steering;
-  write_json(v, vehicle);
-  written.insert(written.begin(), vehicle);
+  add(v, vehicle);
+  std::rotate(files.begin(), files.end() - 1, files.end());  // the vehicle file first
+  write_files(files);
+  std::vector<fs::path> written;
+  for (const auto& f : files) written.push_back(f.first);
   return written;
 }
 

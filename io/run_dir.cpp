@@ -13,6 +13,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include "base/input_text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
@@ -25,11 +26,6 @@ using nlohmann::json;
 namespace {
 
 using Genome = std::vector<genetic::Gene<3>>;
-
-Genome genome_of(const genetic::Population<3>& pop, std::size_t i) {
-  const auto g = pop.genome(i);
-  return {g.begin(), g.end()};
-}
 
 void write_text(const fs::path& file, const std::string& text) {
   write_atomically(file, [&](std::ostream& os) { os << text; });
@@ -48,9 +44,9 @@ std::string population_csv(const study::Study& s, const genetic::Population<3>& 
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (std::size_t i : which) {
-    out += fmt::format("{},{},{},{:.17g}", i, pop.rank[i], int(pop.feasible[i]), pop.fitness[i]);
-    for (const auto& g : pop.genome(i)) out += fmt::format(",{:.17g},{:.17g},{:.17g}", g[0], g[1], g[2]);
-    for (double f : pop.objectives_of(i)) out += fmt::format(",{:.17g}", f);
+    out += fmt::format("{},{},{},{}", i, pop.rank[i], int(pop.feasible[i]), pop.fitness[i]);
+    for (const auto& g : pop.genome(i)) out += fmt::format(",{},{},{}", g[0], g[1], g[2]);
+    for (double f : pop.objectives_of(i)) out += fmt::format(",{}", f);
     out += '\n';
   }
   return out;
@@ -69,15 +65,14 @@ struct Tables {
 
 // Every point at every step of each evaluation's sweep, baseline then best, for the report's
 // 3-D view: the input column and the position columns, to 0.001 mm.
-json sweep_positions(const study::StudyProblem& p, const Model& base, const Model& best) {
-  SweepOptions opt;
-  opt.positions = true;
+json sweep_positions(const study::StudyProblem& p, const study::RunResults& results) {
   json out = json::array();
-  for (const auto& e : p.study().evaluations) {
+  for (std::size_t k = 0; k < p.study().evaluations.size(); ++k) {
+    const auto& e = p.study().evaluations[k];
     json designs = json::array(), columns = json::array();
-    for (const Model* m : {&base, &best}) {
-      const SweepResult r = run_sweep(*m, e.sweep, opt);
-      const std::size_t first = ChannelLayout::make(*m, e.sweep.swept, false).columns.size();
+    for (const SweepResult* sweep : {&results.sweeps[k].baseline, &results.sweeps[k].best}) {
+      const SweepResult& r = *sweep;
+      const std::size_t first = results.sweeps[k].first_position;
       columns = {r.layout.columns[0]};
       for (std::size_t c = first; c < r.layout.columns.size(); ++c) columns.push_back(r.layout.columns[c]);
       json rows = json::array();
@@ -116,9 +111,9 @@ std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3
   return {"", n};
 }
 
-json geometry(const study::StudyProblem& p, const ModelSpec& best) {
-  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
-  const Geometry opt = static_geometry(build_model(best), "best");
+}  // namespace
+
+json region_json(const study::StudyProblem& p) {
   // Regions are in hardpoint coordinates; the drawings, like every output, put the ground at z = 0.
   const double ground = p.study().baseline.axle(Axle::Front).wheel(Side::Left).vertical_offset;
   auto lowered = [&](genetic::Gene<3> g) {
@@ -153,11 +148,21 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
     add(v.region.shape(), false);
     for (const auto& e : v.region.exclusions()) add(e, true);
   }
+  return regions;
+}
+
+namespace {
+
+json geometry(const study::StudyProblem& p, const study::RunResults& results) {
+  const ModelSpec& best = results.best_model;
+  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
+  const Geometry opt = static_geometry(build_model(best), "best");
+  const json regions = region_json(p);
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});
   return {{"links", base.links}, {"elements", elements}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
-          {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
+          {"sweeps", sweep_positions(p, results)}};
 }
 
 // The fields of a reason in infeasible.csv and summary.json: kind, evaluation, step, corner, status.
@@ -244,7 +249,7 @@ std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sen
   for (const auto& o : s.objectives) out += ",f_" + o.name;
   out += '\n';
   for (const auto& r : sens.rows)
-    out += fmt::format("{},{:.17g},{:.17g},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
+    out += fmt::format("{},{},{},{},{:.10g},{:.10g}\n", r.coordinate, r.value, sens.step,
                        study::difference_name(r.difference), r.overall, fmt::join(r.objectives, ","));
   return out;
 }
@@ -307,6 +312,39 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
   return genetic::detail::checksum(text.str());
 }
 
+// run.json's "overrides": the settings given beside the study, by their command-line names.
+json overrides_json(const study::Overrides& o) {
+  json j = json::object();
+  const auto put = [&](const char* key, const auto& value) {
+    if (value) j[key] = *value;
+  };
+  put("threads", o.threads), put("seed", o.seed), put("population", o.population), put("generations", o.generations);
+  put("evaluations", o.evaluations), put("time_limit", o.time_limit), put("polish", o.polish);
+  return j;
+}
+
+// A run.json field, or an InputError naming the file, the key, what was expected and found.
+template <class T>
+T field(const json& j, const fs::path& file, const char* key, const char* expected) {
+  if (!j.contains(key)) throw InputError(fmt::format("{}: \"{}\" is missing; expected {}", file.string(), key, expected));
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw InputError(fmt::format("{}: \"{}\": expected {}, got {}", file.string(), key, expected, j.at(key).dump()));
+  }
+}
+
+study::Overrides overrides_of(const json& j, const fs::path& file) {
+  study::Overrides o;
+  const auto get = [&](const char* key, auto& value) {
+    using T = typename std::remove_reference_t<decltype(value)>::value_type;
+    if (j.contains(key)) value = field<T>(j, file, key, std::is_same_v<T, bool> ? "true or false" : "a number");
+  };
+  get("threads", o.threads), get("seed", o.seed), get("population", o.population), get("generations", o.generations);
+  get("evaluations", o.evaluations), get("time_limit", o.time_limit), get("polish", o.polish);
+  return o;
+}
+
 void write_record(const fs::path& dir, const RunRecord& r) {
   const genetic::Options& o = r.ga;
   const json j = {{"study_file", r.study_file},
@@ -317,35 +355,42 @@ void write_record(const fs::path& dir, const RunRecord& r) {
                   {"population", o.population_size},
                   {"generations", o.max_generations},
                   {"evaluations", o.max_evaluations},
-                  {"time_limit", o.max_seconds}};
+                  {"time_limit", o.max_seconds},
+                  {"overrides", overrides_json(r.overrides)}};
   write_json(j, dir / "run.json");
 }
 
 RunRecord read_record(const fs::path& dir) {
   const fs::path file = dir / "run.json";
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: no such file; is {} a run directory?", file.string(), dir.string()));
+  if (!fs::exists(file)) throw IoError(fmt::format("{}: no such file; is {} a run directory?", file.string(), dir.string()));
+  json j;
   try {
-    const json j = json::parse(in);
-    RunRecord r;
-    r.study_file = j.at("study_file").get<std::string>();
-    r.hardpoint_version = j.at("hardpoint_version").get<std::string>();
-    r.complete = j.at("complete").get<bool>();
-    r.ga.seed = j.at("seed").get<std::uint64_t>();
-    r.ga.threads = j.at("threads").get<std::size_t>();
-    r.ga.population_size = j.at("population").get<std::size_t>();
-    r.ga.max_generations = j.at("generations").get<std::size_t>();
-    r.ga.max_evaluations = j.at("evaluations").get<std::size_t>();
-    r.ga.max_seconds = j.at("time_limit").get<double>();
-    return r;
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("{}: {}", file.string(), e.what()));
+    j = json::parse(read_input(file, kMaxInputBytes, "a run record"));
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON at byte {}", file.string(), e.byte));
   }
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object, got {}", file.string(), j.type_name()));
+  RunRecord r;
+  r.study_file = field<std::string>(j, file, "study_file", "the study file's path");
+  r.hardpoint_version = field<std::string>(j, file, "hardpoint_version", "a version");
+  r.complete = field<bool>(j, file, "complete", "true or false");
+  r.ga.seed = field<std::uint64_t>(j, file, "seed", "a whole number");
+  r.ga.threads = field<std::size_t>(j, file, "threads", "a whole number");
+  r.ga.population_size = field<std::size_t>(j, file, "population", "a whole number");
+  r.ga.max_generations = field<std::size_t>(j, file, "generations", "a whole number");
+  r.ga.max_evaluations = field<std::size_t>(j, file, "evaluations", "a whole number");
+  r.ga.max_seconds = field<double>(j, file, "time_limit", "a number of seconds");
+  if (j.contains("overrides")) {  // none in a run written before they were kept
+    const json& o = j.at("overrides");
+    if (!o.is_object()) throw InputError(fmt::format("{}: \"overrides\": expected an object, got {}", file.string(), o.dump()));
+    r.overrides = overrides_of(o, file);
+  }
+  return r;
 }
 
-bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
+void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
                const RunRecord& record, const std::vector<study::FailureCounts>& failures,
-               const study::PolishResult<3>* polish) {
+               const study::PolishResult<3>* polish, const study::RunResults& results) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
   if (failures.size() != result.log.size())
@@ -383,14 +428,11 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   std::iota(members.begin(), members.end(), 0);
   tables.write("archive.csv", population_csv(s, archive, members));
 
-  // The best feasible design of all those evaluated, whatever the replacement kept.
-  const bool feasible = result.best.size() > 0;
-  const double ga_best = feasible ? result.best.fitness[0] : genetic::infinity;
-  const study::PolishStart<3>* polished =
-      polish && !polish->starts.empty() && polish->starts[polish->best].after < ga_best ? &polish->starts[polish->best]
-                                                                                         : nullptr;
-  const Genome base_genome = p.baseline_genome();
-  const Genome best_genome = polished ? polished->genome : feasible ? genome_of(result.best, 0) : base_genome;
+  const study::BestDesign& best = results.best;
+  const bool feasible = best.feasible;
+  const double ga_best = best.ga_fitness;
+  const Genome& base_genome = results.baseline;
+  const Genome& best_genome = best.genome;
   json polish_json = nullptr;
   if (polish) {
     std::string rows = "start,evaluation,fitness,best,feasible,elapsed_s\n";
@@ -404,7 +446,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                         {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
     polish_json = {{"algorithm", p.constraint_count() > 0 ? "COBYLA (NLopt)" : "BOBYQA (NLopt)"},
                    {"ga_best_overall_fitness", ga_best},
-                   {"best_overall_fitness", polished ? polished->after : ga_best},
+                   {"best_overall_fitness", best.polished ? best.fitness : ga_best},
                    {"evaluations", polish->evaluations},
                    {"failed_evaluations", polish->failed},
                    {"wall_seconds", polish->wall_seconds},
@@ -412,14 +454,13 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                    {"starts", starts}};
   }
   // The sensitivities of the best design (no feasible design: none).
-  if (feasible) tables.write("sensitivity.csv", sensitivity_csv(s, study::sensitivity(p, best_genome)));
+  if (results.sensitivity) tables.write("sensitivity.csv", sensitivity_csv(s, *results.sensitivity));
   else fs::remove(dir / "sensitivity.csv");
-  ModelSpec best_spec = p.design(best_genome);
-  best_spec.name = s.baseline.name + " — optimized by " + s.name;
-  if (feasible) write_model_spec(best_spec, dir / "best.yaml");
+  if (feasible) write_model_spec(results.best_model, dir / "best.yaml");
   else fs::remove(dir / "best.yaml");
 
-  const auto base_curves = p.curves(base_genome), best_curves = p.curves(best_genome);
+  const auto& base_curves = results.baseline_curves;
+  const auto& best_curves = results.best_curves;
   double base_sum = 0, best_sum = 0;
   std::vector<double> base_fitness;
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
@@ -427,13 +468,12 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     best_sum += best_curves[i].fitness;
     base_fitness.push_back(base_curves[i].fitness);
   }
-  const double base_overall = s.ga.overall(base_fitness);
   auto share = [](double f, double sum) { return sum > 0 ? 100 * f / sum : 0.0; };
   std::string objectives = "objective,motion,channel,input,unit,scaling,baseline_fitness,baseline_share,best_fitness,best_share\n";
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     const study::Objective& o = s.objectives[i];
     const SweepSpec& sweep = s.evaluations[o.evaluation].sweep;
-    objectives += fmt::format("{},{},{},{},{},{:.17g},{:.17g},{:.6g},{:.17g},{:.6g}\n", o.name,
+    objectives += fmt::format("{},{},{},{},{},{},{},{:.6g},{},{:.6g}\n", o.name,
                               motion_name(sweep.swept), o.channel, motion_column(sweep.swept), channel_unit(o.channel),
                               o.scaling, base_curves[i].fitness, share(base_curves[i].fitness, base_sum),
                               best_curves[i].fitness, share(best_curves[i].fitness, best_sum));
@@ -458,7 +498,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
                           a[0], a[1], a[2], b[0], b[1], b[2], d.x(), d.y(), d.z(), d.norm());
   }
   tables.write("points.csv", points);
-  write_json(geometry(p, best_spec), dir / "geometry.json");
+  write_json(geometry(p, results), dir / "geometry.json");
 
   const genetic::Summary& sum = result.summary;
   json normalization = nullptr;  // the automatic factors, already inside objectives.csv's scaling
@@ -479,7 +519,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"wall_seconds", sum.wall_seconds},
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
-      {"best_overall_fitness", polished ? polished->after : feasible ? ga_best : base_overall},
+      {"best_overall_fitness", best.fitness},
       {"best_generation", feasible ? json(result.best_generation) : json(nullptr)},
       {"overall", overall_json(s)},
       {"constraints", constraints_json(p, best_genome)},
@@ -488,14 +528,13 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"polish", polish_json},
       {"normalization", normalization},
       {"infeasible", failures_json(s, failures)},
-      {"baseline_overall_fitness", base_overall},
+      {"baseline_overall_fitness", s.ga.overall(base_fitness)},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},
       {"hardpoint_version", record.hardpoint_version},
       {"rows", tables.rows}};
   write_json(summary, dir / "summary.json");
   write_record(dir, record);
-  return feasible;
 }
 
 }  // namespace hardpoint::io

@@ -1,5 +1,6 @@
 #include "kinematics/sweep.hpp"
 
+#include "base/numbers.hpp"
 #include "kinematics/symmetry.hpp"
 
 #include <Eigen/QR>
@@ -15,12 +16,17 @@ namespace hardpoint {
 void SweepSpec::validate() const {
   if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step))
     throw std::invalid_argument("sweep range: from, to and step must be finite numbers");
+  // The bound of every number read (base/numbers.hpp), for the Python module's sweeps as for
+  // the command line's --range.
+  for (double v : {from, to, step})
+    if (const std::string problem = number_problem(v); !problem.empty())
+      throw std::invalid_argument(fmt::format("sweep range: {}", problem));
   if (!(step > 0)) throw std::invalid_argument("sweep range: step must be positive");
   if (to < from) throw std::invalid_argument("sweep range: 'to' must not be below 'from'");
   if ((to - from) / step > 1e5) throw std::invalid_argument("sweep range: more than 100000 steps");
   for (Motion m : kMotions)
-    if (!std::isfinite(held[m]))
-      throw std::invalid_argument(fmt::format("held {} must be a finite number", motion_name(m)));
+    if (const std::string problem = number_problem(held[m]); !problem.empty())
+      throw std::invalid_argument(fmt::format("held {}: {}", motion_name(m), problem));
   for (const auto* axis : {&roll_axis, &pitch_axis})
     if (*axis && !((*axis)->direction.norm() > 0))
       throw std::invalid_argument("a motion axis needs a non-zero direction");
@@ -540,6 +546,27 @@ SweepResult run_sweep(const Model& model, const SweepSpec& spec, const SweepOpti
 
 SweepResult static_position(const Model& model, const SweepOptions& opt) {
   return run_sweep(model, SweepSpec{Motion::Heave, 0, 0, 1, {}, {}, {}}, opt);
+}
+
+SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOptions& opt) {
+  opt.validate();
+  const SweepSpec spec{Motion::Heave, 0, 0, 1, state, {}, {}};
+  spec.validate();
+  const ChannelLayout layout;  // no column: no geometry, no toe rates
+  Plan every;
+  for (Corner c : kCorners) every.solve[int(c)] = model.has(axle_of(c));
+  Car car;
+  car.axes = MotionAxes::defaults(model);
+  move_to(model, spec, opt, layout, every, car, state);
+  SolvedCar out;
+  out.state = state;
+  out.body = body_pose(state, car.axes);
+  out.pose = car.pose;
+  out.report = car.report;
+  for (Corner c : kCorners)
+    if (model.has(axle_of(c))) out.input[int(c)] = corner_input(model.corner(c), out.body, state);
+  out.failure = car.failed;  // its motion and value do not apply: the state is `state`
+  return out;
 }
 
 }  // namespace hardpoint

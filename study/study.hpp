@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "genetic/fitness.hpp"
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 #include "genetic/ga.hpp"
 #include "kinematics/packaging.hpp"
 #include "kinematics/sweep.hpp"

@@ -20,7 +20,7 @@ check() {
     "file://$out/$page.html" >>"$out/$page.log" 2>&1 || status=$?
   rm -rf "$profile"
   if ((status)); then echo "$page: chromium failed ($status)"; cat "$out/$page.log"; return 1; fi
-  if grep -F 'CONSOLE' "$out/$page.log"; then echo "$page: console messages (above)"; return 1; fi
+  if console_messages "$out/$page.log"; then echo "$page: console messages (above)"; return 1; fi
   local found
   found=$(grep -o 'class="frame"' "$out/$page.dom" | wc -l)
   if ((found != frames)); then echo "$page: $found plot frames in the DOM, expected $frames"; return 1; fi
@@ -35,7 +35,12 @@ check() {
   echo "$page: $found plots, no console messages, screenshot $out/$page.png"
 }
 
+# The two pages at once (each mostly waits for Chromium and the 3-D view's script).
 # run report: 3 convergence, 1 shares chart, 6 curves, 6 Pareto pairs, 4 views
-check run-report 20 4   # and the 4 designs of fixtures/run/archive.csv
+check run-report 20 4 & report=$!   # and the 4 designs of fixtures/run/archive.csv
 # simulation page: toe, camber, scrub_radius, mechanical_trail, roll_centre_z, wheelbase_left; 4 views
-check simulation 10 0
+check simulation 10 0 & simulation=$!
+status=0
+wait "$report" || status=1
+wait "$simulation" || status=1
+exit "$status"
