@@ -112,7 +112,7 @@ void optimize(const OptimizeArgs& a) {
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  r.dir.string()));
   if (!r.feasible)
-    throw Incomplete(fmt::format("no feasible design in the final population{}; the run is written with the baseline "
+    throw Incomplete(fmt::format("no feasible design among those evaluated{}; the run is written with the baseline "
                                  "as its best design and no best.yaml ({})",
                                  r.violated_most.empty() ? "" : "; the least infeasible breaks " + r.violated_most,
                                  r.dir.string()));

@@ -1,6 +1,7 @@
 // The GT3 case study (examples/gt3/case-study.yaml, 20 objectives over four motions):
 // case_study_run: 10 generations of the thesis's set-up on 2 threads, evaluations per second
-// counted by the run itself; case_study_evaluation: one full-car evaluation, one thread.
+// counted by the run itself; case_study_evaluation: one full-car evaluation, one thread;
+// constrained_evaluation: one of the constrained case study (with its packaging checks).
 #include <benchmark/benchmark.h>
 
 #include "io/study_file.hpp"
@@ -37,6 +38,20 @@ void case_study_evaluation(benchmark::State& state) {
   }
 }
 BENCHMARK(case_study_evaluation)->Unit(benchmark::kMicrosecond);
+
+// The constrained case study's evaluation: the same sweeps with the positions the packaging
+// checks read, ten constraints and the packaging through every step.
+void constrained_evaluation(benchmark::State& state) {
+  static const study::StudyProblem p(io::read_study(HARDPOINT_SOURCE_DIR "/examples/gt3/case-study-constrained.yaml"));
+  const auto genome = p.baseline_genome();
+  auto ws = p.make_workspace();
+  std::vector<double> f(p.objective_count()), g(p.constraint_count());
+  for (auto _ : state) {
+    p.evaluate(genome, ws, f, g);
+    benchmark::DoNotOptimize(g.data());
+  }
+}
+BENCHMARK(constrained_evaluation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hardpoint

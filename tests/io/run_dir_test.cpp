@@ -276,7 +276,7 @@ TEST_F(RunDirTest, ARunWithoutAFeasibleDesignIsWrittenWholeAndSaysSo) {
                              "sphere: {centre: [47.0, 780.0, 150.0], radius: 0.001}"}});
   const Outcome r = hardpoint("optimize infeasible.yaml --generations 2 --out run");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("no feasible design in the final population"));
+  EXPECT_THAT(r.err, HasSubstr("no feasible design among those evaluated"));
   EXPECT_FALSE(fs::exists(dir_ / "run" / "best.yaml"));
   const io::RunDir run = io::read_run_dir(dir_ / "run");  // summary, objectives, points, geometry
   EXPECT_DOUBLE_EQ(run.objectives.at(0).best_fitness, run.objectives.at(0).baseline_fitness);
@@ -314,7 +314,7 @@ ga:
 )");
   const Outcome r = hardpoint("optimize pitch.yaml --out run");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("no feasible design in the final population"));
+  EXPECT_THAT(r.err, HasSubstr("no feasible design among those evaluated"));
   // infeasible.csv -> summary.json and convergence.csv, read back: one reason, every evaluation.
   const io::RunDir run = io::read_run_dir(dir_ / "run");
   EXPECT_GT(run.summary.failed_evaluations, 0);
