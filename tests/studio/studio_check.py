@@ -316,6 +316,14 @@ def _():
                           "['hardpoints']['UPRI_TiePnt'])", saved], capture_output=True, text=True)
     if got.returncode == 0:   # python3-yaml is optional here
         expect(eval(got.stdout) == moved["design"]["UPRI_TiePnt_fl"], f"{got.stdout} != {moved['design']}")
+    # Every number of the saved file in its shortest form that reads back exactly (io's model
+    # writer): no shorter %g form gives the same double.
+    for text in re.findall(r"-?\d+\.?\d*(?:e[-+]?\d+)?", open(saved).read()):
+        v = float(text)
+        mantissa = re.sub(r"e.*|-", "", text)
+        # Significant digits: leading zeros never count; an integer's trailing zeros neither.
+        digits = len((mantissa.replace(".", "") if "." in mantissa else mantissa.rstrip("0")).lstrip("0")) or 1
+        expect(all(float(f"{v:.{p}g}") != v for p in range(1, digits)), f"{text} has a shorter exact form")
     expect(open(model).read() == original, "the opened file was written")
     again = page.js("window.studio.message()")
     page.js("document.getElementById('save').click()")
