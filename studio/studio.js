@@ -33,8 +33,8 @@
   }
   async function call(path, body) {
     const init = {headers: {'X-Hardpoint-Token': token}};
-    if (body !== undefined) Object.assign(init, {method: 'POST', body: JSON.stringify(body)});
-    init.headers['Content-Type'] = 'application/json';
+    if (body !== undefined)
+      Object.assign(init, {method: 'POST', body: JSON.stringify(body), headers: {'X-Hardpoint-Token': token, 'Content-Type': 'application/json'}});
     const r = await fetch(path, init);
     const timing = /dur=([0-9.]+)/.exec(r.headers.get('Server-Timing') || '');
     const type = r.headers.get('Content-Type') || '';
@@ -196,11 +196,9 @@
       if (d < bestD && isFinite(d)) best = [s, i], bestD = d;
     });
     if (!best) return;
-    const [s, i] = best, x = xValues(state, p.motion, split(s.name)[1]);
-    const input = state.header.sweeps.find(q => q.motion === p.motion);
+    const [s, i] = best, input = state.header.sweeps.find(q => q.motion === p.motion);
     $('readout').textContent = `${s.label}: ${s.name} = ${fmt(s.y[i])} ${unit(p.motion, s.name)}  at ` +
-      `${(xChoice[p.motion] || 'input') === 'input' ? input.label : xChoice[p.motion] + ' [mm]'} = ${fmt(s.x[i])}` +
-      (x ? '' : '');
+      `${(xChoice[p.motion] || 'input') === 'input' ? input.label : xChoice[p.motion] + ' [mm]'} = ${fmt(s.x[i])}`;
   }
 
   function chooser() {
