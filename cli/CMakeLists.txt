@@ -2,8 +2,8 @@
 # commands are one object library; hardpoint evaluates on threads, hardpoint-mpi (mpi/) over
 # MPI ranks (cli/evaluation.hpp); the Python module (python/) runs optimize from it.
 add_library(hp_cli OBJECT simulate_command.cpp optimize_command.cpp evaluate_command.cpp report_command.cpp tire_commands.cpp
-            exchange_commands.cpp)
-# One translation unit for the six: each includes CLI11 (header-only), whose code generation
+            exchange_commands.cpp forces_command.cpp)
+# One translation unit for the seven: each includes CLI11 (header-only), whose code generation
 # is most of their compile time.
 set_target_properties(hp_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(hp_cli PUBLIC ${PROJECT_SOURCE_DIR})

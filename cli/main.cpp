@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::add_report_command(app);
   cli::add_tire_commands(app);
   cli::add_exchange_commands(app);
+  cli::add_forces_commands(app);
   const auto report = [](const std::exception& e, int status) {
     fmt::print(stderr, "error: {}\n", e.what());
     return status;

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "io/geometry.hpp"
 #include "io/model_file.hpp"
 #include "io/numbers.hpp"
@@ -23,13 +24,6 @@ struct SimulateArgs {
   std::string csv, json, plot, compare;
   bool positions = false;
 };
-
-double parse_number(const std::string& text, const std::string& what) {
-  double v = 0;
-  if (const std::string problem = read_number(text, v); !problem.empty())
-    throw std::invalid_argument(fmt::format("{}: {}", what, number_error(text, problem)));
-  return v;
-}
 
 // Splits at every `sep`.
 std::vector<std::string> split(const std::string& text, char sep) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "cli/options.hpp"
 #include "io/numbers.hpp"
 #include "io/model_file.hpp"
 #include "kinematics/sweep.hpp"
@@ -181,23 +182,6 @@ struct LoadsArgs {
   bool json = false;
 };
 
-// Without --lltd-front, the front share of the static roll stiffness (docs/tire.md).
-std::string lltd_from_model(const Model& model, const std::string& file, double& lltd) {
-  for (Axle ax : kAxles)
-    if (!model.spec.axle(ax).spring_rate)
-      throw io::InputError(fmt::format("{}: no {}.spring_rate: give --lltd-front, or spring rates on both axles for "
-                                       "the LLTD from the roll stiffnesses",
-                                       file, axle_name(ax)));
-  SweepOptions opt;
-  opt.columns = {"roll_stiffness_front", "roll_stiffness_rear"};
-  const SweepResult r = static_position(model, opt);
-  if (!r.complete() || r.rows == 0)
-    throw io::InputError(fmt::format("{}: the static position cannot be solved: {}", file, r.failures[0].message()));
-  const double front = r.at(0, *r.layout.find(opt.columns[0])), rear = r.at(0, *r.layout.find(opt.columns[1]));
-  lltd = front / (front + rear);
-  return fmt::format("the roll stiffnesses, front {:.1f} and rear {:.1f} N*m/deg", front, rear);
-}
-
 void run_loads(LoadsArgs a) {
   const Model model = io::load_model(a.model);
   for (Axle ax : {Axle::Front, Axle::Rear})
@@ -238,24 +222,24 @@ void run_loads(LoadsArgs a) {
              l.tire[2], l.tire[3]);
 }
 
-// CLI11's own PositiveNumber reports its range up to DBL_MAX in full; this says what it means,
-// and every number also passes io/numbers.hpp's check (finite, at most 1e9).
-CLI::Validator number_that(const char* what, bool (*ok)(double)) {
-  return CLI::Validator(
-      [=](const std::string& text) {
-        double v = 0;
-        const std::string problem = read_number(text, v);
-        if (!problem.empty()) return fmt::format("expected {} number: {}", what, number_error(text, problem));
-        if (!ok(v)) return fmt::format("expected {} number, got '{}'", what, text);
-        return std::string();
-      },
-      "", what);
-}
-const CLI::Validator kPositive = number_that("a positive", [](double v) { return v > 0; });
-const CLI::Validator kNonNegative = number_that("a non-negative", [](double v) { return v >= 0; });
-const CLI::Validator kAny = number_that("a", [](double) { return true; });
 
 }  // namespace
+
+std::string lltd_from_model(const Model& model, const std::string& file, double& lltd) {
+  for (Axle ax : kAxles)
+    if (!model.spec.axle(ax).spring_rate)
+      throw io::InputError(fmt::format("{}: no {}.spring_rate: give --lltd-front, or spring rates on both axles for "
+                                       "the LLTD from the roll stiffnesses",
+                                       file, axle_name(ax)));
+  SweepOptions opt;
+  opt.columns = {"roll_stiffness_front", "roll_stiffness_rear"};
+  const SweepResult r = static_position(model, opt);
+  if (!r.complete() || r.rows == 0)
+    throw io::InputError(fmt::format("{}: the static position cannot be solved: {}", file, r.failures[0].message()));
+  const double front = r.at(0, *r.layout.find(opt.columns[0])), rear = r.at(0, *r.layout.find(opt.columns[1]));
+  lltd = front / (front + rear);
+  return fmt::format("the roll stiffnesses, front {:.1f} and rear {:.1f} N*m/deg", front, rear);
+}
 
 void add_tire_commands(CLI::App& app) {
   auto ta = std::make_shared<TireArgs>();

@@ -7,9 +7,17 @@
 namespace hardpoint::io {
 
 Geometry static_geometry(const Model& model, const std::string& label) {
+  std::optional<Geometry> g = geometry_at(model, label, {});
+  if (!g) throw std::invalid_argument("static_geometry: the static position cannot be solved");
+  return *g;
+}
+
+std::optional<Geometry> geometry_at(const Model& model, const std::string& label, const MotionState& state) {
   SweepOptions opt;
   opt.positions = true;
-  const SweepResult r = static_position(model, opt);
+  const SweepResult r =
+      run_sweep(model, SweepSpec{Motion::Heave, state[Motion::Heave], state[Motion::Heave], 1, state, {}, {}}, opt);
+  if (r.rows == 0) return std::nullopt;
   Geometry g;
   g.label = label;
   for (Corner c : kCorners) {
@@ -37,7 +45,7 @@ Geometry static_geometry(const Model& model, const std::string& label) {
       element(Element::Kind::damper, layout.damper);
     }
     const CornerModel& m = model.corner(c);
-    g.wheels[std::string(corner_name(c))] = {{m.wheel_centre.x(), m.wheel_centre.y(), m.wheel_centre.z()},
+    g.wheels[std::string(corner_name(c))] = {g.points.at(fmt::format("TIRE_WheelCentre_{}", corner_name(c))),
                                              {m.spin_axis.x(), m.spin_axis.y(), m.spin_axis.z()},
                                              2 * m.wheel_radius,
                                              m.tire_width};

@@ -84,10 +84,6 @@ constexpr double kDeadPoint = 1e-9;
 
 }  // namespace
 
-std::string_view load_point_name(WheelLoad::At at) {
-  return at == WheelLoad::At::ContactPatch ? "contact_patch" : "wheel_centre";
-}
-
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load) {
   const RigidPose& up = pose.upright();
@@ -96,10 +92,10 @@ Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pos
   const Vec3& n = in.ground_normal;
   Wrench w;
   // As corner_geometry places the contact patch: the wheel's lowest point.
-  w.point = load.at == WheelLoad::At::WheelCentre ? centre
-                                                   : Vec3(centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized());
-  w.force = body.rotation.transpose() * load.force;
-  w.moment = 1000 * (body.rotation.transpose() * load.moment);
+  w.point = centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized();
+  const Vec3 at_centre = body.rotation.transpose() * load.centre_force;
+  w.force = body.rotation.transpose() * load.force + at_centre;
+  w.moment = 1000 * (body.rotation.transpose() * load.moment) + (centre - w.point).cross(at_centre);
   return w;
 }
 

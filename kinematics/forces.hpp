@@ -12,22 +12,28 @@
 
 namespace hardpoint {
 
-// A load on a wheel in the ground frame (ISO 8855), from the road on the tyre. At the contact
-// patch the wheel is held to the upright about its spin axis (an outboard brake); at the wheel
-// centre it is not (traction through a driveshaft, an inboard brake).
+// A load on a wheel in the ground frame (ISO 8855), from the road on the tyre: a force and a
+// moment at the contact patch, where the wheel is held to the upright about its spin axis (an
+// outboard brake, every lateral and vertical load), and a force at the wheel centre, where it is
+// not (traction through a driveshaft, an inboard brake).
 struct WheelLoad {
-  enum class At { ContactPatch, WheelCentre };
-  At at = At::ContactPatch;
-  Vec3 force = Vec3::Zero();   // N
-  Vec3 moment = Vec3::Zero();  // N m, about the point of application
+  Vec3 force = Vec3::Zero();         // N, at the contact patch
+  Vec3 moment = Vec3::Zero();        // N m, about the contact patch
+  Vec3 centre_force = Vec3::Zero();  // N, at the wheel centre
 };
-std::string_view load_point_name(WheelLoad::At at);  // contact_patch, wheel_centre
+
+// A load case: a name and a load per corner (corners the model lacks are ignored).
+struct LoadCase {
+  std::string name;
+  std::array<WheelLoad, 4> wheel{};
+};
 
 // A force and a moment on the upright in the corner's body frame: N at `point` (mm), N mm.
 struct Wrench {
   Vec3 point = Vec3::Zero(), force = Vec3::Zero(), moment = Vec3::Zero();
 };
-// The wheel load on the upright at a solved pose (body: the vehicle body's pose).
+// The wheel load on the upright at a solved pose (body: the vehicle body's pose), at the
+// contact patch.
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load);
 
@@ -95,5 +101,11 @@ std::optional<std::array<BarLoad, 2>> bar_loads(const Model& model, Axle a, cons
 // A corner whose pose cannot carry its load says why (CornerForces::problem), a T-bar that
 // cannot be assembled on its axle's left corner.
 std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads);
+
+// A load case's forces at one pose (CornerForces of the corners the model has).
+struct CaseForces {
+  LoadCase load;
+  std::array<CornerForces, 4> corner;
+};
 
 }  // namespace hardpoint

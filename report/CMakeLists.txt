@@ -1,6 +1,7 @@
 # hp_report: SVG plots, the three-view drawing and the HTML pages; files through hp_io.
 add_library(hp_report
   channels.cpp
+  forces_page.cpp
   html.cpp
   run_report.cpp
   simulation_page.cpp

@@ -176,7 +176,8 @@ void add_element(Series& s, const View& view, Element::Kind kind, Vec3 from, Vec
   }
 }
 
-Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vector<Region>& regions) {
+Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vector<Region>& regions,
+          const std::vector<Overlay>& overlays) {
   Plot plot;
   plot.title = view.title;
   plot.x = Axis{axis_name(view.across), Scale::linear, std::nullopt, view.across_reversed};
@@ -225,15 +226,22 @@ Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vec
     plot.series.push_back(std::move(elements));
     plot.series.push_back(std::move(joints));
   }
+  for (const Overlay& o : overlays) {
+    Series lines{o.name, {}, {}, o.style};
+    for (const OverlayLine& l : o.lines)
+      if (shows(view, l.corner)) add(lines, view, l.from), add(lines, view, l.to), gap(lines);
+    if (!lines.x.empty()) plot.series.push_back(std::move(lines));
+  }
   return plot;
 }
 
 }  // namespace
 
-std::vector<Plot> three_views(const std::vector<Geometry>& designs, const std::vector<Region>& regions) {
+std::vector<Plot> three_views(const std::vector<Geometry>& designs, const std::vector<Region>& regions,
+                              const std::vector<Overlay>& overlays) {
   std::vector<Plot> out;
   for (const auto& view : views()) {
-    Plot plot = draw(view, designs, regions);
+    Plot plot = draw(view, designs, regions, overlays);
     if (std::ranges::any_of(plot.series, [](const Series& s) { return !s.x.empty(); })) out.push_back(std::move(plot));
   }
   return out;

@@ -21,6 +21,18 @@ using io::Wheel;
 // four (from above: +X to the right, +Y up). Design i is drawn in style::design_colour(i).
 // Springs and dampers (Geometry::elements) are drawn as their symbols, not as plain links.
 // A view with nothing to draw (e.g. the rear axle of a front-axle model) is left out.
-std::vector<Plot> three_views(const std::vector<Geometry>& designs, const std::vector<Region>& regions);
+// Overlays are lines drawn over the designs in every view that shows their corner (members
+// coloured by their force, docs/forces.md).
+struct OverlayLine {
+  std::string corner;
+  Vec3 from, to;
+};
+struct Overlay {
+  std::string name;  // legend entry
+  Style style;
+  std::vector<OverlayLine> lines;
+};
+std::vector<Plot> three_views(const std::vector<Geometry>& designs, const std::vector<Region>& regions,
+                              const std::vector<Overlay>& overlays = {});
 
 }  // namespace hardpoint::report

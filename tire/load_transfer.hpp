@@ -27,6 +27,7 @@ struct Manoeuvre {
   double air_density = 0;      // kg/m^3
   double lltd_front = 0;       // share of the lateral transfer on the front axle, 0..1
   double g = 9.81;             // m/s^2
+  double vertical_g = 1;       // G on the weight (a bump: 3), not on the transfers
 };
 
 struct Loads {
@@ -42,5 +43,15 @@ struct Loads {
 // std::domain_error when a tire load comes out negative: the wheel would lift, and this
 // estimate no longer applies.
 Loads steady_state_loads(const Vehicle& vehicle, const Manoeuvre& manoeuvre);
+
+// The tyres' forces from the road in the ground frame (ISO 8855), N, fl fr rl rr: Fz the loads;
+// Fy the lateral acceleration's mass m a_y shared in proportion to them (every tyre at the same
+// friction use); Fx the longitudinal one, m a_x, split between the axles by `front_share` (the
+// braking or the driving share) and between an axle's tyres in proportion to their loads.
+struct TireForces {
+  std::array<double, 4> fx{}, fy{}, fz{};
+};
+TireForces steady_state_forces(const Vehicle& vehicle, const Manoeuvre& manoeuvre, const Loads& loads,
+                               double front_share);
 
 }  // namespace hardpoint::tire

@@ -49,7 +49,7 @@ TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
   const Model model = build_model(Planar{}.spec());
   const SolvedCar car = solved(model);
   const double Fx = -1500, Fy = 2500, Fz = 4000;
-  const CornerForces f = forces(model, car, Corner::FL, {WheelLoad::At::ContactPatch, {Fx, Fy, Fz}, Vec3::Zero()});
+  const CornerForces f = forces(model, car, Corner::FL, {{Fx, Fy, Fz}, Vec3::Zero()});
   ASSERT_TRUE(f.problem.empty()) << f.problem;
 
   const double lower = std::sqrt(100.0 * 100 + 500 * 500), upper = std::sqrt(100.0 * 100 + 350 * 350);
@@ -79,7 +79,7 @@ TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
 }
 
 // The whole corner is balanced: the chassis takes the wheel's load (forces, and moments about
-// the origin); a T-bar's drop link adds its pull. An axle with a U-bar is balanced as a whole:
+// the origin; the contact patch's load and the wheel centre's); a T-bar's drop link adds its pull. An axle with a U-bar is balanced as a whole:
 // its tube is one body in two bearings, which take both sides' drop links.
 void expect_balanced(const Model& model, const SolvedCar& car, std::initializer_list<Corner> corners,
                      const std::array<WheelLoad, 4>& loads, const std::array<CornerForces, 4>& f,
@@ -92,9 +92,11 @@ void expect_balanced(const Model& model, const SolvedCar& car, std::initializer_
     ASSERT_TRUE(f[i].problem.empty()) << f[i].problem;
     const CornerModel& m = model.corner(c);
     const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, loads[i]);
-    expected_force += loads[i].force;
-    expected_moment += 1000 * loads[i].moment + car.body.to_ground(w.point).cross(loads[i].force);
-    scale += loads[i].force.norm();
+    const Vec3 centre = car.body.to_ground(car.pose[i].upright().apply(m.wheel_centre));
+    expected_force += loads[i].force + loads[i].centre_force;
+    expected_moment += 1000 * loads[i].moment + car.body.to_ground(w.point).cross(loads[i].force) +
+                       centre.cross(loads[i].centre_force);
+    scale += loads[i].force.norm() + loads[i].centre_force.norm();
     for (const PickupForce& p : f[i].pickups) {
       const Vec3 rack = p.point == Point::CHAS_TiePnt ? Vec3(car.input[i].rack * m.rack_direction) : Vec3::Zero();
       force += p.force;
@@ -107,8 +109,8 @@ void expect_balanced(const Model& model, const SolvedCar& car, std::initializer_
 }
 
 TEST(MemberForces, EveryExampleCornerIsBalancedByItsPickups) {
-  const WheelLoad cornering{WheelLoad::At::ContactPatch, {-800, 3000, 4200}, {15, -20, 40}};
-  const WheelLoad traction{WheelLoad::At::WheelCentre, {2000, -500, 3000}, {0, 0, 10}};
+  const WheelLoad cornering{{-800, 3000, 4200}, {15, -20, 40}};
+  const WheelLoad traction{{0, -500, 3000}, {0, 0, 10}, {2000, 0, 0}};
   MotionState rolled;
   rolled[Motion::Roll] = 1.2;
   rolled[Motion::Steer] = 40;
@@ -138,7 +140,7 @@ TEST(MemberForces, TBarCornersAreBalancedWithTheDropLinksPull) {
   MotionState rolled;
   rolled[Motion::Roll] = 1.0;
   const SolvedCar car = solved(model, rolled);
-  const WheelLoad load{WheelLoad::At::ContactPatch, {0, 2500, 3000}, Vec3::Zero()};
+  const WheelLoad load{{0, 2500, 3000}, Vec3::Zero()};
   const std::array<WheelLoad, 4> loads{load, load, load, load};
   const std::array<CornerForces, 4> f = car_forces(model, car, loads);
   TBarPose tbar;
@@ -183,7 +185,7 @@ TEST(MemberForces, VirtualWorkOfTheLoadEqualsTheMembersForcesTimesTheirLengthCha
     const Model model = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
     const SolvedCar car = solved(model);
     const CornerModel& m = model.corner(Corner::FL);
-    const WheelLoad load{WheelLoad::At::ContactPatch, {u(rng) * 2000, u(rng) * 3000, 4000}, {u(rng) * 50, u(rng) * 50, u(rng) * 50}};
+    const WheelLoad load{{u(rng) * 2000, u(rng) * 3000, 4000}, {u(rng) * 50, u(rng) * 50, u(rng) * 50}};
     const CornerForces f = forces(model, car, Corner::FL, load);
     ASSERT_TRUE(f.problem.empty());
     const Pose& pose = car.pose[0];
@@ -219,7 +221,7 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
   for (Corner c : {Corner::FL, Corner::RL}) {
     const CornerModel& m = model.corner(c);
     const int i = int(c);
-    const WheelLoad load{WheelLoad::At::ContactPatch, {-300, 900, 1200}, {5, 0, 8}};
+    const WheelLoad load{{-300, 900, 1200}, {5, 0, 8}};
     const BarLoad bar{25'000, 0, Vec3::Zero()};  // N mm on this arm
     const CornerForces f = forces(model, car, c, load, bar);
     ASSERT_TRUE(f.problem.empty()) << f.problem;
@@ -254,9 +256,9 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
 TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
   for (const Model& model : {test::gt3(), test::fsae()}) {
     const SolvedCar car = solved(model);
-    const WheelLoad left{WheelLoad::At::ContactPatch, {-900, 2600, 3900}, {12, -30, 45}};
+    const WheelLoad left{{-900, 2600, 3900}, {12, -30, 45}};
     // The mirror image (y -> -y): a force's y and a moment's x and z change sign.
-    const WheelLoad right{WheelLoad::At::ContactPatch, {-900, -2600, 3900}, {-12, -30, -45}};
+    const WheelLoad right{{-900, -2600, 3900}, {-12, -30, -45}};
     const std::array<CornerForces, 4> f = car_forces(model, car, {left, right, left, right});
     for (Axle a : kAxles) {
       const CornerForces &l = f[int(corner_of(a, Side::Left))], &r = f[int(corner_of(a, Side::Right))];

@@ -1,0 +1,206 @@
+// `hardpoint forces`: member forces at a pose for load cases (docs/forces.md).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "cli/tire_commands.hpp"
+#include "io/forces_table.hpp"
+#include "io/geometry.hpp"
+#include "io/load_case_file.hpp"
+#include "io/table.hpp"
+#include "report/forces_page.hpp"
+#include "tire/load_transfer.hpp"
+
+namespace hardpoint::cli {
+namespace {
+
+struct ForcesArgs {
+  std::string model, cases;
+  std::vector<std::string> motions;
+  tire::Manoeuvre manoeuvre;  // aero and LLTD; the accelerations come from the named case
+  std::optional<double> lateral_g, longitudinal_g, vertical_g;
+  const CLI::Option* lltd = nullptr;
+  bool inboard_brakes = false;
+  std::string csv, json, plot;
+};
+
+// --motion NAME=VALUE, each motion at most once.
+MotionState pose_from(const std::vector<std::string>& motions) {
+  MotionState s;
+  std::array<bool, 4> given{};
+  for (const std::string& m : motions) {
+    const auto eq = m.find('=');
+    const auto motion = motion_from_name(m.substr(0, eq));
+    if (!motion || eq == std::string::npos)
+      throw std::invalid_argument(fmt::format("--motion {}: expected NAME=VALUE, NAME one of heave, roll, pitch, steer", m));
+    if (given[int(*motion)]) throw std::invalid_argument(fmt::format("--motion {}: {} is given twice", m, motion_name(*motion)));
+    given[int(*motion)] = true;
+    s[*motion] = parse_number(m.substr(eq + 1), "--motion " + m);
+  }
+  return s;
+}
+
+// The named cases' accelerations (G): lateral (positive: a left-hand turn), longitudinal
+// (negative: braking), vertical.
+struct Named {
+  std::string_view name;
+  double lateral, longitudinal, vertical;
+};
+constexpr Named kNamed[] = {{"cornering", 1.5, 0, 1}, {"braking", 0, -1.5, 1}, {"combined", 1.0, -1.0, 1}, {"bump", 0, 0, 3}};
+
+std::string named_list() {
+  std::vector<std::string_view> names;
+  for (const Named& n : kNamed) names.push_back(n.name);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+// A named case from the steady-state loads (tire/load_transfer.hpp): braking at the contact
+// patches (at the wheel centres with inboard brakes), traction at the wheel centres.
+LoadCase named_case(const Model& model, const Named& n, const ForcesArgs& a) {
+  for (Axle ax : kAxles)
+    if (!model.has(ax))
+      throw InputError(fmt::format("{}: --case {}: a named case needs both axles (their tracks); give a load-case file",
+                                   a.model, n.name));
+  tire::Manoeuvre m = a.manoeuvre;
+  m.lateral_g = a.lateral_g.value_or(n.lateral);
+  m.longitudinal_g = a.longitudinal_g.value_or(n.longitudinal);
+  m.vertical_g = a.vertical_g.value_or(n.vertical);
+  if (!a.lltd->count()) {
+    if (m.lateral_g != 0) lltd_from_model(model, a.model, m.lltd_front);
+    else m.lltd_front = 0.5;  // no lateral transfer to share
+  }
+  const VehicleSpec& v = model.vehicle();
+  const tire::Vehicle vehicle{v.mass, v.front_mass_fraction, v.cg_height, model.track(Axle::Front),
+                              model.track(Axle::Rear), model.wheelbase()};
+  const tire::Loads loads = [&] {
+    try {
+      return tire::steady_state_loads(vehicle, m);
+    } catch (const std::domain_error& e) {
+      throw InputError(fmt::format("--case {}: {}", n.name, e.what()));
+    }
+  }();
+  const bool braking = m.longitudinal_g < 0;
+  const tire::TireForces f =
+      tire::steady_state_forces(vehicle, m, loads, braking ? v.brake_front_fraction : v.drive_front_fraction);
+  const bool at_centre = !braking || a.inboard_brakes;
+  LoadCase lc;
+  lc.name = std::string(n.name);
+  for (std::size_t i = 0; i < 4; ++i) {
+    WheelLoad& w = lc.wheel[i];
+    w.force = {at_centre ? 0.0 : f.fx[i], f.fy[i], f.fz[i]};
+    if (at_centre) w.centre_force = {f.fx[i], 0, 0};
+  }
+  return lc;
+}
+
+std::vector<LoadCase> load_cases(const Model& model, const ForcesArgs& a) {
+  for (const Named& n : kNamed)
+    if (a.cases == n.name) return {named_case(model, n, a)};
+  std::error_code ec;
+  if (!std::filesystem::exists(a.cases, ec))
+    throw InputError(fmt::format("--case {}: no such file, and not a named case ({})", a.cases, named_list()));
+  return io::read_load_cases(a.cases, model);
+}
+
+std::string pose_text(const MotionState& s) {
+  return fmt::format("heave {:g} mm, roll {:g} deg, pitch {:g} deg, steer {:g} deg", s[Motion::Heave],
+                     s[Motion::Roll], s[Motion::Pitch], s[Motion::Steer]);
+}
+
+// A table per case: members (tension +) and pickup reactions' sizes by corner.
+void print_case(const Model& model, const CaseForces& c) {
+  std::vector<std::string> rows;
+  std::map<std::string, std::array<std::string, 4>> cells;
+  auto cell = [&](const std::string& row, Corner k, std::string text) {
+    if (!cells.count(row)) rows.push_back(row);
+    cells[row][std::size_t(k)] = std::move(text);
+  };
+  for (Corner k : kCorners) {
+    if (!model.has(axle_of(k))) continue;
+    const CornerForces& f = c.corner[std::size_t(k)];
+    for (const MemberForce& m : f.members) cell(std::string(m.name), k, fmt::format("{:.1f}", m.force + 0.0));
+    if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar)
+      cell("bar torque [N*m]", k, fmt::format("{:.2f}", f.bar_torque + 0.0));
+  }
+  for (Corner k : kCorners)
+    if (model.has(axle_of(k)))
+      for (const PickupForce& p : c.corner[std::size_t(k)].pickups)
+        cell(fmt::format("|{}| [N]", point_name(p.point)), k, fmt::format("{:.1f}", p.force.norm()));
+  fmt::print("\ncase {}\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", c.load.name, "member [N, tension +]", "fl", "fr", "rl", "rr");
+  for (const std::string& r : rows) {
+    const auto& v = cells[r];
+    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", r, v[0].empty() ? "-" : v[0], v[1].empty() ? "-" : v[1],
+               v[2].empty() ? "-" : v[2], v[3].empty() ? "-" : v[3]);
+  }
+}
+
+void run_forces(const ForcesArgs& a) {
+  const Model model = io::load_model(a.model);
+  const MotionState state = pose_from(a.motions);
+  const std::vector<LoadCase> cases = load_cases(model, a);
+  const SolvedCar car = solve_car(model, state);
+  if (car.failure)
+    throw InputError(fmt::format("{}: the pose ({}) cannot be solved: corner {} could not be assembled: {}", a.model,
+                                 pose_text(state), corner_name(car.failure->corner), describe(car.failure->status)));
+  std::vector<CaseForces> out;
+  for (const LoadCase& lc : cases) {
+    CaseForces c{lc, car_forces(model, car, lc.wheel)};
+    for (Corner k : kCorners)
+      if (model.has(axle_of(k)) && !c.corner[std::size_t(k)].problem.empty())
+        throw InputError(fmt::format("{}: case {}, corner {}: the pose cannot carry the load: {}", a.model, lc.name,
+                                     corner_name(k), c.corner[std::size_t(k)].problem));
+    out.push_back(std::move(c));
+  }
+  // "-" puts the data alone on standard output.
+  const bool quiet = io::is_stdout(a.csv) || io::is_stdout(a.json) || io::is_stdout(a.plot);
+  if (!quiet) {
+    fmt::print("{}: member forces at {} (docs/forces.md)\n", model.spec.name, pose_text(state));
+    for (const CaseForces& c : out) print_case(model, c);
+  }
+  if (!a.csv.empty()) io::write_forces_csv(model, out, a.csv);
+  if (!a.json.empty()) io::write_json(io::forces_json(model, state, out), a.json);
+  if (!a.plot.empty()) {
+    report::ForcesPage page{fmt::format("{}: member forces", model.spec.name), HARDPOINT_VERSION,
+                            {{"model", a.model}, {"pose", pose_text(state)}},
+                            *io::geometry_at(model, a.model, state), out, {}};
+    for (Corner k : kCorners) page.corners[std::size_t(k)] = model.has(axle_of(k));
+    report::write_forces_page(page, a.plot);
+  }
+}
+
+}  // namespace
+
+void add_forces_commands(CLI::App& app) {
+  auto a = std::make_shared<ForcesArgs>();
+  CLI::App* f = app.add_subcommand("forces", "Member forces and chassis pickup reactions at a pose for load cases");
+  f->add_option("model", a->model, "Model file (YAML, docs/model.md)")->required();
+  f->add_option("--case", a->cases,
+                fmt::format("Load-case file (YAML, docs/forces.md) or a named steady-state case: {}", named_list()))
+      ->required();
+  f->add_option("--motion", a->motions, "NAME=VALUE: the pose (heave mm, roll deg, pitch deg, steer deg); default static");
+  f->add_option("--lateral-g", a->lateral_g, "Named case: lateral acceleration [G], positive a left-hand turn")->check(kAny);
+  f->add_option("--longitudinal-g", a->longitudinal_g, "Named case: longitudinal acceleration [G], negative braking")
+      ->check(kAny);
+  f->add_option("--vertical-g", a->vertical_g, "Named case: vertical acceleration on the weight [G] (bump: 3)")
+      ->check(kPositive);
+  f->add_option("--speed", a->manoeuvre.speed, "Named case: speed [km/h] for the downforce")->check(kNonNegative);
+  f->add_option("--cla", a->manoeuvre.cla, "Named case: downforce coefficient times area [m^2]")->check(kNonNegative);
+  f->add_option("--downforce-front", a->manoeuvre.downforce_front, "Named case: front share of the downforce, 0..1")
+      ->check(CLI::Range(0.0, 1.0));
+  f->add_option("--air-density", a->manoeuvre.air_density, "Named case: air density [kg/m^3]")->check(kNonNegative);
+  a->lltd = f->add_option("--lltd-front", a->manoeuvre.lltd_front,
+                          "Named case: front share of the lateral load transfer, 0..1; default: the front share of "
+                          "the model's roll stiffness")
+                ->check(CLI::Range(0.0, 1.0));
+  f->add_flag("--inboard-brakes", a->inboard_brakes, "Named case: braking forces at the wheel centres, not the contact patches");
+  f->add_option("--csv", a->csv, "Write every member, pickup and bar of every case as CSV");
+  f->add_option("--json", a->json, "Write the forces as JSON");
+  f->add_option("--plot", a->plot, "Write an HTML page: the forces drawn on the linkage, and their tables");
+  f->callback([a] { run_forces(*a); });
+}
+
+}  // namespace hardpoint::cli

@@ -1,0 +1,62 @@
+#include "io/forces_table.hpp"
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.hpp"
+
+namespace hardpoint::io {
+
+namespace {
+
+nlohmann::json xyz(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+std::string_view sense(double tension) { return tension >= 0 ? "tension" : "compression"; }
+
+}  // namespace
+
+void write_forces_csv(const Model& model, const std::vector<CaseForces>& cases, const std::filesystem::path& file) {
+  std::string out = "case,corner,kind,name,ends,value,unit,sense,x_N,y_N,z_N\n";
+  for (const CaseForces& c : cases)
+    for (Corner k : kCorners) {
+      if (!model.has(axle_of(k))) continue;
+      const CornerForces& f = c.corner[std::size_t(k)];
+      const std::string_view corner = corner_name(k);
+      for (const MemberForce& m : f.members)
+        out += fmt::format("{},{},member,{},{}-{},{:.6g},N,{},,,\n", c.load.name, corner, m.name, point_name(m.a),
+                           point_name(m.b), m.force, sense(m.force));
+      for (const PickupForce& p : f.pickups)
+        out += fmt::format("{},{},pickup,{},,{:.6g},N,,{:.6g},{:.6g},{:.6g}\n", c.load.name, corner, point_name(p.point),
+                           p.force.norm(), p.force.x(), p.force.y(), p.force.z());
+      if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar)
+        out += fmt::format("{},{},bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.bar_torque);
+    }
+  write_file(file, out);
+}
+
+nlohmann::json forces_json(const Model& model, const MotionState& state, const std::vector<CaseForces>& cases) {
+  nlohmann::json pose = nlohmann::json::object();
+  for (Motion m : kMotions) pose[std::string(motion_column(m))] = state[m];
+  nlohmann::json out{{"model", model.spec.name}, {"pose", pose}, {"cases", nlohmann::json::array()}};
+  for (const CaseForces& c : cases) {
+    nlohmann::json corners = nlohmann::json::object();
+    for (Corner k : kCorners) {
+      if (!model.has(axle_of(k))) continue;
+      const CornerForces& f = c.corner[std::size_t(k)];
+      const WheelLoad& w = c.load.wheel[std::size_t(k)];
+      nlohmann::json members = nlohmann::json::array(), pickups = nlohmann::json::array();
+      for (const MemberForce& m : f.members)
+        members.push_back({{"name", m.name}, {"ends", {point_name(m.a), point_name(m.b)}}, {"force_N", m.force}, {"sense", sense(m.force)}});
+      for (const PickupForce& p : f.pickups) pickups.push_back({{"point", point_name(p.point)}, {"force_N", xyz(p.force)}});
+      nlohmann::json corner{{"load", {{"contact_patch_force_N", xyz(w.force)}, {"contact_patch_moment_Nm", xyz(w.moment)},
+                                      {"wheel_centre_force_N", xyz(w.centre_force)}}},
+                            {"members", members},
+                            {"pickups", pickups}};
+      if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar) corner["bar_torque_Nm"] = f.bar_torque;
+      corners[std::string(corner_name(k))] = corner;
+    }
+    out["cases"].push_back({{"name", c.load.name}, {"corners", corners}});
+  }
+  return out;
+}
+
+}  // namespace hardpoint::io

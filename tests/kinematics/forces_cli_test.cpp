@@ -1,0 +1,123 @@
+// `hardpoint forces` end to end: load-case files and named cases, the outputs, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "tests/files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hp_forces_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+Outcome hardpoint(const std::string& args) {
+  const std::string cmd = std::string(HARDPOINT_BINARY_DIR) + "/hardpoint " + args + " >" + scratch("out").string() +
+                          " 2>" + scratch("err").string();
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, hardpoint::test::slurp(scratch("out")),
+          hardpoint::test::slurp(scratch("err"))};
+}
+
+const std::string kGt3 = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml";
+
+std::string case_file(const std::string& name, const std::string& text) {
+  const fs::path p = scratch(name + ".yaml");
+  hardpoint::test::spit(p, text);
+  return p.string();
+}
+
+void expect_error(const Outcome& r, const std::string& pattern) {
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(pattern))) << "stderr was: " << r.err;
+}
+
+TEST(ForcesCommand, BadLoadCasesNameTheFileLineAndKey) {
+  const std::string corners = "    fl: {Fz: 4000}\n    fr: {Fz: 4000}\n    rl: {Fz: 4000}\n";
+  std::string f = case_file("no_corner", "cases:\n  bump:\n" + corners);
+  expect_error(hardpoint("forces " + kGt3 + " --case " + f), f + ":3: cases.bump: no load for corner rr");
+  f = case_file("unknown_corner", "cases:\n  bump:\n" + corners + "    rr: {}\n    rx: {}\n");
+  expect_error(hardpoint("forces " + kGt3 + " --case " + f), f + ":7: unknown key cases.bump.rx");
+  f = case_file("not_a_number", "cases:\n  bump:\n" + corners + "    rr: {Fy: lots}\n");
+  expect_error(hardpoint("forces " + kGt3 + " --case " + f), f + ":6: cases.bump.rr.Fy: expected a number, got 'lots'");
+  f = case_file("unknown_key", "cases:\n  bump:\n" + corners + "    rr: {Fq: 1}\n");
+  expect_error(hardpoint("forces " + kGt3 + " --case " + f), "unknown key cases.bump.rr.Fq \\(expected one of: Fx, Fy");
+  f = case_file("no_cases", "bump:\n" + corners);
+  expect_error(hardpoint("forces " + kGt3 + " --case " + f), "unknown key load cases.bump");
+  expect_error(hardpoint("forces " + kGt3 + " --case sideways"), "--case sideways: no such file, and not a named case \\(cornering, braking");
+  expect_error(hardpoint("forces " + kGt3 + " --case bump --motion roll"), "--motion roll: expected NAME=VALUE");
+  // A front-axle model has no rear corners to load.
+  const fs::path front = scratch("front.yaml");
+  std::string model = hardpoint::test::slurp(kGt3);
+  model = model.substr(0, model.find("\nrear:")) + "\n";
+  model.replace(model.find("vehicle:\n"), 9, "vehicle:\n  wheelbase: 2700\n");
+  hardpoint::test::spit(front, model);
+  f = case_file("rear_on_front", "cases:\n  bump:\n    fl: {}\n    fr: {}\n    rl: {}\n");
+  expect_error(hardpoint("forces " + front.string() + " --case " + f), "cases.bump.rl: not a corner of the model \\(it has: fl, fr\\)");
+}
+
+// Mirror-image loads on a symmetric car: the right corners' members carry the left ones' forces.
+TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
+  const std::string f = case_file(
+      "mirrored", "cases:\n  turn:\n    fl: {Fx: -900, Fy: 2600, Fz: 3900, Mz: 40}\n"
+                  "    fr: {Fx: -900, Fy: -2600, Fz: 3900, Mz: -40}\n    rl: {Fz: 3000, wheel_centre: {Fx: 1500}}\n"
+                  "    rr: {Fz: 3000, wheel_centre: {Fx: 1500}}\n");
+  const fs::path csv = scratch("mirrored.csv");
+  const Outcome r = hardpoint("forces " + kGt3 + " --case " + f + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::map<std::string, double> force;  // "corner member" -> N
+  std::istringstream lines(hardpoint::test::slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "case,corner,kind,name,ends,value,unit,sense,x_N,y_N,z_N");
+  int members = 0;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cell;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
+    if (cell[2] != "member") continue;
+    force[cell[1] + " " + cell[3]] = std::stod(cell[5]);
+    ++members;
+  }
+  EXPECT_EQ(members, 4 * 6);
+  for (const auto& [key, value] : force) {
+    if (key[1] != 'l') continue;
+    const std::string right = std::string(1, key[0]) + "r" + key.substr(2);
+    ASSERT_TRUE(force.count(right)) << right;
+    EXPECT_NEAR(force[right], value, 1e-5 * std::abs(value) + 1e-6) << key;
+  }
+}
+
+// A named bump: every tyre carries 3 G of its static load, nothing sideways or along (GT3:
+// 1420 kg, g 9.81 m/s^2); the JSON alone on standard output.
+TEST(ForcesCommand, NamedBumpCarriesThreeTimesTheWeight) {
+  const Outcome r = hardpoint("forces " + kGt3 + " --case bump --json -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  double fz = 0, fxy = 0;
+  for (const auto& [corner, c] : j["cases"][0]["corners"].items()) {
+    fz += c["load"]["contact_patch_force_N"][2].get<double>();
+    fxy += std::abs(c["load"]["contact_patch_force_N"][0].get<double>()) + std::abs(c["load"]["contact_patch_force_N"][1].get<double>());
+    EXPECT_EQ(c["members"].size(), 6u) << corner;
+  }
+  EXPECT_NEAR(fz, 3 * 1420 * 9.81, 1e-6);
+  EXPECT_EQ(fxy, 0);
+}
+
+}  // namespace
