@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -9,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_text.hpp"
 #include "io/numbers.hpp"
+#include "kinematics/compliance.hpp"
 
 namespace hardpoint::io {
 
@@ -238,9 +240,56 @@ void read_rates(const YamlContext& ctx, const YAML::Node& n, const std::string& 
     ctx.fail(n["spring_rate"], fmt::format("{}.spring_rate: expected a positive rate (N/mm), got {}", path, *a.spring_rate));
 }
 
+// A stiffness in N/mm: positive, or `rigid`.
+double read_stiffness(const YamlContext& ctx, const YAML::Node& n, const std::string& what) {
+  if (n.IsScalar() && n.Scalar() == "rigid") return std::numeric_limits<double>::infinity();
+  const double k = ctx.value(n, what);
+  if (!(k > 0)) ctx.fail(n, fmt::format("{}: expected a positive stiffness (N/mm) or rigid, got {}", what, n.Scalar()));
+  return k;
+}
+
+// `tire: {vertical_stiffness, lateral_stiffness}` and `bushings: {POINT: {stiffness: [kx, ky,
+// kz], x_axis, z_axis}}` (docs/model.md, "Compliance").
+void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::string& path, AxleSpec& a) {
+  if (const YAML::Node t = n["tire"]) {
+    ctx.check_keys(t, path + ".tire", {"vertical_stiffness", "lateral_stiffness"});
+    if (t["vertical_stiffness"]) a.tire.vertical = read_stiffness(ctx, t["vertical_stiffness"], path + ".tire.vertical_stiffness");
+    if (t["lateral_stiffness"]) a.tire.lateral = read_stiffness(ctx, t["lateral_stiffness"], path + ".tire.lateral_stiffness");
+  }
+  const YAML::Node b = n["bushings"];
+  if (!b) return;
+  if (!b.IsMap()) ctx.fail(b, fmt::format("{}.bushings must map point names to {{stiffness: [kx, ky, kz]}}", path));
+  const std::vector<Point> allowed = bushing_points(a.layout());
+  std::vector<std::string_view> names;
+  for (Point p : allowed) names.push_back(point_name(p));
+  std::set<std::string> seen;
+  for (const auto& kv : b) {
+    const std::string name = ctx.key(kv.first, path + ".bushings"), where = path + ".bushings." + name;
+    const auto p = point_from_name(name);
+    if (!p || std::find(allowed.begin(), allowed.end(), *p) == allowed.end())
+      ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
+                                     where, a.layout().what(), fmt::join(names, ", ")));
+    if (!seen.insert(name).second) ctx.fail(kv.first, fmt::format("{} is given twice", where));
+    ctx.check_keys(kv.second, where, {"stiffness", "x_axis", "z_axis"});
+    BushingSpec s;
+    s.point = *p;
+    const YAML::Node k = ctx.child(kv.second, "stiffness", where);
+    if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
+    for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
+    const Vec3 x = kv.second["x_axis"] ? ctx.vec3(kv.second["x_axis"], where + ".x_axis") : Vec3::UnitX();
+    const Vec3 z = kv.second["z_axis"] ? ctx.vec3(kv.second["z_axis"], where + ".z_axis") : Vec3::UnitZ();
+    if (!(x.norm() > 0) || !(z.norm() > 0) || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
+      ctx.fail(kv.second, fmt::format("{}: x_axis and z_axis must be non-zero and perpendicular", where));
+    s.axes.col(0) = x.normalized();
+    s.axes.col(2) = z.normalized();
+    s.axes.col(1) = s.axes.col(2).cross(s.axes.col(0));
+    a.bushings.push_back(s);
+  }
+}
+
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
-                           "wheel_right", "steering", "spring_rate"});
+                           "wheel_right", "steering", "spring_rate", "tire", "bushings"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -262,6 +311,7 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   if (n["wheel_right"]) a.wheel_right = read_wheel(ctx, n["wheel_right"], path + ".wheel_right");
   a.steering = read_steering(ctx, ctx.child(n, "steering", path), path + ".steering");
   read_rates(ctx, n, path, a);
+  read_compliance(ctx, n, path, a);
   return a;
 }
 
@@ -328,6 +378,36 @@ void emit_wheel(YAML::Emitter& out, const WheelSpec& w) {
 }
 }  // namespace
 
+namespace {
+void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
+  auto stiffness = [&](double k) {
+    if (std::isinf(k)) out << "rigid";
+    else out << k;
+  };
+  if (!std::isinf(ax.tire.vertical) || !std::isinf(ax.tire.lateral)) {
+    out << YAML::Key << "tire" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "vertical_stiffness" << YAML::Value;
+    stiffness(ax.tire.vertical);
+    out << YAML::Key << "lateral_stiffness" << YAML::Value;
+    stiffness(ax.tire.lateral);
+    out << YAML::EndMap;
+  }
+  if (ax.bushings.empty()) return;
+  out << YAML::Key << "bushings" << YAML::Value << YAML::BeginMap;
+  for (const BushingSpec& b : ax.bushings) {
+    out << YAML::Key << std::string(point_name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
+        << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
+    out << YAML::EndSeq;
+    for (auto [key, col] : {std::pair{"x_axis", 0}, {"z_axis", 2}})
+      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << b.axes(0, col) << b.axes(1, col)
+          << b.axes(2, col) << YAML::EndSeq;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+}  // namespace
+
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
@@ -374,6 +454,7 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
       out << YAML::Key << "c_factor" << YAML::Value << ax.steering.c_factor;
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << *ax.spring_rate;
+    emit_compliance(out, ax);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

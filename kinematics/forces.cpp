@@ -26,12 +26,6 @@ Point point_of(const CornerModel& m, const BodyPoint& p) {
   throw std::logic_error("corner_statics: a constraint's end is not a point of its layout");
 }
 
-const Stage* stage_of(const CornerModel& m, int body) {
-  for (const Stage& s : m.stage_list())
-    if (s.body == body) return &s;
-  return nullptr;
-}
-
 // A force on a body at a point, in the corner's body frame.
 struct PointForce {
   int body = kChassis;
@@ -97,6 +91,19 @@ Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pos
   w.force = body.rotation.transpose() * load.force + at_centre;
   w.moment = 1000 * (body.rotation.transpose() * load.moment) + (centre - w.point).cross(at_centre);
   return w;
+}
+
+const Stage* stage_of(const CornerModel& m, int body) {
+  for (const Stage& s : m.stage_list())
+    if (s.body == body) return &s;
+  return nullptr;
+}
+
+VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
+  VecN q = VecN::Zero(l.unknowns());
+  q.head<3>() = (w.point - pose.upright().apply(l.reference[0])).cross(w.force) + w.moment;
+  q.segment<3>(3) = w.force;
+  return q;
 }
 
 CornerStatics corner_statics(const CornerModel& m) {
@@ -243,9 +250,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
 
   // The upright: J^T t = Q, Q the generalised force of the wheel load and of everything the
   // elements and stage bodies put on it (per body: moment about its reference, then force).
-  VecN q = VecN::Zero(l.unknowns());
-  q.head<3>() = (load.point - centre).cross(load.force) + load.moment;
-  q.segment<3>(3) = load.force;
+  VecN q = upright_load(l, pose, load);
   for (const PointForce& f : loads)
     if (f.body == kUpright) {
       q.head<3>() += (f.at - centre).cross(f.force);

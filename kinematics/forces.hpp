@@ -37,6 +37,13 @@ struct Wrench {
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load);
 
+// The stage (rocker.hpp) that solves `body`, or nullptr.
+const Stage* stage_of(const CornerModel& m, int body);
+
+// The wrench's generalised force on the upright for the perturbation of perturbed(): its
+// moment about the upright's reference point, then its force (the rows of J^T t).
+VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w);
+
 // What the anti-roll bar puts into a corner at the pose, from its twist (bar_loads()).
 struct BarLoad {
   double torque = 0;               // U-bar: N mm from the tube on this side's arm, about its axis

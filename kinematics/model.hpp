@@ -2,8 +2,10 @@
 // The vehicle as the engineer describes it (ModelSpec) and the immutable, solver-ready model
 // derived from it once (Model). A Model is shared read-only by every thread; all per-solve
 // state lives in the caller's workspace (see sweep.hpp).
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
@@ -30,6 +32,19 @@ struct SteeringSpec {
   double c_factor = 0;      // Rack: mm of rack travel per pinion (steering-wheel) revolution
 };
 
+// Compliance of an axle (docs/model.md, "Compliance"; kinematics/compliance.hpp). Without it
+// every link and the tyre are rigid, as the kinematics takes them.
+struct BushingSpec {
+  Point point = Point::CHAS_LowFor;  // a link's end (kinematics/compliance.hpp bushing_points)
+  // N/mm along the bushing's own x, y, z; infinite: rigid along that axis.
+  Vec3 stiffness = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: its x, y, z in hardpoint coordinates
+};
+struct TireStiffness {
+  double vertical = std::numeric_limits<double>::infinity();  // N/mm, at the contact patch
+  double lateral = std::numeric_limits<double>::infinity();   // N/mm, the patch against the wheel
+};
+
 struct AxleSpec {
   SuspensionType type = SuspensionType::DoubleWishbone;  // which points and constraints
   ActuationSpec actuation;                // direct (the type's coil-over) or a rod and rocker
@@ -42,6 +57,8 @@ struct AxleSpec {
   // Rate of the spring element (its force per mm of its own travel), N/mm, positive; without
   // it the axle has no wheel-rate and roll-stiffness channels (docs/channels.md).
   std::optional<double> spring_rate;
+  std::vector<BushingSpec> bushings;  // the left side's; the right mirrors them (y -> -y)
+  TireStiffness tire;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
   AxleLayout layout() const { return axle_layout(type, actuation, bar); }  // its points, checks, links

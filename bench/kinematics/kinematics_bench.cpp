@@ -3,10 +3,13 @@
 // corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
 // study, every channel (steering ratios included). tbar_step_ns: one axle's T-bar solve.
 // member_forces_step_ns: the member forces of the GT3 front-left corner at a solved pose
-// (kinematics/forces.hpp), for a contact-patch load.
+// (kinematics/forces.hpp), for a contact-patch load. compliant_step_us: one compliant
+// equilibrium of that corner with bushings at its five chassis pickups and a compliant tyre,
+// under cornering and braking loads, from its kinematic pose (kinematics/compliance.hpp).
 #include <benchmark/benchmark.h>
 
 #include "io/model_file.hpp"
+#include "kinematics/compliance.hpp"
 #include "kinematics/forces.hpp"
 #include "kinematics/sweep.hpp"
 
@@ -87,7 +90,7 @@ void member_forces_step(benchmark::State& state) {
   pose[0] = pose[1];
   rep[0] = solve_corner(m, in[0], pose[0], {}, &rep[1]);
   const BodyPose body;
-  const WheelLoad load{WheelLoad::At::ContactPatch, {-1500, 4200, 6000}, {0, 0, 30}};
+  const WheelLoad load{{-1500, 4200, 6000}, {0, 0, 30}, Vec3::Zero()};
   int k = 0;
   for (auto _ : state) {
     k = 1 - k;
@@ -97,6 +100,28 @@ void member_forces_step(benchmark::State& state) {
   }
 }
 BENCHMARK(member_forces_step);
+
+void compliant_step(benchmark::State& state) {
+  ModelSpec spec = gt3().spec;
+  AxleSpec& front = spec.axle(Axle::Front);
+  for (Point p : {Point::CHAS_LowFor, Point::CHAS_LowAft, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::CHAS_TiePnt})
+    front.bushings.push_back({p, Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+  front.tire = {300, 200};
+  front.spring_rate = 120;
+  const Model model = build_model(spec);
+  const CornerModel& m = model.corner(Corner::FL);
+  const CornerCompliance k = corner_compliance(model, Corner::FL);
+  Pose rest;
+  const SolveReport rep = solve_corner(m, {}, rest);
+  const WheelLoad load{{-1500, 3000, 0}, {0, 0, 40}, Vec3::Zero()};
+  for (auto _ : state) {
+    Pose pose = rest;
+    const CompliantSolve s = solve_compliant(m, k, {}, BodyPose{}, load, 0, pose, rep);
+    benchmark::DoNotOptimize(s.iterations);
+    benchmark::DoNotOptimize(pose.body[0].translation);
+  }
+}
+BENCHMARK(compliant_step)->Unit(benchmark::kMicrosecond);
 
 void vehicle_evaluation(benchmark::State& state) {
   const Model& model = gt3();

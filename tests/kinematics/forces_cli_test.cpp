@@ -72,6 +72,31 @@ TEST(ForcesCommand, BadLoadCasesNameTheFileLineAndKey) {
   expect_error(hardpoint("forces " + front.string() + " --case " + f), "cases.bump.rl: not a corner of the model \\(it has: fl, fr\\)");
 }
 
+// The model file's compliance keys (docs/model.md, "Compliance").
+TEST(ForcesCommand, BadCompliance) {
+  const std::string model = hardpoint::test::slurp(kGt3);
+  auto with = [&](const std::string& name, const std::string& keys) {
+    std::string text = model;
+    text.replace(text.find("front:\n"), 7, "front:\n" + keys);
+    const fs::path p = scratch(name + ".yaml");
+    hardpoint::test::spit(p, text);
+    return p.string();
+  };
+  std::string f = with("negative", "  bushings:\n    CHAS_LowFor: {stiffness: [-5, 1000, 1000]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_LowFor.stiffness: expected a positive stiffness \\(N/mm\\) or rigid, got -5");
+  f = with("nan", "  tire: {vertical_stiffness: .nan}\n");
+  expect_error(hardpoint("check " + f), f + ":14: front.tire.vertical_stiffness: .*not a number");
+  f = with("zero", "  tire: {lateral_stiffness: 0}\n");
+  expect_error(hardpoint("check " + f), f + ":14: front.tire.lateral_stiffness: expected a positive stiffness");
+  f = with("rocker", "  bushings:\n    CHAS_RocAx1: {stiffness: [1000, 1000, 1000]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_RocAx1: a bushing must sit at an end of a link holding "
+                                        "the upright of this double_wishbone suspension \\(one of: CHAS_LowFor");
+  f = with("unknown", "  bushings:\n    CHAS_Foo: {stiffness: [1000, 1000, 1000]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_Foo: a bushing must sit");
+  f = with("axes", "  bushings:\n    CHAS_LowFor: {stiffness: [1000, 1000, 1000], x_axis: [1, 0, 0], z_axis: [1, 0, 1]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_LowFor: x_axis and z_axis must be non-zero and perpendicular");
+}
+
 // Mirror-image loads on a symmetric car: the right corners' members carry the left ones' forces.
 TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   const std::string f = case_file(

@@ -1,0 +1,193 @@
+#include "kinematics/compliance.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace hardpoint {
+
+namespace {
+
+using P = Point;
+
+// Rows of a linkage of one to kMaxBodies bodies plus its unknowns: the Newton system's size.
+constexpr int kMaxSystem = kMaxUnknowns + kMaxUnknowns;
+using MatS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSystem, kMaxSystem>;
+using VecS = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSystem, 1>;
+
+// Forward-difference step of the second-order block: rad and mm.
+constexpr double kDifference = 1e-6;
+
+// The rows' balance J^T t - Q + dV/dx at `pose` (stages solved), and the residuals f.
+struct Balance {
+  VecN f, balance;
+  double load_scale = 0;  // the largest generalised force of the load and the elements
+};
+
+Balance balance_at(const CornerModel& m, const CornerCompliance& k, const CornerInput& in, const BodyPose& body,
+                   const WheelLoad& load, double other_bar, const Pose& pose, const VecN& t, MatN* jacobian) {
+  const Linkage& l = m.linkage;
+  Balance b;
+  MatN J;
+  linkage_residual(l, in, pose, b.f, &J);
+  VecN q = upright_load(l, pose, wheel_wrench(m, in, pose, body, load));
+  const Stage* arm = k.bar > 0 ? stage_of(m, kBarArm) : nullptr;
+  if (k.spring > 0 || arm) {
+    // The elements' energy gradient: their stretch times their rate per unit of each unknown.
+    const std::pair<Point, Point>& s = m.layout.spring;
+    const BodyPoint end = m.body_point(s.first), base = m.body_point(s.second);
+    const Vec3 e = pose.apply(end) - pose.apply(base);
+    const double stretch = k.spring * (e.norm() - k.spring_length);
+    const std::size_t slot = std::size_t(kBarArm - kMaxBodies);
+    const double twist = arm ? k.bar * (pose.angle[slot] - other_bar) : 0;
+    for (int i = 0; i < l.unknowns(); ++i) {
+      const VecN unit = VecN::Unit(l.unknowns(), i);
+      const PointVelocities v(l, m.stage_list(), pose, unit);
+      if (k.spring > 0) q[i] -= stretch * e.normalized().dot(v(end) - v(base));
+      if (arm) q[i] -= twist * v.angle_rate(kBarArm);
+    }
+  }
+  b.load_scale = q.cwiseAbs().maxCoeff();
+  b.balance = J.transpose() * t - q;
+  if (jacobian) *jacobian = J;
+  return b;
+}
+
+}  // namespace
+
+std::vector<Point> bushing_points(const AxleLayout& layout) {
+  std::vector<Point> out{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt, P::CHAS_TiePnt, P::UPRI_TiePnt};
+  if (layout.type->type == SuspensionType::DoubleWishbone)
+    out.insert(out.end(), {P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt});
+  else
+    out.push_back(P::CHAS_StrPnt);
+  return out;
+}
+
+void CompliantOptions::validate() const {
+  if (!(tolerance > 0)) throw std::invalid_argument("CompliantOptions.tolerance must be positive");
+  if (!(force_tolerance > 0)) throw std::invalid_argument("CompliantOptions.force_tolerance must be positive");
+  if (max_iterations < 1) throw std::invalid_argument("CompliantOptions.max_iterations must be at least 1");
+  if (!(max_rotation_step > 0)) throw std::invalid_argument("CompliantOptions.max_rotation_step must be positive");
+}
+
+CornerCompliance corner_compliance(const Model& model, Corner c) {
+  const CornerModel& m = model.corner(c);
+  const AxleSpec& spec = model.spec.axle(axle_of(c));
+  const Linkage& l = m.linkage;
+  CornerCompliance k;
+  k.rows = MatN::Zero(l.rows, l.rows);
+  // Each row's ends (the points a bushing may sit at) and, per end, the direction a unit force
+  // along the row moves it: +e at its upright end, -e at its chassis end, a strut's normals.
+  struct End {
+    Point point;
+    int row;
+    Vec3 direction;
+  };
+  FixedList<End, 2 * kMaxConstraints> ends;
+  const CornerStatics statics = corner_statics(m);
+  for (const CornerStatics::Member& mb : statics.members) {
+    if (mb.row < 0) continue;
+    const Vec3 e = (mb.pa.p - mb.pb.p).normalized();
+    ends.push({mb.a, mb.row, e});
+    ends.push({mb.b, mb.row, -e});
+  }
+  if (statics.top_mount_row >= 0)
+    for (int k2 = 0; k2 < l.constraints; ++k2) {
+      const Constraint& cn = l.constraint[std::size_t(k2)];
+      if (cn.kind != Constraint::Kind::PointOnLine) continue;
+      ends.push({P::CHAS_StrPnt, statics.top_mount_row, cn.normal1});
+      ends.push({P::CHAS_StrPnt, statics.top_mount_row + 1, cn.normal2});
+    }
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(1, m.side, 1).asDiagonal();
+  double spring_give = 0;  // mm/N along the spring, from a top mount's bushing
+  const Vec3 spring_axis = (m[m.layout.spring.first] - m[m.layout.spring.second]).normalized();
+  for (const BushingSpec& b : spec.bushings) {
+    // K^-1 in hardpoint coordinates, the right side's the left's mirrored.
+    const Eigen::Matrix3d compliance =
+        mirror * b.axes * b.stiffness.cwiseInverse().asDiagonal() * b.axes.transpose() * mirror;
+    bool used = false;
+    for (const End& i : ends)
+      for (const End& j : ends)
+        if (i.point == b.point && j.point == b.point) {
+          k.rows(i.row, j.row) += i.direction.dot(compliance * j.direction);
+          used = true;
+        }
+    if (!used)
+      throw ModelError(fmt::format("{} axle: a bushing at {}: no link holding the upright ends there",
+                                   axle_name(axle_of(c)), point_name(b.point)));
+    if (b.point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
+  }
+  if (!std::isinf(spec.tire.vertical)) k.rows(l.ground_row, l.ground_row) += 1 / spec.tire.vertical;
+  k.rigid = k.rows.isZero(0);
+  if (spec.spring_rate) k.spring = 1 / (1 / *spec.spring_rate + spring_give);
+  k.spring_length = (m[m.layout.spring.first] - m[m.layout.spring.second]).norm();
+  // N mm per rad from N m per deg.
+  if (spec.bar.type == BarSpec::Type::UBar) k.bar = 1000 * spec.bar.stiffness / rad(1);
+  k.tire_lateral = spec.tire.lateral;
+  return k;
+}
+
+CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, const CornerInput& in,
+                               const BodyPose& body, const WheelLoad& load, double other_bar, Pose& pose,
+                               const SolveReport& solved, const CompliantOptions& opt) {
+  opt.validate();
+  const Linkage& l = m.linkage;
+  const int rows = l.rows, unknowns = l.unknowns(), size = rows + unknowns;
+  CompliantSolve out;
+  // The rows' forces that balance the load at the kinematic pose: with every row rigid, the answer.
+  Balance b = balance_at(m, k, in, body, load, other_bar, pose, VecN::Zero(rows), nullptr);
+  out.force = solved.solve_transposed(-b.balance);
+  MatN J;
+  MatS A(size, size);
+  VecS rhs(size);
+  for (out.iterations = 0;; ++out.iterations) {
+    b = balance_at(m, k, in, body, load, other_bar, pose, out.force, &J);
+    const VecN give = b.f - k.rows * out.force;
+    out.residual = give.cwiseAbs().maxCoeff();
+    const double unbalanced = b.balance.cwiseAbs().maxCoeff();
+    if (!std::isfinite(out.residual) || !std::isfinite(unbalanced)) {
+      out.problem = "the equilibrium left the assembled linkage (a residual is not finite)";
+      return out;
+    }
+    if (out.residual < opt.tolerance && unbalanced <= opt.force_tolerance * std::max(1.0, b.load_scale)) {
+      out.converged = true;
+      return out;
+    }
+    if (out.iterations == opt.max_iterations) {
+      out.problem = "the compliant linkage found no equilibrium under the load (it cannot hold it)";
+      return out;
+    }
+    // [J  -C] [dx]   [-(f - C t)]
+    // [K J^T] [dt] = [-balance  ], K the balance's change with the pose at fixed t.
+    A.setZero();
+    A.topLeftCorner(rows, unknowns) = J;
+    A.topRightCorner(rows, rows) = -k.rows;
+    A.bottomRightCorner(unknowns, rows) = J.transpose();
+    for (int i = 0; i < unknowns; ++i) {
+      Pose moved = perturbed(l, pose, kDifference * VecN::Unit(unknowns, i));
+      if (solve_stages(m.stage_list(), moved)) {
+        out.problem = "a rocker or bar arm cannot follow the compliant upright";
+        return out;
+      }
+      A.block(rows, i, unknowns, 1) =
+          (balance_at(m, k, in, body, load, other_bar, moved, out.force, nullptr).balance - b.balance) / kDifference;
+    }
+    rhs.head(rows) = -give;
+    rhs.tail(unknowns) = -b.balance;
+    const Eigen::PartialPivLU<MatS> lu(A);
+    const VecS step = lu.solve(rhs);
+    VecN dx = step.head(unknowns);
+    double turn = 0;
+    for (int i = 0; i < l.bodies; ++i) turn = std::max(turn, dx.segment<3>(6 * i).norm());
+    const double scale = turn > opt.max_rotation_step ? opt.max_rotation_step / turn : 1.0;
+    perturb(l, pose, VecN(scale * dx));
+    out.force += scale * step.tail(rows);
+    if (solve_stages(m.stage_list(), pose)) {
+      out.problem = "a rocker or bar arm cannot follow the compliant upright";
+      return out;
+    }
+  }
+}
+
+}  // namespace hardpoint

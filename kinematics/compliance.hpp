@@ -1,0 +1,61 @@
+#pragma once
+// The compliant corner (docs/forces.md, "Compliance"): the quasi-static equilibrium of a corner
+// whose links end in bushings, whose tyre gives way on the ground and whose spring and anti-roll
+// bar hold it, under a load on the wheel. Loads and deflections are increments on the design
+// position, where every element sits at its own length carrying nothing more.
+//
+// Each constraint row of the linkage (a link's length, the strut's top mount, the tyre on the
+// ground) gives way by its compliance: f(x) = C t, t the rows' forces (tensions; the ground
+// row's is the tyre's, negative pressing) and C the bushings' compliance mapped onto the rows
+// (C_kl = e_k . K^-1 e_l over a bushing at the ends of rows k and l, e their directions at the
+// design position) and the tyre's 1/k on the ground row. The rows' forces balance the wheel
+// load and the elements: J(x)^T t = Q(x) - dV/dx, V the spring's and the bar's elastic energy.
+// Newton on (x, t) together: J analytic, the second-order block (J's change times t, the load's
+// and the elements' change with the pose) from forward differences; fixed-size matrices. With
+// every C zero (no bushing, a rigid tyre) the kinematic pose is the solution, left untouched.
+#include <vector>
+
+#include "kinematics/forces.hpp"
+
+namespace hardpoint {
+
+// The points a bushing may sit at: the ends of the links holding the upright and a strut's
+// top mount (the rows of the upright's linkage).
+std::vector<Point> bushing_points(const AxleLayout& layout);
+
+// A corner's compliance, derived once from its model.
+struct CornerCompliance {
+  MatN rows;                // C, mm/N, rows x rows
+  bool rigid = true;        // C is zero: the kinematic pose
+  double spring = 0;        // N/mm along the spring element (with a top mount's axial give); 0: none
+  double spring_length = 0; // mm, at the design position
+  double bar = 0;           // N mm per rad of a U-bar's twist (0: none, or a T-bar)
+  double tire_lateral = 0;  // N/mm (infinite: rigid), for the contact patch's lateral stiffness
+};
+// Throws ModelError for a bushing that is not at a row's end (io/ checks that when it reads).
+CornerCompliance corner_compliance(const Model& model, Corner c);
+
+struct CompliantOptions {
+  double tolerance = 1e-10;        // mm, on every row's f - C t
+  double force_tolerance = 1e-10;  // relative to the largest generalised force, on the balance
+  int max_iterations = 30;
+  double max_rotation_step = 0.05; // rad per iteration
+  void validate() const;           // throws std::invalid_argument naming the bad field
+};
+
+struct CompliantSolve {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0;  // mm, max |f - C t| at the last iterate
+  VecN force;           // the rows' forces, N
+  std::string_view problem;  // why not converged
+};
+
+// From `pose`, solved kinematically at `in` (`solved` its converged report), to the
+// equilibrium under `load`; `other_bar` is the other side's bar-arm angle (rad) that a U-bar's
+// twist is measured against. `pose` (stages included) is updated.
+CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, const CornerInput& in,
+                               const BodyPose& body, const WheelLoad& load, double other_bar, Pose& pose,
+                               const SolveReport& solved, const CompliantOptions& opt = {});
+
+}  // namespace hardpoint

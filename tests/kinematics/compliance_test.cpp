@@ -1,0 +1,219 @@
+// The compliant corner (kinematics/compliance.hpp): rigid is the kinematic pose bit for bit,
+// doubling every stiffness halves the deflections, the equilibrium is the minimum of the total
+// potential energy (NLopt on the same energy), a single bushing's compliance steer by hand.
+#include <gtest/gtest.h>
+#include <nlopt.h>
+
+#include <cmath>
+
+#include "kinematics/compliance.hpp"
+#include "tests/kinematics/test_models.hpp"
+
+namespace hardpoint {
+namespace {
+
+constexpr double kRigid = std::numeric_limits<double>::infinity();
+
+// Bushings at every chassis pickup of the upright's links (and the tyre) of a spec's axles.
+void add_bushings(ModelSpec& spec, double scale) {
+  for (Axle a : kAxles) {
+    AxleSpec& ax = spec.axle(a);
+    ax.bushings.clear();
+    for (Point p : bushing_points(ax.layout()))
+      if (point_name(p).starts_with("CHAS_")) ax.bushings.push_back({p, scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+    ax.tire = {scale * 300, scale * 200};
+    if (ax.spring_rate) *ax.spring_rate *= scale;
+    ax.bar.stiffness *= scale;
+  }
+}
+
+struct Solved {
+  Pose pose;
+  SolveReport report;
+  CompliantSolve compliant;
+};
+
+Solved compliant(const Model& model, Corner c, const CornerInput& in, const WheelLoad& load) {
+  Solved s;
+  s.report = solve_corner(model.corner(c), in, s.pose);
+  EXPECT_TRUE(s.report.ok());
+  const CornerCompliance k = corner_compliance(model, c);
+  s.compliant = solve_compliant(model.corner(c), k, in, BodyPose{}, load, 0, s.pose, s.report);
+  EXPECT_TRUE(s.compliant.converged) << s.compliant.problem;
+  return s;
+}
+
+// Every number of the two poses equal (== on doubles: bit for bit but for the sign of zero).
+bool same_bits(const Pose& a, const Pose& b) {
+  auto same = [](const RigidPose& p, const RigidPose& q) {
+    return p.rotation.coeffs() == q.rotation.coeffs() && p.translation == q.translation;
+  };
+  for (std::size_t i = 0; i < a.body.size(); ++i)
+    if (!same(a.body[i], b.body[i])) return false;
+  for (std::size_t i = 0; i < a.stage.size(); ++i)
+    if (!same(a.stage[i], b.stage[i]) || a.angle[i] != b.angle[i]) return false;
+  return true;
+}
+
+// With no bushing and a rigid tyre every row holds: along a heave sweep, solved step by step
+// as a sweep does, the compliant equilibrium under a load is the kinematic pose itself.
+TEST(Compliance, RigidIsTheKinematicSweepBitForBit) {
+  for (const Model& model : {test::gt3(), test::fsae()}) {
+    const CornerModel& m = model.corner(Corner::FL);
+    const CornerCompliance k = corner_compliance(model, Corner::FL);
+    ASSERT_TRUE(k.rigid);
+    Pose pose;
+    SolveReport rep = solve_corner(m, {}, pose);
+    for (double z = -30; z <= 30; z += 5) {
+      const CornerInput in{Vec3::UnitZ(), z, 0};
+      rep = solve_corner(m, in, pose, {}, &rep);
+      ASSERT_TRUE(rep.ok());
+      Pose compliant = pose;
+      const CompliantSolve s =
+          solve_compliant(m, k, in, BodyPose{}, {{-2000, 3000, 500}, {0, 0, 40}, Vec3::Zero()}, 0, compliant, rep);
+      EXPECT_TRUE(s.converged);
+      EXPECT_EQ(s.iterations, 0);
+      EXPECT_TRUE(same_bits(compliant, pose)) << "heave " << z;
+    }
+  }
+}
+
+// In the linear range (small loads) every deflection is the load over the stiffness: doubling
+// every stiffness (bushings, tyre, spring, bar) halves the wheel's move and turn.
+TEST(Compliance, DoublingEveryStiffnessHalvesEveryDeflection) {
+  for (const std::string file : {"gt3/gt3.yaml", "fsae/model.yaml", "macpherson/model.yaml"}) {
+    const ModelSpec base = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
+    const WheelLoad load{{-30, 50, 40}, {0, 0, 2}, Vec3::Zero()};
+    std::array<VecN, 2> move;
+    for (int k = 0; k < 2; ++k) {
+      ModelSpec spec = base;
+      if (!spec.axle(Axle::Front).spring_rate) spec.axle(Axle::Front).spring_rate = 100;
+      add_bushings(spec, k == 0 ? 1.0 : 2.0);
+      const Model model = build_model(spec);
+      Pose rigid;
+      ASSERT_TRUE(solve_corner(model.corner(Corner::FL), {}, rigid).ok());
+      const Solved s = compliant(model, Corner::FL, {}, load);
+      // The upright's turn and its wheel centre's move from the kinematic pose.
+      const Eigen::AngleAxisd turn(s.pose.upright().rotation * rigid.upright().rotation.inverse());
+      const Vec3 c = model.corner(Corner::FL).wheel_centre;
+      move[k] = VecN(6);
+      move[k].head<3>() = turn.angle() * turn.axis();
+      move[k].tail<3>() = s.pose.upright().apply(c) - rigid.upright().apply(c);
+    }
+    EXPECT_GT(move[0].tail<3>().norm(), 1e-3) << file;
+    EXPECT_LT((move[1] - 0.5 * move[0]).norm(), 2e-3 * move[0].norm()) << file;
+  }
+}
+
+// The total potential energy of the GT3 front-left corner with every row compliant (bushings at
+// every link's chassis end, the tyre), a force at the wheel centre: the rows' elastic energy
+// f^T C^-1 f / 2, the spring's k (L - L0)^2 / 2, less the load's work F.(c - c0); its minimum
+// by NLopt (BOBYQA, no derivatives) over the upright's six freedoms from the kinematic pose.
+struct Energy {
+  const CornerModel* m;
+  MatN stiffness;  // C^-1
+  double spring, spring_length;
+  Vec3 force;
+  Pose start;
+  Pose at(const double* x) const {
+    VecN d(6);
+    for (int i = 0; i < 6; ++i) d[i] = x[i] * (i < 3 ? 1e-3 : 1.0);  // mrad and mm: one scale
+    return perturbed(*m, start, d);
+  }
+  double operator()(const double* x) const {
+    const Pose p = at(x);
+    const VecN f = residual(*m, {}, p);
+    const std::pair<Point, Point>& s = m->layout.spring;
+    const double stretch = (p.apply(m->body_point(s.first)) - p.apply(m->body_point(s.second))).norm() - spring_length;
+    const Vec3 moved = p.upright().apply(m->wheel_centre) - m->wheel_centre;
+    return 0.5 * f.dot(stiffness * f) + 0.5 * spring * stretch * stretch - force.dot(moved);
+  }
+};
+
+TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
+  ModelSpec spec = test::gt3().spec;
+  spec.axle(Axle::Front).spring_rate = 120;
+  add_bushings(spec, 1.0);
+  const Model model = build_model(spec);
+  const WheelLoad load{Vec3::Zero(), Vec3::Zero(), {-1500, 2500, 1200}};
+  const Solved s = compliant(model, Corner::FL, {}, load);
+  const CornerCompliance k = corner_compliance(model, Corner::FL);
+  Energy e{&model.corner(Corner::FL), k.rows.inverse(), 120, k.spring_length, load.centre_force, {}};
+  ASSERT_TRUE(solve_corner(*e.m, {}, e.start).ok());
+
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 6);
+  nlopt_set_min_objective(
+      opt, [](unsigned, const double* x, double*, void* data) { return (*static_cast<const Energy*>(data))(x); }, &e);
+  nlopt_set_xtol_abs1(opt, 1e-11);
+  nlopt_set_maxeval(opt, 200000);
+  double x[6] = {0, 0, 0, 0, 0, 0}, value = 0;
+  const nlopt_result result = nlopt_optimize(opt, x, &value);
+  nlopt_destroy(opt);
+  ASSERT_GT(result, 0);
+  const Pose minimum = e.at(x);
+  const Vec3 c = e.m->wheel_centre;
+  const double deflection = (s.pose.upright().apply(c) - c).norm();
+  EXPECT_GT(deflection, 0.5);
+  EXPECT_LT((minimum.upright().apply(c) - s.pose.upright().apply(c)).norm(), 1e-6 * deflection);
+  const double turn = s.pose.upright().rotation.angularDistance(e.start.upright().rotation);
+  EXPECT_GT(turn, 1e-4);
+  EXPECT_LT(minimum.upright().rotation.angularDistance(s.pose.upright().rotation), 1e-6 * turn);
+}
+
+// The planar double wishbone with a vertical steering axis through (0, 700) (upper ball joint
+// above the lower one): under a moment Mz the upright turns about it, held by the tie rod at
+// x = 150 alone; its force 1000 Mz / 150 N stretches a bushing of k N/mm along the rod (y) at
+// CHAS_TiePnt by t / k, turning the upright by t / (150 k) rad: toe out, so the compliance
+// steer is -1000 / (150^2 k) rad per N m.
+TEST(Compliance, ASingleBushingGivesTheHandComputedComplianceSteer) {
+  test::Planar planar;
+  planar.upper_ball_y = planar.lower_ball_y;
+  ModelSpec spec = planar.spec();
+  const double k = 800;  // N/mm
+  spec.axle(Axle::Front).bushings = {{Point::CHAS_TiePnt, Vec3(kRigid, k, kRigid), Eigen::Matrix3d::Identity()}};
+  const Model model = build_model(spec);
+  const double mz = 2;  // N m
+  std::array<double, 2> toe{};
+  for (int i = 0; i < 2; ++i) {
+    const Solved s = compliant(model, Corner::FL, {}, {Vec3::Zero(), {0, 0, i == 0 ? mz : -mz}, Vec3::Zero()});
+    toe[i] = toe_deg(model.corner(Corner::FL), s.pose);
+  }
+  const double hand = -deg(1000.0 / (150.0 * 150.0 * k));  // deg per N m
+  EXPECT_NEAR((toe[0] - toe[1]) / (2 * mz), hand, 1e-6 * std::abs(hand));
+}
+
+// A load the compliant linkage cannot hold is reported, not returned as an equilibrium.
+TEST(Compliance, ALoadTooLargeIsReported) {
+  ModelSpec spec = test::gt3().spec;
+  add_bushings(spec, 1e-3);  // 4 N/mm bushings
+  const Model model = build_model(spec);
+  Pose pose;
+  const SolveReport rep = solve_corner(model.corner(Corner::FL), {}, pose);
+  const CompliantSolve s = solve_compliant(model.corner(Corner::FL), corner_compliance(model, Corner::FL), {},
+                                           BodyPose{}, {{0, 5e7, 0}, Vec3::Zero(), Vec3::Zero()}, 0, pose, rep);
+  EXPECT_FALSE(s.converged);
+  EXPECT_FALSE(s.problem.empty());
+}
+
+// The model file carries the compliance keys both ways (an optimizer writes its best design).
+TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
+  ModelSpec spec = test::gt3().spec;
+  spec.axle(Axle::Front).bushings = {{Point::CHAS_LowFor, Vec3(3000, kRigid, 1500),
+                                      Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix()}};
+  spec.axle(Axle::Rear).tire = {280, kRigid};
+  const std::string file = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/compliance.yaml";
+  io::write_model_spec(spec, file);
+  const ModelSpec back = io::read_model_spec(file);
+  ASSERT_EQ(back.axle(Axle::Front).bushings.size(), 1u);
+  const BushingSpec& b = back.axle(Axle::Front).bushings[0];
+  EXPECT_EQ(b.point, Point::CHAS_LowFor);
+  EXPECT_EQ(b.stiffness, Vec3(3000, kRigid, 1500));
+  EXPECT_LT((b.axes - spec.axle(Axle::Front).bushings[0].axes).norm(), 1e-15);
+  EXPECT_EQ(back.axle(Axle::Rear).tire.vertical, 280);
+  EXPECT_EQ(back.axle(Axle::Rear).tire.lateral, kRigid);
+  EXPECT_TRUE(back.axle(Axle::Rear).bushings.empty());
+  EXPECT_EQ(back.axle(Axle::Front).tire.vertical, kRigid);
+}
+
+}  // namespace
+}  // namespace hardpoint
