@@ -11,7 +11,7 @@ void add_simulate_commands(CLI::App& app);  // simulate, check
 void add_optimize_command(CLI::App& app);
 void add_evaluate_commands(CLI::App& app);  // evaluate, sensitivity: one design under a study
 void add_exchange_commands(CLI::App& app);  // import, export
-void add_forces_commands(CLI::App& app);    // forces: member forces for load cases
+void add_forces_commands(CLI::App& app);    // forces (member forces for load cases), kc (K&C rig)
 
 // A command that ran but could not finish (a sweep that stopped early) throws Incomplete
 // (io/errors.hpp) after writing what it did finish: exit status 2.

@@ -1,4 +1,5 @@
-// `hardpoint forces`: member forces at a pose for load cases (docs/forces.md).
+// `hardpoint forces` (member forces at a pose for load cases) and `hardpoint kc` (the K&C rig):
+// docs/forces.md.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -9,10 +10,12 @@
 #include "cli/options.hpp"
 #include "cli/tire_commands.hpp"
 #include "io/forces_table.hpp"
+#include "io/kc_table.hpp"
 #include "io/geometry.hpp"
 #include "io/load_case_file.hpp"
 #include "io/table.hpp"
 #include "report/forces_page.hpp"
+#include "report/kc_page.hpp"
 #include "tire/load_transfer.hpp"
 
 namespace hardpoint::cli {
@@ -172,6 +175,63 @@ void run_forces(const ForcesArgs& a) {
   }
 }
 
+struct KcArgs {
+  std::string model;
+  std::map<KcEvent, std::string> ranges;  // RANGE:STEP per event option
+  std::string csv, summary_csv, json, plot;
+};
+
+// --bump 50:5 and the like: the range either way and the step.
+void set_range(KcOptions& o, KcEvent e, const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw std::invalid_argument(fmt::format("{} {}: expected RANGE:STEP", option, text));
+  const double range = parse_number(text.substr(0, colon), option + " range"), step = parse_number(text.substr(colon + 1), option + " step");
+  auto set = [&](double& r, double& s) { r = range, s = step; };
+  switch (e) {
+    case KcEvent::Bump: set(o.bump, o.bump_step); break;
+    case KcEvent::Roll: set(o.roll, o.roll_step); break;
+    case KcEvent::LateralInPhase:
+    case KcEvent::LateralOpposed: set(o.lateral, o.lateral_step); break;
+    case KcEvent::Braking:
+    case KcEvent::Traction: set(o.longitudinal, o.longitudinal_step); break;
+    case KcEvent::Aligning: set(o.aligning, o.aligning_step); break;
+    case KcEvent::Steering: set(o.steer, o.steer_step); break;
+  }
+}
+
+void print_summary(const Model& model, const KcResult& r) {
+  fmt::print("{}: K&C rig, gradients at the design position (docs/forces.md)\n\n{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n",
+             model.spec.name, "gradient", "unit", "fl", "fr", "rl", "rr");
+  auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v + 0.0) : std::isinf(v) ? "rigid" : "-"; };
+  for (const KcGradient& g : r.summary) {
+    if (g.axle) continue;
+    std::array<std::string, 4> v;
+    for (Corner c : kCorners) v[std::size_t(c)] = model.has(axle_of(c)) ? cell(g.value[std::size_t(c)]) : "-";
+    fmt::print("{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n", g.name, g.unit, v[0], v[1], v[2], v[3]);
+  }
+  fmt::print("\n{:<28}{:<15}{:>11}{:>11}\n", "axle", "unit", "front", "rear");
+  for (const KcGradient& g : r.summary)
+    if (g.axle)
+      fmt::print("{:<28}{:<15}{:>11}{:>11}\n", g.name, g.unit, model.has(Axle::Front) ? cell(g.value[0]) : "-",
+                 model.has(Axle::Rear) ? cell(g.value[1]) : "-");
+}
+
+void run_kc(const KcArgs& a) {
+  const Model model = io::load_model(a.model);
+  KcOptions opt;
+  for (const auto& [event, text] : a.ranges) set_range(opt, event, text, fmt::format("--{}", kc_event_name(event)));
+  opt.validate();
+  const KcResult r = kc_rig(model, opt);
+  if (r.failure)
+    throw InputError(fmt::format("{}: the K&C rig cannot hold {}: lower that event's range", a.model, r.failure->message()));
+  if (!(io::is_stdout(a.csv) || io::is_stdout(a.summary_csv) || io::is_stdout(a.json) || io::is_stdout(a.plot)))
+    print_summary(model, r);
+  if (!a.csv.empty()) io::write_kc_csv(r, a.csv);
+  if (!a.summary_csv.empty()) io::write_kc_summary_csv(r, a.summary_csv);
+  if (!a.json.empty()) io::write_json(io::kc_json(model, r), a.json);
+  if (!a.plot.empty()) report::write_kc_page(model, r, fmt::format("{}: K&C rig", model.spec.name), HARDPOINT_VERSION, a.plot);
+}
+
 }  // namespace
 
 void add_forces_commands(CLI::App& app) {
@@ -201,6 +261,24 @@ void add_forces_commands(CLI::App& app) {
   f->add_option("--json", a->json, "Write the forces as JSON");
   f->add_option("--plot", a->plot, "Write an HTML page: the forces drawn on the linkage, and their tables");
   f->callback([a] { run_forces(*a); });
+
+  auto k = std::make_shared<KcArgs>();
+  CLI::App* kc = app.add_subcommand("kc", "The K&C rig: bump, roll, lateral, longitudinal, aligning and steering events "
+                                          "on the compliant car, their curves and gradients");
+  kc->add_option("model", k->model, "Model file (YAML; tire: and bushings: make it compliant, docs/model.md)")->required();
+  for (auto [event, option, what] :
+       {std::tuple{KcEvent::Bump, "--bump", "pad travel [mm], default 50:5"}, {KcEvent::Roll, "--roll", "body roll [deg], default 3:0.5"},
+        {KcEvent::LateralInPhase, "--lateral", "lateral force per contact patch [N], default 4000:1000"},
+        {KcEvent::Braking, "--longitudinal", "longitudinal force per wheel [N], default 4000:1000"},
+        {KcEvent::Aligning, "--aligning", "aligning moment per wheel [N m], default 200:50"},
+        {KcEvent::Steering, "--steer", "steering-wheel angle [deg], default 180:15"}})
+    kc->add_option_function<std::string>(
+        option, [k, event](const std::string& v) { k->ranges[event] = v; }, fmt::format("RANGE:STEP of the {}", what));
+  kc->add_option("--csv", k->csv, "Write every event's curves as CSV (one row per step and corner)");
+  kc->add_option("--summary-csv", k->summary_csv, "Write the summary sheet of gradients as CSV");
+  kc->add_option("--json", k->json, "Write the curves and the summary as JSON");
+  kc->add_option("--plot", k->plot, "Write an HTML page: the summary sheet and every event's curves");
+  kc->callback([k] { run_kc(*k); });
 }
 
 }  // namespace hardpoint::cli

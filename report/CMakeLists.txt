@@ -2,6 +2,7 @@
 add_library(hp_report
   channels.cpp
   forces_page.cpp
+  kc_page.cpp
   html.cpp
   run_report.cpp
   simulation_page.cpp

@@ -13,6 +13,15 @@ vehicle:
   drive_front_fraction: 0.0    # rear-wheel drive
 front:
   spring_rate: 35.0            # N/mm (200 lb/in)
+  # Compliance, for the K&C rig (hardpoint kc, docs/model.md): the tyre, and the chassis tabs
+  # of the wishbones and tie rod (N/mm along x, y, z); the kinematics takes them as rigid.
+  tire: {vertical_stiffness: 110, lateral_stiffness: 90}
+  bushings:
+    CHAS_LowFor: {stiffness: [6000, 4000, 6000]}
+    CHAS_LowAft: {stiffness: [6000, 4000, 6000]}
+    CHAS_UppFor: {stiffness: [6000, 3000, 6000]}
+    CHAS_UppAft: {stiffness: [6000, 3000, 6000]}
+    CHAS_TiePnt: {stiffness: [8000, 2500, 8000]}
   actuation:
     type: push_rod             # rod from the lower A-arm up to the rocker
   anti_roll_bar:
@@ -48,6 +57,13 @@ front:
     c_factor: 90
 rear:
   spring_rate: 43.8            # N/mm (250 lb/in)
+  tire: {vertical_stiffness: 110, lateral_stiffness: 90}
+  bushings:
+    CHAS_LowFor: {stiffness: [6000, 4000, 6000]}
+    CHAS_LowAft: {stiffness: [6000, 4000, 6000]}
+    CHAS_UppFor: {stiffness: [6000, 3000, 6000]}
+    CHAS_UppAft: {stiffness: [6000, 3000, 6000]}
+    CHAS_TiePnt: {stiffness: [8000, 2500, 8000]}
   actuation:
     type: pull_rod             # rod from the upper A-arm down to the rocker
   anti_roll_bar:

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "kinematics/compliance.hpp"
+#include "kinematics/kc_rig.hpp"
 #include "tests/kinematics/test_models.hpp"
 
 namespace hardpoint {
@@ -57,8 +58,17 @@ bool same_bits(const Pose& a, const Pose& b) {
 
 // With no bushing and a rigid tyre every row holds: along a heave sweep, solved step by step
 // as a sweep does, the compliant equilibrium under a load is the kinematic pose itself.
+// A spec's axles without their bushings and with rigid tyres.
+ModelSpec rigid(ModelSpec spec) {
+  for (Axle a : kAxles) {
+    spec.axle(a).bushings.clear();
+    spec.axle(a).tire = {};
+  }
+  return spec;
+}
+
 TEST(Compliance, RigidIsTheKinematicSweepBitForBit) {
-  for (const Model& model : {test::gt3(), test::fsae()}) {
+  for (const Model& model : {test::gt3(), build_model(rigid(test::fsae().spec))}) {
     const CornerModel& m = model.corner(Corner::FL);
     const CornerCompliance k = corner_compliance(model, Corner::FL);
     ASSERT_TRUE(k.rigid);
@@ -193,6 +203,72 @@ TEST(Compliance, ALoadTooLargeIsReported) {
                                            BodyPose{}, {{0, 5e7, 0}, Vec3::Zero(), Vec3::Zero()}, 0, pose, rep);
   EXPECT_FALSE(s.converged);
   EXPECT_FALSE(s.problem.empty());
+}
+
+const KcGradient& gradient(const KcResult& r, std::string_view name) {
+  for (const KcGradient& g : r.summary)
+    if (g.name == name) return g;
+  throw std::logic_error(std::string(name));
+}
+
+KcOptions small_steps() {
+  KcOptions o;
+  o.bump = 0.2, o.bump_step = 0.1, o.roll = 0.02, o.roll_step = 0.01;
+  return o;
+}
+
+// Pads raised by z give the corner the input a body lowered by z does: the rig's bump steer on
+// the rigid GT3 is the heave sweep's toe over the wheel's travel relative to the body; nothing
+// gives under lateral force, and the contact patch is rigid sideways.
+TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
+  for (const Model& model : {test::gt3(), build_model(rigid(test::fsae().spec))}) {
+  const KcResult r = kc_rig(model, small_steps());
+  ASSERT_FALSE(r.failure) << r.failure->message();
+  const SweepResult s = run_sweep(model, {Motion::Heave, -0.1, 0.1, 0.1, {}, {}, {}});
+  ASSERT_EQ(s.rows, 3u);
+  for (Corner c : kCorners) {
+    const std::string k(corner_name(c));
+    auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
+    const double sweep = (test::value(s, 2, "toe_" + k) - test::value(s, 0, "toe_" + k)) / (travel(2) - travel(0));
+    EXPECT_NEAR(gradient(r, "bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
+    EXPECT_EQ(gradient(r, "lateral_steer").value[std::size_t(c)], 0) << k;
+    EXPECT_TRUE(std::isinf(gradient(r, "lateral_stiffness").value[std::size_t(c)])) << k;
+  }
+  }
+}
+
+// With rigid links the rig's rates are the kinematic ones in series with the tyres. The
+// channels' wheel rate W = k MR^2 takes the spring's force to the wheel centre (MR per mm of its
+// rise); the pad pushes at the contact patch, and the centre rises `rise` mm per mm of the patch's
+// rise, so the pad's force per mm of the wheel centre's travel is W rise, per mm of the pad's
+// own travel W rise^2, and with the tyre 1 / (1 / (W rise^2) + 1 / k_tyre). The axle's roll
+// stiffness likewise: 1 / (1 / (K rise^2) + 1 / K_tyres), K_tyres = k_tyre track^2 / 2 per rad
+// (both tyres at half the track). `rise` from a heave sweep: the wheel centre's travel relative
+// to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md).
+TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
+  ModelSpec spec = rigid(test::fsae().spec);
+  const double k_tyre = 110;
+  for (Axle a : kAxles) spec.axle(a).tire.vertical = k_tyre;
+  const Model model = build_model(spec);
+  const KcResult r = kc_rig(model, small_steps());
+  ASSERT_FALSE(r.failure) << r.failure->message();
+  const SweepResult s = run_sweep(model, {Motion::Heave, -0.01, 0.01, 0.01, {}, {}, {}});
+  ASSERT_EQ(s.rows, 3u);
+  std::array<double, 4> rise{};
+  for (Corner c : kCorners) {
+    const std::string k(corner_name(c));
+    auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
+    rise[std::size_t(c)] = -(travel(2) - travel(0)) / 0.02;
+    const double wheel = test::value(s, 1, "wheel_rate_heave_" + k), x = rise[std::size_t(c)];
+    EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << k;
+    EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel) << k;
+  }
+  for (Axle a : kAxles) {
+    const double x = rise[std::size_t(corner_of(a, Side::Left))];
+    const double roll = test::value(s, 1, fmt::format("roll_stiffness_{}", axle_name(a)));
+    const double track = model.track(a), tyres = k_tyre * track * track / 2 / 1000 * (kPi / 180);  // N m/deg
+    EXPECT_NEAR(gradient(r, "roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll);
+  }
 }
 
 // The model file carries the compliance keys both ways (an optimizer writes its best design).

@@ -1,0 +1,224 @@
+#include "kinematics/kc_rig.hpp"
+
+#include <cmath>
+#include <limits>
+#include <fmt/format.h>
+
+namespace hardpoint {
+
+namespace {
+
+constexpr std::array<std::string_view, 8> kNames{"bump",    "roll",     "lateral_in_phase", "lateral_opposed",
+                                                 "braking", "traction", "aligning",         "steering"};
+constexpr std::array<std::string_view, 8> kInputs{"pad_travel_mm", "roll_deg", "fy_N",        "fy_left_N",
+                                                  "fx_contact_N",  "fx_centre_N", "mz_Nm",    "steer_deg"};
+
+// An axle's U-bar twist converges when the arms' angles move less than this (rad).
+constexpr double kBarSettled = 1e-13;
+constexpr int kBarPasses = 30;
+
+// The range and step of an event's input.
+std::pair<double, double> range_of(const KcOptions& o, KcEvent e) {
+  switch (e) {
+    case KcEvent::Bump: return {o.bump, o.bump_step};
+    case KcEvent::Roll: return {o.roll, o.roll_step};
+    case KcEvent::LateralInPhase:
+    case KcEvent::LateralOpposed: return {o.lateral, o.lateral_step};
+    case KcEvent::Braking:
+    case KcEvent::Traction: return {o.longitudinal, o.longitudinal_step};
+    case KcEvent::Aligning: return {o.aligning, o.aligning_step};
+    case KcEvent::Steering: return {o.steer, o.steer_step};
+  }
+  return {0, 1};
+}
+
+// The pads and loads of event e at input v on corner c (the body clamped at the design height).
+std::pair<CornerInput, WheelLoad> step_of(const Model& model, KcEvent e, double v, Corner c) {
+  const CornerModel& m = model.corner(c);
+  CornerInput in;
+  WheelLoad load;
+  switch (e) {
+    // Roll right side down: the right pads rise, the left ones drop, by half the track's tan.
+    case KcEvent::Bump: in.ground_offset = v; break;
+    case KcEvent::Roll: in.ground_offset = -m.side * 0.5 * model.track(axle_of(c)) * std::tan(rad(v)); break;
+    case KcEvent::LateralInPhase: load.force.y() = v; break;
+    case KcEvent::LateralOpposed: load.force.y() = m.side * v; break;  // both outward for v > 0
+    case KcEvent::Braking: load.force.x() = v; break;
+    case KcEvent::Traction: load.centre_force.x() = v; break;
+    case KcEvent::Aligning: load.moment.z() = v; break;
+    case KcEvent::Steering: in.rack = m.rack_per_steer_deg * v; break;
+  }
+  return {in, load};
+}
+
+// An axle's two corners walking through an event, each from its last step.
+struct AxleWalk {
+  std::array<Pose, 2> pose;
+  std::array<SolveReport, 2> report;
+};
+
+}  // namespace
+
+std::string_view kc_event_name(KcEvent e) { return kNames[std::size_t(e)]; }
+std::string_view kc_event_input(KcEvent e) { return kInputs[std::size_t(e)]; }
+
+std::string KcFailure::message() const {
+  return fmt::format("{} {} {:g}: corner {}: {}", kc_event_name(event), kc_event_input(event), input,
+                     corner_name(corner), problem);
+}
+
+void KcOptions::validate() const {
+  for (KcEvent e : kKcEvents) {
+    const auto [range, step] = range_of(*this, e);
+    if (!(range > 0 && std::isfinite(range)) || !(step > 0 && step <= range))
+      throw std::invalid_argument(fmt::format("KcOptions: the {} event needs a positive range and a step within it",
+                                              kc_event_name(e)));
+    if (range / step > 1000) throw std::invalid_argument(fmt::format("KcOptions: the {} event has more than 1000 steps", kc_event_name(e)));
+  }
+  if (!(roll < 45)) throw std::invalid_argument("KcOptions.roll must be below 45 deg");
+  compliant.validate();
+}
+
+KcResult kc_rig(const Model& model, const KcOptions& opt) {
+  opt.validate();
+  KcResult out;
+  std::array<CornerCompliance, 4> compliance;
+  for (Corner c : kCorners)
+    if (model.has(axle_of(c))) compliance[std::size_t(c)] = corner_compliance(model, c);
+  const std::size_t arm = std::size_t(kBarArm - kMaxBodies);
+
+  for (KcEvent e : kKcEvents) {
+    const auto [range, step] = range_of(opt, e);
+    const int n = int(std::floor(range / step + 1e-9));
+    KcCurve curve;
+    curve.event = e;
+    for (int i = -n; i <= n; ++i) curve.input.push_back(i * step);
+    for (Corner c : kCorners)
+      if (model.has(axle_of(c))) curve.corner[std::size_t(c)].resize(curve.input.size());
+    for (Axle a : kAxles) {
+      if (!model.has(a)) continue;
+      const std::array<Corner, 2> corners{corner_of(a, Side::Left), corner_of(a, Side::Right)};
+      AxleWalk rest;
+      for (int s = 0; s < 2; ++s) rest.report[s] = solve_corner(model.corner(corners[s]), {}, rest.pose[s]);
+      // Outward from the design position both ways, each step from the last.
+      for (int direction : {1, -1}) {
+        AxleWalk walk = rest;
+        for (int i = direction > 0 ? n : n - 1; i >= 0 && i <= 2 * n; i += direction) {
+          const double v = curve.input[std::size_t(i)];
+          std::array<std::pair<CornerInput, WheelLoad>, 2> at;
+          for (int s = 0; s < 2; ++s) {
+            const CornerModel& m = model.corner(corners[s]);
+            at[s] = step_of(model, e, v, corners[s]);
+            walk.report[s] = solve_corner(m, at[s].first, walk.pose[s], {}, &walk.report[s]);
+            if (!walk.report[s].ok()) {
+              out.failure = KcFailure{e, v, corners[s], std::string(describe(walk.report[s].status))};
+              return out;
+            }
+          }
+          // The compliant corners; a U-bar couples them through its twist, each solved with the
+          // other's arm held until neither moves.
+          std::array<Pose, 2> pose = walk.pose;
+          std::array<CompliantSolve, 2> solved;
+          for (int pass = 0; pass < kBarPasses; ++pass) {
+            double moved = 0;
+            for (int s = 0; s < 2; ++s) {
+              Pose p = walk.pose[s];
+              solved[s] = solve_compliant(model.corner(corners[s]), compliance[std::size_t(corners[s])], at[s].first,
+                                          BodyPose{}, at[s].second, pose[1 - s].angle[arm], p, walk.report[s],
+                                          opt.compliant);
+              if (!solved[s].converged) {
+                out.failure = KcFailure{e, v, corners[s], std::string(solved[s].problem)};
+                return out;
+              }
+              moved = std::max(moved, std::abs(p.angle[arm] - pose[s].angle[arm]));
+              pose[s] = p;
+            }
+            if (compliance[std::size_t(corners[0])].bar == 0 || moved < kBarSettled) break;
+          }
+          for (int s = 0; s < 2; ++s) {
+            const CornerModel& m = model.corner(corners[s]);
+            const CornerGeometry g = corner_geometry(m, at[s].first, pose[s], BodyPose{}, walk.report[s], Rates::None);
+            KcState& k = curve.corner[std::size_t(corners[s])][std::size_t(i)];
+            k.toe = toe_deg(m, pose[s]);
+            k.camber = -deg(std::asin(g.spin_axis.z()));
+            k.wheel_centre = g.wheel_centre;
+            k.contact = g.contact;
+            k.pad_force = -solved[s].force[m.linkage.ground_row];
+          }
+        }
+      }
+    }
+    out.curves.push_back(std::move(curve));
+  }
+
+  // The summary sheet: central differences over the first steps either side of the design.
+  auto curve_of = [&](KcEvent e) -> const KcCurve& { return out.curves[std::size_t(e)]; };
+  auto slope = [&](KcEvent e, Corner c, auto y, auto x) {
+    const KcCurve& k = curve_of(e);
+    const std::size_t mid = k.input.size() / 2;
+    const auto& s = k.corner[std::size_t(c)];
+    return (y(s[mid + 1], k.input[mid + 1]) - y(s[mid - 1], k.input[mid - 1])) /
+           (x(s[mid + 1], k.input[mid + 1]) - x(s[mid - 1], k.input[mid - 1]));
+  };
+  const auto toe = [](const KcState& s, double) { return s.toe; };
+  const auto camber = [](const KcState& s, double) { return s.camber; };
+  const auto input = [](const KcState&, double v) { return v; };
+  const auto travel = [](const KcState& s, double) { return s.wheel_centre.z(); };
+  const auto pad = [](const KcState& s, double) { return s.pad_force; };
+  const auto centre_x = [](const KcState& s, double) { return s.wheel_centre.x(); };
+  auto corner_row = [&](std::string_view name, std::string_view unit, std::string_view definition, auto f) {
+    KcGradient g{name, unit, definition, false, {}};
+    for (Corner c : kCorners)
+      if (model.has(axle_of(c))) g.value[std::size_t(c)] = f(c);
+    out.summary.push_back(g);
+  };
+  auto lateral = [&](KcEvent e, Corner c, auto y) {
+    // Per kN of this corner's own Fy (in opposition the right one's is the input negated).
+    const double sign = e == KcEvent::LateralOpposed ? model.corner(c).side : 1.0;
+    return 1000 * sign * slope(e, c, y, input);
+  };
+  auto lateral_stiffness = [&](KcEvent e, Corner c) {
+    const double k_tyre = compliance[std::size_t(c)].tire_lateral;
+    const double sign = e == KcEvent::LateralOpposed ? model.corner(c).side : 1.0;
+    // The patch moves with the wheel, and against it by the tyre's give.
+    const double give = sign * slope(e, c, [](const KcState& s, double) { return s.contact.y(); }, input) + 1 / k_tyre;
+    return 1 / give;
+  };
+  corner_row("bump_steer", "deg/mm", "toe change per mm of wheel travel (wheel centre z) in bump", [&](Corner c) { return slope(KcEvent::Bump, c, toe, travel); });
+  corner_row("bump_camber", "deg/mm", "camber change per mm of wheel travel in bump", [&](Corner c) { return slope(KcEvent::Bump, c, camber, travel); });
+  corner_row("wheel_rate", "N/mm", "pad force per mm of wheel travel in bump (the spring through the linkage)", [&](Corner c) { return slope(KcEvent::Bump, c, pad, travel); });
+  corner_row("ride_rate", "N/mm", "pad force per mm of pad travel in bump (the wheel rate and the tyre in series)", [&](Corner c) { return slope(KcEvent::Bump, c, pad, input); });
+  corner_row("roll_steer", "deg/deg", "toe change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, toe, input); });
+  corner_row("roll_camber", "deg/deg", "camber (to the ground) change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, camber, input); });
+  corner_row("lateral_steer", "deg/kN", "toe change per kN of lateral force at the contact patch, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, toe); });
+  corner_row("lateral_camber", "deg/kN", "camber change per kN of lateral force, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, camber); });
+  corner_row("lateral_stiffness", "N/mm", "lateral force per mm of the contact patch's lateral move (with the tyre's give), in phase", [&](Corner c) { return lateral_stiffness(KcEvent::LateralInPhase, c); });
+  corner_row("opposed_lateral_steer", "deg/kN", "toe change per kN of lateral force, the two sides in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, toe); });
+  corner_row("opposed_lateral_camber", "deg/kN", "camber change per kN of lateral force, in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, camber); });
+  corner_row("opposed_lateral_stiffness", "N/mm", "lateral stiffness at the contact patch (with the tyre), in opposition", [&](Corner c) { return lateral_stiffness(KcEvent::LateralOpposed, c); });
+  corner_row("braking_steer", "deg/kN", "toe change per kN of Fx at the contact patch (negative Fx: braking)", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, toe, input); });
+  corner_row("braking_recession", "mm/kN", "wheel centre x move per kN of Fx at the contact patch", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, centre_x, input); });
+  corner_row("traction_steer", "deg/kN", "toe change per kN of Fx at the wheel centre", [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, toe, input); });
+  corner_row("traction_recession", "mm/kN", "wheel centre x move per kN of Fx at the wheel centre", [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, centre_x, input); });
+  corner_row("aligning_steer", "deg/(100 N*m)", "toe change per 100 N m of aligning moment Mz", [&](Corner c) { return 100 * slope(KcEvent::Aligning, c, toe, input); });
+  KcGradient roll{"roll_stiffness", "N*m/deg", "roll moment of the pads' forces per deg of roll, with the tyres", true, {}};
+  KcGradient ratio{"steering_ratio", "-", "steering-wheel deg per deg of the average road-wheel angle at centre", true, {}};
+  for (Axle a : kAxles) {
+    if (!model.has(a)) continue;
+    const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
+    const double half = 0.5 * model.track(a) / 1000;  // m
+    roll.value[std::size_t(a)] = half * (slope(KcEvent::Roll, r, pad, input) - slope(KcEvent::Roll, l, pad, input));
+    const KcCurve& k = curve_of(KcEvent::Steering);
+    const std::size_t mid = k.input.size() / 2;
+    auto road = [&](std::size_t i) {
+      return average_steer_deg(k.corner[std::size_t(l)][i].toe, k.corner[std::size_t(r)][i].toe);
+    };
+    ratio.value[std::size_t(a)] = model.has_rack(a) ? (k.input[mid + 1] - k.input[mid - 1]) / (road(mid + 1) - road(mid - 1))
+                                                    : std::numeric_limits<double>::quiet_NaN();
+  }
+  out.summary.push_back(roll);
+  out.summary.push_back(ratio);
+  return out;
+}
+
+}  // namespace hardpoint
