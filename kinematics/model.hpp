@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/errors.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -84,9 +85,17 @@ struct ModelSpec {
   const AxleSpec& axle(Axle a) const { return axles[int(a)]; }
 };
 
+// The range a physical car can have, for the values no geometric check bounds (docs/model.md).
+struct PhysicalRange {
+  double lo, hi;
+  const char* unit;
+};
+inline constexpr PhysicalRange kMassRange{50, 50000, "kg"}, kCgHeightRange{50, 3000, "mm"},
+    kCFactorRange{10, 500, "mm per steering-wheel revolution"};
+
 // A model that cannot be built; the message names the axle, side and field.
-struct ModelError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ModelError : InputError {
+  using InputError::InputError;
 };
 
 // One corner ready for the solver. Upright points are stored at their static position: the

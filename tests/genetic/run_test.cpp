@@ -208,17 +208,17 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
   try {
     genetic::optimize(zdt1, other_seed, {}, start);
     ADD_FAILURE() << "a checkpoint of another seed was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string() + " line 2: expected seed 43, got 42"),
               std::string::npos)
         << e.what();
   }
 
-  std::ofstream(path) << "hardpoint-genetic-checkpoint 2\nseed 42\nproblem 0\nshape 1 30 2 100\nlog 1\nrow 0 x\n";
+  std::ofstream(path) << "hardpoint-genetic-checkpoint 3\nseed 42\nproblem 0\nshape 1 30 2 0 100\nlog 1\nrow 0 x\n";
   try {
     genetic::optimize(zdt1, zdt_options(1), {}, start);
     ADD_FAILURE() << "a truncated checkpoint was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("line 6: expected 'row' and 6 integers"), std::string::npos)
         << e.what();
   }
@@ -348,7 +348,7 @@ TEST(Run, ConvergenceIsTheFirstGenerationWithinOnePercentOfTheFinalBest) {
   const double best[] = {10, 5, 1.011, 1.009, 1.0};
   for (std::size_t g = 0; g < 5; ++g) {
     log[g].generation = g;
-    log[g].best_fitness = best[g];
+    log[g].best_ever_fitness = best[g];
   }
   EXPECT_EQ(genetic::convergence(log).generation, 3u);  // 1.009 <= 1.01 * 1.0 < 1.011
   EXPECT_EQ(genetic::stalled_generations(log), 0u);

@@ -136,10 +136,19 @@ class Errors(Scratch):
     def test_missing_model_file_raises_the_cli_message(self):
         missing = os.path.join(self.dir, "missing.yaml")
         message, status = cli_error("check", missing)
-        self.assertEqual(status, 1)
-        with self.assertRaises(Exception) as e:
+        self.assertEqual(status, 3)  # the CLI's I/O failure is Python's OSError
+        with self.assertRaises(hardpoint.IoError) as e:
             hardpoint.Model.load(missing)
+        self.assertIsInstance(e.exception, OSError)
         self.assertEqual(str(e.exception), message)
+
+    def test_the_error_classes_are_the_clis_exit_statuses(self):
+        # docs/errors.md: 1 InputError (ValueError), 2 Incomplete, 3 IoError (OSError), 4 InternalError.
+        self.assertTrue(issubclass(hardpoint.InputError, ValueError))
+        self.assertTrue(issubclass(hardpoint.ModelError, hardpoint.InputError))
+        self.assertTrue(issubclass(hardpoint.Incomplete, RuntimeError))
+        self.assertTrue(issubclass(hardpoint.IoError, OSError))
+        self.assertTrue(issubclass(hardpoint.InternalError, RuntimeError))
 
     def test_model_file_with_a_typo_raises_the_cli_message(self):
         bad = os.path.join(self.dir, "typo.yaml")
@@ -163,6 +172,11 @@ class Errors(Scratch):
             m.simulate("heave", -10, 10, 5, hold={"yaw": 1})
         with self.assertRaises(ValueError):
             m.simulate("heave", -10, 10, 0)  # a zero step: SweepSpec::validate
+        # numbers beyond the bound of every input (1e9), as the CLI's --range refuses them
+        with self.assertRaisesRegex(hardpoint.InputError, "sweep range: -1e\\+12 is too large \\(numbers are at most 1e\\+09"):
+            m.simulate("heave", -1e12, 1e12, 1e11)
+        with self.assertRaisesRegex(hardpoint.InputError, "held roll: 1e\\+12 is too large"):
+            m.simulate("heave", -10, 10, 5, hold={"roll": 1e12})
         with self.assertRaisesRegex(ValueError, "roll_axis: expected 'instant' or"):
             m.simulate("roll", -1, 1, 1, roll_axis="instantaneous")
         with self.assertRaisesRegex(ValueError, "pitch_axis: expected 'instant' or"):
@@ -204,8 +218,8 @@ class Optimize(Scratch):
     def test_bad_study_raises_the_cli_message(self):
         missing = os.path.join(self.dir, "missing.yaml")
         message, status = cli_error("optimize", missing, "--out", os.path.join(self.dir, "x"))
-        self.assertEqual(status, 1)
-        with self.assertRaises(Exception) as e:
+        self.assertEqual(status, 3)
+        with self.assertRaises(hardpoint.IoError) as e:
             hardpoint.optimize(missing, out=os.path.join(self.dir, "y"))
         self.assertEqual(str(e.exception), message)
 
