@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/numbers.hpp"
+#include "base/numbers.hpp"
 
 namespace hardpoint::cli {
 
 // CLI11's own PositiveNumber reports its range up to DBL_MAX in full; this says what it means,
-// and every number also passes io/numbers.hpp's check (finite, at most 1e9).
+// and every number also passes base/numbers.hpp's check (finite, at most 1e9).
 inline CLI::Validator number_that(const char* what, bool (*ok)(double)) {
   return CLI::Validator(
       [=](const std::string& text) {

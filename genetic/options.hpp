@@ -3,23 +3,44 @@
 // stop rules.
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <variant>
 
 #include "genetic/crossover.hpp"
 #include "genetic/mutation.hpp"
 #include "genetic/operator.hpp"
+#include "genetic/overall.hpp"
 #include "genetic/population.hpp"
 #include "genetic/replacement.hpp"
 #include "genetic/selection.hpp"
 
 namespace genetic {
 
+// Which islands send migrants to which (genetic/islands.hpp): ring, island k - 1 to k;
+// fully_connected, every island to every other.
+enum class Topology { ring, fully_connected };
+constexpr auto names(Topology) {
+  return std::to_array<std::pair<std::string_view, Topology>>(
+      {{"ring", Topology::ring}, {"fully_connected", Topology::fully_connected}});
+}
+
+// Several populations evolving apart (genetic/islands.hpp); one island is the plain run.
+struct Islands {
+  std::size_t count = 1;                // islands, each a population of population_size
+  std::size_t migration_interval = 10;  // generations between migrations (after 10, 20, ...)
+  std::size_t migrants = 2;             // the best individuals each island sends at a migration
+  Topology topology = Topology::ring;
+};
+
 struct Options {
   std::size_t population_size = 100;
   std::uint64_t seed = 1;
   std::size_t threads = 1;  // evaluation threads; results do not depend on it
 
+  Overall overall;  // how the objectives combine into the overall fitness (mean: eq. 31)
   Ordering ordering = Ordering::overall;
   Selection selection = Tournament{};
   Replacement replacement = Generational{};
@@ -34,8 +55,14 @@ struct Options {
   double max_seconds = 0.0;
   std::size_t stall_generations = 0;  // stop when the best overall fitness has not improved
 
+  // The archive (genetic/archive.hpp): at most this many non-dominated feasible designs of all
+  // those evaluated; 0 keeps none.
+  std::size_t archive_size = 0;
+
   std::string checkpoint_path;  // written at the end and every checkpoint_every generations
   std::size_t checkpoint_every = 0;
+
+  Islands islands;  // genetic::optimize_islands() only
 
   // Throws std::invalid_argument naming the first bad field (an operator's as family.key,
   // e.g. selection.tournament).
@@ -57,8 +84,14 @@ struct Options {
             "set (or max_evaluations or max_seconds) so the run can end", max_generations);
     require(max_evaluations == 0 || max_evaluations >= n, "max_evaluations",
             "0 or at least population_size (" + std::to_string(n) + ")", max_evaluations);
+    overall.validate();
+    require(archive_size <= 100000, "archive_size", "at most 100000", archive_size);
     require(checkpoint_every == 0 || !checkpoint_path.empty(), "checkpoint_path",
             "set when checkpoint_every is set", "\"\"");
+    require(islands.count >= 1 && islands.count <= 100000, "islands.count", "1 to 100000", islands.count);
+    require(islands.migration_interval >= 1, "islands.migration_interval", "at least 1", islands.migration_interval);
+    require(islands.migrants >= 1 && islands.migrants < n, "islands.migrants",
+            "at least 1 and below population_size (" + std::to_string(n) + ")", islands.migrants);
   }
 };
 

@@ -95,6 +95,15 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
     require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > kDegenerate * axis.squaredNorm(), c, o.what);
   }
+  // Caster, KPI, scrub radius, trail and spindle length are measured against the vertical,
+  // where the steering axis meets the ground and the wheel centre's height.
+  const Vec3 kingpin = at(h, type.kingpin_high) - at(h, type.kingpin_low);
+  require(kingpin.z() > kDegenerate * kingpin.norm(), c,
+          fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
+                      "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
+                      "spindle length undefined)",
+                      point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
+                      point_name(type.kingpin_high)));
   require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
   require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
           "wheel.rim_diameter must be positive and smaller than tire_diameter");
@@ -201,8 +210,14 @@ Linkage type_linkage(const CornerModel& m) {
 
 Model build_model(const ModelSpec& spec) {
   const VehicleSpec& v = spec.vehicle;
-  if (!(v.mass > 0)) throw ModelError("vehicle.mass must be positive (kg)");
-  if (!(v.cg_height > 0)) throw ModelError("vehicle.cg_height must be positive (mm)");
+  // The range a physical car can have: a value outside it is a unit or typing mistake (a
+  // cg_height of 1e-300 mm gave an anti-dive of 4.9e302 %), refused however the model was made.
+  const auto physical = [](double value, PhysicalRange r, const std::string& what) {
+    if (!(value >= r.lo && value <= r.hi))
+      throw ModelError(fmt::format("{}: expected {:g} to {:g} {}, got {:g}", what, r.lo, r.hi, r.unit, value));
+  };
+  physical(v.mass, kMassRange, "vehicle.mass");
+  physical(v.cg_height, kCgHeightRange, "vehicle.cg_height");
   for (auto [value, name] : {std::pair{v.front_mass_fraction, "front_mass_fraction"},
                              {v.brake_front_fraction, "brake_front_fraction"},
                              {v.drive_front_fraction, "drive_front_fraction"}})
@@ -237,9 +252,7 @@ Model build_model(const ModelSpec& spec) {
       throw ModelError(fmt::format(
           "{} axle: the left and right CHAS_TiePnt coincide; the rack axis runs through them",
           axle_name(a)));
-    if (!(st.c_factor > 0))
-      throw ModelError(fmt::format("{} axle: steering.c_factor must be positive (mm/rev)",
-                                   axle_name(a)));
+    physical(st.c_factor, kCFactorRange, fmt::format("{} axle: steering.c_factor", axle_name(a)));
     const Vec3 dir = rack.normalized();
     // Which way the rack moves for a left turn depends on whether the steering arm points
     // forward or rearward: a yaw rotation about the kingpin by +d moves UPRI_TiePnt by

@@ -12,12 +12,14 @@
 #include "genetic/problems/benchmarks.hpp"
 #include "genetic/problems/setups.hpp"
 #include "tests/genetic/region_targets.hpp"
+#include "tests/genetic/same_run.hpp"
 #include "tests/genetic/solids.hpp"
 
 namespace {
 
 using genetic::Gene;
 using genetic::Options;
+using test::expect_same_run;
 
 // The shape of the suspension study: 3-D genes keyed by name in boxes and spheres, a
 // per-thread workspace, an exception for designs that cannot be evaluated. Objective i is
@@ -98,26 +100,6 @@ Options zdt_options(std::size_t threads) {
   o.max_evaluations = 0;
   o.max_generations = 15;
   return o;
-}
-
-// Everything but the clock.
-template <std::size_t D>
-void expect_same_run(const genetic::Result<D>& a, const genetic::Result<D>& b) {
-  EXPECT_EQ(a.population.genes, b.population.genes);
-  EXPECT_EQ(a.population.objective_values, b.population.objective_values);
-  EXPECT_EQ(a.population.rank, b.population.rank);
-  EXPECT_EQ(a.pareto_set, b.pareto_set);
-  ASSERT_EQ(a.log.size(), b.log.size());
-  for (std::size_t g = 0; g < a.log.size(); ++g) {
-    EXPECT_EQ(a.log[g].evaluations, b.log[g].evaluations);
-    EXPECT_EQ(a.log[g].failed_evaluations, b.log[g].failed_evaluations);
-    EXPECT_EQ(a.log[g].best_fitness, b.log[g].best_fitness);
-    EXPECT_EQ(a.log[g].mean_fitness, b.log[g].mean_fitness);
-    EXPECT_EQ(a.log[g].fitness_std, b.log[g].fitness_std);
-    EXPECT_EQ(a.log[g].rank1_size, b.log[g].rank1_size);
-  }
-  EXPECT_EQ(a.convergence_generation, b.convergence_generation);
-  EXPECT_EQ(a.summary.evaluations, b.summary.evaluations);
 }
 
 // NSGA-III (random parents, SBX, reference-direction niching) on DTLZ2 with 5 objectives.
@@ -226,17 +208,17 @@ TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
   try {
     genetic::optimize(zdt1, other_seed, {}, start);
     ADD_FAILURE() << "a checkpoint of another seed was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string() + " line 2: expected seed 43, got 42"),
               std::string::npos)
         << e.what();
   }
 
-  std::ofstream(path) << "hardpoint-genetic-checkpoint 2\nseed 42\nproblem 0\nshape 1 30 2 100\nlog 1\nrow 0 x\n";
+  std::ofstream(path) << "hardpoint-genetic-checkpoint 3\nseed 42\nproblem 0\nshape 1 30 2 0 100\nlog 1\nrow 0 x\n";
   try {
     genetic::optimize(zdt1, zdt_options(1), {}, start);
     ADD_FAILURE() << "a truncated checkpoint was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const genetic::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("line 6: expected 'row' and 6 integers"), std::string::npos)
         << e.what();
   }
@@ -366,7 +348,7 @@ TEST(Run, ConvergenceIsTheFirstGenerationWithinOnePercentOfTheFinalBest) {
   const double best[] = {10, 5, 1.011, 1.009, 1.0};
   for (std::size_t g = 0; g < 5; ++g) {
     log[g].generation = g;
-    log[g].best_fitness = best[g];
+    log[g].best_ever_fitness = best[g];
   }
   EXPECT_EQ(genetic::convergence(log).generation, 3u);  // 1.009 <= 1.01 * 1.0 < 1.011
   EXPECT_EQ(genetic::stalled_generations(log), 0u);

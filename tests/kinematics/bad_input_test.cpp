@@ -91,9 +91,31 @@ TEST(BadInput, NotANumber) {
   expect_error(hardpoint("check " + f), f + ":[0-9]+: vehicle.cg_height: expected a number, got 'tall'");
 }
 
+// Values no physical car has are refused with the range, however small (a cg_height of
+// 1e-300 mm gave an anti-dive of 4.9e302 %).
+TEST(BadInput, ValuesOutsideAPhysicalCarAreRefusedWithTheRange) {
+  expect_error(hardpoint("check " + variant("cg", "cg_height: 388", "cg_height: 1e-300")),
+               "vehicle.cg_height: expected 50 to 3000 mm, got 1e-300");
+  expect_error(hardpoint("check " + variant("mass", "mass: 1420", "mass: 0.001")),
+               "vehicle.mass: expected 50 to 50000 kg, got 0.001");
+  expect_error(hardpoint("check " + variant("cfactor", "c_factor: 60.4", "c_factor: 1e8")),
+               "front axle: steering.c_factor: expected 10 to 500 mm per steering-wheel revolution, got 1e\\+08");
+}
+
 TEST(BadInput, UnknownKey) {
   const std::string f = variant("unknown", "  half_track: 868.517", "  half_trak: 868.517");
   expect_error(hardpoint("check " + f), "unknown key front.wheel.half_trak");
+}
+
+TEST(BadInput, HorizontalKingpinIsRefused) {
+  // UPRI_UppPnt at UPRI_LowPnt's height: caster and KPI would be 90 deg, scrub and trail NaN.
+  const std::string f = variant("kingpin", "UPRI_UppPnt: [-66.624, 752.534, 445.662]",
+                                "UPRI_UppPnt: [-66.624, 752.534, 145.399]");
+  expect_error(hardpoint("check " + f), "front axle, left side: UPRI_UppPnt is not above UPRI_LowPnt: the steering "
+                                        "axis UPRI_LowPnt-UPRI_UppPnt must rise");
+  const std::string strut = variant_of(kStrut, "strut_kingpin", "CHAS_StrPnt: [-30.0, 560.0, 750.0]",
+                                       "CHAS_StrPnt: [-30.0, 560.0, 100.0]");
+  expect_error(hardpoint("check " + strut), "front axle, left side: CHAS_StrPnt is not above UPRI_LowPnt");
 }
 
 TEST(BadInput, ZeroStep) {
