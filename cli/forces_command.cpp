@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/output.hpp"
 #include "cli/tire_commands.hpp"
 #include "io/forces_table.hpp"
 #include "io/kc_table.hpp"
@@ -27,7 +28,7 @@ struct ForcesArgs {
   tire::Manoeuvre manoeuvre;  // aero and LLTD; the accelerations come from the named case
   std::optional<double> lateral_g, longitudinal_g, vertical_g;
   const CLI::Option* lltd = nullptr;
-  bool inboard_brakes = false;
+  bool inboard_brakes = false, quiet = false;
   std::string csv, json, plot;
 };
 
@@ -115,7 +116,7 @@ std::string pose_text(const MotionState& s) {
 }
 
 // A table per case: members (tension +) and pickup reactions' sizes by corner.
-void print_case(const Model& model, const CaseForces& c) {
+void print_case(const Model& model, const CaseForces& c, const People& say) {
   std::vector<std::string> rows;
   std::map<std::string, std::array<std::string, 4>> cells;
   auto cell = [&](const std::string& row, Corner k, std::string text) {
@@ -133,10 +134,10 @@ void print_case(const Model& model, const CaseForces& c) {
     if (model.has(axle_of(k)))
       for (const PickupForce& p : c.corner[std::size_t(k)].pickups)
         cell(fmt::format("|{}| [N]", point_name(p.point)), k, fmt::format("{:.1f}", p.force.norm()));
-  fmt::print("\ncase {}\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", c.load.name, "member [N, tension +]", "fl", "fr", "rl", "rr");
+  say("\ncase {}\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", c.load.name, "member [N, tension +]", "fl", "fr", "rl", "rr");
   for (const std::string& r : rows) {
     const auto& v = cells[r];
-    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", r, v[0].empty() ? "-" : v[0], v[1].empty() ? "-" : v[1],
+    say("{:<26}{:>12}{:>12}{:>12}{:>12}\n", r, v[0].empty() ? "-" : v[0], v[1].empty() ? "-" : v[1],
                v[2].empty() ? "-" : v[2], v[3].empty() ? "-" : v[3]);
   }
 }
@@ -158,12 +159,9 @@ void run_forces(const ForcesArgs& a) {
                                      corner_name(k), c.corner[std::size_t(k)].problem));
     out.push_back(std::move(c));
   }
-  // "-" puts the data alone on standard output.
-  const bool quiet = io::is_stdout(a.csv) || io::is_stdout(a.json) || io::is_stdout(a.plot);
-  if (!quiet) {
-    fmt::print("{}: member forces at {} (docs/forces.md)\n", model.spec.name, pose_text(state));
-    for (const CaseForces& c : out) print_case(model, c);
-  }
+  const People say({a.csv, a.json, a.plot}, a.quiet);
+  say("{}: member forces at {} (docs/forces.md)\n", model.spec.name, pose_text(state));
+  for (const CaseForces& c : out) print_case(model, c, say);
   if (!a.csv.empty()) io::write_forces_csv(model, out, a.csv);
   if (!a.json.empty()) io::write_json(io::forces_json(model, state, out), a.json);
   if (!a.plot.empty()) {
@@ -177,6 +175,7 @@ void run_forces(const ForcesArgs& a) {
 
 struct KcArgs {
   std::string model;
+  bool quiet = false;
   std::map<KcEvent, std::string> ranges;  // RANGE:STEP per event option
   std::string csv, summary_csv, json, plot;
 };
@@ -199,20 +198,20 @@ void set_range(KcOptions& o, KcEvent e, const std::string& text, const std::stri
   }
 }
 
-void print_summary(const Model& model, const KcResult& r) {
-  fmt::print("{}: K&C rig, gradients at the design position (docs/forces.md)\n\n{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n",
+void print_summary(const Model& model, const KcResult& r, const People& say) {
+  say("{}: K&C rig, gradients at the design position (docs/forces.md)\n\n{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n",
              model.spec.name, "gradient", "unit", "fl", "fr", "rl", "rr");
   auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v + 0.0) : std::isinf(v) ? "rigid" : "-"; };
   for (const KcGradient& g : r.summary) {
     if (g.axle) continue;
     std::array<std::string, 4> v;
     for (Corner c : kCorners) v[std::size_t(c)] = model.has(axle_of(c)) ? cell(g.value[std::size_t(c)]) : "-";
-    fmt::print("{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n", g.name, g.unit, v[0], v[1], v[2], v[3]);
+    say("{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n", g.name, g.unit, v[0], v[1], v[2], v[3]);
   }
-  fmt::print("\n{:<28}{:<15}{:>11}{:>11}\n", "axle", "unit", "front", "rear");
+  say("\n{:<28}{:<15}{:>11}{:>11}\n", "axle", "unit", "front", "rear");
   for (const KcGradient& g : r.summary)
     if (g.axle)
-      fmt::print("{:<28}{:<15}{:>11}{:>11}\n", g.name, g.unit, model.has(Axle::Front) ? cell(g.value[0]) : "-",
+      say("{:<28}{:<15}{:>11}{:>11}\n", g.name, g.unit, model.has(Axle::Front) ? cell(g.value[0]) : "-",
                  model.has(Axle::Rear) ? cell(g.value[1]) : "-");
 }
 
@@ -224,8 +223,7 @@ void run_kc(const KcArgs& a) {
   const KcResult r = kc_rig(model, opt);
   if (r.failure)
     throw InputError(fmt::format("{}: the K&C rig cannot hold {}: lower that event's range", a.model, r.failure->message()));
-  if (!(io::is_stdout(a.csv) || io::is_stdout(a.summary_csv) || io::is_stdout(a.json) || io::is_stdout(a.plot)))
-    print_summary(model, r);
+  print_summary(model, r, People({a.csv, a.summary_csv, a.json, a.plot}, a.quiet));
   if (!a.csv.empty()) io::write_kc_csv(r, a.csv);
   if (!a.summary_csv.empty()) io::write_kc_summary_csv(r, a.summary_csv);
   if (!a.json.empty()) io::write_json(io::kc_json(model, r), a.json);
@@ -260,6 +258,7 @@ void add_forces_commands(CLI::App& app) {
   f->add_option("--csv", a->csv, "Write every member, pickup and bar of every case as CSV");
   f->add_option("--json", a->json, "Write the forces as JSON");
   f->add_option("--plot", a->plot, "Write an HTML page: the forces drawn on the linkage, and their tables");
+  f->add_flag("--quiet", a->quiet, "No table (errors and warnings still on stderr)");
   f->callback([a] { run_forces(*a); });
 
   auto k = std::make_shared<KcArgs>();
@@ -278,6 +277,7 @@ void add_forces_commands(CLI::App& app) {
   kc->add_option("--summary-csv", k->summary_csv, "Write the summary sheet of gradients as CSV");
   kc->add_option("--json", k->json, "Write the curves and the summary as JSON");
   kc->add_option("--plot", k->plot, "Write an HTML page: the summary sheet and every event's curves");
+  kc->add_flag("--quiet", k->quiet, "No summary sheet on the terminal (errors and warnings still on stderr)");
   kc->callback([k] { run_kc(*k); });
 }
 

@@ -173,8 +173,10 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
     out.summary.push_back(g);
   };
   auto lateral = [&](KcEvent e, Corner c, auto y) {
-    // Per kN of this corner's own Fy (in opposition the right one's is the input negated).
-    const double sign = e == KcEvent::LateralOpposed ? model.corner(c).side : 1.0;
+    // Per kN of this corner's force toward the car's centre line: -side Fy, which is -side
+    // times the input in phase and minus the input in opposition (the same on both sides of a
+    // mirror-image car).
+    const double sign = e == KcEvent::LateralOpposed ? -1.0 : -model.corner(c).side;
     return 1000 * sign * slope(e, c, y, input);
   };
   auto lateral_stiffness = [&](KcEvent e, Corner c) {
@@ -190,11 +192,11 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
   corner_row("ride_rate", "N/mm", "pad force per mm of pad travel in bump (the wheel rate and the tyre in series)", [&](Corner c) { return slope(KcEvent::Bump, c, pad, input); });
   corner_row("roll_steer", "deg/deg", "toe change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, toe, input); });
   corner_row("roll_camber", "deg/deg", "camber (to the ground) change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, camber, input); });
-  corner_row("lateral_steer", "deg/kN", "toe change per kN of lateral force at the contact patch, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, toe); });
-  corner_row("lateral_camber", "deg/kN", "camber change per kN of lateral force, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, camber); });
+  corner_row("lateral_steer", "deg/kN", "toe change per kN of lateral force at the contact patch toward the centre line, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, toe); });
+  corner_row("lateral_camber", "deg/kN", "camber change per kN of lateral force toward the centre line, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, camber); });
   corner_row("lateral_stiffness", "N/mm", "lateral force per mm of the contact patch's lateral move (with the tyre's give), in phase", [&](Corner c) { return lateral_stiffness(KcEvent::LateralInPhase, c); });
-  corner_row("opposed_lateral_steer", "deg/kN", "toe change per kN of lateral force, the two sides in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, toe); });
-  corner_row("opposed_lateral_camber", "deg/kN", "camber change per kN of lateral force, in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, camber); });
+  corner_row("opposed_lateral_steer", "deg/kN", "toe change per kN of lateral force toward the centre line, the two sides in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, toe); });
+  corner_row("opposed_lateral_camber", "deg/kN", "camber change per kN of lateral force toward the centre line, in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, camber); });
   corner_row("opposed_lateral_stiffness", "N/mm", "lateral stiffness at the contact patch (with the tyre), in opposition", [&](Corner c) { return lateral_stiffness(KcEvent::LateralOpposed, c); });
   corner_row("braking_steer", "deg/kN", "toe change per kN of Fx at the contact patch (negative Fx: braking)", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, toe, input); });
   corner_row("braking_recession", "mm/kN", "wheel centre x move per kN of Fx at the contact patch", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, centre_x, input); });

@@ -6,10 +6,13 @@
 // (kinematics/forces.hpp), for a contact-patch load. compliant_step_us: one compliant
 // equilibrium of that corner with bushings at its five chassis pickups and a compliant tyre,
 // under cornering and braking loads, from its kinematic pose (kinematics/compliance.hpp).
+// kc_rig_ms: the K&C rig's whole event set (kinematics/kc_rig.hpp) on the GT3 car with those
+// bushings and tyres on both axles.
 #include <benchmark/benchmark.h>
 
 #include "io/model_file.hpp"
 #include "kinematics/compliance.hpp"
+#include "kinematics/kc_rig.hpp"
 #include "kinematics/forces.hpp"
 #include "kinematics/sweep.hpp"
 
@@ -101,14 +104,24 @@ void member_forces_step(benchmark::State& state) {
 }
 BENCHMARK(member_forces_step);
 
+// GT3 with bushings at the chassis pickups of the links holding the uprights, tyres and springs.
+const Model& compliant_gt3() {
+  static const Model model = [] {
+    ModelSpec spec = gt3().spec;
+    for (Axle a : kAxles) {
+      AxleSpec& axle = spec.axle(a);
+      for (Point p : {Point::CHAS_LowFor, Point::CHAS_LowAft, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::CHAS_TiePnt})
+        axle.bushings.push_back({p, Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+      axle.tire = {300, 200};
+      axle.spring_rate = 120;
+    }
+    return build_model(spec);
+  }();
+  return model;
+}
+
 void compliant_step(benchmark::State& state) {
-  ModelSpec spec = gt3().spec;
-  AxleSpec& front = spec.axle(Axle::Front);
-  for (Point p : {Point::CHAS_LowFor, Point::CHAS_LowAft, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::CHAS_TiePnt})
-    front.bushings.push_back({p, Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
-  front.tire = {300, 200};
-  front.spring_rate = 120;
-  const Model model = build_model(spec);
+  const Model& model = compliant_gt3();
   const CornerModel& m = model.corner(Corner::FL);
   const CornerCompliance k = corner_compliance(model, Corner::FL);
   Pose rest;
@@ -122,6 +135,14 @@ void compliant_step(benchmark::State& state) {
   }
 }
 BENCHMARK(compliant_step)->Unit(benchmark::kMicrosecond);
+
+void kc_rig_events(benchmark::State& state) {
+  for (auto _ : state) {
+    const KcResult r = kc_rig(compliant_gt3());
+    benchmark::DoNotOptimize(r.summary.data());
+  }
+}
+BENCHMARK(kc_rig_events)->Unit(benchmark::kMillisecond);
 
 void vehicle_evaluation(benchmark::State& state) {
   const Model& model = gt3();

@@ -222,18 +222,18 @@ KcOptions small_steps() {
 // gives under lateral force, and the contact patch is rigid sideways.
 TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
   for (const Model& model : {test::gt3(), build_model(rigid(test::fsae().spec))}) {
-  const KcResult r = kc_rig(model, small_steps());
-  ASSERT_FALSE(r.failure) << r.failure->message();
-  const SweepResult s = run_sweep(model, {Motion::Heave, -0.1, 0.1, 0.1, {}, {}, {}});
-  ASSERT_EQ(s.rows, 3u);
-  for (Corner c : kCorners) {
-    const std::string k(corner_name(c));
-    auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
-    const double sweep = (test::value(s, 2, "toe_" + k) - test::value(s, 0, "toe_" + k)) / (travel(2) - travel(0));
-    EXPECT_NEAR(gradient(r, "bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
-    EXPECT_EQ(gradient(r, "lateral_steer").value[std::size_t(c)], 0) << k;
-    EXPECT_TRUE(std::isinf(gradient(r, "lateral_stiffness").value[std::size_t(c)])) << k;
-  }
+    const KcResult r = kc_rig(model, small_steps());
+    ASSERT_FALSE(r.failure) << r.failure->message();
+    const SweepResult s = run_sweep(model, {Motion::Heave, -0.1, 0.1, 0.1, {}, {}, {}});
+    ASSERT_EQ(s.rows, 3u);
+    for (Corner c : kCorners) {
+      const std::string k(corner_name(c));
+      auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
+      const double sweep = (test::value(s, 2, "toe_" + k) - test::value(s, 0, "toe_" + k)) / (travel(2) - travel(0));
+      EXPECT_NEAR(gradient(r, "bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
+      EXPECT_EQ(gradient(r, "lateral_steer").value[std::size_t(c)], 0) << k;
+      EXPECT_TRUE(std::isinf(gradient(r, "lateral_stiffness").value[std::size_t(c)])) << k;
+    }
   }
 }
 

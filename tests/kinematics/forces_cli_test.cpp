@@ -97,6 +97,26 @@ TEST(ForcesCommand, BadCompliance) {
   expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_LowFor: x_axis and z_axis must be non-zero and perpendicular");
 }
 
+// The K&C rig: a load the compliant linkage cannot hold names the event, the load and the
+// corner; the summary's JSON alone on standard output is the mirror image side to side.
+TEST(KcCommand, ALoadTooLargeIsNamedAndTheSummaryIsSymmetric) {
+  const std::string fsae = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml";
+  expect_error(hardpoint("kc " + fsae + " --lateral 3e6:1e6"),
+               "the K&C rig cannot hold lateral_in_phase fy_N -?[0-9e+.]+: corner f[lr]: ");
+  expect_error(hardpoint("kc " + fsae + " --bump 5:10"), "the bump event needs a positive range and a step within it");
+  const Outcome r = hardpoint("kc " + fsae + " --json -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const auto& [name, g] : j["summary"].items()) {
+    if (!g["values"].contains("fl")) continue;
+    // Per corner the same on both sides of a mirror-image car, but for roll (one side bumps as
+    // the other rebounds) and the aligning moment (Mz along +z on both: mirrored, it turns).
+    const bool opposite = name == "roll_steer" || name == "roll_camber" || name == "aligning_steer";
+    const double fl = g["values"]["fl"].get<double>(), fr = g["values"]["fr"].get<double>();
+    EXPECT_NEAR(fr, opposite ? -fl : fl, 1e-6 * std::abs(fl) + 1e-12) << name;
+  }
+}
+
 // Mirror-image loads on a symmetric car: the right corners' members carry the left ones' forces.
 TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   const std::string f = case_file(
