@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::add_exchange_commands(app);
   cli::add_studio_command(app);
   cli::add_pick_command(app);
+  cli::add_forces_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,12 +26,6 @@ Point point_of(const CornerModel& m, const BodyPoint& p) {
   throw std::logic_error("corner_statics: a constraint's end is not a point of its layout");
 }
 
-const Stage* stage_of(const CornerModel& m, int body) {
-  for (const Stage& s : m.stage_list())
-    if (s.body == body) return &s;
-  return nullptr;
-}
-
 // A force on a body at a point, in the corner's body frame.
 struct PointForce {
   int body = kChassis;
@@ -84,10 +78,6 @@ constexpr double kDeadPoint = 1e-9;
 
 }  // namespace
 
-std::string_view load_point_name(WheelLoad::At at) {
-  return at == WheelLoad::At::ContactPatch ? "contact_patch" : "wheel_centre";
-}
-
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load) {
   const RigidPose& up = pose.upright();
@@ -96,11 +86,24 @@ Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pos
   const Vec3& n = in.ground_normal;
   Wrench w;
   // As corner_geometry places the contact patch: the wheel's lowest point.
-  w.point = load.at == WheelLoad::At::WheelCentre ? centre
-                                                   : Vec3(centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized());
-  w.force = body.rotation.transpose() * load.force;
-  w.moment = 1000 * (body.rotation.transpose() * load.moment);
+  w.point = centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized();
+  const Vec3 at_centre = body.rotation.transpose() * load.centre_force;
+  w.force = body.rotation.transpose() * load.force + at_centre;
+  w.moment = 1000 * (body.rotation.transpose() * load.moment) + (centre - w.point).cross(at_centre);
   return w;
+}
+
+const Stage* stage_of(const CornerModel& m, int body) {
+  for (const Stage& s : m.stage_list())
+    if (s.body == body) return &s;
+  return nullptr;
+}
+
+VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
+  VecN q = VecN::Zero(l.unknowns());
+  q.head<3>() = (w.point - pose.upright().apply(l.reference[0])).cross(w.force) + w.moment;
+  q.segment<3>(3) = w.force;
+  return q;
 }
 
 CornerStatics corner_statics(const CornerModel& m) {
@@ -247,9 +250,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
 
   // The upright: J^T t = Q, Q the generalised force of the wheel load and of everything the
   // elements and stage bodies put on it (per body: moment about its reference, then force).
-  VecN q = VecN::Zero(l.unknowns());
-  q.head<3>() = (load.point - centre).cross(load.force) + load.moment;
-  q.segment<3>(3) = load.force;
+  VecN q = upright_load(l, pose, load);
   for (const PointForce& f : loads)
     if (f.body == kUpright) {
       q.head<3>() += (f.at - centre).cross(f.force);
