@@ -262,12 +262,24 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
       ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
                                      where, a.layout().what(), fmt::join(names, ", ")));
     if (!seen.insert(name).second) ctx.fail(kv.first, fmt::format("{} is given twice", where));
-    ctx.check_keys(kv.second, where, {"stiffness", "x_axis", "z_axis"});
+    ctx.check_keys(kv.second, where, {"stiffness", "rotational", "x_axis", "z_axis"});
     BushingSpec s;
     s.point = *p;
     const YAML::Node k = ctx.child(kv.second, "stiffness", where);
     if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
     for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
+    if (const YAML::Node r = kv.second["rotational"]) {
+      if (!arm_pivot(*p))
+        ctx.fail(r, fmt::format("{}.rotational: only an A-arm's pivot (CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, "
+                                "CHAS_UppAft) turns in its bushing; a link's end carries no moment",
+                                where));
+      if (!r.IsSequence() || r.size() != 3) ctx.fail(r, fmt::format("{}.rotational: expected [krx, kry, krz] in N m/deg", where));
+      for (int i = 0; i < 3; ++i) {
+        s.rotational[i] = ctx.value(r[i], where + ".rotational");
+        if (!(s.rotational[i] >= 0))
+          ctx.fail(r[i], fmt::format("{}.rotational: expected a stiffness of zero or more (N m/deg), got {}", where, r[i].Scalar()));
+      }
+    }
     const Vec3 x = kv.second["x_axis"] ? ctx.vec3(kv.second["x_axis"], where + ".x_axis") : Vec3::UnitX();
     const Vec3 z = kv.second["z_axis"] ? ctx.vec3(kv.second["z_axis"], where + ".z_axis") : Vec3::UnitZ();
     if (!(x.norm() > 0) || !(z.norm() > 0) || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
@@ -394,6 +406,9 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
         << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
     out << YAML::EndSeq;
+    if (b.rotational != Vec3::Zero())
+      out << YAML::Key << "rotational" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.rotational.x())
+          << shortest(b.rotational.y()) << shortest(b.rotational.z()) << YAML::EndSeq;
     for (auto [key, col] : {std::pair{"x_axis", 0}, {"z_axis", 2}})
       out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.axes(0, col))
           << shortest(b.axes(1, col)) << shortest(b.axes(2, col)) << YAML::EndSeq;

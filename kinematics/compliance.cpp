@@ -32,7 +32,25 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
   linkage_residual(l, in, pose, b.f, &J);
   VecN q = upright_load(l, pose, wheel_wrench(m, in, pose, body, load));
   const Stage* arm = k.bar > 0 ? stage_of(m, kBarArm) : nullptr;
-  if (k.spring > 0 || arm) {
+  // An A-arm's turn about its pivot axis, from static, and the axis's across direction at its
+  // ball joint (the joint's velocity along it over the radius is the turn's rate).
+  struct Torsion {
+    double moment = 0;  // N mm: stiffness times turn
+    BodyPoint ball;
+    Vec3 across = Vec3::Zero();
+  };
+  FixedList<Torsion, 2> torsion;
+  for (int i = 0; i < 2; ++i) {
+    if (k.arm_torsion[std::size_t(i)] == 0) continue;
+    const Point pivot = i == 0 ? P::CHAS_LowFor : P::CHAS_UppFor, aft = i == 0 ? P::CHAS_LowAft : P::CHAS_UppAft;
+    const BodyPoint ball = m.body_point(i == 0 ? P::UPRI_LowPnt : P::UPRI_UppPnt);
+    const Vec3 axis = (m[aft] - m[pivot]).normalized();
+    auto across_axis = [&](const Vec3& p) { const Vec3 r = p - m[pivot]; return Vec3(r - r.dot(axis) * axis); };
+    const Vec3 r0 = across_axis(ball.p), r = across_axis(pose.apply(ball));
+    const double turn = std::atan2(axis.dot(r0.cross(r)), r0.dot(r));
+    torsion.push({k.arm_torsion[std::size_t(i)] * turn, ball, axis.cross(r) / r.squaredNorm()});
+  }
+  if (k.spring > 0 || arm || torsion.count) {
     // The elements' energy gradient: their stretch times their rate per unit of each unknown.
     const std::pair<Point, Point>& s = m.layout.spring;
     const BodyPoint end = m.body_point(s.first), base = m.body_point(s.second);
@@ -45,6 +63,7 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
       const PointVelocities v(l, m.stage_list(), pose, unit);
       if (k.spring > 0) q[i] -= stretch * e.normalized().dot(v(end) - v(base));
       if (arm) q[i] -= twist * v.angle_rate(kBarArm);
+      for (const Torsion& t : torsion) q[i] -= t.moment * t.across.dot(v(t.ball));
     }
   }
   b.load_scale = q.cwiseAbs().maxCoeff();
@@ -54,6 +73,10 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
 }
 
 }  // namespace
+
+bool arm_pivot(Point p) {
+  return p == P::CHAS_LowFor || p == P::CHAS_LowAft || p == P::CHAS_UppFor || p == P::CHAS_UppAft;
+}
 
 std::vector<Point> bushing_points(const AxleLayout& layout) {
   std::vector<Point> out{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt, P::CHAS_TiePnt, P::UPRI_TiePnt};
@@ -117,6 +140,13 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
       throw ModelError(fmt::format("{} axle: a bushing at {}: no link holding the upright ends there",
                                    axle_name(axle_of(c)), point_name(b.point)));
     if (b.point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
+    if (b.rotational != Vec3::Zero()) {
+      // About the arm's pivot axis, N mm per rad from N m per deg.
+      const bool lower = b.point == P::CHAS_LowFor || b.point == P::CHAS_LowAft;
+      const Vec3 axis = (m[lower ? P::CHAS_LowAft : P::CHAS_UppAft] - m[lower ? P::CHAS_LowFor : P::CHAS_UppFor]).normalized();
+      const Eigen::Matrix3d torsion = mirror * b.axes * b.rotational.asDiagonal() * b.axes.transpose() * mirror;
+      k.arm_torsion[lower ? 0 : 1] += 1000 * axis.dot(torsion * axis) / rad(1);
+    }
   }
   if (!std::isinf(spec.tire.vertical)) k.rows(l.ground_row, l.ground_row) += 1 / spec.tire.vertical;
   k.rigid = k.rows.isZero(0);

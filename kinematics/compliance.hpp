@@ -1,7 +1,7 @@
 #pragma once
 // The compliant corner (docs/forces.md, "Compliance"): the quasi-static equilibrium of a corner
 // whose links end in bushings, whose tyre gives way on the ground and whose spring and anti-roll
-// bar hold it, under a load on the wheel. Loads and deflections are increments on the design
+// bar (and the A-arms' pivot bushings in torsion) hold it, under a load on the wheel. Loads and deflections are increments on the design
 // position, where every element sits at its own length carrying nothing more.
 //
 // Each constraint row of the linkage (a link's length, the strut's top mount, the tyre on the
@@ -9,7 +9,8 @@
 // row's is the tyre's, negative pressing) and C the bushings' compliance mapped onto the rows
 // (C_kl = e_k . K^-1 e_l over a bushing at the ends of rows k and l, e their directions at the
 // design position) and the tyre's 1/k on the ground row. The rows' forces balance the wheel
-// load and the elements: J(x)^T t = Q(x) - dV/dx, V the spring's and the bar's elastic energy.
+// load and the elements: J(x)^T t = Q(x) - dV/dx, V the spring's, the bar's and the arms'
+// pivot bushings' elastic energy (an arm's turn about its pivot axis follows its ball joint).
 // Newton on (x, t) together: J analytic, the second-order block (J's change times t, the load's
 // and the elements' change with the pose) from forward differences; fixed-size matrices. With
 // every C zero (no bushing, a rigid tyre) the kinematic pose is the solution, left untouched.
@@ -22,6 +23,8 @@ namespace hardpoint {
 // The points a bushing may sit at: the ends of the links holding the upright and a strut's
 // top mount (the rows of the upright's linkage).
 std::vector<Point> bushing_points(const AxleLayout& layout);
+// An A-arm's chassis pivot, whose bushing's rotational stiffness resists the arm's turn.
+bool arm_pivot(Point p);
 
 // A corner's compliance, derived once from its model.
 struct CornerCompliance {
@@ -30,6 +33,8 @@ struct CornerCompliance {
   double spring = 0;        // N/mm along the spring element (with a top mount's axial give); 0: none
   double spring_length = 0; // mm, at the design position
   double bar = 0;           // N mm per rad of a U-bar's twist (0: none, or a T-bar)
+  // N mm per rad of the lower and upper A-arm's turn about its pivot axis, from its bushings.
+  std::array<double, 2> arm_torsion{};
   double tire_lateral = 0;  // N/mm (infinite: rigid), for the contact patch's lateral stiffness
 };
 // Throws ModelError for a bushing that is not at a row's end (io/ checks that when it reads).

@@ -40,6 +40,8 @@ struct BushingSpec {
   // N/mm along the bushing's own x, y, z; infinite: rigid along that axis.
   Vec3 stiffness = Vec3::Constant(std::numeric_limits<double>::infinity());
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: its x, y, z in hardpoint coordinates
+  // N m/deg about them (0: free); an A-arm's pivot bushing resists the arm's turn about its axis.
+  Vec3 rotational = Vec3::Zero();
 };
 struct TireStiffness {
   double vertical = std::numeric_limits<double>::infinity();  // N/mm, at the contact patch

@@ -1,6 +1,7 @@
 // The compliant corner (kinematics/compliance.hpp): rigid is the kinematic pose bit for bit,
 // doubling every stiffness halves the deflections, the equilibrium is the minimum of the total
-// potential energy (NLopt on the same energy), a single bushing's compliance steer by hand.
+// potential energy (NLopt on the same energy), a single bushing's compliance steer by hand, the
+// A-arms' pivot bushings in torsion give the hand-computed wheel rate.
 #include <gtest/gtest.h>
 #include <nlopt.h>
 
@@ -117,14 +118,21 @@ TEST(Compliance, DoublingEveryStiffnessHalvesEveryDeflection) {
 
 // The total potential energy of the GT3 front-left corner with every row compliant (bushings at
 // every link's chassis end, the tyre), a force at the wheel centre: the rows' elastic energy
-// f^T C^-1 f / 2, the spring's k (L - L0)^2 / 2, less the load's work F.(c - c0); its minimum
-// by NLopt (BOBYQA, no derivatives) over the upright's six freedoms from the kinematic pose.
+// f^T C^-1 f / 2, the spring's k (L - L0)^2 / 2, the A-arms' pivot bushings' k a^2 / 2 (a the
+// angle about the pivot axis between the planes through it and the ball joint, at design and
+// now), less the load's work F.(c - c0); its minimum by NLopt (BOBYQA, no derivatives) over the
+// upright's six freedoms from the kinematic pose.
 struct Energy {
   const CornerModel* m;
   MatN stiffness;  // C^-1
   double spring, spring_length;
   Vec3 force;
   Pose start;
+  struct Pivot {
+    double k;  // N mm/rad
+    Point pivot, aft, ball;
+  };
+  std::vector<Pivot> pivots;
   Pose at(const double* x) const {
     VecN d(6);
     for (int i = 0; i < 6; ++i) d[i] = x[i] * (i < 3 ? 1e-3 : 1.0);  // mrad and mm: one scale
@@ -136,7 +144,14 @@ struct Energy {
     const std::pair<Point, Point>& s = m->layout.spring;
     const double stretch = (p.apply(m->body_point(s.first)) - p.apply(m->body_point(s.second))).norm() - spring_length;
     const Vec3 moved = p.upright().apply(m->wheel_centre) - m->wheel_centre;
-    return 0.5 * f.dot(stiffness * f) + 0.5 * spring * stretch * stretch - force.dot(moved);
+    double torsion = 0;
+    for (const Pivot& a : pivots) {
+      const Vec3 o = (*m)[a.pivot], axis = ((*m)[a.aft] - o).normalized();
+      const Vec3 n0 = axis.cross((*m)[a.ball] - o), n = axis.cross(p.apply(m->body_point(a.ball)) - o);
+      const double angle = std::atan2(axis.dot(n0.cross(n)), n0.dot(n));
+      torsion += 0.5 * a.k * angle * angle;
+    }
+    return 0.5 * f.dot(stiffness * f) + 0.5 * spring * stretch * stretch + torsion - force.dot(moved);
   }
 };
 
@@ -144,11 +159,19 @@ TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
   ModelSpec spec = test::gt3().spec;
   spec.axle(Axle::Front).spring_rate = 120;
   add_bushings(spec, 1.0);
+  // The same about every axis, so about the pivot axis too: N m/deg.
+  const double lower = 50, upper = 30;
+  for (BushingSpec& b : spec.axle(Axle::Front).bushings)
+    if (b.point == Point::CHAS_LowFor || b.point == Point::CHAS_UppAft)
+      b.rotational = Vec3::Constant(b.point == Point::CHAS_LowFor ? lower : upper);
   const Model model = build_model(spec);
   const WheelLoad load{Vec3::Zero(), Vec3::Zero(), {-1500, 2500, 1200}};
   const Solved s = compliant(model, Corner::FL, {}, load);
   const CornerCompliance k = corner_compliance(model, Corner::FL);
-  Energy e{&model.corner(Corner::FL), k.rows.inverse(), 120, k.spring_length, load.centre_force, {}};
+  const double per_rad = 1000 / rad(1);  // N mm/rad per N m/deg
+  Energy e{&model.corner(Corner::FL), k.rows.inverse(), 120, k.spring_length, load.centre_force, {},
+           {{lower * per_rad, Point::CHAS_LowFor, Point::CHAS_LowAft, Point::UPRI_LowPnt},
+            {upper * per_rad, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::UPRI_UppPnt}}};
   ASSERT_TRUE(solve_corner(*e.m, {}, e.start).ok());
 
   nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 6);
@@ -271,11 +294,39 @@ TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
   }
 }
 
+// A parallelogram double wishbone (both arms 500 mm, level and parallel): the upright moves
+// without turning, its contact patch rising L cos(a) da as the arms turn by a together. With no
+// spring, a rigid tyre and pivot bushings resisting the arms' turn by k_t (N mm/rad, both arms
+// summed), virtual work gives the pad force F = k_t a / (L cos a): F per mm of wheel travel at the
+// design position k_t / L^2. A bushing's stiffness about the pivot axis X is krx cos^2 b +
+// kry sin^2 b for a frame turned by b about z: lower 60 + 40 N m/deg, upper 20 cos^2 30 +
+// 30 sin^2 30 = 22.5 N m/deg.
+TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
+  test::Planar planar;
+  planar.upper_pivot_y = 150, planar.upper_ball_y = 650;
+  ModelSpec spec = planar.spec();
+  const Vec3 rigid = Vec3::Constant(kRigid);
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(rad(30), Vec3::UnitZ()).toRotationMatrix();
+  for (Axle a : kAxles)
+    spec.axle(a).bushings = {{Point::CHAS_LowFor, rigid, Eigen::Matrix3d::Identity(), Vec3(60, 0, 0)},
+                             {Point::CHAS_LowAft, rigid, Eigen::Matrix3d::Identity(), Vec3(40, 7, 9)},
+                             {Point::CHAS_UppFor, rigid, turned, Vec3(20, 30, 0)}};
+  const Model model = build_model(spec);
+  const KcResult r = kc_rig(model, small_steps());
+  ASSERT_FALSE(r.failure) << r.failure->message();
+  const double k_t = (60 + 40 + 22.5) * 1000 / rad(1), hand = k_t / (500.0 * 500.0);  // N/mm
+  for (Corner c : kCorners) {
+    EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
+  }
+}
+
 // The model file carries the compliance keys both ways (an optimizer writes its best design).
 TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   ModelSpec spec = test::gt3().spec;
   spec.axle(Axle::Front).bushings = {{Point::CHAS_LowFor, Vec3(3000, kRigid, 1500),
-                                      Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix()}};
+                                      Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix(), Vec3(12.5, 0, 0.3)}};
   spec.axle(Axle::Rear).tire = {280, kRigid};
   const std::string file = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/compliance.yaml";
   io::write_model_spec(spec, file);
@@ -284,6 +335,7 @@ TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   const BushingSpec& b = back.axle(Axle::Front).bushings[0];
   EXPECT_EQ(b.point, Point::CHAS_LowFor);
   EXPECT_EQ(b.stiffness, Vec3(3000, kRigid, 1500));
+  EXPECT_EQ(b.rotational, Vec3(12.5, 0, 0.3));
   EXPECT_LT((b.axes - spec.axle(Axle::Front).bushings[0].axes).norm(), 1e-15);
   EXPECT_EQ(back.axle(Axle::Rear).tire.vertical, 280);
   EXPECT_EQ(back.axle(Axle::Rear).tire.lateral, kRigid);

@@ -93,6 +93,12 @@ TEST(ForcesCommand, BadCompliance) {
                                         "the upright of this double_wishbone suspension \\(one of: CHAS_LowFor");
   f = with("unknown", "  bushings:\n    CHAS_Foo: {stiffness: [1000, 1000, 1000]}\n");
   expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_Foo: a bushing must sit");
+  f = with("rotational_link", "  bushings:\n    CHAS_TiePnt: {stiffness: [1000, 1000, 1000], rotational: [1, 1, 1]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_TiePnt.rotational: only an A-arm's pivot");
+  f = with("rotational_negative", "  bushings:\n    CHAS_UppAft: {stiffness: [rigid, rigid, rigid], rotational: [0, -2, 1]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_UppAft.rotational: expected a stiffness of zero or more \\(N m/deg\\), got -2");
+  f = with("rotational_infinite", "  bushings:\n    CHAS_LowFor: {stiffness: [rigid, rigid, rigid], rotational: [.inf, 0, 0]}\n");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_LowFor.rotational: .*infinite");
   f = with("axes", "  bushings:\n    CHAS_LowFor: {stiffness: [1000, 1000, 1000], x_axis: [1, 0, 0], z_axis: [1, 0, 1]}\n");
   expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_LowFor: x_axis and z_axis must be non-zero and perpendicular");
 }
