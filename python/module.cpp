@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/optimize.hpp"
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/run.hpp"
 #include "study/study.hpp"
 
 namespace py = pybind11;
@@ -214,21 +214,15 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
                   std::optional<std::size_t> generations, std::optional<std::size_t> population,
                   std::optional<std::size_t> evaluations, std::optional<std::uint64_t> seed,
                   std::optional<double> time_limit, bool no_polish) {
-  cli::OptimizeArgs a;
-  a.study = study;
-  a.out = out;
-  a.resume = resume;
-  a.threads = threads;
-  a.generations = generations;
-  a.population = population;
-  a.evaluations = evaluations;
-  a.seed = seed;
-  a.time_limit = time_limit;
-  a.no_polish = no_polish;
-  a.quiet = true;
-  a.handle_signals = false;
+  study::RunOptions a;
+  a.resume = !resume.empty();
+  a.study_file = study;
+  a.dir = a.resume ? resume : out;
+  a.overrides = {threads, population, generations, evaluations, seed, time_limit, std::nullopt};
+  if (no_polish) a.overrides.polish = false;
+  study::RunCallbacks callbacks;
   std::optional<py::error_already_set> raised;
-  a.on_generation = [&](const genetic::GenerationLog& row) {
+  callbacks.on_generation = [&](const genetic::GenerationLog& row) {
     py::gil_scoped_acquire locked;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -240,19 +234,19 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
       return false;
     }
   };
-  cli::OptimizeOutcome o;
+  study::RunSummary o;
   {
     py::gil_scoped_release unlocked;
-    o = cli::run_optimize(a);
+    o = study::run(a, callbacks);
   }
   if (raised) throw std::move(*raised);
   py::dict d;
   d["study"] = o.study_name;
   d["dir"] = o.dir.string();
-  d["generations"] = o.summary.generations;
-  d["evaluations"] = o.summary.evaluations;
-  d["failed_evaluations"] = o.summary.failed_evaluations;
-  d["wall_seconds"] = o.summary.wall_seconds;
+  d["generations"] = o.ga.generations;
+  d["evaluations"] = o.ga.evaluations;
+  d["failed_evaluations"] = o.ga.failed_evaluations;
+  d["wall_seconds"] = o.ga.wall_seconds;
   d["best_fitness"] = o.best_fitness;
   d["convergence_generation"] = o.convergence_generation;
   d["complete"] = o.complete;
@@ -280,7 +274,7 @@ py::dict evaluate(const std::filesystem::path& study_file, const std::optional<s
       try {
         return study::StudyProblem(io::read_study(study_file));
       } catch (const study::StudyError& e) {
-        throw std::invalid_argument(study_file.string() + ": " + e.what());
+        throw InputError(study_file.string() + ": " + e.what());
       }
     }();
     const auto genome = model ? problem.genome_of(io::read_model_spec(*model)) : problem.baseline_genome();
@@ -315,9 +309,32 @@ PYBIND11_MODULE(hardpoint, m) {
   using namespace hardpoint::python;
   m.doc() = "hardpoint: suspension kinematics and optimization (docs/python.md)";
   m.attr("__version__") = HARDPOINT_VERSION;
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<IoError>(m, "IoError", PyExc_OSError);
-  py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
+  // The CLI's error kinds (base/errors.hpp: exit status 1, 2, 3, 4) as exception classes, told
+  // apart by the same error_kind(); pybind11's own (KeyError, ...) and Python's pass through.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<Incomplete> incomplete(m, "Incomplete", PyExc_RuntimeError);
+  static py::exception<IoError> io_error(m, "IoError", PyExc_OSError);
+  static py::exception<std::logic_error> internal_error(m, "InternalError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::builtin_exception&) {
+      throw;
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw;  // MemoryError
+    } catch (const std::exception& e) {
+      switch (error_kind(e)) {
+        case ErrorKind::bad_input: input_error(e.what()); return;
+        case ErrorKind::incomplete: incomplete(e.what()); return;
+        case ErrorKind::io_failure: io_error(e.what()); return;
+        case ErrorKind::internal: internal_error(error_message(e).c_str()); return;
+      }
+    }
+  });
+  // Registered after it, so tried first: kinds of those above.
+  py::register_exception<ModelError>(m, "ModelError", input_error.ptr());
   py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
 
   py::class_<Table>(m, "SweepResult", "A sweep: one numpy array per column (the CSV's names), units in `units`")
