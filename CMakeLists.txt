@@ -67,24 +67,38 @@ if(HARDPOINT_WITH_PYTHON)
 endif()
 
 # The same names inside the build as from find_package(hardpoint).
-foreach(lib base kinematics genetic tire io study run report)
+foreach(lib base kinematics genetic tire model_file io study run report)
   add_library(hardpoint::${lib} ALIAS hp_${lib})
 endforeach()
+# Their headers need C++20 (std::span, concepts): a consumer gets it with the targets, whatever
+# its own CMAKE_CXX_STANDARD.
+target_compile_features(hp_base INTERFACE cxx_std_20)
+target_compile_features(hp_genetic INTERFACE cxx_std_20)
+foreach(lib kinematics tire model_file)
+  target_compile_features(hp_${lib} PUBLIC cxx_std_20)
+endforeach()
 
-# Install: the CLI and the libraries a C++ consumer builds on (kinematics, genetic, tire),
-# their headers under include/<library>/ (with base/, which they include), and a CMake package
-# (find_package(hardpoint)).
+# Install: the CLI and the libraries a C++ consumer builds on (kinematics, genetic, tire, the
+# model-file reader), their headers under include/<library>/ (with base/, which they include),
+# a CMake package (find_package(hardpoint)) and the Python module.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set_target_properties(hp_base PROPERTIES EXPORT_NAME base)
-set_target_properties(hp_kinematics PROPERTIES EXPORT_NAME kinematics)
-set_target_properties(hp_genetic PROPERTIES EXPORT_NAME genetic)
-set_target_properties(hp_tire PROPERTIES EXPORT_NAME tire)
+foreach(lib base kinematics genetic tire model_file)
+  set_target_properties(hp_${lib} PROPERTIES EXPORT_NAME ${lib})
+endforeach()
 install(TARGETS hardpoint)
-install(TARGETS hp_base hp_kinematics hp_genetic hp_tire EXPORT hardpointTargets)
+install(TARGETS hp_base hp_kinematics hp_genetic hp_tire hp_model_file EXPORT hardpointTargets)
 foreach(dir base kinematics genetic tire)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+install(FILES io/model_file.hpp io/atomic_file.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/io)
+if(HARDPOINT_WITH_PYTHON)
+  # lib/python3.X/site-packages under the prefix: PYTHONPATH=<prefix>/lib/python3.X/site-packages.
+  set(HARDPOINT_INSTALL_PYTHONDIR
+      ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages
+      CACHE STRING "Where cmake --install puts the Python module, under the prefix")
+  install(TARGETS hardpoint_python LIBRARY DESTINATION ${HARDPOINT_INSTALL_PYTHONDIR})
+endif()
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hardpoint)
 install(EXPORT hardpointTargets NAMESPACE hardpoint:: DESTINATION ${package_dir})
 configure_package_config_file(cmake/hardpointConfig.cmake.in hardpointConfig.cmake INSTALL_DESTINATION ${package_dir})

@@ -83,8 +83,8 @@ void optimize(const OptimizeArgs& a) {
   cb.note = [&](const std::string& text) {
     if (!a.quiet || text.starts_with("warning: ")) fmt::print(stderr, "{}\n", text);
   };
-  cb.start_evaluation = [&](const study::StudyProblem& problem, std::size_t threads) {
-    study::RunEvaluation e = start_evaluation(problem, threads);
+  cb.start_evaluation = [&](const study::StudyProblem& problem, std::size_t threads, std::uint64_t fingerprint) {
+    study::RunEvaluation e = start_evaluation(problem, threads, fingerprint);
     if (e.leader) progress.emplace(problem.study().ga, a.quiet);
     return e;
   };

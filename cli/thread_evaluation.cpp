@@ -4,8 +4,8 @@
 
 namespace hardpoint::cli {
 
-study::RunEvaluation start_evaluation(const study::StudyProblem&, std::size_t threads) {
-  return {nullptr, true, fmt::format("{} threads", threads)};
+study::RunEvaluation start_evaluation(const study::StudyProblem&, std::size_t threads, std::uint64_t) {
+  return {nullptr, true, fmt::format("{} threads", threads), nullptr, 1};
 }
 
 }  // namespace hardpoint::cli

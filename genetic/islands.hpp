@@ -284,6 +284,8 @@ inline std::string islands_checkpoint_text(std::span<const std::string> islands,
   return with_checksum(out.str());
 }
 
+}  // namespace detail
+
 // Reads a checkpoint of options.islands.count islands back: every island's state and the migrations.
 template <std::size_t D>
 std::vector<State<D>> load_islands_checkpoint(const std::filesystem::path& path, const Options& options,
@@ -296,20 +298,20 @@ std::vector<State<D>> load_islands_checkpoint(const std::filesystem::path& path,
     states.push_back(load_checkpoint<D>(path, options.seed, fingerprint, loci, objectives, options.population_size));
     return states;
   }
-  CheckpointReader in(path);
+  detail::CheckpointReader in(path);
   const auto expect = [&](std::string_view field, std::uint64_t wanted) {
     const auto got = in.number<std::uint64_t>();
     if (got != wanted) in.fail(std::string(field) + " " + std::to_string(wanted), std::to_string(got));
   };
-  in.line(islands_magic, "'hardpoint-genetic-islands 1' (a checkpoint of " + std::to_string(count) + " islands)");
-  expect("version", islands_version);
+  in.line(detail::islands_magic, "'hardpoint-genetic-islands 1' (a checkpoint of " + std::to_string(count) + " islands)");
+  expect("version", detail::islands_version);
   in.line("islands", "'islands <count>'");
   expect("islands", count);
   for (std::size_t k = 0; k < count; ++k) {
     in.line("island", "'island <index> <bytes>'");
     expect("island", k);
-    CheckpointReader island(path.string() + " island " + std::to_string(k), in.take(in.number<std::size_t>()));
-    states.push_back(read_checkpoint<D>(island, island_seed(options.seed, k), fingerprint, loci, objectives,
+    detail::CheckpointReader island(path.string() + " island " + std::to_string(k), in.take(in.number<std::size_t>()));
+    states.push_back(detail::read_checkpoint<D>(island, island_seed(options.seed, k), fingerprint, loci, objectives,
                                         options.population_size));
   }
   in.line("migrations", "'migrations <count>'");
@@ -325,6 +327,8 @@ std::vector<State<D>> load_islands_checkpoint(const std::filesystem::path& path,
   in.verify_checksum();
   return states;
 }
+
+namespace detail {
 
 template <Problem P>
 class Archipelago {

@@ -21,7 +21,10 @@ void YamlContext::fail(const YAML::Node& node, const std::string& what) const {
 YAML::Node YamlContext::load() const {
   // yaml-cpp holds every node in memory (~200 bytes each), so a file far larger than any model
   // or study is refused before it is parsed, not after it has taken gigabytes.
-  const std::string text = read_input(file, kMaxYamlBytes, "a model or study file");
+  return parse(read_input(file, kMaxYamlBytes, "a model or study file"));
+}
+
+YAML::Node YamlContext::parse(const std::string& text) const {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(fmt::format("{}: expected a YAML mapping at the top level", file));
@@ -253,12 +256,12 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
 
 }  // namespace
 
-ModelSpec read_model_spec(const std::filesystem::path& file) {
-  const YamlContext ctx{file.string()};
-  const YAML::Node root = ctx.load();
+namespace {
+
+ModelSpec model_spec(const YamlContext& ctx, const YAML::Node& root, const std::string& default_name) {
   ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear"});
   ModelSpec spec;
-  spec.name = root["name"] ? ctx.text(root, "name", "model") : file.stem().string();
+  spec.name = root["name"] ? ctx.text(root, "name", "model") : default_name;
   const YAML::Node v = ctx.child(root, "vehicle", "model");
   ctx.check_keys(v, "vehicle", {"mass", "front_mass_fraction", "cg_height",
                                 "brake_front_fraction", "drive_front_fraction", "wheelbase"});
@@ -278,6 +281,18 @@ ModelSpec read_model_spec(const std::filesystem::path& file) {
   if (!(spec.has(Axle::Front) && spec.has(Axle::Rear)) && !v["wheelbase"])
     ctx.fail(v, "missing key vehicle.wheelbase (mm): a model with one axle must give it");
   return spec;
+}
+
+}  // namespace
+
+ModelSpec read_model_spec(const std::filesystem::path& file) {
+  const YamlContext ctx{file.string()};
+  return model_spec(ctx, ctx.load(), file.stem().string());
+}
+
+ModelSpec read_model_text(const std::string& text, const std::string& name) {
+  const YamlContext ctx{name};
+  return model_spec(ctx, ctx.parse(text), name);
 }
 
 Model load_model(const std::filesystem::path& file) {
@@ -318,6 +333,11 @@ void emit_wheel(YAML::Emitter& out, const WheelSpec& w) {
 }  // namespace
 
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) {
+  const std::string text = model_text(spec);
+  write_atomically(file, [&](std::ostream& os) { os << text; });
+}
+
+std::string model_text(const ModelSpec& spec) {
   YAML::Emitter out;
   const VehicleSpec& v = spec.vehicle;
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name;
@@ -365,7 +385,7 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
-  write_atomically(file, [&](std::ostream& os) { os << out.c_str() << '\n'; });
+  return std::string(out.c_str()) + '\n';
 }
 
 }  // namespace hardpoint::io

@@ -15,8 +15,12 @@ namespace hardpoint::io {
 using hardpoint::InputError;
 
 ModelSpec read_model_spec(const std::filesystem::path& file);
+// A model file's text read as read_model_spec reads the file; `name` stands for the file in
+// messages and is the model's name when the text has none.
+ModelSpec read_model_text(const std::string& text, const std::string& name);
 Model load_model(const std::filesystem::path& file);  // read_model_spec + build_model
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file);
+std::string model_text(const ModelSpec& spec);  // what write_model_spec writes
 
 // Helpers shared with the other YAML readers (study files).
 struct YamlContext {
@@ -26,6 +30,7 @@ struct YamlContext {
   // Parses the file; IoError for a missing or unreadable file, InputError for an oversized one
   // or a syntax error.
   YAML::Node load() const;
+  YAML::Node parse(const std::string& text) const;  // as load(), from the text
   static constexpr std::size_t kMaxYamlBytes = std::size_t(4) << 20;
   std::string key(const YAML::Node& key, std::string_view path) const;  // a mapping key: a name
   // Rejects keys not in `allowed` (a typo would otherwise be silently ignored) and

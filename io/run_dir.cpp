@@ -88,29 +88,6 @@ json sweep_positions(const study::StudyProblem& p, const study::RunResults& resu
   return out;
 }
 
-// A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
-// cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
-std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
-  using Kind = genetic::Shape<3>::Kind;
-  std::vector<double> n;
-  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
-  switch (s.kind()) {
-    case Kind::box:
-      put(s.lower()), put(s.upper());
-      return {"box", n};
-    case Kind::sphere:
-      put(s.centre()), n.push_back(s.radius());
-      return {"sphere", n};
-    case Kind::cylinder:
-      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
-      return {"cylinder", n};
-    case Kind::ellipsoid:
-      put(s.centre()), put(s.semi_axes());
-      return {"ellipsoid", n};
-  }
-  return {"", n};
-}
-
 json geometry(const study::StudyProblem& p, const study::RunResults& results) {
   const ModelSpec& best = results.best_model;
   const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
@@ -223,6 +200,27 @@ std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sen
 
 }  // namespace
 
+std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
+  using Kind = genetic::Shape<3>::Kind;
+  std::vector<double> n;
+  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
+  switch (s.kind()) {
+    case Kind::box:
+      put(s.lower()), put(s.upper());
+      return {"box", n};
+    case Kind::sphere:
+      put(s.centre()), n.push_back(s.radius());
+      return {"sphere", n};
+    case Kind::cylinder:
+      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
+      return {"cylinder", n};
+    case Kind::ellipsoid:
+      put(s.centre()), put(s.semi_axes());
+      return {"ellipsoid", n};
+  }
+  return {"", n};
+}
+
 void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
   write_text(dir / "infeasible.csv", failures_csv(s, log));
 }
@@ -252,7 +250,7 @@ RunLock::~RunLock() { ::close(fd_); }
 
 void clear_run(const fs::path& dir) {
   for (const char* f : {"run.json", "summary.json", "convergence.csv", "infeasible.csv", "polish.csv", "sensitivity.csv", "population.csv", "pareto.csv", "best.yaml",
-                        "objectives.csv", "points.csv", "geometry.json", "checkpoint.ga"})
+                        "objectives.csv", "points.csv", "geometry.json", "checkpoint.ga", "islands.csv", "migrations.csv"})
     fs::remove(dir / f);
   if (fs::is_directory(dir / "curves"))
     for (const auto& e : fs::directory_iterator(dir / "curves"))
@@ -277,6 +275,14 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
     }
   }
   return genetic::detail::checksum(text.str());
+}
+
+std::uint64_t run_fingerprint(std::uint64_t study_fingerprint, const study::Study& study, const genetic::Options& o) {
+  return genetic::detail::checksum(fmt::format(
+      "{:x}\n{}\nseed {} population {} generations {} evaluations {} seconds {:a} stall {} islands {} {} {} {}",
+      study_fingerprint, model_text(study.baseline), o.seed, o.population_size, o.max_generations, o.max_evaluations,
+      o.max_seconds, o.stall_generations, o.islands.count, o.islands.migration_interval, o.islands.migrants,
+      genetic::name(o.islands.topology)));
 }
 
 // run.json's "overrides": the settings given beside the study, by their command-line names.
@@ -312,6 +318,11 @@ study::Overrides overrides_of(const json& j, const fs::path& file) {
   return o;
 }
 
+static json islands_json(const genetic::Islands& i) {
+  return {{"count", i.count}, {"migration_interval", i.migration_interval}, {"migrants", i.migrants},
+          {"topology", genetic::name(i.topology)}};
+}
+
 void write_record(const fs::path& dir, const RunRecord& r) {
   const genetic::Options& o = r.ga;
   const json j = {{"study_file", r.study_file},
@@ -323,6 +334,8 @@ void write_record(const fs::path& dir, const RunRecord& r) {
                   {"generations", o.max_generations},
                   {"evaluations", o.max_evaluations},
                   {"time_limit", o.max_seconds},
+                  {"ranks", r.ranks},
+                  {"islands", islands_json(o.islands)},
                   {"overrides", overrides_json(r.overrides)}};
   write_json(j, dir / "run.json");
 }
@@ -347,6 +360,7 @@ RunRecord read_record(const fs::path& dir) {
   r.ga.max_generations = field<std::size_t>(j, file, "generations", "a whole number");
   r.ga.max_evaluations = field<std::size_t>(j, file, "evaluations", "a whole number");
   r.ga.max_seconds = field<double>(j, file, "time_limit", "a number of seconds");
+  if (j.contains("ranks")) r.ranks = field<std::size_t>(j, file, "ranks", "a whole number");  // none before it was kept
   if (j.contains("overrides")) {  // none in a run written before they were kept
     const json& o = j.at("overrides");
     if (!o.is_object()) throw InputError(fmt::format("{}: \"overrides\": expected an object, got {}", file.string(), o.dump()));
@@ -357,7 +371,8 @@ RunRecord read_record(const fs::path& dir) {
 
 void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
                const RunRecord& record, const std::vector<study::FailureCounts>& failures,
-               const study::PolishResult<3>* polish, const study::RunResults& results) {
+               const study::PolishResult<3>* polish, const study::RunResults& results,
+               const genetic::IslandsResult<3>* islands) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
   if (failures.size() != result.log.size())
@@ -382,6 +397,19 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   }
   tables.write("convergence.csv", conv);
   tables.write("infeasible.csv", failures_csv(s, failures));
+  if (islands) {
+    std::string rows = "island,generation,evaluations,failed_evaluations,feasible,best,mean,std,rank1_size,elapsed_s\n";
+    for (std::size_t k = 0; k < islands->islands.size(); ++k)
+      for (const auto& r : islands->islands[k])
+        rows += fmt::format("{},{},{},{},{},{:.10g},{:.10g},{:.10g},{},{:.4f}\n", k, r.generation, r.evaluations,
+                            r.failed_evaluations, r.feasible, r.best_fitness, r.mean_fitness, r.fitness_std,
+                            r.rank1_size, r.elapsed_seconds);
+    tables.write("islands.csv", rows);
+    std::string moves = "generation,from,to,sent,accepted,best_sent\n";
+    for (const auto& m : islands->migrations)
+      moves += fmt::format("{},{},{},{},{},{:.10g}\n", m.generation, m.from, m.to, m.sent, m.accepted, m.best_fitness);
+    tables.write("migrations.csv", moves);
+  }
 
   std::vector<std::size_t> all(pop.size());
   std::iota(all.begin(), all.end(), 0);
@@ -469,6 +497,8 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"study", s.name},
       {"seed", record.ga.seed},
       {"threads", record.ga.threads},
+      {"ranks", record.ranks},
+      {"islands", islands_json(record.ga.islands)},
       {"population", record.ga.population_size},
       {"generations", sum.generations},
       {"evaluations", sum.evaluations},

@@ -22,16 +22,17 @@ struct RunRecord {
   genetic::Options ga;        // the effective options (study file plus command-line overrides)
   study::Overrides overrides; // every override given (command line, optimize()), kept by a resume
   bool complete = false;      // false: stopped by a signal; resumable with --resume
+  std::size_t ranks = 1;      // processes of the run (hardpoint-mpi's MPI ranks), the last part when resumed
 };
 
 // Writes every file of the run from what study::run computed (study/run.hpp): with a polish
 // stage, polish.csv and summary.json's "polish"; without a feasible best design, no best.yaml
 // and no sensitivity.csv. `failures` holds one FailureCounts per generation of result.log
-// (study::FailureCounter).
+// (study::FailureCounter). With several islands (`islands`), islands.csv and migrations.csv.
 void write_run(const std::filesystem::path& dir, const study::StudyProblem& problem,
                const genetic::Result<3>& result, const RunRecord& record,
                const std::vector<study::FailureCounts>& failures, const study::PolishResult<3>* polish,
-               const study::RunResults& results);
+               const study::RunResults& results, const genetic::IslandsResult<3>* islands = nullptr);
 
 // sensitivity.csv: one row per design coordinate: coordinate, value_mm, step_mm, difference,
 // overall, then f_<objective> for every objective: d(fitness)/d(coordinate) per mm.
@@ -64,10 +65,17 @@ class RunLock {
 // Identifies what a checkpoint belongs to: the study file's text and the design variables
 // (keys and regions), so a resume with another study, or an edited one, is refused.
 std::uint64_t study_fingerprint(const std::filesystem::path& study_file, const study::Study& study);
+// Identifies a run among the processes that share it (hardpoint-mpi): the study's fingerprint,
+// its baseline model (as a model file) and the options that shape the run (all but threads).
+std::uint64_t run_fingerprint(std::uint64_t study_fingerprint, const study::Study& study, const genetic::Options& ga);
 
 // run.json, read back by --resume.
 void write_record(const std::filesystem::path& dir, const RunRecord& record);
 RunRecord read_record(const std::filesystem::path& dir);
+
+// A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
+// cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
+std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s);
 
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);
@@ -80,6 +88,7 @@ struct Summary {
             convergence_generation = 0;
   double evaluations_per_second = 0, wall_seconds = 0, best_overall_fitness = 0, baseline_overall_fitness = 0;
   bool complete = false;
+  long long ranks = 1;                                            // processes (absent before it was kept: 1)
   std::string normalize = "none";                                 // the study's automatic normalization
   std::vector<std::pair<std::string, double>> normalization;     // its factor per objective
   // Data rows of each table (population.csv, curves/toe.csv, ...), as written; empty for a run
@@ -115,6 +124,18 @@ struct Sensitivity {
   std::vector<std::vector<double>> values;  // per coordinate, per objective
   double step = 0;
   bool present = false;  // false for run directories written before it
+};
+
+// A run of several islands: summary.json's "islands", islands.csv and migrations.csv.
+struct Islands {
+  bool present = false;  // false for one island (no islands.csv) and run directories written before
+  long long count = 1, migration_interval = 0, migrants = 0;
+  std::string topology;
+  std::vector<std::vector<double>> generation, best;  // per island
+  struct Migration {
+    double generation, from, to, sent, accepted, best_sent;
+  };
+  std::vector<Migration> migrations;
 };
 
 struct Convergence {
@@ -156,6 +177,7 @@ struct SweepPositions {
 struct RunDir {
   Summary summary;
   Convergence convergence;
+  Islands islands;
   Polish polish;
   Infeasible infeasible;
   Sensitivity sensitivity;

@@ -126,6 +126,7 @@ Summary read_summary(const std::filesystem::path& file) {
   s.study = get<std::string>(j, "study", w);
   s.seed = get<std::uint64_t>(j, "seed", w);
   s.threads = get<long long>(j, "threads", w);
+  if (j.contains("ranks")) s.ranks = get<long long>(j, "ranks", w);
   s.population = get<long long>(j, "population", w);
   s.generations = get<long long>(j, "generations", w);
   s.evaluations = get<long long>(j, "evaluations", w);
@@ -154,6 +155,37 @@ Convergence read_convergence(const std::filesystem::path& file) {
   const CsvTable t = CsvTable::read(file);
   return {t.numbers("generation"), t.numbers("failed_evaluations"), t.numbers("best"), t.numbers("mean"),
           t.numbers("selection_pressure")};
+}
+
+Islands read_islands(const std::filesystem::path& dir) {
+  Islands out;
+  if (!std::filesystem::exists(dir / "islands.csv")) return out;
+  const std::filesystem::path summary = dir / "summary.json";
+  const json j = read_json(summary);
+  const std::string w = summary.string() + " islands";
+  const json& i = member(j, "islands", summary.string());
+  out.present = true;
+  out.count = get<long long>(i, "count", w);
+  out.migration_interval = get<long long>(i, "migration_interval", w);
+  out.migrants = get<long long>(i, "migrants", w);
+  out.topology = get<std::string>(i, "topology", w);
+  if (out.count < 2 || out.count > 100000) throw error(w, fmt::format("\"count\": expected 2 to 100000, got {}", out.count));
+  out.generation.resize(std::size_t(out.count));
+  out.best.resize(std::size_t(out.count));
+  const CsvTable t = CsvTable::read(dir / "islands.csv");
+  const auto island = t.numbers("island"), generation = t.numbers("generation"), best = t.numbers("best");
+  for (std::size_t r = 0; r < island.size(); ++r) {
+    if (!(island[r] >= 0 && island[r] < double(out.count) && island[r] == std::floor(island[r])))
+      throw error((dir / "islands.csv").string(),
+                  fmt::format("data row {}: island {} is not one of the {} islands", r + 1, island[r], out.count));
+    out.generation[std::size_t(island[r])].push_back(generation[r]);
+    out.best[std::size_t(island[r])].push_back(best[r]);
+  }
+  const CsvTable m = CsvTable::read(dir / "migrations.csv");
+  const auto g = m.numbers("generation"), from = m.numbers("from"), to = m.numbers("to"), sent = m.numbers("sent"),
+             accepted = m.numbers("accepted"), best_sent = m.numbers("best_sent");
+  for (std::size_t r = 0; r < g.size(); ++r) out.migrations.push_back({g[r], from[r], to[r], sent[r], accepted[r], best_sent[r]});
+  return out;
 }
 
 Polish read_polish(const std::filesystem::path& dir) {
@@ -352,6 +384,12 @@ void check_rows(const std::filesystem::path& dir, const RunDir& run) {
                                           {"objectives.csv", run.objectives.size()},
                                           {"points.csv", run.points.size()}};
   if (run.polish.present) read["polish.csv"] = run.polish.best.size();
+  if (run.islands.present) {
+    std::size_t rows = 0;
+    for (const auto& g : run.islands.generation) rows += g.size();
+    read["islands.csv"] = rows;
+    read["migrations.csv"] = run.islands.migrations.size();
+  }
   for (const Objective& o : run.objectives) read["curves/" + curve_file_name(o.name)] = o.curve.x.size();
   // Counted only by the runs that write them (older run directories have no count).
   std::map<std::string, std::size_t> later;
@@ -427,6 +465,7 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   RunDir run;
   run.summary = read_summary(dir / "summary.json");
   run.convergence = read_convergence(dir / "convergence.csv");
+  run.islands = read_islands(dir);
   run.polish = read_polish(dir);
   run.infeasible = read_infeasible(dir / "summary.json");
   run.objectives = read_objectives(dir);

@@ -353,7 +353,8 @@ Family op(const YamlContext& ctx, const YAML::Node& map, const std::string& path
 genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   genetic::Options o;
   ctx.check_keys(n, "ga", {"population", "generations", "evaluations", "time_limit", "stall_generations",
-                           "seed", "threads", "ordering", "selection", "replacement", "crossover", "mutation"});
+                           "seed", "threads", "ordering", "selection", "replacement", "crossover", "mutation",
+                           "islands"});
   if (n["population"]) o.population_size = count(ctx, n, "population", "ga");
   o.max_generations = n["generations"] ? count(ctx, n, "generations", "ga") : 0;
   if (n["evaluations"]) o.max_evaluations = count(ctx, n, "evaluations", "ga");
@@ -372,6 +373,19 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   if (n["replacement"]) o.replacement = op<genetic::Replacement>(ctx, n["replacement"], "ga.replacement");
   if (n["crossover"]) o.crossover = op<genetic::Crossover>(ctx, n["crossover"], "ga.crossover", &o.crossover_rate);
   if (n["mutation"]) o.mutation = op<genetic::Mutation>(ctx, n["mutation"], "ga.mutation", &o.mutation_rate);
+  if (const YAML::Node i = n["islands"]) {
+    ctx.check_keys(i, "ga.islands", {"count", "migration_interval", "migrants", "topology"});
+    if (i["count"]) o.islands.count = count(ctx, i, "count", "ga.islands");
+    if (i["migration_interval"]) o.islands.migration_interval = count(ctx, i, "migration_interval", "ga.islands");
+    if (i["migrants"]) o.islands.migrants = count(ctx, i, "migrants", "ga.islands");
+    if (i["topology"]) {
+      try {
+        o.islands.topology = genetic::parse<genetic::Topology>(ctx.text(i, "topology", "ga.islands"), "ga.islands.topology");
+      } catch (const std::invalid_argument& e) {
+        ctx.fail(i["topology"], e.what());
+      }
+    }
+  }
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {

@@ -11,10 +11,13 @@
 // feasibility bytes and count uint32 failure codes (genetic::Batch::failure: why each
 // infeasible one failed, so rank 0 need not evaluate it again to count it). Errors are MPI's
 // default (fatal): a rank that dies makes mpirun end every rank, and the run directory keeps
-// its last checkpoint (docs/scaling.md).
+// its last checkpoint (docs/scaling.md). Every wait tests and sleeps (mpi/wait.hpp): an idle
+// rank does not spin.
 #include <mpi.h>
 
+#include <charconv>
 #include <cstdint>
+#include <limits>
 #include <cstring>
 #include <exception>
 #include <stdexcept>
@@ -22,6 +25,8 @@
 #include <vector>
 
 #include "genetic/evaluator.hpp"
+#include "base/errors.hpp"
+#include "mpi/wait.hpp"
 
 namespace hardpoint::mpi {
 
@@ -36,6 +41,26 @@ inline int world_size() {
   int n = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   return n;
+}
+
+// Every rank's run must be rank 0's: rank 0's fingerprint goes to every rank and all of them
+// learn the lowest rank whose own differs; then every rank throws InputError naming it (a
+// rank reading another study, model or options would otherwise change the results quietly).
+inline void require_same_run(std::uint64_t fingerprint) {
+  std::uint64_t leader = fingerprint;
+  MPI_Request request;
+  MPI_Ibcast(&leader, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &request);
+  wait(request);
+  const int none = std::numeric_limits<int>::max();
+  int mine = leader == fingerprint ? none : world_rank(), first = none;
+  MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &request);
+  wait(request);
+  if (first == none) return;
+  char text[17];
+  const auto end = std::to_chars(text, text + 16, leader, 16).ptr;
+  throw InputError("hardpoint-mpi: MPI rank " + std::to_string(first) +
+                   " does not run what rank 0 runs (another study file, model file or option; rank 0's run " +
+                   std::string(text, end) + "): every rank must read the same files with the same options");
 }
 
 // Individuals [first, first + count) of a batch of n for `rank` of `ranks`: contiguous slices
@@ -86,12 +111,11 @@ class Evaluator final : public genetic::Evaluator<P> {
     } catch (...) {
       error = std::current_exception();
     }
-    MPI_Waitall(static_cast<int>(sent.size()), sent.data(), MPI_STATUSES_IGNORE);
+    wait_all(sent);
     for (int r = 1; r < ranks_; ++r) {
       const Slice s = slice_of(n, r, ranks_);
       if (s.count == 0) continue;
-      MPI_Status status;
-      MPI_Probe(r, kResult, MPI_COMM_WORLD, &status);
+      MPI_Status status = probe(r, kResult);
       int bytes = 0;
       MPI_Get_count(&status, MPI_BYTE, &bytes);
       buffer_.resize(static_cast<std::size_t>(bytes));
@@ -137,7 +161,9 @@ void serve(const P& problem, std::size_t threads) {
   std::vector<char> reply;
   for (;;) {
     std::uint64_t count = 0;
-    MPI_Recv(&count, 1, MPI_UINT64_T, 0, kSlice, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Request request;
+    MPI_Irecv(&count, 1, MPI_UINT64_T, 0, kSlice, MPI_COMM_WORLD, &request);
+    wait(request);
     if (count == 0) return;
     genes.resize(count * loci);
     MPI_Recv(genes.data(), static_cast<int>(genes.size() * D), MPI_DOUBLE, 0, kGenes, MPI_COMM_WORLD,
@@ -157,7 +183,8 @@ void serve(const P& problem, std::size_t threads) {
       reply.assign(1, 1);
       reply.insert(reply.end(), message.begin(), message.end());
     }
-    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
+    MPI_Isend(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD, &request);
+    wait(request);
   }
 }
 

@@ -2,6 +2,7 @@
 // tables (io/, kinematics/sweep.hpp, the optimize command), not of the solver's internals:
 //   m = hardpoint.Model.load("examples/gt3/gt3.yaml"); m.check(); m.simulate("heave", -50, 50, 5)
 //   hardpoint.optimize("study.yaml", out="runs/x", progress=print); hardpoint.evaluate("study.yaml")
+//   s = hardpoint.Study.load("study.yaml"); s.evaluate_batch(X)   (outside optimizers)
 // The GIL is released while C++ runs; C++ errors become Python exceptions with the same message.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -9,11 +10,15 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "io/model_file.hpp"
+#include "io/run_dir.hpp"
 #include "io/study_file.hpp"
 #include "kinematics/sweep.hpp"
 #include "study/run.hpp"
@@ -25,6 +30,33 @@ namespace hardpoint::python {
 namespace {
 
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(py::ssize_t(v.size()), v.data()); }
+
+// A study's warnings through Python's warnings (hardpoint.StudyWarning), where the CLI prints them.
+PyObject* study_warning = nullptr;
+void warn(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
+    if (PyErr_WarnEx(study_warning, w.c_str(), 2) != 0) throw py::error_already_set();
+}
+
+// `value` as a T, or TypeError naming `what` (pybind11's own says only "Unable to cast").
+template <class T>
+T cast(const py::handle& value, const std::string& what, const std::string& expected) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(what + ": expected " + expected + ", got " + std::string(py::repr(value)));
+  }
+}
+
+// The study's problem, read and prepared without the GIL; a study that cannot be prepared names its file.
+study::StudyProblem read_problem(const std::filesystem::path& file) {
+  py::gil_scoped_release unlocked;
+  try {
+    return study::StudyProblem(io::read_study(file));
+  } catch (const study::StudyError& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+}
 
 // A sweep as named columns: the CSV's header names, one numpy array (one value per solved
 // step) each, and the unit of each.
@@ -67,14 +99,23 @@ class PyModel {
     py::gil_scoped_release unlocked;
     return PyModel(std::make_shared<const Model>(io::load_model(file)));
   }
+  // A model of a spec (a study's design), built without the GIL.
+  static PyModel of(const ModelSpec& spec) {
+    py::gil_scoped_release unlocked;
+    return PyModel(std::make_shared<const Model>(build_model(spec)));
+  }
 
   std::string name() const { return model_->spec.name; }
 
+  // Every method that releases the GIL works on its own reference to the model, taken with the
+  // GIL held: an assignment to `points` from another thread meanwhile replaces model_ but
+  // cannot free the model in use.
   py::dict check() const {
+    const std::shared_ptr<const Model> model = model_;
     SweepResult r;
     {
       py::gil_scoped_release unlocked;
-      r = static_position(*model_);
+      r = static_position(*model);
     }
     py::dict d;
     for (std::size_t c = 1; c < r.layout.columns.size(); ++c) d[py::str(r.layout.columns[c])] = r.at(0, c);
@@ -94,13 +135,14 @@ class PyModel {
       const std::string held = py::str(key);
       const Motion m = motion_of(held);
       if (m == spec.swept) throw py::value_error("hold: '" + held + "' is the swept motion");
-      spec.held[m] = value.cast<double>();
+      spec.held[m] = cast<double>(value, "hold['" + held + "']", "a number");
     }
     SweepOptions options;
     options.positions = positions;
+    const std::shared_ptr<const Model> model = model_;
     py::gil_scoped_release unlocked;
     spec.validate();
-    const SweepResult r = run_sweep(*model_, spec, options);
+    const SweepResult r = run_sweep(*model, spec, options);
     return Table(r, motion);
   }
 
@@ -126,40 +168,51 @@ class PyModel {
   // side mirrors the left); CHAS_LowFor_front_left and _right on an asymmetric one.
   py::dict points() const {
     py::dict d;
-    for (Axle a : {Axle::Front, Axle::Rear}) {
-      if (!model_->has(a)) continue;
-      const AxleSpec& axle = model_->spec.axle(a);
-      for (const TypePoint& t : axle.layout().points) {
-        const Point p = t.point;
-        const std::string key = std::string(point_name(p)) + "_" + std::string(axle_name(a));
-        const auto put = [&](const std::string& k, const Vec3& v) { d[py::str(k)] = py::make_tuple(v.x(), v.y(), v.z()); };
-        if (!axle.right) {
-          put(key, at(axle.left, p));
-        } else {
-          put(key + "_left", at(axle.left, p));
-          put(key + "_right", at(*axle.right, p));
-        }
-      }
+    for (const auto& [key, where] : keys(model_->spec)) {
+      const Vec3 v = at(hardpoints(model_->spec, where), where.point);
+      d[py::str(key)] = py::make_tuple(v.x(), v.y(), v.z());
     }
     return d;
   }
 
-  // Updates the points named in `changes` (keys as points()); the others stay.
+  // Updates the points named in `changes` (keys exactly as points()); the others stay. Every
+  // coordinate must be a finite number, as in a model file.
   void set_points(const py::dict& changes) {
     ModelSpec spec = model_->spec;
+    const auto known = keys(spec);
     for (const auto& [key, value] : changes) {
       const std::string k = py::str(key);
-      const auto xyz = value.cast<std::vector<double>>();
-      if (xyz.size() != 3) throw py::value_error("points['" + k + "']: expected (x, y, z), got " + std::to_string(xyz.size()) + " values");
-      at(target(spec, k), point_of(k)) = Vec3(xyz[0], xyz[1], xyz[2]);
+      const auto it = std::find_if(known.begin(), known.end(), [&](const auto& e) { return e.first == k; });
+      if (it == known.end())
+        throw py::key_error("points: no point '" + k + "' in this model; its keys are those of Model.points");
+      const std::string what = "points['" + k + "']";
+      const auto xyz = cast<std::vector<double>>(value, what, "(x, y, z) numbers");
+      if (xyz.size() != 3) throw py::value_error(what + ": expected (x, y, z), got " + std::to_string(xyz.size()) + " values");
+      for (double c : xyz)
+        if (!std::isfinite(c)) throw py::value_error(what + ": expected finite coordinates (mm), got " + std::string(py::str(value)));
+      at(hardpoints(spec, it->second), it->second.point) = Vec3(xyz[0], xyz[1], xyz[2]);
     }
-    py::gil_scoped_release unlocked;
-    model_ = std::make_shared<const Model>(build_model(spec));
+    std::shared_ptr<const Model> built;
+    {
+      py::gil_scoped_release unlocked;
+      built = std::make_shared<const Model>(build_model(spec));
+    }
+    model_ = std::move(built);  // with the GIL held: see check()
   }
 
   void save(const std::filesystem::path& file) const {
+    const std::shared_ptr<const Model> model = model_;
     py::gil_scoped_release unlocked;
-    io::write_model_spec(model_->spec, file);
+    io::write_model_spec(model->spec, file);
+  }
+
+  const ModelSpec& spec() const { return model_->spec; }
+
+  // Pickled as its model file's text.
+  std::string text() const { return io::model_text(model_->spec); }
+  static PyModel from_text(const std::string& text) {
+    py::gil_scoped_release unlocked;
+    return PyModel(std::make_shared<const Model>(build_model(io::read_model_text(text, "pickled model"))));
   }
 
  private:
@@ -170,22 +223,36 @@ class PyModel {
     if (!m) throw py::value_error("unknown motion '" + name + "' (expected heave, roll, pitch or steer)");
     return *m;
   }
-  // "CHAS_LowFor_front[_left|_right]" -> the Hardpoints it names in spec.
-  Hardpoints& target(ModelSpec& spec, const std::string& key) const {
+  // Where a key's point is: axle, side (a symmetric axle's left stands for both) and point.
+  struct Where {
+    Axle axle;
+    bool right;
+    Point point;
+  };
+  // Every key of spec's points, in order: the points of each axle's type, actuation and bar.
+  static std::vector<std::pair<std::string, Where>> keys(const ModelSpec& spec) {
+    std::vector<std::pair<std::string, Where>> out;
     for (Axle a : {Axle::Front, Axle::Rear}) {
       if (!spec.has(a)) continue;
-      AxleSpec& axle = spec.axle(a);
-      const std::string tail = "_" + std::string(axle_name(a));
-      if (!axle.right && key.ends_with(tail)) return axle.left;
-      if (axle.right && key.ends_with(tail + "_left")) return axle.left;
-      if (axle.right && key.ends_with(tail + "_right")) return *axle.right;
+      const AxleSpec& axle = spec.axle(a);
+      for (const TypePoint& t : axle.layout().points) {
+        const std::string key = std::string(point_name(t.point)) + "_" + std::string(axle_name(a));
+        if (!axle.right) {
+          out.push_back({key, {a, false, t.point}});
+        } else {
+          out.push_back({key + "_left", {a, false, t.point}});
+          out.push_back({key + "_right", {a, true, t.point}});
+        }
+      }
     }
-    throw py::key_error("points: no point '" + key + "'; the keys are those of Model.points");
+    return out;
   }
-  static Point point_of(const std::string& key) {
-    for (std::size_t i = 0; i < kPointCount; ++i)
-      if (key.starts_with(std::string(point_name(Point(i))) + "_")) return Point(i);
-    throw py::key_error("points: no point '" + key + "'; the keys are those of Model.points");
+  static const Hardpoints& hardpoints(const ModelSpec& spec, const Where& w) {
+    const AxleSpec& axle = spec.axle(w.axle);
+    return w.right ? *axle.right : axle.left;
+  }
+  static Hardpoints& hardpoints(ModelSpec& spec, const Where& w) {
+    return const_cast<Hardpoints&>(hardpoints(std::as_const(spec), w));
   }
 
   std::shared_ptr<const Model> model_;
@@ -209,7 +276,7 @@ py::dict log_row(const genetic::GenerationLog& r) {
 // hardpoint optimize, without the progress line or signal handlers: progress(row) is called
 // after every generation and returning False stops the run (written, resumable), as does
 // Ctrl-C, which then raises KeyboardInterrupt.
-py::dict optimize(const std::string& study, const std::string& out, const std::string& resume,
+py::dict optimize(const std::filesystem::path& study, const std::filesystem::path& out, const std::filesystem::path& resume,
                   const py::object& progress, std::optional<std::size_t> threads,
                   std::optional<std::size_t> generations, std::optional<std::size_t> population,
                   std::optional<std::size_t> evaluations, std::optional<std::uint64_t> seed,
@@ -222,8 +289,14 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
   if (no_polish) a.overrides.polish = false;
   study::RunCallbacks callbacks;
   std::optional<py::error_already_set> raised;
+  callbacks.note = [&](const std::string& text) {  // the study's warnings as Python warnings; the rest is quiet
+    if (!text.starts_with("warning: ")) return;
+    py::gil_scoped_acquire locked;
+    if (PyErr_WarnEx(study_warning, text.c_str() + 9, 1) != 0 && !raised) raised.emplace();
+  };
   callbacks.on_generation = [&](const genetic::GenerationLog& row) {
     py::gil_scoped_acquire locked;
+    if (raised) return false;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       if (progress.is_none()) return true;
@@ -268,15 +341,10 @@ py::dict optimize(const std::string& study, const std::string& out, const std::s
 py::dict evaluate(const std::filesystem::path& study_file, const std::optional<std::filesystem::path>& model) {
   std::vector<study::ObjectiveCurve> curves;
   std::vector<std::string> names;
+  const study::StudyProblem problem = read_problem(study_file);
+  warn(problem.warnings());
   {
     py::gil_scoped_release unlocked;
-    study::StudyProblem problem = [&] {
-      try {
-        return study::StudyProblem(io::read_study(study_file));
-      } catch (const study::StudyError& e) {
-        throw InputError(study_file.string() + ": " + e.what());
-      }
-    }();
     const auto genome = model ? problem.genome_of(io::read_model_spec(*model)) : problem.baseline_genome();
     curves = problem.curves(genome);
     for (const auto& o : problem.study().objectives) names.push_back(o.name);
@@ -300,6 +368,197 @@ py::dict evaluate(const std::filesystem::path& study_file, const std::optional<s
   d["curves"] = curve_dict;
   return d;
 }
+
+// A study for optimizers outside hardpoint (scipy, pymoo, nevergrad): its design variables as
+// one vector x of 3 coordinates (mm) per point, in the study's order; each design scored by the
+// study's objectives (eq. 30), their mean (eq. 31) and constraint values (how far each point
+// lies outside its region, mm: 0 inside). Read once; evaluations release the GIL.
+class PyStudy {
+ public:
+  explicit PyStudy(study::StudyProblem problem) : problem_(std::move(problem)) {}
+
+  static std::shared_ptr<PyStudy> load(const std::filesystem::path& file) {
+    auto s = std::make_shared<PyStudy>(read_problem(file));
+    warn(s->problem_.warnings());
+    return s;
+  }
+
+  const study::StudyProblem& problem() const { return problem_; }
+  std::size_t dimension() const { return 3 * problem_.loci().size(); }
+
+  std::vector<std::string> points() const {
+    std::vector<std::string> k;
+    for (const auto& l : problem_.loci()) k.push_back(l.key);
+    return k;
+  }
+  std::vector<std::string> variables() const {
+    std::vector<std::string> v;
+    for (const auto& l : problem_.loci())
+      for (const char* c : {"_x", "_y", "_z"}) v.push_back(l.key + c);
+    return v;
+  }
+  std::vector<std::string> objectives() const {
+    std::vector<std::string> n;
+    for (const auto& o : problem_.study().objectives) n.push_back(o.name);
+    return n;
+  }
+  // (dimension, 2): each coordinate's lower and upper bound (its region's bounding box).
+  py::array_t<double> bounds() const {
+    py::array_t<double> b({py::ssize_t(dimension()), py::ssize_t(2)});
+    auto v = b.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < problem_.loci().size(); ++i)
+      for (std::size_t c = 0; c < 3; ++c) {
+        v(py::ssize_t(3 * i + c), 0) = problem_.loci()[i].region.lower()[c];
+        v(py::ssize_t(3 * i + c), 1) = problem_.loci()[i].region.upper()[c];
+      }
+    return b;
+  }
+  py::list regions() const {
+    py::list out;
+    const auto shape = [](const genetic::Shape<3>& sh) {
+      const auto [kind, numbers] = io::shape_numbers(sh);
+      py::dict d;
+      d["type"] = kind;
+      d["numbers"] = array(numbers);
+      return d;
+    };
+    for (const auto& l : problem_.loci()) {
+      py::dict d = shape(l.region.shape());
+      d["point"] = l.key;
+      d["hard"] = l.region.hard();
+      py::list ex;
+      for (const auto& e : l.region.exclusions()) ex.append(shape(e));
+      d["exclusions"] = ex;
+      out.append(d);
+    }
+    return out;
+  }
+  py::array_t<double> baseline() const { return vector_of(problem_.baseline_genome()); }
+
+  // x of a model file's (or a Model's) design-variable points.
+  py::array_t<double> design_vector(const py::object& model) const {
+    if (py::isinstance<PyModel>(model)) return vector_of(problem_.genome_of(model.cast<const PyModel&>().spec()));
+    const auto file = cast<std::filesystem::path>(model, "design_vector", "a model file's path or a Model");
+    std::vector<genetic::Gene<3>> genome;
+    {
+      py::gil_scoped_release unlocked;
+      genome = problem_.genome_of(io::read_model_spec(file));
+    }
+    return vector_of(genome);
+  }
+  // The baseline with x's points: a Model (design()) or a model file (save_design()).
+  PyModel design(const py::object& x) const { return PyModel::of(spec_of(x)); }
+  void save_design(const py::object& x, const std::filesystem::path& file) const {
+    ModelSpec spec = spec_of(x);
+    spec.name = problem_.study().baseline.name + " — a design of " + problem_.study().name;
+    py::gil_scoped_release unlocked;
+    io::write_model_spec(spec, file);
+  }
+
+  // One design: {"objectives": array, "overall": float, "constraints": array, "feasible": bool}.
+  // A design that cannot be swept is infeasible, its objectives and overall infinite.
+  py::dict evaluate(const py::object& x) {
+    const auto genome = genome_of(x);
+    std::vector<double> f(problem_.objective_count()), c(problem_.loci().size());
+    bool feasible = false;
+    {
+      py::gil_scoped_release unlocked;
+      const std::lock_guard lock(single_);
+      if (!workspace_) workspace_.emplace(problem_.make_workspace());
+      feasible = genetic::evaluate_one(problem_, std::span(genome), *workspace_, std::span(f)) == genetic::failure::none;
+      constraints(genome, c);
+    }
+    py::dict d;
+    d["objectives"] = array(f);
+    d["overall"] = overall(f, feasible);
+    d["constraints"] = array(c);
+    d["feasible"] = feasible;
+    return d;
+  }
+
+  // N designs (rows of X) on `threads` threads (default: every core): the same keys, as arrays
+  // of N rows.
+  py::dict evaluate_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& X,
+                          std::optional<std::size_t> threads) {
+    if (X.ndim() != 2 || std::size_t(X.shape(1)) != dimension())
+      throw py::value_error("evaluate_batch: expected an array of shape (N, " + std::to_string(dimension()) + "), got " +
+                            shape_text(X));
+    const std::size_t n = std::size_t(X.shape(0)), m = problem_.objective_count(), p = problem_.loci().size();
+    std::vector<genetic::Gene<3>> genes(n * p);
+    std::memcpy(genes.data(), X.data(), n * dimension() * sizeof(double));
+    for (double v : std::span<const double>(X.data(), n * dimension()))
+      if (!std::isfinite(v)) throw py::value_error("evaluate_batch: X has a coordinate that is not finite");
+    const std::size_t t = threads.value_or(std::max(1u, std::thread::hardware_concurrency()));
+    if (t < 1 || t > 1024) throw py::value_error("evaluate_batch: threads must be 1 to 1024, got " + std::to_string(t));
+    py::array_t<double> objectives({py::ssize_t(n), py::ssize_t(m)});
+    py::array_t<double> overalls{py::ssize_t(n)};
+    py::array_t<double> constraint({py::ssize_t(n), py::ssize_t(p)});
+    py::array_t<bool> feasible{py::ssize_t(n)};
+    double *f = objectives.mutable_data(), *o = overalls.mutable_data(), *c = constraint.mutable_data();
+    bool* ok_out = feasible.mutable_data();
+    std::vector<std::uint8_t> ok(n);
+    {
+      py::gil_scoped_release unlocked;
+      const std::lock_guard lock(batch_);
+      if (!threads_ || threads_count_ != t) threads_.emplace(problem_, t), threads_count_ = t;
+      threads_->evaluate({p, m, genes, std::span<double>(f, n * m), ok});
+      for (std::size_t i = 0; i < n; ++i) {
+        o[i] = overall(std::span<const double>(f + i * m, m), ok[i]);
+        ok_out[i] = ok[i] != 0;
+        constraints(std::span<const genetic::Gene<3>>(genes).subspan(i * p, p), std::span<double>(c + i * p, p));
+      }
+    }
+    py::dict d;
+    d["objectives"] = objectives;
+    d["overall"] = overalls;
+    d["constraints"] = constraint;
+    d["feasible"] = feasible;
+    return d;
+  }
+
+ private:
+  static std::string shape_text(const py::array& a) {
+    std::string t = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) t += (i ? ", " : "") + std::to_string(a.shape(i));
+    return t + (a.ndim() == 1 ? ",)" : ")");
+  }
+  static py::array_t<double> vector_of(const std::vector<genetic::Gene<3>>& genome) {
+    return py::array_t<double>(py::ssize_t(3 * genome.size()), genome.data()->data());
+  }
+  std::vector<genetic::Gene<3>> genome_of(const py::object& x) const {
+    const auto a = cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(x, "x", "a design vector of numbers");
+    if (a.ndim() != 1 || std::size_t(a.shape(0)) != dimension())
+      throw py::value_error("x: expected a vector of " + std::to_string(dimension()) + " coordinates (3 per point of " +
+                            "Study.points), got shape " + shape_text(a));
+    std::vector<genetic::Gene<3>> g(problem_.loci().size());
+    for (std::size_t i = 0; i < dimension(); ++i) {
+      if (!std::isfinite(a.data()[i])) throw py::value_error("x[" + std::to_string(i) + "] (" + variables()[i] + ") is not finite");
+      g[i / 3][i % 3] = a.data()[i];
+    }
+    return g;
+  }
+  ModelSpec spec_of(const py::object& x) const { return problem_.design(genome_of(x)); }
+  static double overall(std::span<const double> f, bool feasible) {
+    if (!feasible) return genetic::infinity;
+    double sum = 0;
+    for (double v : f) sum += v;
+    return sum / double(f.size());
+  }
+  // How far each point lies outside its region (or inside an exclusion), mm.
+  void constraints(std::span<const genetic::Gene<3>> genome, std::span<double> c) const {
+    for (std::size_t i = 0; i < genome.size(); ++i) {
+      const auto& region = problem_.loci()[i].region;
+      const auto q = region.nearest(genome[i]);
+      c[i] = std::hypot(q[0] - genome[i][0], q[1] - genome[i][1], q[2] - genome[i][2]);
+    }
+  }
+
+  study::StudyProblem problem_;
+  std::mutex single_, batch_;  // one evaluate() and one evaluate_batch() at a time
+  std::optional<study::StudyProblem::Workspace> workspace_;
+  std::optional<genetic::ThreadEvaluator<study::StudyProblem>> threads_;
+  std::size_t threads_count_ = 0;
+};
 
 }  // namespace
 }  // namespace hardpoint::python
@@ -336,6 +595,9 @@ PYBIND11_MODULE(hardpoint, m) {
   // Registered after it, so tried first: kinds of those above.
   py::register_exception<ModelError>(m, "ModelError", input_error.ptr());
   py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
+  study_warning = PyErr_NewExceptionWithDoc("hardpoint.StudyWarning", "A study's warning (e.g. a region that misses its baseline point)",
+                                            PyExc_UserWarning, nullptr);
+  m.attr("StudyWarning") = py::handle(study_warning);
 
   py::class_<Table>(m, "SweepResult", "A sweep: one numpy array per column (the CSV's names), units in `units`")
       .def_readonly("motion", &Table::motion)
@@ -365,7 +627,28 @@ PYBIND11_MODULE(hardpoint, m) {
            "roll_axis / pitch_axis: 'instant' or ((x, y, z), (dx, dy, dz)) as simulate --roll-axis / --pitch-axis")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")
-      .def("save", &PyModel::save, py::arg("path"), "write the model file");
+      .def("save", &PyModel::save, py::arg("path"), "write the model file")
+      .def(py::pickle([](const PyModel& m) { return m.text(); },
+                      [](const std::string& text) { return PyModel::from_text(text); }));
+
+  py::class_<PyStudy, std::shared_ptr<PyStudy>>(m, "Study",
+      "A study file's design variables and objectives, for optimizers outside hardpoint (docs/python.md)")
+      .def_static("load", &PyStudy::load, py::arg("path"))
+      .def_property_readonly("name", [](const PyStudy& s) { return s.problem().study().name; })
+      .def_property_readonly("dimension", &PyStudy::dimension, "length of a design vector: 3 per point")
+      .def_property_readonly("points", &PyStudy::points, "the design variables' keys, e.g. CHAS_TiePnt_front")
+      .def_property_readonly("variables", &PyStudy::variables, "each coordinate's name, e.g. CHAS_TiePnt_front_x")
+      .def_property_readonly("objectives", &PyStudy::objectives, "the objectives' names")
+      .def_property_readonly("bounds", &PyStudy::bounds, "(dimension, 2) array: each coordinate's region's bounding box, mm")
+      .def_property_readonly("regions", &PyStudy::regions, "each point's region: type, numbers, hard, exclusions")
+      .def_property_readonly("baseline", &PyStudy::baseline, "the baseline design's vector")
+      .def("design_vector", &PyStudy::design_vector, py::arg("model"), "the vector of a model file's (or Model's) points")
+      .def("design", &PyStudy::design, py::arg("x"), "the baseline with x's points, as a Model")
+      .def("save_design", &PyStudy::save_design, py::arg("x"), py::arg("path"), "write the design x as a model file")
+      .def("evaluate", &PyStudy::evaluate, py::arg("x"),
+           "one design: objectives (array), overall (their mean, eq. 31), constraints (mm outside each region), feasible")
+      .def("evaluate_batch", &PyStudy::evaluate_batch, py::arg("X"), py::arg("threads") = py::none(),
+           "the rows of X on threads (default: every core): the keys of evaluate(), as arrays of N rows");
 
   m.def("optimize", &optimize, py::arg("study") = "", py::kw_only(), py::arg("out") = "", py::arg("resume") = "",
         py::arg("progress") = py::none(), py::arg("threads") = py::none(), py::arg("generations") = py::none(),

@@ -43,6 +43,7 @@ std::string header(const Summary& s) {
       {"wall time", duration(s.wall_seconds)},
       {"evaluations/s", fmt::format("{:.1f}", s.evaluations_per_second)},
       {"threads", std::to_string(s.threads)},
+      {"ranks", std::to_string(s.ranks)},
       {"population", std::to_string(s.population)},
       {"generations", std::to_string(s.generations)},
       {"convergence generation", std::to_string(s.convergence_generation)},
@@ -72,6 +73,37 @@ std::string convergence_section(const RunDir& run) {
   Plot failed{"Failed evaluations", generation, Axis{"failed evaluations, running total [-]"}};
   failed.series = {Series{"", c.generation, c.failed_evaluations, Style{style::optimized}}};
   return "<h2>Convergence</h2>\n" + html::figures({render(fitness), render(pressure), render(failed)});
+}
+
+// Several islands: each one's best against the generation, and the migrants they took in.
+std::string islands_section(const io::Islands& is) {
+  if (!is.present) return "";
+  static const char* palette[] = {"#1f5fa8", "#d6402b", "#2e9a4a", "#8a5cc2", "#e08a1e", "#17a2b8", "#6b4226", "#c2185b"};
+  const Axis generation{"generation [-]"};
+  Plot best{"Best overall fitness of each island", generation, Axis{"overall fitness [-]", Scale::log}};
+  for (std::size_t k = 0; k < is.best.size(); ++k)
+    best.series.push_back(Series{is.best.size() <= 16 ? fmt::format("island {}", k) : "", is.generation[k], is.best[k],
+                                 Style{palette[k % std::size(palette)], 1.2}});
+  // Per migration generation: the migrants sent and those taken in, over every island.
+  std::vector<double> at, sent, taken;
+  double all_sent = 0, all_taken = 0;
+  for (const auto& m : is.migrations) {
+    if (at.empty() || at.back() != m.generation) at.push_back(m.generation), sent.push_back(0), taken.push_back(0);
+    sent.back() += m.sent, taken.back() += m.accepted;
+    all_sent += m.sent, all_taken += m.accepted;
+  }
+  Plot moved{"Migrants sent and taken in", generation, Axis{"migrants, all islands [-]"}};
+  moved.series = {Series{"sent", at, sent, Style{style::baseline}, Mark::points},
+                  Series{"taken in", at, taken, Style{style::optimized}, Mark::points}};
+  return "<h2>Islands</h2>\n" +
+         fmt::format("<p>{} islands, each its own population and seed; every {} generations each sent its {} best to "
+                     "{} ({} topology). {} migrations: {} migrants sent, {} taken in (an arrival is taken when it "
+                     "beats a member and is not a copy of one). islands.csv has each island's rows, migrations.csv "
+                     "every migration.</p>\n",
+                     is.count, is.migration_interval, is.migrants,
+                     is.topology == "ring" ? "the next island" : "every other island", is.topology,
+                     is.migrations.size(), all_sent, all_taken) +
+         html::figures({render(best), render(moved)});
 }
 
 // The polish stage: how far the local refinement took the GA's best, and how fast.
@@ -329,7 +361,8 @@ std::string geometry_section(const RunDir& run) {
 }  // namespace
 
 std::string run_report_html(const RunDir& run) {
-  const std::string body = header(run.summary) + convergence_section(run) + infeasible_section(run.infeasible) +
+  const std::string body = header(run.summary) + convergence_section(run) + islands_section(run.islands) +
+                           infeasible_section(run.infeasible) +
                            polish_section(run.polish) + normalization_section(run) + sensitivity_section(run.sensitivity) +
                            objectives_section(run.objectives) +
                            curves_section(run.objectives) + pareto_section(run) + geometry_section(run);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/run_dir.hpp"
@@ -20,6 +21,53 @@ void RunOptions::validate() const {
 }
 
 namespace {
+
+// One island's evaluations on threads, counting why designs fail (one FailureCounts a
+// generation), the counts carried to rank 0 as text: a line a generation of "code:count" pairs.
+class IslandEvaluator final : public genetic::Evaluator<StudyProblem> {
+ public:
+  IslandEvaluator(const StudyProblem& p, std::size_t threads) : threads_(p, threads), counter_(p, threads_, log_) {}
+  void evaluate(const genetic::Batch<3>& batch) override { counter_.evaluate(batch); }
+  std::string text() const {
+    std::string t;
+    for (const FailureCounts& counts : log_) {
+      for (const auto& [reason, n] : counts) t += fmt::format("{}:{} ", code_of(reason), n);
+      t += '\n';
+    }
+    return t;
+  }
+  static std::vector<FailureCounts> read(const std::string& text) {
+    std::vector<FailureCounts> log;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      FailureCounts& counts = log.emplace_back();
+      std::istringstream pairs(line);
+      std::uint32_t code = 0;
+      std::size_t n = 0;
+      char colon = 0;
+      while (pairs >> code >> colon >> n) counts[reason_of(code)] += n;
+    }
+    return log;
+  }
+
+ private:
+  genetic::ThreadEvaluator<StudyProblem> threads_;
+  std::vector<FailureCounts> log_;
+  FailureCounter counter_;
+};
+
+// The run's counts a generation: those read back for the generations up to `first` (a resumed
+// run's checkpoint; empty for a new run), then every island's since, summed.
+std::vector<FailureCounts> island_failures(const std::vector<FailureCounts>& before,
+                                           const std::vector<std::vector<FailureCounts>>& islands) {
+  std::vector<FailureCounts> all = before;
+  for (const auto& island : islands)
+    for (std::size_t g = 0; g < island.size(); ++g) {
+      if (all.size() <= before.size() + g) all.emplace_back();
+      for (const auto& [reason, n] : island[g]) all[before.size() + g][reason] += n;
+    }
+  return all;
+}
 
 // A resume keeps the run's path (seed, population: refused when they differ) and every
 // override it recorded; where the run stops may change, and is recorded in turn.
@@ -142,25 +190,37 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
     throw InputError(fmt::format("{}: {}", study_file.string(), e.what()));
   }
   const genetic::Options& ga = problem->study().ga;
-  RunEvaluation evaluation = cb.start_evaluation ? cb.start_evaluation(*problem, ga.threads)
-                                              : RunEvaluation{nullptr, true, fmt::format("{} threads", ga.threads)};
-  if (!evaluation.leader) return RunSummary{.leader = false};  // an MPI worker: rank 0 wrote the run
-  for (const std::string& w : problem->warnings()) note("warning: " + w);
+  const bool islands = ga.islands.count > 1;
+  RunEvaluation evaluation =
+      cb.start_evaluation ? cb.start_evaluation(*problem, ga.threads, io::run_fingerprint(fingerprint, problem->study(), ga))
+                          : RunEvaluation{nullptr, true, fmt::format("{} threads", ga.threads), nullptr, 1};
+  if (islands) evaluation.where = fmt::format("{} islands on {}", ga.islands.count, evaluation.where);
+  RunSummary worker;  // what a process that writes nothing returns
+  worker.leader = false;
+  if (!evaluation.leader && !islands) return worker;  // an MPI worker: rank 0 wrote the run
+  const bool leader = evaluation.leader;  // with islands every process evolves some, the leader writes
+  if (leader) {
+    for (const std::string& w : problem->warnings()) note("warning: " + w);
+  }
 
-  fs::create_directories(dir);
-  const io::RunLock lock(dir);  // held until the run is written: a second run here is refused
-  if (resuming && !fs::exists(checkpoint))
-    throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",
-                                 checkpoint.string()));
-  if (!resuming) io::clear_run(dir);  // a finished run's files, curves/ included, do not linger
-  record.study_file = study_file.string();
-  record.hardpoint_version = HARDPOINT_VERSION;
-  record.ga = ga;
-  record.overrides = overrides;
-  record.complete = false;
-  if (!resuming && !(fs::exists(dir / "study.yaml") && fs::equivalent(study_file, dir / "study.yaml")))
-    fs::copy_file(study_file, dir / "study.yaml", fs::copy_options::overwrite_existing);
-  io::write_record(dir, record);
+  std::optional<io::RunLock> lock;  // held until the run is written: a second run here is refused
+  if (leader) {
+    fs::create_directories(dir);
+    lock.emplace(dir);
+    if (resuming && !fs::exists(checkpoint))
+      throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",
+                                   checkpoint.string()));
+    if (!resuming) io::clear_run(dir);  // a finished run's files, curves/ included, do not linger
+    record.study_file = study_file.string();
+    record.hardpoint_version = HARDPOINT_VERSION;
+    record.ga = ga;
+    record.overrides = overrides;
+    record.complete = false;
+    record.ranks = evaluation.ranks;
+    if (!resuming && !(fs::exists(dir / "study.yaml") && fs::equivalent(study_file, dir / "study.yaml")))
+      fs::copy_file(study_file, dir / "study.yaml", fs::copy_options::overwrite_existing);
+    io::write_record(dir, record);
+  }
 
   const auto stop = [&] { return cb.stop_requested && cb.stop_requested(); };
   // Infeasible designs by reason, one entry per generation; a resumed run starts from those of
@@ -169,37 +229,65 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
   const auto resume_error = [&](const genetic::CheckpointError& e) {
     return InputError(fmt::format("{}; {} cannot be resumed", e.what(), dir.string()));
   };
-  if (resuming) {
+  if (resuming && leader) {
     try {
-      const std::size_t generations = genetic::load_checkpoint<3>(checkpoint, ga.seed, fingerprint, problem->loci().size(),
-                                                                  problem->objective_count(), ga.population_size)
-                                          .log.size();
+      std::vector<genetic::Migration> migrations;
+      const std::size_t generations =
+          genetic::load_islands_checkpoint<3>(checkpoint, ga, fingerprint, problem->loci().size(),
+                                              problem->objective_count(), migrations)[0].log.size();
       failures = io::read_failures(dir, problem->study(), generations);
     } catch (const genetic::CheckpointError& e) {
       throw resume_error(e);
     }
   }
-  if (!evaluation.evaluator)
-    evaluation.evaluator = std::make_unique<genetic::ThreadEvaluator<StudyProblem>>(*problem, ga.threads);
-  FailureCounter counter(*problem, *evaluation.evaluator, failures);
   genetic::Start<3> start;
   start.fingerprint = fingerprint;
-  start.write_checkpoint = [&](const fs::path& file, const std::string& text) {
-    io::write_failures(dir, problem->study(), failures);  // first: a crash between leaves it ahead, never behind
-    io::write_file(file, text);
-  };
   if (resuming) start.resume_from = checkpoint;
   else if (problem->study().include_baseline) start.initial_genomes.push_back(problem->baseline_genome());
+  const auto on_generation = [&](const genetic::GenerationLog& row) {
+    const bool more = !cb.on_generation || cb.on_generation(row);
+    return stop() || !more ? genetic::Action::stop : genetic::Action::proceed;
+  };
+  std::optional<genetic::IslandsResult<3>> archipelago;
   const genetic::Result<3> result = [&] {
     try {
-      return genetic::optimize(*problem, ga, [&](const genetic::GenerationLog& row) {
-        const bool more = !cb.on_generation || cb.on_generation(row);
-        return stop() || !more ? genetic::Action::stop : genetic::Action::proceed;
-      }, start, &counter);
+      if (islands) {
+        // Each island counts its own failures; rank 0 gets the counts with the islands.
+        std::vector<IslandEvaluator*> counters(ga.islands.count, nullptr);
+        std::vector<std::vector<FailureCounts>> counted(ga.islands.count);
+        const std::vector<FailureCounts> before = failures;
+        genetic::IslandSetup<StudyProblem> setup;
+        setup.network = evaluation.network.get();
+        setup.evaluator = [&](std::size_t k, std::size_t threads) {
+          auto e = std::make_unique<IslandEvaluator>(*problem, threads);
+          counters[k] = e.get();
+          return std::unique_ptr<genetic::Evaluator<StudyProblem>>(std::move(e));
+        };
+        setup.annex = [&](std::size_t k) { return counters[k]->text(); };
+        setup.on_annex = [&](std::size_t k, const std::string& text) {
+          counted[k] = IslandEvaluator::read(text);
+          failures = island_failures(before, counted);
+        };
+        start.write_checkpoint = [&](const fs::path& file, const std::string& text) {
+          io::write_failures(dir, problem->study(), failures);  // first: a crash between leaves it ahead, never behind
+          io::write_file(file, text);
+        };
+        archipelago = genetic::optimize_islands(*problem, ga, on_generation, start, setup);
+        return archipelago->result;
+      }
+      if (!evaluation.evaluator)
+        evaluation.evaluator = std::make_unique<genetic::ThreadEvaluator<StudyProblem>>(*problem, ga.threads);
+      FailureCounter counter(*problem, *evaluation.evaluator, failures);
+      start.write_checkpoint = [&](const fs::path& file, const std::string& text) {
+        io::write_failures(dir, problem->study(), failures);  // first: a crash between leaves it ahead, never behind
+        io::write_file(file, text);
+      };
+      return genetic::optimize(*problem, ga, on_generation, start, &counter);
     } catch (const genetic::CheckpointError& e) {
       throw resume_error(e);
     }
   }();
+  if (!leader) return worker;  // an MPI rank of the islands: rank 0 writes the run
   record.complete = result.summary.stop_reason != genetic::StopReason::callback;
   // The polish stage runs after a complete GA; a resumed run redoes it from the same start, so
   // an interrupted polish resumes to the same result.
@@ -224,7 +312,7 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
 
   const PolishResult<3>* polish_result = polished ? &*polished : nullptr;
   const RunResults results = run_results(*problem, result, polish_result);
-  io::write_run(dir, *problem, result, record, failures, polish_result, results);
+  io::write_run(dir, *problem, result, record, failures, polish_result, results, archipelago ? &*archipelago : nullptr);
   RunSummary s;
   s.study_name = problem->study().name;
   s.where = evaluation.where;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "kinematics/sweep.hpp"
+#include "genetic/islands.hpp"
 #include "study/infeasible.hpp"
 #include "study/polish.hpp"
 #include "study/sensitivity.hpp"
@@ -60,6 +61,10 @@ struct RunEvaluation {
   std::unique_ptr<genetic::Evaluator<StudyProblem>> evaluator;  // null: the genetic library's threads
   bool leader = true;  // false on an MPI worker rank: it evaluates but writes nothing
   std::string where;   // for people, e.g. "2 threads" or "4 ranks x 2 threads"
+  // The processes a study's islands spread over (ga.islands.count > 1): every one of them then
+  // evolves its islands and only the leader writes. Null: this process holds them all.
+  std::unique_ptr<genetic::IslandNetwork> network;
+  std::size_t ranks = 1;  // processes of the run, recorded in run.json and summary.json
 };
 
 struct RunCallbacks {
@@ -69,8 +74,10 @@ struct RunCallbacks {
   std::function<bool()> stop_requested;
   // Warnings ("warning: ...") and progress ("polish: ...") for people.
   std::function<void(const std::string&)> note;
-  // Called by every process once the problem is built; empty: `threads` threads here.
-  std::function<RunEvaluation(const StudyProblem&, std::size_t threads)> start_evaluation;
+  // Called by every process once the problem is built, with the run's fingerprint (its study,
+  // model and options: io::run_fingerprint) for the processes to check they run the same;
+  // empty: `threads` threads here.
+  std::function<RunEvaluation(const StudyProblem&, std::size_t threads, std::uint64_t fingerprint)> start_evaluation;
 };
 
 struct RunSummary {

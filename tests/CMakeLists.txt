@@ -60,8 +60,13 @@ if(HARDPOINT_WITH_PYTHON)
 endif()
 
 # The installed package, used by a project of its own (tests/consumer).
+set(consumer_python)
+if(HARDPOINT_WITH_PYTHON)
+  set(consumer_python -DPYTHON=${Python_EXECUTABLE} -DPYTHONDIR=${HARDPOINT_INSTALL_PYTHONDIR})
+endif()
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK=${PROJECT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+                 -DWORK=${PROJECT_BINARY_DIR}/consumer -DMODEL=${PROJECT_SOURCE_DIR}/examples/gt3/gt3.yaml
+                 ${consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 hardpoint_test_scratch(install_consumer)

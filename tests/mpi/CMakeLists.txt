@@ -22,3 +22,15 @@ set_tests_properties(mpi_failure_codes PROPERTIES TIMEOUT 120
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 hardpoint_test_scratch(mpi_failure_codes)
 set_property(TEST mpi_failure_codes PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+
+# Islands through the whole run (islands_test.sh says what is checked), under mpirun -np 2 and 4;
+# Python's progress callback stops the run it resumes.
+if(HARDPOINT_WITH_PYTHON)
+add_test(NAME mpi_islands
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/islands_test.sh ${MPIEXEC_EXECUTABLE} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${Python_EXECUTABLE})
+set_tests_properties(mpi_islands PROPERTIES TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+hardpoint_test_scratch(mpi_islands)
+set_property(TEST mpi_islands PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
