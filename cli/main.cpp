@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::add_report_command(app);
   cli::add_tire_commands(app);
   cli::add_exchange_commands(app);
+  cli::add_studio_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -88,10 +88,9 @@ json sweep_positions(const study::StudyProblem& p, const study::RunResults& resu
   return out;
 }
 
-json geometry(const study::StudyProblem& p, const study::RunResults& results) {
-  const ModelSpec& best = results.best_model;
-  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
-  const Geometry opt = static_geometry(build_model(best), "best");
+}  // namespace
+
+json region_json(const study::StudyProblem& p) {
   // Regions are in hardpoint coordinates; the drawings, like every output, put the ground at z = 0.
   const double ground = p.study().baseline.axle(Axle::Front).wheel(Side::Left).vertical_offset;
   auto lowered = [&](genetic::Gene<3> g) {
@@ -126,6 +125,16 @@ json geometry(const study::StudyProblem& p, const study::RunResults& results) {
     add(v.region.shape(), false);
     for (const auto& e : v.region.exclusions()) add(e, true);
   }
+  return regions;
+}
+
+namespace {
+
+json geometry(const study::StudyProblem& p, const study::RunResults& results) {
+  const ModelSpec& best = results.best_model;
+  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
+  const Geometry opt = static_geometry(build_model(best), "best");
+  const json regions = region_json(p);
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/drawing.hpp"
 #include "study/infeasible.hpp"
 #include "study/run.hpp"
@@ -76,6 +78,10 @@ RunRecord read_record(const std::filesystem::path& dir);
 // A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
 // cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
 std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s);
+
+// The study's design regions as geometry.json gives them (docs/report.md): point, axle, corner,
+// type and its numbers, the ground at z = 0; a keep-out solid follows its region, "exclude".
+nlohmann::json region_json(const study::StudyProblem& problem);
 
 // curves/<this>: the objective's name with anything but letters, digits, '_' and '-' made '_'.
 std::string curve_file_name(const std::string& objective);
