@@ -234,7 +234,8 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
       std::vector<genetic::Migration> migrations;
       const std::size_t generations =
           genetic::load_islands_checkpoint<3>(checkpoint, ga, fingerprint, problem->loci().size(),
-                                              problem->objective_count(), migrations)[0].log.size();
+                                              problem->objective_count(), genetic::constraint_count(*problem),
+                                              migrations)[0].log.size();
       failures = io::read_failures(dir, problem->study(), generations);
     } catch (const genetic::CheckpointError& e) {
       throw resume_error(e);
