@@ -93,7 +93,7 @@ std::string islands_section(const io::Islands& is) {
     all_sent += m.sent, all_taken += m.accepted;
   }
   Plot moved{"Migrants sent and taken in", generation, Axis{"migrants, all islands [-]"}};
-  moved.series = {Series{"sent", at, sent, Style{style::baseline}, Mark::points},
+  moved.series = {Series{"sent", at, sent, Style{style::baseline, 1.2, "4 3"}},
                   Series{"taken in", at, taken, Style{style::optimized}, Mark::points}};
   return "<h2>Islands</h2>\n" +
          fmt::format("<p>{} islands, each its own population and seed; every {} generations each sent its {} best to "

@@ -10,8 +10,12 @@
 //   island_projection (1 rank): one island of the fast set-up evolved for 20 generations with
 //     every evaluation timed; from the measured per-design times and GA step, the efficiency of
 //     P islands on P ranks with a sync every 10 generations, projected for P = 2, 16, 64, 256.
+//     The times are the thread's CPU time (a cluster rank has its own core; on this shared
+//     machine the wall clock would add other processes' time slices to random designs).
 #include <benchmark/benchmark.h>
 #include <mpi.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,7 +28,6 @@
 namespace hardpoint {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr std::size_t kInterval = 10, kMigrants = 2;
 
 const study::StudyProblem& problem() {
@@ -68,11 +71,15 @@ void islands_exchange(benchmark::State& state) {
   const auto initial = genetic::optimize(problem(), fast(1, 1)).population;  // a ranked population
   genetic::Ranker rank;
   std::size_t bytes = 0;
+  double gathering = 0, taking = 0;  // seconds: the all-gather, the immigration
   for (auto _ : state) {
     genetic::Population<3> island = initial;
     const std::string mine = packet(island, network->rank());
     bytes = mine.size();
+    const auto start = std::chrono::steady_clock::now();
     genetic::detail::Bytes all{network->all_gather(mine)};
+    const auto gathered = std::chrono::steady_clock::now();
+    gathering += std::chrono::duration<double>(gathered - start).count();
     std::vector<genetic::Population<3>> arrivals;
     for (std::size_t r = 0; r < network->size(); ++r) {
       all.get_string();
@@ -83,8 +90,11 @@ void islands_exchange(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(genetic::immigrate(island, std::span<const genetic::Population<3>>(arrivals),
                                                 genetic::Ordering::overall, rank));
+    taking += std::chrono::duration<double>(std::chrono::steady_clock::now() - gathered).count();
   }
   state.counters["bytes_per_rank"] = double(bytes);
+  state.counters["all_gather_us"] = gathering / double(state.iterations()) * 1e6;
+  state.counters["immigrate_us"] = taking / double(state.iterations()) * 1e6;
 }
 
 void islands_bandwidth(benchmark::State& state) {
@@ -93,15 +103,22 @@ void islands_bandwidth(benchmark::State& state) {
   state.counters["bytes_per_rank"] = double(mine.size());
 }
 
+// This thread's CPU time, seconds.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 // Times every evaluation of the batch, one thread.
 class Timing final : public genetic::Evaluator<study::StudyProblem> {
  public:
   void evaluate(const genetic::Batch<3>& batch) override {
     for (std::size_t i = 0; i < batch.size(); ++i) {
-      const auto start = Clock::now();
+      const double start = cpu_seconds();
       batch.feasible[i] = genetic::evaluate_one(problem(), batch.genome(i), workspace_, batch.objectives_of(i)) ==
                           genetic::failure::none;
-      seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+      seconds.push_back(cpu_seconds() - start);
     }
   }
   std::vector<double> seconds;
@@ -115,9 +132,9 @@ void island_projection(benchmark::State& state) {
   for (auto _ : state) {
     Timing timing;
     const genetic::Options o = fast(1, generations);
-    const auto start = Clock::now();
+    const double start = cpu_seconds();
     genetic::optimize(problem(), o, {}, {}, &timing);
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    const double wall = cpu_seconds() - start;  // the whole run's CPU time, on this thread
     const auto& t = timing.seconds;
     const double evaluating = std::accumulate(t.begin(), t.end(), 0.0);
     const double step = (wall - evaluating) / double(generations + 1);  // the GA's own work a generation

@@ -70,9 +70,9 @@ void run(benchmark::State& state, bool skip) {
   const int ranks = mpi::world_size();
   const double remote = double(kBatch - mpi::slice_of(kBatch, 0, ranks).count);
   // Out: an 8-byte count per worker and the genes; back: a status byte per worker, the
-  // objectives and a feasibility byte per design.
+  // objectives, a feasibility byte and a 4-byte failure code per design.
   const double bytes = 8.0 * (ranks - 1) + remote * (problem().loci().size() * 3 * 8.0) + (ranks - 1) +
-                       remote * (problem().objective_count() * 8.0 + 1);
+                       remote * (problem().objective_count() * 8.0 + 1 + 4);
   state.counters["ranks"] = ranks;
   state.counters["evaluations_per_second"] = benchmark::Counter(double(kBatch), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["us_per_evaluation"] = benchmark::Counter(double(kBatch) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
