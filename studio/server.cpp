@@ -8,7 +8,7 @@
 #include <random>
 #include <thread>
 
-#include "io/errors.hpp"
+#include "base/errors.hpp"
 #include "report/assets.hpp"
 #include "studio/assets.hpp"
 
