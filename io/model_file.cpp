@@ -23,7 +23,10 @@ void YamlContext::fail(const YAML::Node& node, const std::string& what) const {
 YAML::Node YamlContext::load() const {
   // yaml-cpp holds every node in memory (~200 bytes each), so a file far larger than any model
   // or study is refused before it is parsed, not after it has taken gigabytes.
-  const std::string text = read_input(file, kMaxYamlBytes, "a model or study file");
+  return parse(read_input(file, kMaxYamlBytes, "a model or study file"));
+}
+
+YAML::Node YamlContext::parse(const std::string& text) const {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(fmt::format("{}: expected a YAML mapping at the top level", file));
@@ -292,12 +295,24 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
       ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
                                      where, a.layout().what(), fmt::join(names, ", ")));
     if (!seen.insert(name).second) ctx.fail(kv.first, fmt::format("{} is given twice", where));
-    ctx.check_keys(kv.second, where, {"stiffness", "x_axis", "z_axis"});
+    ctx.check_keys(kv.second, where, {"stiffness", "rotational", "x_axis", "z_axis"});
     BushingSpec s;
     s.point = *p;
     const YAML::Node k = ctx.child(kv.second, "stiffness", where);
     if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
     for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
+    if (const YAML::Node r = kv.second["rotational"]) {
+      if (!arm_pivot(*p))
+        ctx.fail(r, fmt::format("{}.rotational: only an A-arm's pivot (CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, "
+                                "CHAS_UppAft) turns in its bushing; a link's end carries no moment",
+                                where));
+      if (!r.IsSequence() || r.size() != 3) ctx.fail(r, fmt::format("{}.rotational: expected [krx, kry, krz] in N m/deg", where));
+      for (int i = 0; i < 3; ++i) {
+        s.rotational[i] = ctx.value(r[i], where + ".rotational");
+        if (!(s.rotational[i] >= 0))
+          ctx.fail(r[i], fmt::format("{}.rotational: expected a stiffness of zero or more (N m/deg), got {}", where, r[i].Scalar()));
+      }
+    }
     const Vec3 x = kv.second["x_axis"] ? ctx.vec3(kv.second["x_axis"], where + ".x_axis") : Vec3::UnitX();
     const Vec3 z = kv.second["z_axis"] ? ctx.vec3(kv.second["z_axis"], where + ".z_axis") : Vec3::UnitZ();
     if (!(x.norm() > 0) || !(z.norm() > 0) || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
@@ -339,12 +354,12 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
 
 }  // namespace
 
-ModelSpec read_model_spec(const std::filesystem::path& file) {
-  const YamlContext ctx{file.string()};
-  const YAML::Node root = ctx.load();
+namespace {
+
+ModelSpec model_spec(const YamlContext& ctx, const YAML::Node& root, const std::string& default_name) {
   ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear", "packaging"});
   ModelSpec spec;
-  spec.name = root["name"] ? ctx.text(root, "name", "model") : file.stem().string();
+  spec.name = root["name"] ? ctx.text(root, "name", "model") : default_name;
   const YAML::Node v = ctx.child(root, "vehicle", "model");
   ctx.check_keys(v, "vehicle", {"mass", "front_mass_fraction", "cg_height",
                                 "brake_front_fraction", "drive_front_fraction", "wheelbase"});
@@ -365,6 +380,18 @@ ModelSpec read_model_spec(const std::filesystem::path& file) {
     ctx.fail(v, "missing key vehicle.wheelbase (mm): a model with one axle must give it");
   if (root["packaging"]) spec.packaging = read_packaging(ctx, root["packaging"], root, spec);
   return spec;
+}
+
+}  // namespace
+
+ModelSpec read_model_spec(const std::filesystem::path& file) {
+  const YamlContext ctx{file.string()};
+  return model_spec(ctx, ctx.load(), file.stem().string());
+}
+
+ModelSpec read_model_text(const std::string& text, const std::string& name) {
+  const YamlContext ctx{name};
+  return model_spec(ctx, ctx.parse(text), name);
 }
 
 Model load_model(const std::filesystem::path& file) {
@@ -429,6 +456,9 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
         << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
     out << YAML::EndSeq;
+    if (b.rotational != Vec3::Zero())
+      out << YAML::Key << "rotational" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.rotational.x())
+          << shortest(b.rotational.y()) << shortest(b.rotational.z()) << YAML::EndSeq;
     for (auto [key, col] : {std::pair{"x_axis", 0}, {"z_axis", 2}})
       out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.axes(0, col))
           << shortest(b.axes(1, col)) << shortest(b.axes(2, col)) << YAML::EndSeq;
@@ -439,6 +469,11 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
 }  // namespace
 
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) {
+  const std::string text = model_text(spec);
+  write_atomically(file, [&](std::ostream& os) { os << text; });
+}
+
+std::string model_text(const ModelSpec& spec) {
   YAML::Emitter out;
   const VehicleSpec& v = spec.vehicle;
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name;
@@ -492,7 +527,7 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
         << shortest(spec.packaging.link_distance)
         << YAML::EndMap;
   out << YAML::EndMap;
-  write_atomically(file, [&](std::ostream& os) { os << out.c_str() << '\n'; });
+  return std::string(out.c_str()) + '\n';
 }
 
 }  // namespace hardpoint::io
