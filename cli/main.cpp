@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   cli::add_tire_commands(app);
   cli::add_exchange_commands(app);
   cli::add_studio_command(app);
+  cli::add_pick_command(app);
+  cli::add_forces_commands(app);
   // An empty value (`--csv ''`, a file name from an unset shell variable) is never meant, and
   // an empty file name would read as an option not given: refused for every option that takes one.
   const CLI::Validator given([](std::string& v) { return v.empty() ? std::string("an empty value") : std::string(); },

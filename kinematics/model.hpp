@@ -2,10 +2,13 @@
 // The vehicle as the engineer describes it (ModelSpec) and the immutable, solver-ready model
 // derived from it once (Model). A Model is shared read-only by every thread; all per-solve
 // state lives in the caller's workspace (see sweep.hpp).
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "base/errors.hpp"
+#include "kinematics/packaging.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -23,12 +26,29 @@ struct WheelSpec {
   double rim_diameter = 0;
   double tire_diameter = 0;
   double tire_width = 0;
+  double rim_width = 0;   // packaging only (kinematics/packaging.hpp); 0: not given
+  double rim_offset = 0;  // the mounting face outboard of the rim's centre plane (ET), packaging only
 };
 
 struct SteeringSpec {
   enum class Type { Fixed, Rack };
   Type type = Type::Fixed;  // Fixed: the tie rod is a toe link to a fixed chassis point
   double c_factor = 0;      // Rack: mm of rack travel per pinion (steering-wheel) revolution
+};
+
+// Compliance of an axle (docs/model.md, "Compliance"; kinematics/compliance.hpp). Without it
+// every link and the tyre are rigid, as the kinematics takes them.
+struct BushingSpec {
+  Point point = Point::CHAS_LowFor;  // a link's end (kinematics/compliance.hpp bushing_points)
+  // N/mm along the bushing's own x, y, z; infinite: rigid along that axis.
+  Vec3 stiffness = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: its x, y, z in hardpoint coordinates
+  // N m/deg about them (0: free); an A-arm's pivot bushing resists the arm's turn about its axis.
+  Vec3 rotational = Vec3::Zero();
+};
+struct TireStiffness {
+  double vertical = std::numeric_limits<double>::infinity();  // N/mm, at the contact patch
+  double lateral = std::numeric_limits<double>::infinity();   // N/mm, the patch against the wheel
 };
 
 struct AxleSpec {
@@ -43,6 +63,8 @@ struct AxleSpec {
   // Rate of the spring element (its force per mm of its own travel), N/mm, positive; without
   // it the axle has no wheel-rate and roll-stiffness channels (docs/channels.md).
   std::optional<double> spring_rate;
+  std::vector<BushingSpec> bushings;  // the left side's; the right mirrors them (y -> -y)
+  TireStiffness tire;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
   AxleLayout layout() const { return axle_layout(type, actuation, bar); }  // its points, checks, links
@@ -63,6 +85,7 @@ struct ModelSpec {
   VehicleSpec vehicle;
   std::array<AxleSpec, 2> axles;
   std::array<bool, 2> present{true, true};  // a single-axle model has one of them only
+  PackagingSpec packaging;                  // the wheel and the links as solids (packaging.hpp)
   bool has(Axle a) const { return present[int(a)]; }
   AxleSpec& axle(Axle a) { return axles[int(a)]; }
   const AxleSpec& axle(Axle a) const { return axles[int(a)]; }
