@@ -99,10 +99,15 @@ void export_model(const std::string& model, const std::string& format, const std
   } catch (const ModelError& e) {
     throw io::InputError(fmt::format("{}: {}", model, e.what()));
   }
-  if (format != "csv" && (io::is_stdout(out) || out.starts_with("/dev/") || out.starts_with("/proc/")))
+  // A set of files is named after -o: a stream has no name, a directory (or "dir/") gives none
+  // (adams would write "/tmp_front.sub" beside /tmp).
+  const bool stream = io::is_stdout(out) || out.starts_with("/dev/") || out.starts_with("/proc/");
+  if (format != "csv" && (stream || fs::is_directory(out) || fs::path(out).filename().empty()))
     throw InputError(fmt::format("export --format {}: writes a set of files named after -o ({}); give a file name, "
-                                 "not '{}' (only --format csv writes to standard output)",
-                                 format, format == "adams" ? "NAME_front.sub, NAME_rear.sub" : "NAME.json and its siblings", out));
+                                 "not {}",
+                                 format, format == "adams" ? "NAME_front.sub, NAME_rear.sub" : "NAME.json and its siblings",
+                                 stream ? fmt::format("'{}' (only --format csv writes to standard output)", out)
+                                        : fmt::format("the directory '{}'", out)));
   const People say({out}, false);
   std::vector<fs::path> written;
   if (format == "chrono") written = io::write_chrono(ex, out);

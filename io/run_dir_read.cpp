@@ -490,6 +490,9 @@ std::vector<study::FailureCounts> read_failures(const std::filesystem::path& dir
 RunDir read_run_dir(const std::filesystem::path& dir) {
   if (!std::filesystem::exists(dir)) throw IoError(dir.string() + ": no such directory");
   if (!std::filesystem::is_directory(dir)) throw error(dir.string(), "not a directory; expected a run directory");
+  if (!std::filesystem::exists(dir / "summary.json"))
+    throw IoError(fmt::format("{}: no such file; is {} a run directory (hardpoint optimize --out DIR writes one)?",
+                              (dir / "summary.json").string(), dir.string()));
   RunDir run;
   run.summary = read_summary(dir / "summary.json");
   run.convergence = read_convergence(dir / "convergence.csv");

@@ -14,6 +14,8 @@ namespace fs = std::filesystem;
 
 void RunOptions::validate() const {
   if (dir.empty()) throw InputError("optimize: the run directory is missing (--out, or --resume RUN_DIR)");
+  if (io::is_stdout(dir))
+    throw InputError("optimize: a run is a directory of files; give its name, not '-' (standard output cannot hold one)");
   if (resume && !study_file.empty())
     throw InputError("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR, not both");
   if (!resume && study_file.empty()) throw InputError("optimize: the study file is missing (STUDY --out RUN_DIR)");
@@ -200,7 +202,11 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
 
   std::optional<io::RunLock> lock;  // held until the run is written: a second run here is refused
   if (leader) {
-    fs::create_directories(dir);
+    std::error_code made;
+    fs::create_directories(dir, made);
+    if (made || !fs::is_directory(dir))  // said with the directory first, not libstdc++'s "filesystem error: ..."
+      throw IoError(fmt::format("{}: cannot create the run directory: {}", dir.string(),
+                                made ? made.message() : "a file of that name is in the way"));
     lock.emplace(dir);
     if (resuming && !fs::exists(checkpoint))
       throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",

@@ -1,5 +1,6 @@
 // hardpoint's exit status, as the README promises it: 0 done (and --help, --version), 1 bad
-// input (usage errors included, whatever CLI11's own code), 2 could not finish, 3 I/O failure.
+// input (usage errors included, whatever CLI11's own code), 2 could not finish, 3 I/O failure;
+// Audit: one hostile case for every reader and kind of output.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -174,6 +175,84 @@ TEST(ExitStatus, NumbersOnTheCommandLineAreNotSaturated) {
   const Outcome twice = hardpoint("simulate " + kGt3 + " --motion heave=10 --motion heave --range -10:10:5");
   EXPECT_EQ(twice.status, 1);
   EXPECT_THAT(twice.err, HasSubstr("--motion heave: heave is given twice"));
+}
+
+}  // namespace
+
+namespace {
+
+using hardpoint::test::spit;
+
+// The file `from` with its first `what` replaced by `by`, written as `name` in `dir`.
+fs::path edited(const fs::path& dir, const std::string& name, const std::string& from, const std::string& what,
+                const std::string& by) {
+  std::string text = slurp(from);
+  const std::size_t at = text.find(what);
+  if (at == std::string::npos) throw std::logic_error(from + ": no '" + what + "' to edit");
+  spit(dir / name, text.replace(at, what.size(), by));
+  return dir / name;
+}
+
+// Every reader, every kind of output and every exit status of docs/errors.md, one hostile case
+// each: the status, and the file (or option) with what was wrong in the message.
+TEST(Audit, EveryReaderAndOutputHasItsStatusAndSaysWhere) {
+  const fs::path dir = fs::temp_directory_path() / ("hp_audit_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "empty");
+  const fs::path src(HARDPOINT_SOURCE_DIR), data = src / "tests/io/data";
+  const std::string d = dir.string() + "/";
+  const std::string model = edited(dir, "model.yaml", kGt3, "UPRI_LowPnt: [-1.973,", "UPRI_LowPnt: [-1.9x3,").string();
+  const std::string study = edited(dir, "study.yaml", src / "examples/parametric/run01.yaml", "model: model.yaml",
+                                   "model: " + (src / "examples/parametric/model.yaml").string()).string();
+  const std::string bad_study = edited(dir, "bad_study.yaml", study, "seed: 1", "seed: -1").string();
+  const std::string tir = edited(dir, "dup.tir", kTire, "PCY1 ", "PCY1 = 9\nPCY1 ").string();
+  spit(dir / "bad.json", "{\"Name\": \"car\",\n \"Type\": }\n");
+  const std::string sub = edited(dir, "front.sub", data / "adams/gt3_front.sub", "'lca_rear'",
+                                 "'lca_front'  'left/right'  1 2 3\n'lca_rear'").string();
+  fs::copy_file(data / "adams/gt3_rear.sub", dir / "rear.sub");
+  const std::string csv = edited(dir, "open.csv", data / "csv/gt3.csv", "CHAS_LowAft,", "\"CHAS_LowAft,").string();
+  fs::create_directories(dir / "run");
+  spit(dir / "run/summary.json", "{\"study\": ");
+  spit(dir / "cases.yaml", "cases:\n  a:\n    fl: {Fz: 1000, Fz: 5}\n    fr: {}\n    rl: {}\n    rr: {}\n");
+  spit(dir / "afile", "");
+  const std::string fsae = (src / "examples/fsae/model.yaml").string(), sweep = " --motion heave --range -10:10:5";
+  struct Case {
+    std::string args;
+    int status;
+    std::string says;
+  };
+  const Case cases[] = {
+      // 1: bad input, in every reader
+      {"check " + model, 1, d + "model.yaml:19: "},
+      {"optimize " + bad_study + " --out " + d + "r1", 1, d + "bad_study.yaml:21: "},
+      {"tire " + tir + " --loads 2000", 1, d + "dup.tir:151: [LATERAL_COEFFICIENTS] PCY1 repeated (first at line 150)"},
+      {"import " + d + "bad.json -o " + d + "x.yaml", 1, d + "bad.json:2: invalid JSON"},
+      {"import " + sub + " " + d + "rear.sub -o " + d + "x.yaml", 1, d + "front.sub:25: "},
+      {"import " + csv + " -o " + d + "x.yaml", 1, d + "open.csv:3: a quote (\") is not closed on this line"},
+      {"report " + d + "run -o " + d + "r.html", 1, d + "run/summary.json:1: invalid JSON"},
+      {"forces " + fsae + " --case " + d + "cases.yaml --quiet", 1, d + "cases.yaml:3: cases.a.fl.Fz is given twice"},
+      // 1: an output that cannot be one
+      {"simulate " + kGt3 + sweep + " --csv ''", 1, "--csv: an empty value"},
+      {"export " + kGt3 + " --format adams -o " + d + "empty", 1, "give a file name, not the directory '" + d + "empty'"},
+      {"export " + kGt3 + " --format chrono -o " + d + "empty/", 1, "give a file name, not the directory"},
+      {"optimize " + study + " --out -", 1, "a run is a directory of files; give its name, not '-'"},
+      // 2: ran, could not finish
+      {"simulate " + fsae + " --motion heave --range -100:0:5 --quiet", 2, "the rocker's rod cannot reach"},
+      // 3: a file that cannot be read or written
+      {"report " + d + "empty -o " + d + "r.html", 3, d + "empty/summary.json: no such file; is " + d + "empty a run directory"},
+      {"simulate " + kGt3 + sweep + " --quiet --csv " + d + "empty", 3, d + "empty: cannot write: Is a directory"},
+      {"simulate " + kGt3 + sweep + " --quiet --csv " + d + "no/x.csv", 3, d + "no/x.csv: cannot create a file in " + d + "no"},
+      {"optimize " + study + " --out " + d + "afile", 3, d + "afile: cannot create the run directory: "},
+  };
+  for (const Case& c : cases) {
+    const Outcome r = hardpoint(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
+  }
+  EXPECT_FALSE(fs::exists(d + "x.yaml"));  // no import was written
+  EXPECT_FALSE(fs::exists(d + "empty_front.sub") || fs::exists(d + "empty/_front.sub"));
+  EXPECT_FALSE(fs::exists("-"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
