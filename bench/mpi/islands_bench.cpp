@@ -5,8 +5,8 @@
 //     evolves both, under -np 2 each rank one: the efficiency at 2 ranks is
 //     time(1 rank) / (2 time(2 ranks)).
 //   islands_exchange (2 ranks): one sync as such a run makes it: every island's 10 log rows and
-//     2 migrants all-gathered, then taken in (immigrate) by each island; also the same
-//     all-gather of 1 MiB, for the bandwidth.
+//     2 migrants all-gathered (wall time: the mean and the fastest), then taken in (immigrate,
+//     CPU time) by each island; also an all-gather of 1 MiB, for the bandwidth.
 //   island_projection (1 rank): one island of the fast set-up evolved for 20 generations with
 //     every evaluation timed; from the measured per-design times and GA step, the efficiency of
 //     P islands on P ranks with a sync every 10 generations, projected for P = 2, 16, 64, 256.
@@ -48,6 +48,13 @@ genetic::Options fast(std::size_t islands, std::size_t generations) {
 
 mpi::IslandNetwork* network = nullptr;
 
+// This thread's CPU time, seconds.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 void islands_run(benchmark::State& state) {
   const genetic::Options o = fast(2, 20);
   genetic::IslandSetup<study::StudyProblem> setup;
@@ -71,15 +78,18 @@ void islands_exchange(benchmark::State& state) {
   const auto initial = genetic::optimize(problem(), fast(1, 1)).population;  // a ranked population
   genetic::Ranker rank;
   std::size_t bytes = 0;
-  double gathering = 0, taking = 0;  // seconds: the all-gather, the immigration
+  // Seconds: the all-gather (wall time, and its fastest: the one least held up by the machine's
+  // other processes), the immigration (CPU time, as the designs' in island_projection).
+  double gathering = 0, fastest = INFINITY, taking = 0;
   for (auto _ : state) {
     genetic::Population<3> island = initial;
     const std::string mine = packet(island, network->rank());
     bytes = mine.size();
     const auto start = std::chrono::steady_clock::now();
     genetic::detail::Bytes all{network->all_gather(mine)};
-    const auto gathered = std::chrono::steady_clock::now();
-    gathering += std::chrono::duration<double>(gathered - start).count();
+    const double gather = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    gathering += gather, fastest = std::min(fastest, gather);
+    const double taken_from = cpu_seconds();
     std::vector<genetic::Population<3>> arrivals;
     for (std::size_t r = 0; r < network->size(); ++r) {
       all.get_string();
@@ -90,10 +100,11 @@ void islands_exchange(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(genetic::immigrate(island, std::span<const genetic::Population<3>>(arrivals),
                                                 genetic::Ordering::overall, rank));
-    taking += std::chrono::duration<double>(std::chrono::steady_clock::now() - gathered).count();
+    taking += cpu_seconds() - taken_from;
   }
   state.counters["bytes_per_rank"] = double(bytes);
   state.counters["all_gather_us"] = gathering / double(state.iterations()) * 1e6;
+  state.counters["all_gather_fastest_us"] = fastest * 1e6;
   state.counters["immigrate_us"] = taking / double(state.iterations()) * 1e6;
 }
 
@@ -101,13 +112,6 @@ void islands_bandwidth(benchmark::State& state) {
   const std::string mine(std::size_t(1) << 20, 'x');
   for (auto _ : state) benchmark::DoNotOptimize(network->all_gather(mine));
   state.counters["bytes_per_rank"] = double(mine.size());
-}
-
-// This thread's CPU time, seconds.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 // Times every evaluation of the batch, one thread.
