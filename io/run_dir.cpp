@@ -197,6 +197,30 @@ std::string failures_csv(const study::Study& s, const std::vector<study::Failure
   return out;
 }
 
+// How the objectives combine: {"kind": "mean" | "max" | "chebyshev", with chebyshev its weights
+// by objective and rho}.
+json overall_json(const study::Study& s) {
+  const genetic::Overall& o = s.ga.overall;
+  json j = {{"kind", genetic::name(o.kind)}};
+  if (o.kind != genetic::Overall::Kind::chebyshev) return j;
+  j["rho"] = o.rho;
+  j["weights"] = json::object();
+  for (std::size_t i = 0; i < s.objectives.size(); ++i) j["weights"][s.objectives[i].name] = o.weights.empty() ? 1.0 : o.weights[i];
+  return j;
+}
+
+// Every constraint at the best design: name, hard, value, violation and the phrase.
+json constraints_json(const study::StudyProblem& p, const Genome& best) {
+  json out = json::array();
+  const auto names = p.constraint_names();
+  if (names.empty()) return out;
+  const auto values = p.constraint_values(best);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out.push_back({{"name", names[k]}, {"hard", p.hard(k)}, {"value", values[k].value},
+                   {"violation", values[k].violation}, {"text", p.describe(k, values[k])}});
+  return out;
+}
+
 std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
@@ -392,7 +416,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
 
   const FailureColumns columns(s);
   std::string conv = fmt::format(
-      "generation,evaluations,failed_evaluations,best,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
+      "generation,evaluations,failed_evaluations,best,best_ever,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
       fmt::join(columns.names, ","));
   std::vector<std::size_t> counts(columns.names.size());
   for (std::size_t g = 0; g < result.log.size(); ++g) {
@@ -400,9 +424,10 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     std::fill(counts.begin(), counts.end(), 0);
     for (const auto& [reason, n] : failures[g])
       for (std::size_t c : columns.of(s, reason)) counts[c] += n;
-    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation, r.evaluations,
-                        r.failed_evaluations, r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure,
-                        r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
+    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation,
+                        r.evaluations, r.failed_evaluations, r.best_fitness, r.best_ever_fitness, r.mean_fitness,
+                        r.fitness_std, r.selection_pressure, r.ranks, r.rank1_size, r.elapsed_seconds,
+                        fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
   tables.write("infeasible.csv", failures_csv(s, failures));
@@ -424,6 +449,12 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   std::iota(all.begin(), all.end(), 0);
   tables.write("population.csv", population_csv(s, pop, all));
   tables.write("pareto.csv", population_csv(s, pop, result.pareto_set));
+  // The archive: every member is non-dominated by the others (rank 1 among them).
+  genetic::Population<3> archive = result.archive;
+  std::fill(archive.rank.begin(), archive.rank.end(), 1);
+  std::vector<std::size_t> members(archive.size());
+  std::iota(members.begin(), members.end(), 0);
+  tables.write("archive.csv", population_csv(s, archive, members));
 
   const study::BestDesign& best = results.best;
   const bool feasible = best.feasible;
@@ -441,7 +472,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     for (const auto& st : polish->starts)
       starts.push_back({{"before", st.before}, {"after", st.after}, {"evaluations", st.evaluations},
                         {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
-    polish_json = {{"algorithm", "BOBYQA (NLopt)"},
+    polish_json = {{"algorithm", p.constraint_count() > 0 ? "COBYLA (NLopt)" : "BOBYQA (NLopt)"},
                    {"ga_best_overall_fitness", ga_best},
                    {"best_overall_fitness", best.polished ? best.fitness : ga_best},
                    {"evaluations", polish->evaluations},
@@ -459,9 +490,11 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   const auto& base_curves = results.baseline_curves;
   const auto& best_curves = results.best_curves;
   double base_sum = 0, best_sum = 0;
+  std::vector<double> base_fitness;
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     base_sum += base_curves[i].fitness;
     best_sum += best_curves[i].fitness;
+    base_fitness.push_back(base_curves[i].fitness);
   }
   auto share = [](double f, double sum) { return sum > 0 ? 100 * f / sum : 0.0; };
   std::string objectives = "objective,motion,channel,input,unit,scaling,baseline_fitness,baseline_share,best_fitness,best_share\n";
@@ -517,11 +550,15 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
       {"best_overall_fitness", best.fitness},
+      {"best_generation", feasible ? json(result.best_generation) : json(nullptr)},
+      {"overall", overall_json(s)},
+      {"constraints", constraints_json(p, best_genome)},
+      {"archive", archive.size()},
       {"feasible", feasible},
       {"polish", polish_json},
       {"normalization", normalization},
       {"infeasible", failures_json(s, failures)},
-      {"baseline_overall_fitness", base_sum / double(s.objectives.size())},
+      {"baseline_overall_fitness", s.ga.overall(base_fitness)},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},
       {"hardpoint_version", record.hardpoint_version},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/errors.hpp"
+#include "kinematics/packaging.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -25,6 +26,8 @@ struct WheelSpec {
   double rim_diameter = 0;
   double tire_diameter = 0;
   double tire_width = 0;
+  double rim_width = 0;   // packaging only (kinematics/packaging.hpp); 0: not given
+  double rim_offset = 0;  // the mounting face outboard of the rim's centre plane (ET), packaging only
 };
 
 struct SteeringSpec {
@@ -40,6 +43,8 @@ struct BushingSpec {
   // N/mm along the bushing's own x, y, z; infinite: rigid along that axis.
   Vec3 stiffness = Vec3::Constant(std::numeric_limits<double>::infinity());
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: its x, y, z in hardpoint coordinates
+  // N m/deg about them (0: free); an A-arm's pivot bushing resists the arm's turn about its axis.
+  Vec3 rotational = Vec3::Zero();
 };
 struct TireStiffness {
   double vertical = std::numeric_limits<double>::infinity();  // N/mm, at the contact patch
@@ -80,6 +85,7 @@ struct ModelSpec {
   VehicleSpec vehicle;
   std::array<AxleSpec, 2> axles;
   std::array<bool, 2> present{true, true};  // a single-axle model has one of them only
+  PackagingSpec packaging;                  // the wheel and the links as solids (packaging.hpp)
   bool has(Axle a) const { return present[int(a)]; }
   AxleSpec& axle(Axle a) { return axles[int(a)]; }
   const AxleSpec& axle(Axle a) const { return axles[int(a)]; }
