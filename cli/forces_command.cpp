@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cli/commands.hpp"
+#include "cli/load_cases.hpp"
 #include "cli/options.hpp"
 #include "cli/output.hpp"
 #include "cli/tire_commands.hpp"
@@ -23,12 +24,10 @@ namespace hardpoint::cli {
 namespace {
 
 struct ForcesArgs {
-  std::string model, cases;
+  std::string model;
+  CaseArgs load;
   std::vector<std::string> motions;
-  tire::Manoeuvre manoeuvre;  // aero and LLTD; the accelerations come from the named case
-  std::optional<double> lateral_g, longitudinal_g, vertical_g;
-  const CLI::Option* lltd = nullptr;
-  bool inboard_brakes = false, quiet = false;
+  bool quiet = false;
   std::string csv, json, plot;
 };
 
@@ -64,17 +63,17 @@ std::string named_list() {
 
 // A named case from the steady-state loads (tire/load_transfer.hpp): braking at the contact
 // patches (at the wheel centres with inboard brakes), traction at the wheel centres.
-LoadCase named_case(const Model& model, const Named& n, const ForcesArgs& a) {
+LoadCase named_case(const Model& model, const std::string& model_file, const Named& n, const CaseArgs& a) {
   for (Axle ax : kAxles)
     if (!model.has(ax))
       throw InputError(fmt::format("{}: --case {}: a named case needs both axles (their tracks); give a load-case file",
-                                   a.model, n.name));
+                                   model_file, n.name));
   tire::Manoeuvre m = a.manoeuvre;
   m.lateral_g = a.lateral_g.value_or(n.lateral);
   m.longitudinal_g = a.longitudinal_g.value_or(n.longitudinal);
   m.vertical_g = a.vertical_g.value_or(n.vertical);
   if (!a.lltd->count()) {
-    if (m.lateral_g != 0) lltd_from_model(model, a.model, m.lltd_front);
+    if (m.lateral_g != 0) lltd_from_model(model, model_file, m.lltd_front);
     else m.lltd_front = 0.5;  // no lateral transfer to share
   }
   const VehicleSpec& v = model.vehicle();
@@ -99,15 +98,6 @@ LoadCase named_case(const Model& model, const Named& n, const ForcesArgs& a) {
     if (at_centre) w.centre_force = {f.fx[i], 0, 0};
   }
   return lc;
-}
-
-std::vector<LoadCase> load_cases(const Model& model, const ForcesArgs& a) {
-  for (const Named& n : kNamed)
-    if (a.cases == n.name) return {named_case(model, n, a)};
-  std::error_code ec;
-  if (!std::filesystem::exists(a.cases, ec))
-    throw InputError(fmt::format("--case {}: no such file, and not a named case ({})", a.cases, named_list()));
-  return io::read_load_cases(a.cases, model);
 }
 
 std::string pose_text(const MotionState& s) {
@@ -145,7 +135,7 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
 void run_forces(const ForcesArgs& a) {
   const Model model = io::load_model(a.model);
   const MotionState state = pose_from(a.motions);
-  const std::vector<LoadCase> cases = load_cases(model, a);
+  const std::vector<LoadCase> cases = load_cases(model, a.model, a.load);
   const SolvedCar car = solve_car(model, state);
   if (car.failure)
     throw InputError(fmt::format("{}: the pose ({}) cannot be solved: corner {} could not be assembled: {}", a.model,
@@ -232,29 +222,41 @@ void run_kc(const KcArgs& a) {
 
 }  // namespace
 
+std::vector<LoadCase> load_cases(const Model& model, const std::string& model_file, const CaseArgs& a) {
+  for (const Named& n : kNamed)
+    if (a.cases == n.name) return {named_case(model, model_file, n, a)};
+  std::error_code ec;
+  if (!std::filesystem::exists(a.cases, ec))
+    throw InputError(fmt::format("--case {}: no such file, and not a named case ({})", a.cases, named_list()));
+  return io::read_load_cases(a.cases, model.spec);
+}
+
+CLI::Option* add_case_options(CLI::App* f, CaseArgs& a, const std::string& what) {
+  CLI::Option* option = f->add_option("--case", a.cases, fmt::format("{}: {}", what, named_list()));
+  f->add_option("--lateral-g", a.lateral_g, "Named case: lateral acceleration [G], positive a left-hand turn")->check(kAny);
+  f->add_option("--longitudinal-g", a.longitudinal_g, "Named case: longitudinal acceleration [G], negative braking")
+      ->check(kAny);
+  f->add_option("--vertical-g", a.vertical_g, "Named case: vertical acceleration on the weight [G] (bump: 3)")
+      ->check(kPositive);
+  f->add_option("--speed", a.manoeuvre.speed, "Named case: speed [km/h] for the downforce")->check(kNonNegative);
+  f->add_option("--cla", a.manoeuvre.cla, "Named case: downforce coefficient times area [m^2]")->check(kNonNegative);
+  f->add_option("--downforce-front", a.manoeuvre.downforce_front, "Named case: front share of the downforce, 0..1")
+      ->check(CLI::Range(0.0, 1.0));
+  f->add_option("--air-density", a.manoeuvre.air_density, "Named case: air density [kg/m^3]")->check(kNonNegative);
+  a.lltd = f->add_option("--lltd-front", a.manoeuvre.lltd_front,
+                         "Named case: front share of the lateral load transfer, 0..1; default: the front share of "
+                         "the model's roll stiffness")
+               ->check(CLI::Range(0.0, 1.0));
+  f->add_flag("--inboard-brakes", a.inboard_brakes, "Named case: braking forces at the wheel centres, not the contact patches");
+  return option;
+}
+
 void add_forces_commands(CLI::App& app) {
   auto a = std::make_shared<ForcesArgs>();
   CLI::App* f = app.add_subcommand("forces", "Member forces and chassis pickup reactions at a pose for load cases");
   f->add_option("model", a->model, "Model file (YAML, docs/model.md)")->required();
-  f->add_option("--case", a->cases,
-                fmt::format("Load-case file (YAML, docs/forces.md) or a named steady-state case: {}", named_list()))
-      ->required();
+  add_case_options(f, a->load, "Load-case file (YAML, docs/forces.md) or a named steady-state case")->required();
   f->add_option("--motion", a->motions, "NAME=VALUE: the pose (heave mm, roll deg, pitch deg, steer deg); default static");
-  f->add_option("--lateral-g", a->lateral_g, "Named case: lateral acceleration [G], positive a left-hand turn")->check(kAny);
-  f->add_option("--longitudinal-g", a->longitudinal_g, "Named case: longitudinal acceleration [G], negative braking")
-      ->check(kAny);
-  f->add_option("--vertical-g", a->vertical_g, "Named case: vertical acceleration on the weight [G] (bump: 3)")
-      ->check(kPositive);
-  f->add_option("--speed", a->manoeuvre.speed, "Named case: speed [km/h] for the downforce")->check(kNonNegative);
-  f->add_option("--cla", a->manoeuvre.cla, "Named case: downforce coefficient times area [m^2]")->check(kNonNegative);
-  f->add_option("--downforce-front", a->manoeuvre.downforce_front, "Named case: front share of the downforce, 0..1")
-      ->check(CLI::Range(0.0, 1.0));
-  f->add_option("--air-density", a->manoeuvre.air_density, "Named case: air density [kg/m^3]")->check(kNonNegative);
-  a->lltd = f->add_option("--lltd-front", a->manoeuvre.lltd_front,
-                          "Named case: front share of the lateral load transfer, 0..1; default: the front share of "
-                          "the model's roll stiffness")
-                ->check(CLI::Range(0.0, 1.0));
-  f->add_flag("--inboard-brakes", a->inboard_brakes, "Named case: braking forces at the wheel centres, not the contact patches");
   f->add_option("--csv", a->csv, "Write every member, pickup and bar of every case as CSV");
   f->add_option("--json", a->json, "Write the forces as JSON");
   f->add_option("--plot", a->plot, "Write an HTML page: the forces drawn on the linkage, and their tables");

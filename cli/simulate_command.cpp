@@ -5,6 +5,7 @@
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/load_cases.hpp"
 #include "cli/options.hpp"
 #include "cli/output.hpp"
 #include "io/geometry.hpp"
@@ -23,9 +24,25 @@ struct SimulateArgs {
   std::string range;
   std::string roll_axis, pitch_axis;
   std::string csv, json, plot, compare;
+  CaseArgs load;          // --case: the member-force columns under it
+  std::string case_name;  // --case-name: one case of a file with several
   bool positions = false;
   bool quiet = false;
 };
+
+// The load of --case at every step, one case (--case-name among a file's several).
+std::array<WheelLoad, 4> sweep_load(const Model& model, const SimulateArgs& a) {
+  const std::vector<LoadCase> cases = load_cases(model, a.model, a.load);
+  std::vector<std::string> names;
+  for (const LoadCase& c : cases) {
+    if (c.name == a.case_name || (a.case_name.empty() && cases.size() == 1)) return c.wheel;
+    names.push_back(c.name);
+  }
+  throw InputError(fmt::format("--case {}: {} (it has: {})", a.load.cases,
+                               a.case_name.empty() ? "give one of its cases with --case-name"
+                                                   : fmt::format("no case '{}'", a.case_name),
+                               fmt::join(names, ", ")));
+}
 
 // Splits at every `sep`.
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -158,6 +175,7 @@ void simulate(const SimulateArgs& a) {
   print_static(model, solved_static(model, a.model), say);
   SweepOptions opt;
   opt.positions = a.positions;
+  if (!a.load.cases.empty()) opt.load = sweep_load(model, a);
   const SweepResult r = run_sweep(model, spec, opt);
   if (!a.csv.empty()) io::write_csv(r, a.csv);
   if (!a.json.empty()) io::write_json(io::to_json(r), a.json);
@@ -208,6 +226,10 @@ void add_simulate_commands(CLI::App& app) {
   sim->add_option("--plot", args->plot, "Write an HTML page plotting every channel and the three views");
   sim->add_option("--compare", args->compare, "A second model to overlay on the --plot page")->needs("--plot");
   sim->add_flag("--quiet", args->quiet, "No static table or summary line (errors and warnings still on stderr)");
+  add_case_options(sim, args->load,
+                   "A load on the wheels at every step, adding the member-force columns (docs/channels.md, "
+                   "\"Forces\"): a load-case file (docs/forces.md) or a named steady-state case");
+  sim->add_option("--case-name", args->case_name, "The case of a --case file with several")->needs("--case");
   sim->callback([args] { simulate(*args); });
 
   auto model = std::make_shared<std::string>();

@@ -30,7 +30,7 @@ WheelLoad read_wheel_load(const YamlContext& ctx, const YAML::Node& n, const std
 
 }  // namespace
 
-std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const Model& model) {
+std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const ModelSpec& model) {
   const YamlContext ctx{file.string()};
   const YAML::Node root = ctx.load();
   ctx.check_keys(root, "load cases", {"cases"});

@@ -11,6 +11,6 @@ namespace hardpoint::io {
 
 // Every case must give every corner `model` has, and no other; InputError names the file, line
 // and key of what is missing, unknown or not a number.
-std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const Model& model);
+std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const ModelSpec& model);
 
 }  // namespace hardpoint::io

@@ -1,6 +1,7 @@
 #include "io/study_file.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
@@ -10,6 +11,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "io/load_case_file.hpp"
 #include "io/run_dir.hpp"
 #include "kinematics/registry.hpp"
 
@@ -152,7 +154,7 @@ void motion_axis(const YamlContext& ctx, const YAML::Node& n, const std::string&
 study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n,
                              const ModelSpec& model) {
   const std::string path = "evaluations." + name;
-  ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis"});
+  ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis", "load"});
   study::Evaluation e;
   e.name = name;
   const std::string motion = ctx.text(n, "motion", path);
@@ -176,6 +178,21 @@ study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, co
   if (n["roll_axis"]) motion_axis(ctx, n["roll_axis"], path + ".roll_axis", model, e.sweep.roll_axis, e.sweep.instant_roll);
   if (n["pitch_axis"])
     motion_axis(ctx, n["pitch_axis"], path + ".pitch_axis", model, e.sweep.pitch_axis, e.sweep.instant_pitch);
+  if (const YAML::Node load = n["load"]) {
+    // {file: F, case: NAME}: one case of a load-case file (docs/forces.md), F relative to the study file.
+    const std::string where = path + ".load";
+    ctx.check_keys(load, where, {"file", "case"});
+    const std::filesystem::path file = std::filesystem::path(ctx.file).parent_path() / ctx.text(load, "file", where);
+    const std::string name = ctx.text(load, "case", where);
+    std::vector<std::string> names;
+    for (const LoadCase& c : read_load_cases(file, model)) {
+      if (c.name == name) e.load = c.wheel;
+      names.push_back(c.name);
+    }
+    if (!e.load)
+      ctx.fail(load["case"], fmt::format("{}.case: {} has no case '{}' (it has: {})", where, file.string(), name,
+                                         fmt::join(names, ", ")));
+  }
   try {
     e.sweep.validate();
   } catch (const std::invalid_argument& err) {

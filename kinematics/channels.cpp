@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "kinematics/forces.hpp"
+
 namespace hardpoint {
 
 CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, const Pose& pose,
@@ -328,6 +330,17 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
            [s](const StepChannels& ch, const StepGeometry&) { return ch.pitch_centre[s].second; });
     }
   }
+  if (layout.forces)
+    for (Corner c : kCorners) {
+      const std::vector<std::string_view>& members = layout.members[int(axle_of(c))];
+      if (!present[int(axle_of(c))]) continue;
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if (members[k] != "damper")
+          emit(fmt::format("force_{}", members[k]), corner_name(c), "",
+               [i = int(c), k](const StepChannels& ch, const StepGeometry&) { return ch.member_force[i][k]; });
+      emit("link_force_max", corner_name(c), "",
+           [i = int(c)](const StepChannels& ch, const StepGeometry&) { return ch.link_force_max[i]; });
+    }
   if (!layout.positions) return;
   for (Corner c : kCorners) {
     if (!present[int(axle_of(c))]) continue;
@@ -349,6 +362,7 @@ struct Reads {
   std::array<bool, 4> geometry{}, corner_channels{};
   std::array<Rates, 4> rates{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
+  std::array<bool, 2> forces{};  // the axle's forces, from both its corners (and its bar)
 };
 
 // The rates of CornerGeometry a channel reads: the carriers' bump velocities (roll and pitch
@@ -373,7 +387,9 @@ Reads reads_of(std::string_view name, std::string_view where, std::string_view x
     // A wheel's rate in roll has the anti-roll bar's share, from both wheels of its axle, and
     // a T-bar's points are solved from both.
     const bool bar = (name == "wheel_rate_roll" || name.starts_with("TBAR_")) && corner && axle_of(*corner) == axle_of(c);
-    r.geometry[int(c)] = own || axle || side || bar;
+    const bool force = (name.starts_with("force_") || name == "link_force_max") && corner && axle_of(*corner) == axle_of(c);
+    r.geometry[int(c)] = own || axle || side || bar || force;
+    if (force) r.forces[int(axle_of(c))] = true;
     if (r.geometry[int(c)]) r.rates[int(c)] = rates_of(name);
     r.corner_channels[int(c)] = (own && xyz.empty()) || bar || (axle && name == "roll_stiffness");
   }
@@ -389,15 +405,19 @@ Reads reads_of(std::string_view name, std::string_view where, std::string_view x
 }  // namespace
 
 ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions,
-                                  const std::vector<std::string>& selection) {
+                                  const std::vector<std::string>& selection, bool forces) {
   ChannelLayout layout;
   layout.positions = positions;
   layout.selection = selection;
+  layout.forces = forces;
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
+    if (forces && model.has(a))
+      for (const CornerStatics::Member& m : corner_statics(model.corner(corner_of(a, Side::Left))).members)
+        layout.members[int(a)].push_back(m.name);
   }
   std::vector<std::string> all;
   std::vector<Reads> reads;
@@ -433,6 +453,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     add(layout.axle_channels, reads[i].axle_channels);
     add(layout.geometric_centre, reads[i].geometric_centre);
     add(layout.pitch_centre, reads[i].pitch_centre);
+    add(layout.axle_forces, reads[i].forces);
     for (Axle a : kAxles)
       if (all[i] == fmt::format("steering_ratio_{}", axle_name(a))) layout.steering_ratio[int(a)] = true;
   }
@@ -443,6 +464,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     }
     layout.axle_channels = layout.geometric_centre = layout.present;
     layout.pitch_centre.fill(layout.present[0] && layout.present[1]);
+    if (forces) layout.axle_forces = layout.present;
   }
   return layout;
 }

@@ -84,11 +84,19 @@ void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const Corn
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 
+// The most members a corner has (forces.hpp CornerStatics): legs, tie rod, rod, drop link,
+// spring, damper.
+inline constexpr std::size_t kMaxMembers = 10;
+
 struct StepChannels {
   std::array<CornerChannels, 4> corner;
   std::array<AxleChannels, 2> axle;
   double wheelbase_left, wheelbase_right;
   std::array<std::pair<double, double>, 2> pitch_centre;  // by side: (x, z), kinematic_centre(front, rear, 0)
+  // Under a sweep's load: each corner's member forces (N, tension +) in CornerStatics order, and
+  // the largest size of a link's (every member but the spring and damper).
+  std::array<std::array<double, kMaxMembers>, 4> member_force;
+  std::array<double, 4> link_force_max;
 };
 
 // The corners' geometry of one step, by corner; null for a corner no kept column reads.
@@ -116,10 +124,16 @@ struct ChannelLayout {
   std::array<bool, 4> corner_channels{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
   std::array<Rates, 4> corner_rates{};  // the rates of each corner's geometry that are read
+  // With a load (SweepOptions::load): each axle's members by name in CornerStatics order (the
+  // force_<member> columns; a damper, quasi-static, has none), and the axles whose forces a
+  // kept column reads (both corners solved).
+  bool forces = false;
+  std::array<std::vector<std::string_view>, 2> members;
+  std::array<bool, 2> axle_forces{};
   std::vector<ColumnValue> values;      // per kept column after the input, in order (write_row)
   // Throws std::invalid_argument for a selected name that is not a column of this layout.
   static ChannelLayout make(const Model& model, Motion swept, bool positions,
-                            const std::vector<std::string>& selection = {});
+                            const std::vector<std::string>& selection = {}, bool forces = false);
   std::optional<std::size_t> find(std::string_view column) const;
 };
 // Writes one row in the layout's order (values.size() == layout.columns.size()).

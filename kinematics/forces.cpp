@@ -320,37 +320,42 @@ std::optional<std::array<BarLoad, 2>> bar_loads(const Model& model, Axle a, cons
   return out;
 }
 
+void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::array<Pose, 4>& pose,
+                 const std::array<SolveReport, 4>& report, const std::array<CornerInput, 4>& input,
+                 const std::array<WheelLoad, 4>& loads, std::array<CornerForces, 4>& out) {
+  const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
+  TBarPose tbar;
+  const std::optional<std::array<BarLoad, 2>> bar = bar_loads(model, a, pose[l], pose[r], tbar);
+  if (!bar) {
+    out[l] = {};
+    out[l].problem = "the T-bar cannot be assembled on the solved corners";
+    return;
+  }
+  Loads tube;  // a U-bar's drop links on its arms, which turn with the tube in its two bearings
+  for (int i : {l, r}) {
+    const CornerModel& m = model.corner(Corner(i));
+    const CornerStatics s = corner_statics(m);
+    const Wrench w = wheel_wrench(m, input[i], pose[i], body, loads[i]);
+    out[i] = corner_forces(m, s, input[i], pose[i], body, report[i], w, (*bar)[std::size_t(i - l)]);
+    if (s.drop_link < 0 || s.members.item[std::size_t(s.drop_link)].pb.body != kBarArm || !out[i].problem.empty())
+      continue;
+    const CornerStatics::Member& d = s.members.item[std::size_t(s.drop_link)];
+    // In the left corner's body frame, which is the right one's (the car's body frame).
+    const Vec3 end = pose[i].apply(d.pb), e = (end - pose[i].apply(d.pa)).normalized();
+    tube.push({kBarArm, end, -out[i].members.item[std::size_t(s.drop_link)].force * e});
+  }
+  if (tube.count == 2) {
+    const auto [left, right] = bearings(tube, kBarArm, model.corner(Corner(l))[P::CHAS_BarPnt],
+                                        model.corner(Corner(r))[P::CHAS_BarPnt]);
+    add_pickup(out[l], body, P::CHAS_BarPnt, -left);
+    add_pickup(out[r], body, P::CHAS_BarPnt, -right);
+  }
+}
+
 std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads) {
   std::array<CornerForces, 4> out;
-  for (Axle a : kAxles) {
-    if (!model.has(a)) continue;
-    const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
-    TBarPose tbar;
-    const std::optional<std::array<BarLoad, 2>> bar = bar_loads(model, a, car.pose[l], car.pose[r], tbar);
-    if (!bar) {
-      out[l].problem = "the T-bar cannot be assembled on the solved corners";
-      continue;
-    }
-    Loads tube;  // a U-bar's drop links on its arms, which turn with the tube in its two bearings
-    for (int i : {l, r}) {
-      const CornerModel& m = model.corner(Corner(i));
-      const CornerStatics s = corner_statics(m);
-      const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, loads[i]);
-      out[i] = corner_forces(m, s, car.input[i], car.pose[i], car.body, car.report[i], w, (*bar)[std::size_t(i - l)]);
-      if (s.drop_link < 0 || s.members.item[std::size_t(s.drop_link)].pb.body != kBarArm || !out[i].problem.empty())
-        continue;
-      const CornerStatics::Member& d = s.members.item[std::size_t(s.drop_link)];
-      // In the left corner's body frame, which is the right one's (the car's body frame).
-      const Vec3 end = car.pose[i].apply(d.pb), e = (end - car.pose[i].apply(d.pa)).normalized();
-      tube.push({kBarArm, end, -out[i].members.item[std::size_t(s.drop_link)].force * e});
-    }
-    if (tube.count == 2) {
-      const auto [left, right] = bearings(tube, kBarArm, model.corner(Corner(l))[P::CHAS_BarPnt],
-                                          model.corner(Corner(r))[P::CHAS_BarPnt]);
-      add_pickup(out[l], car.body, P::CHAS_BarPnt, -left);
-      add_pickup(out[r], car.body, P::CHAS_BarPnt, -right);
-    }
-  }
+  for (Axle a : kAxles)
+    if (model.has(a)) axle_forces(model, a, car.body, car.pose, car.report, car.input, loads, out);
   return out;
 }
 

@@ -12,16 +12,6 @@
 
 namespace hardpoint {
 
-// A load on a wheel in the ground frame (ISO 8855), from the road on the tyre: a force and a
-// moment at the contact patch, where the wheel is held to the upright about its spin axis (an
-// outboard brake, every lateral and vertical load), and a force at the wheel centre, where it is
-// not (traction through a driveshaft, an inboard brake).
-struct WheelLoad {
-  Vec3 force = Vec3::Zero();         // N, at the contact patch
-  Vec3 moment = Vec3::Zero();        // N m, about the contact patch
-  Vec3 centre_force = Vec3::Zero();  // N, at the wheel centre
-};
-
 // A load case: a name and a load per corner (corners the model lacks are ignored).
 struct LoadCase {
   std::string name;
@@ -60,7 +50,7 @@ struct CornerStatics {
     BodyPoint pa, pb;
     int row = -1;  // the upright's constraint row it is, or -1 (rod, drop link, spring, damper)
   };
-  FixedList<Member, 10> members;
+  FixedList<Member, kMaxMembers> members;
   int spring = -1, damper = -1, rod = -1, drop_link = -1;  // indices into members
   int top_mount_row = -1;  // MacPherson: the two rows holding the top mount on the strut axis
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
@@ -78,7 +68,7 @@ struct PickupForce {
 };
 
 struct CornerForces {
-  FixedList<MemberForce, 10> members;  // in the order of CornerStatics::members
+  FixedList<MemberForce, kMaxMembers> members;  // in the order of CornerStatics::members
   FixedList<PickupForce, 14> pickups;  // every chassis point that carries a load
   double bar_torque = 0;               // N m, U-bar: the tube on this side's arm
   // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
@@ -108,6 +98,11 @@ std::optional<std::array<BarLoad, 2>> bar_loads(const Model& model, Axle a, cons
 // A corner whose pose cannot carry its load says why (CornerForces::problem), a T-bar that
 // cannot be assembled on its axle's left corner.
 std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads);
+// The same for one axle's corners (in `out`, by corner), from their poses, reports and inputs:
+// what car_forces does per axle, and a sweep's force columns at each step.
+void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::array<Pose, 4>& pose,
+                 const std::array<SolveReport, 4>& report, const std::array<CornerInput, 4>& input,
+                 const std::array<WheelLoad, 4>& loads, std::array<CornerForces, 4>& out);
 
 // A load case's forces at one pose (CornerForces of the corners the model has).
 struct CaseForces {

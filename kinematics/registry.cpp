@@ -51,6 +51,18 @@ constexpr ChannelInfo kRegistry[] = {
     {"bar_twist", "deg", Scope::Axle, "anti-roll-bar axles: U-bar, left minus right arm angle about the bar axis (towards the left bearing); T-bar, the lever's twist about CHAS_TbrPiv->TBAR_Junc; 0 in heave"},
     {"bar_motion_ratio", "deg/mm", Scope::Axle, "anti-roll-bar axles: deg of twist per mm of wheel travel, left against right (z_left - z_right)"},
     {"tbar_heave_angle", "deg", Scope::Axle, "T-bar axles: the T's rotation from static about its pivot axis; + right-handed about CHAS_TbrPiv->CHAS_TbrAxs"},
+    // Under a sweep's load (docs/forces.md): tension positive.
+    {"force_lower_front_leg", "N", Scope::Corner, "with a load: the lower A-arm's front leg UPRI_LowPnt-CHAS_LowFor, tension +"},
+    {"force_lower_rear_leg", "N", Scope::Corner, "with a load: the lower A-arm's rear leg UPRI_LowPnt-CHAS_LowAft, tension +"},
+    {"force_upper_front_leg", "N", Scope::Corner, "with a load, double A-arm: the upper front leg UPRI_UppPnt-CHAS_UppFor, tension +"},
+    {"force_upper_rear_leg", "N", Scope::Corner, "with a load, double A-arm: the upper rear leg UPRI_UppPnt-CHAS_UppAft, tension +"},
+    {"force_tie_rod", "N", Scope::Corner, "with a load, racked axles: the tie rod UPRI_TiePnt-CHAS_TiePnt, tension +"},
+    {"force_toe_link", "N", Scope::Corner, "with a load, fixed steering: the toe link UPRI_TiePnt-CHAS_TiePnt, tension +"},
+    {"force_push_rod", "N", Scope::Corner, "with a load, push-rod axles: the rod to ROCK_RodPnt, tension +"},
+    {"force_pull_rod", "N", Scope::Corner, "with a load, pull-rod axles: the rod to ROCK_RodPnt, tension +"},
+    {"force_drop_link", "N", Scope::Corner, "with a load, anti-roll-bar axles: the drop link, tension +"},
+    {"force_spring", "N", Scope::Corner, "with a load: the spring element, tension + (carrying the car: negative)"},
+    {"link_force_max", "N", Scope::Corner, "with a load: the largest |force| of the corner's links (every member but spring and damper)"},
 };
 
 constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};

@@ -1,6 +1,7 @@
 #include "kinematics/sweep.hpp"
 
 #include "base/numbers.hpp"
+#include "kinematics/forces.hpp"
 #include "kinematics/symmetry.hpp"
 
 #include <Eigen/QR>
@@ -58,10 +59,15 @@ void SweepOptions::validate() const {
   if (!(instant_axis_tolerance > 0) || !std::isfinite(instant_axis_tolerance))
     throw std::invalid_argument("SweepOptions.instant_axis_tolerance must be a positive number");
   if (instant_axis_iterations < 1) throw std::invalid_argument("SweepOptions.instant_axis_iterations must be >= 1");
+  if (load)
+    for (const WheelLoad& w : *load)
+      if (!w.force.allFinite() || !w.moment.allFinite() || !w.centre_force.allFinite())
+        throw std::invalid_argument("SweepOptions.load: every force and moment must be a finite number");
 }
 
 std::string SweepFailure::message() const {
   const std::string step = motion_step_name(motion, value);
+  if (!forces.empty()) return fmt::format("{}: corner {}: the members cannot carry the load: {}", step, corner_name(corner), forces);
   if (axis)
     return std::isfinite(residual)
                ? fmt::format("{}: the instantaneous {} axis did not settle (its last iteration moved it {:.3g} mm)",
@@ -132,7 +138,7 @@ Plan plan(const Model& model, const SweepSpec& spec, const MotionAxes& axes, con
   const bool axes_symmetric = axes.roll.point.y() == 0 && axes.roll.direction.y() == 0 &&
                               axes.pitch.direction.x() == 0 && axes.pitch.direction.z() == 0 &&
                               !axes.roll_base && !axes.pitch_base && axes.roll_from == 0 && axes.pitch_from == 0;
-  if (!opt.mirror || !axes_symmetric || spec.instant_roll || spec.instant_pitch) return p;
+  if (!opt.mirror || opt.load || !axes_symmetric || spec.instant_roll || spec.instant_pitch) return p;
   // Heave and pitch mirror into themselves; roll and steer into the opposite input.
   MotionState held = spec.held;
   held[spec.swept] = 0;
@@ -385,9 +391,9 @@ void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt,
 // `mirror` (the car at the mirrored state: `car` itself, or the opposite step) mirrored. An
 // axle's T-bar is solved here, on both final corners, from car's T-bar pose at its last row. A
 // failure names the first corner, in corner order, that could not be assembled, as if every
-// corner had been solved (a T-bar: its axle's left corner).
+// corner had been solved (a T-bar: its axle's left corner), or whose members cannot carry `load`.
 Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan, Car& car, const Car& mirror,
-               double input, double* row) {
+               const std::optional<std::array<WheelLoad, 4>>& load, double input, double* row) {
   // Where corner c's data comes from: (car, corner solved); mirrored when not (&car, c).
   auto source = [&](Corner c) -> std::pair<const Car*, int> {
     if (side_of(c) == Side::Right && plan.mirror[int(axle_of(c))]) return {&mirror, int(c) - 1};
@@ -457,6 +463,29 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
     if (layout.pitch_centre[int(s)])
       ch.pitch_centre[int(s)] =
           kinematic_centre(*geo[int(corner_of(Axle::Front, s))], *geo[int(corner_of(Axle::Rear, s))], 0);
+  // With a load no axle is mirrored: every solved corner is the car's own.
+  const BodyPose body = body_pose(car.state, car.axes);
+  for (Axle a : kAxles) {
+    if (!load || !layout.axle_forces[int(a)]) continue;
+    const std::array<int, 2> sides{int(corner_of(a, Side::Left)), int(corner_of(a, Side::Right))};
+    std::array<CornerInput, 4> in{};
+    for (int i : sides) in[i] = corner_input(model.corner(Corner(i)), body, car.state);
+    std::array<CornerForces, 4> f;
+    axle_forces(model, a, body, car.pose, car.report, in, *load, f);
+    for (int i : sides) {
+      if (!f[i].problem.empty()) {
+        SweepFailure x;
+        x.forces = f[i].problem;
+        return as(Corner(i), x);
+      }
+      ch.link_force_max[i] = 0;
+      for (std::size_t k = 0; k < f[i].members.count; ++k) {
+        const MemberForce& m = f[i].members.item[k];
+        ch.member_force[i][k] = m.force;
+        if (m.name != "spring" && m.name != "damper") ch.link_force_max[i] = std::max(ch.link_force_max[i], std::abs(m.force));
+      }
+    }
+  }
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -473,8 +502,9 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
         "only the {} axle: give a fixed axis",
         spec.instant_roll ? "roll" : "pitch", axle_name(model.has(Axle::Front) ? Axle::Front : Axle::Rear)));
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
-      out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns)
-    out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns);
+      out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns ||
+      out.layout.forces != opt.load.has_value())
+    out.layout = ChannelLayout::make(model, spec.swept, opt.positions, opt.columns, opt.load.has_value());
   const std::size_t n = spec.count(), width = out.layout.columns.size();
   out.values.resize(n * width);
   out.failures.clear();
@@ -502,7 +532,7 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
   // Writes row i of `car`, already moved there (`mirror` at the mirrored state); false on failure.
   auto write = [&](std::size_t i, Car& car, const Car& mirror) {
     const double v = spec.value(i);
-    const Failure f = record(model, out.layout, how, car, mirror, v, &out.values[i * width]);
+    const Failure f = record(model, out.layout, how, car, mirror, opt.load, v, &out.values[i * width]);
     if (f) fail(v, *f);
     return !f;
   };

@@ -24,6 +24,16 @@ struct SweepSpec {
   std::size_t static_step() const;    // index of the value nearest the static position
 };
 
+// A load on a wheel in the ground frame (ISO 8855), from the road on the tyre: a force and a
+// moment at the contact patch, where the wheel is held to the upright about its spin axis (an
+// outboard brake, every lateral and vertical load), and a force at the wheel centre, where it is
+// not (traction through a driveshaft, an inboard brake). What it does: forces.hpp.
+struct WheelLoad {
+  Vec3 force = Vec3::Zero();         // N, at the contact patch
+  Vec3 moment = Vec3::Zero();        // N m, about the contact patch
+  Vec3 centre_force = Vec3::Zero();  // N, at the wheel centre
+};
+
 struct SweepOptions {
   SolverOptions solver;
   bool positions = false;        // add <POINT>_<corner>_x|y|z columns
@@ -45,6 +55,10 @@ struct SweepOptions {
   // the axis moves less than this (mm, at the centres), at most instant_axis_iterations times.
   double instant_axis_tolerance = 1e-6;
   int instant_axis_iterations = 20;
+  // A load per corner on the wheels at every step: with it the sweep also has the member-force
+  // columns (force_<member>_<corner>, link_force_max_<corner>: docs/channels.md, "Forces"), and
+  // no axle is mirrored (a load need not be symmetric).
+  std::optional<std::array<WheelLoad, 4>> load;
   void validate() const;
 };
 
@@ -57,6 +71,8 @@ struct SweepFailure {
   // Roll or Pitch: the corners assembled, but that motion's instantaneous axis did not settle
   // (or a centre is at infinity); corner and status do not apply.
   std::optional<Motion> axis;
+  // The corner assembled but its members cannot carry the load (CornerForces::problem).
+  std::string_view forces;
   std::string message() const;
 };
 

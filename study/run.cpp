@@ -146,9 +146,11 @@ RunResults run_results(const StudyProblem& p, const genetic::Result<3>& result, 
   SweepOptions positions;
   positions.positions = true;
   const Model base = build_model(p.study().baseline), best = build_model(r.best_model);
-  for (const auto& e : p.study().evaluations)
+  for (const auto& e : p.study().evaluations) {
+    positions.load = e.load;
     r.sweeps.push_back({run_sweep(base, e.sweep, positions), run_sweep(best, e.sweep, positions),
-                        ChannelLayout::make(base, e.sweep.swept, false).columns.size()});
+                        ChannelLayout::make(base, e.sweep.swept, false, {}, e.load.has_value()).columns.size()});
+  }
   return r;
 }
 

@@ -103,6 +103,7 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
   for (const Evaluation& e : s.evaluations) {
     SweepOptions opt;
     opt.solver.tolerance = s.evaluation.solver_tolerance;
+    opt.load = e.load;
     sweep_options_.push_back(opt);
     grid_.push_back(e.sweep.values());
   }

@@ -34,6 +34,8 @@ struct DesignVariable {
 struct Evaluation {
   std::string name;
   SweepSpec sweep;
+  // A load case on the wheels at every step (`load:`): the sweep's member-force columns.
+  std::optional<std::array<WheelLoad, 4>> load;
 };
 
 // What an objective's channel should be at each step.

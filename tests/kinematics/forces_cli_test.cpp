@@ -155,6 +155,75 @@ TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   }
 }
 
+// The CSV's rows as maps from column to value.
+std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
+  std::istringstream lines(hardpoint::test::slurp(file));
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(lines, line)) {
+    std::stringstream s(line);
+    auto& row = rows.emplace_back();
+    std::size_t k = 0;
+    for (std::string c; std::getline(s, c, ',') && k < header.size(); ++k) row[header[k]] = std::stod(c);
+  }
+  return rows;
+}
+
+// `simulate --case`: a heave sweep under one case of a file has, at each step, the members'
+// forces that `forces` gives at that pose; a file of several cases needs --case-name. A study's
+// evaluation under the same case: its objectives read link_force_max like any channel.
+TEST(SimulateCommand, ACaseAddsTheMembersForcesAndAStudyReadsThem) {
+  const std::string cases = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/load-cases.yaml";
+  const fs::path csv = scratch("braking.csv");
+  const Outcome r = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:10 --case " + cases +
+                              " --case-name braking --quiet --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(csv);
+  ASSERT_EQ(rows.size(), 3u);
+  const Outcome at = hardpoint("forces " + kGt3 + " --case " + cases + " --motion heave=10 --json -");
+  ASSERT_EQ(at.status, 0) << at.err;
+  const nlohmann::json j = nlohmann::json::parse(at.out);
+  for (const auto& c : j["cases"])
+    if (c["name"] == "braking")
+      for (const std::string corner : {"fl", "rr"}) {
+        double most = 0;
+        for (const auto& m : c["corners"][corner]["members"]) {
+          const std::string column = "force_" + m["name"].get<std::string>() + "_" + corner;
+          const double f = m["force_N"].get<double>();
+          ASSERT_TRUE(rows[2].count(column)) << column;
+          EXPECT_NEAR(rows[2].at(column), f, 1e-6 * std::abs(f) + 1e-6) << column;
+          if (m["name"] != "spring") most = std::max(most, std::abs(f));
+        }
+        EXPECT_NEAR(rows[2].at("link_force_max_" + corner), most, 1e-6 * most) << corner;
+      }
+  expect_error(hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:10 --case " + cases),
+               "--case .*load-cases.yaml: give one of its cases with --case-name \\(it has: braking, left_turn, traction\\)");
+  expect_error(hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:10 --case " + cases + " --case-name nope"),
+               "no case 'nope' \\(it has: braking");
+
+  const std::string study = "model: " + kGt3 + "\ndesign:\n  - {point: CHAS_TiePnt, axle: front, sphere: {centre: [0, 0, 0], radius: 1}}\n"
+                            "evaluations:\n  braking: {motion: heave, range: [-10, 10, 10], load: {file: " + cases + ", case: braking}}\n"
+                            "objectives:\n  - {name: below_1e9, evaluation: braking, channel: link_force_max_fl, target: 1e9, penalty: above}\n"
+                            "  - {name: above_0, evaluation: braking, channel: link_force_max_fl, target: 0, penalty: above}\n"
+                            "ga: {population: 4, generations: 1}\n";
+  const fs::path s = scratch("study.yaml"), table = scratch("objectives.csv");
+  hardpoint::test::spit(s, study);
+  const Outcome e = hardpoint("evaluate " + s.string() + " --design " + kGt3 + " --csv " + table.string());
+  ASSERT_EQ(e.status, 0) << e.err;
+  const std::string text = hardpoint::test::slurp(table);
+  EXPECT_TRUE(std::regex_search(text, std::regex("below_1e9,heave,link_force_max_fl,N,1,0,"))) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("above_0,heave,link_force_max_fl,N,1,[1-9][0-9]*\\.?[0-9]*,"))) << text;
+  std::string bad = study;
+  bad.replace(bad.find("case: braking"), 13, "case: nope");
+  hardpoint::test::spit(s, bad);
+  expect_error(hardpoint("evaluate " + s.string() + " --design " + kGt3),
+               s.string() + ":5: evaluations.braking.load.case: .*load-cases.yaml has no case 'nope' \\(it has: braking, left_turn, traction\\)");
+}
+
 // A named bump: every tyre carries 3 G of its static load, nothing sideways or along (GT3:
 // 1420 kg, g 9.81 m/s^2); the JSON alone on standard output.
 TEST(ForcesCommand, NamedBumpCarriesThreeTimesTheWeight) {

@@ -45,13 +45,10 @@ double member(const CornerForces& f, std::string_view name) {
 //   M_z: -700 D_L - 650 D_U - 150 t_T - 800 Fx = 0      (t_T the tie rod, at x = 150)
 //   y:   -L - U - t_T - s_y F_s + Fy = 0
 //   M_x: 150 L + 450 U + 150 t_T + (680 s_z + 250 s_y) F_s + 800 Fz = 0
-TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
-  const Model model = build_model(Planar{}.spec());
-  const SolvedCar car = solved(model);
-  const double Fx = -1500, Fy = 2500, Fz = 4000;
-  const CornerForces f = forces(model, car, Corner::FL, {{Fx, Fy, Fz}, Vec3::Zero()});
-  ASSERT_TRUE(f.problem.empty()) << f.problem;
-
+struct PlanarHand {
+  double F_s, t_T, t_LF, t_LA, t_UF, t_UA;
+};
+PlanarHand planar_hand(double Fx, double Fy, double Fz) {
   const double lower = std::sqrt(100.0 * 100 + 500 * 500), upper = std::sqrt(100.0 * 100 + 350 * 350);
   const double spring = std::sqrt(280.0 * 280 + 350 * 350), s_y = 280 / spring, s_z = 350 / spring;
   const double F_s = -Fz / s_z;
@@ -63,6 +60,18 @@ TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
   const double U = (moment - 150 * sum) / 300, L = sum - U;
   const double t_LF = 0.5 * (L * lower / 500 + D_L * lower / 100), t_LA = 0.5 * (L * lower / 500 - D_L * lower / 100);
   const double t_UF = 0.5 * (U * upper / 350 + D_U * upper / 100), t_UA = 0.5 * (U * upper / 350 - D_U * upper / 100);
+  return {F_s, t_T, t_LF, t_LA, t_UF, t_UA};
+}
+
+TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
+  const Model model = build_model(Planar{}.spec());
+  const SolvedCar car = solved(model);
+  const double Fx = -1500, Fy = 2500, Fz = 4000;
+  const CornerForces f = forces(model, car, Corner::FL, {{Fx, Fy, Fz}, Vec3::Zero()});
+  ASSERT_TRUE(f.problem.empty()) << f.problem;
+  const auto [F_s, t_T, t_LF, t_LA, t_UF, t_UA] = planar_hand(Fx, Fy, Fz);
+  const double lower = std::sqrt(100.0 * 100 + 500 * 500), spring = std::sqrt(280.0 * 280 + 350 * 350);
+  const double s_y = 280 / spring, s_z = 350 / spring;
 
   const double tol = 1e-7 * Fz;
   EXPECT_NEAR(member(f, "spring"), F_s, tol);
@@ -76,6 +85,71 @@ TEST(MemberForces, PlanarDoubleWishboneMatchesTheHandStatics) {
   const Vec3 toward = Vec3(-100, 500, 0) / lower;
   EXPECT_LT((f.pickup(Point::CHAS_LowFor)->force - t_LF * toward).norm(), tol);
   EXPECT_LT((f.pickup(Point::CHAS_AttPnt)->force - F_s * Vec3(0, s_y, -s_z)).norm(), tol);
+}
+
+// A heave sweep under a load has the members' forces as columns: at the static step the
+// planar corner's hand statics above (link_force_max the largest link, the spring left out);
+// under mirror-image loads on the left and right the right corners' columns equal the left's at
+// every step (every corner solved, none mirrored).
+TEST(MemberForces, ASweepUnderALoadHasTheForcesAsColumns) {
+  const Model model = build_model(Planar{}.spec());
+  const double Fx = -1500, Fy = 2500, Fz = 4000;
+  const WheelLoad left{{Fx, Fy, Fz}, Vec3::Zero()}, right{{Fx, -Fy, Fz}, Vec3::Zero()};
+  SweepOptions opt;
+  opt.load = {left, right, left, right};
+  const SweepResult r = run_sweep(model, {Motion::Heave, -20, 20, 10, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete()) << r.failures[0].message();
+  ASSERT_EQ(r.rows, 5u);
+  EXPECT_EQ(r.mirrored, (std::array<bool, 2>{}));
+  const auto [F_s, t_T, t_LF, t_LA, t_UF, t_UA] = planar_hand(Fx, Fy, Fz);
+  const double tol = 1e-7 * Fz;
+  EXPECT_NEAR(test::value(r, 2, "force_spring_fl"), F_s, tol);
+  EXPECT_NEAR(test::value(r, 2, "force_tie_rod_fl"), t_T, tol);
+  EXPECT_NEAR(test::value(r, 2, "force_lower_front_leg_fl"), t_LF, tol);
+  EXPECT_NEAR(test::value(r, 2, "force_lower_rear_leg_fl"), t_LA, tol);
+  EXPECT_NEAR(test::value(r, 2, "force_upper_front_leg_fl"), t_UF, tol);
+  EXPECT_NEAR(test::value(r, 2, "force_upper_rear_leg_fl"), t_UA, tol);
+  const double most = std::max({std::abs(t_T), std::abs(t_LF), std::abs(t_LA), std::abs(t_UF), std::abs(t_UA)});
+  EXPECT_NEAR(test::value(r, 2, "link_force_max_fl"), most, tol);
+  EXPECT_FALSE(r.layout.find("force_damper_fl"));
+  EXPECT_TRUE(r.layout.find("force_toe_link_rl"));  // the planar rear axle has fixed steering
+  for (std::size_t i = 0; i < r.rows; ++i)
+    for (std::size_t c = 1; c < r.layout.columns.size(); ++c) {
+      const std::string& col = r.layout.columns[c];
+      if (!(col.starts_with("force_") || col.starts_with("link_force_max")) || !col.ends_with("_fl")) continue;
+      const std::string fr = col.substr(0, col.size() - 3) + "_fr";
+      EXPECT_NEAR(test::value(r, i, fr), r.at(i, c), 1e-9 * Fz) << col << " row " << i;
+    }
+  // The forces move with the pose: the spring's at full bump is not the static one.
+  EXPECT_GT(std::abs(test::value(r, 4, "force_spring_fl") - F_s), 1.0);
+}
+
+// A load the members cannot carry stops the sweep at that step, naming the corner: on a
+// parallelogram double wishbone (level arms) the upright moves straight up at static, so a
+// level spring across that motion has motion ratio 0 there. A load that is not a number is
+// refused.
+TEST(MemberForces, ASweepWhoseMembersCannotCarryTheLoadSaysWhere) {
+  Planar planar;
+  planar.upper_pivot_y = 150, planar.upper_ball_y = 650;
+  ModelSpec spec = planar.spec();
+  for (Axle a : kAxles) {
+    const double x0 = a == Axle::Front ? 0 : -2500;
+    at(spec.axle(a).left, Point::NSMA_AttPnt) = {x0, 680, 250};
+    at(spec.axle(a).left, Point::CHAS_AttPnt) = {x0, 400, 250};
+  }
+  const Model model = build_model(spec);
+  SweepOptions opt;
+  opt.load = {WheelLoad{{0, 0, 3000}}, WheelLoad{{0, 0, 3000}}, WheelLoad{{0, 0, 3000}}, WheelLoad{{0, 0, 3000}}};
+  const SweepResult r = run_sweep(model, {Motion::Heave, -10, 10, 10, {}, {}, {}}, opt);
+  ASSERT_FALSE(r.complete());
+  EXPECT_EQ(r.rows, 0u);
+  EXPECT_EQ(r.failures[0].message(),
+            "heave +0 mm: corner fl: the members cannot carry the load: the spring cannot hold the corner in bump "
+            "(motion ratio 0)");
+  // Without the load the same sweep is complete.
+  EXPECT_TRUE(run_sweep(model, {Motion::Heave, -10, 10, 10, {}, {}, {}}).complete());
+  (*opt.load)[1].moment.z() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(opt.validate(), std::invalid_argument);
 }
 
 // The whole corner is balanced: the chassis takes the wheel's load (forces, and moments about

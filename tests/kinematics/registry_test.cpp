@@ -18,10 +18,13 @@ TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
   const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
   // FSAE: rockers and anti-roll bars (U-bars, T-bars).
+  // Heave again under a load: the force channels.
   for (const Model& model : {gt3, test::fsae(), test::fsae_tbar()})
-    for (Motion m : kMotions) {
+    for (std::size_t k = 0; k <= kMotions.size(); ++k) {
+      const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
       opt.positions = true;
+      if (k == kMotions.size()) opt.load.emplace();
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
       for (const std::string& c : r.layout.columns) {
         EXPECT_FALSE(channel_unit(c).empty()) << c;
