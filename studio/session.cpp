@@ -193,7 +193,9 @@ json Session::study_json(const ModelSpec& spec) const {
     const std::vector<study::ObjectiveCurve> curves = problem_->curves(genome);
     std::vector<double> f;
     for (const auto& c : curves) f.push_back(c.fitness);
-    const double overall = study::overall_fitness(f), sum = overall * double(f.size());
+    const double overall = s.ga.overall(f);  // the study's way of combining them (eq. 31 by default)
+    double sum = 0;
+    for (double x : f) sum += x;
     json objectives = json::array();
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const study::Objective& o = s.objectives[i];

@@ -100,28 +100,18 @@ void apply(const Overrides& o, Study& study) {
 
 }  // namespace
 
-std::size_t best_individual(const genetic::Population<3>& pop) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < pop.size(); ++i)
-    if (pop.feasible[i] && (!pop.feasible[best] || pop.fitness[i] < pop.fitness[best])) best = i;
-  return best;
-}
-
 BestDesign best_design(const StudyProblem& problem, const genetic::Result<3>& result, const PolishResult<3>* polish) {
-  const auto& pop = result.population;
-  const std::size_t i = best_individual(pop);
   BestDesign b;
-  b.feasible = pop.feasible[i];
-  b.ga_fitness = pop.fitness[i];
+  b.feasible = result.best.size() > 0;
+  b.ga_fitness = b.feasible ? result.best.fitness[0] : genetic::infinity;
   if (polish && !polish->starts.empty() && polish->starts[polish->best].after < b.ga_fitness) {
     const PolishStart<3>& s = polish->starts[polish->best];
     b.genome = s.genome;
     b.polished = true;
     b.fitness = s.after;
   } else if (b.feasible) {
-    const auto g = pop.genome(i);
+    const auto g = result.best.genome(0);
     b.genome.assign(g.begin(), g.end());
-    b.individual = i;
     b.fitness = b.ga_fitness;
   } else {
     b.genome = problem.baseline_genome();
@@ -138,9 +128,14 @@ RunResults run_results(const StudyProblem& p, const genetic::Result<3>& result, 
   r.baseline_curves = p.curves(r.baseline);
   r.best_curves = p.curves(r.best.genome);
   if (!r.best.feasible) {
-    double sum = 0;
-    for (const auto& c : r.baseline_curves) sum += c.fitness;
-    r.best.fitness = sum / double(std::max<std::size_t>(r.baseline_curves.size(), 1));
+    std::vector<double> fitness;
+    for (const auto& c : r.baseline_curves) fitness.push_back(c.fitness);
+    r.best.fitness = p.study().ga.overall(fitness);
+    // The least infeasible design of the final population (Deb's rules: the least violation) says why.
+    std::vector<std::size_t> order;
+    genetic::sort_best_first(result.population, genetic::Ordering::overall, order);
+    if (!order.empty() && result.population.evaluated[order[0]])
+      r.violated_most = p.violated_most(result.population.genome(order[0]));
   }
   if (r.best.feasible) r.sensitivity = sensitivity(p, r.best.genome);
   SweepOptions positions;
@@ -297,19 +292,21 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
   std::optional<PolishResult<3>> polished;
   const PolishOptions& polish = problem->study().polish;
   const auto& pop = result.population;
-  if (record.complete && polish.enabled && pop.feasible[best_individual(pop)]) {
-    std::vector<std::size_t> from{best_individual(pop)};
+  if (record.complete && polish.enabled && result.best.size() > 0) {
+    // From the best design ever evaluated, or from every rank-1 member of the final population.
+    std::vector<std::vector<genetic::Gene<3>>> starts{{result.best.genome(0).begin(), result.best.genome(0).end()}};
     if (polish.from == PolishOptions::From::rank1) {
-      from = result.pareto_set;
+      std::vector<std::size_t> from = result.pareto_set;
       std::sort(from.begin(), from.end(), [&](std::size_t i, std::size_t j) {
         return pop.fitness[i] < pop.fitness[j] || (pop.fitness[i] == pop.fitness[j] && i < j);
       });
+      starts.clear();
+      for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
     }
-    std::vector<std::vector<genetic::Gene<3>>> starts;
-    for (std::size_t i : from) starts.emplace_back(pop.genome(i).begin(), pop.genome(i).end());
-    note(fmt::format("polish: BOBYQA from {} design{}, up to {} evaluations each", starts.size(),
-                     starts.size() == 1 ? "" : "s", polish.evaluations));
-    polished = study::polish(*problem, starts, polish, stop);
+    note(fmt::format("polish: {} from {} design{}, up to {} evaluations each",
+                     problem->constraint_count() > 0 ? "COBYLA" : "BOBYQA", starts.size(), starts.size() == 1 ? "" : "s",
+                     polish.evaluations));
+    polished = study::polish(*problem, starts, polish, stop, problem->study().ga.overall);
     record.complete = !polished->stopped;
   }
 
@@ -325,6 +322,7 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
   s.convergence_generation = result.convergence_generation;
   s.complete = record.complete;
   s.feasible = results.best.feasible;
+  s.violated_most = results.violated_most;
   if (resuming)  // the log has a row per generation, from 0
     s.resumed = RunSummary::Resumed{result.first_generation,
                                     result.summary.evaluations - result.log.at(result.first_generation).evaluations};

@@ -89,6 +89,7 @@ struct RunSummary {
   std::size_t convergence_generation = 0;
   bool complete = false;  // false when stopped early: a resume continues it
   bool feasible = false;  // false when no design is feasible (no best.yaml)
+  std::string violated_most;  // then: what the least infeasible design breaks most (StudyProblem::violated_most)
   struct Resumed {
     std::size_t generation = 0, evaluations = 0;  // where the resumed run began; evaluations in it
   };
@@ -102,24 +103,23 @@ struct RunSummary {
 
 RunSummary run(const RunOptions& options, const RunCallbacks& callbacks = {});
 
-// The run's best design: the polish's best when it improved on the GA's, else the final
-// population's feasible individual of lowest overall fitness; the baseline when none is feasible.
+// The run's best design: the polish's best when it improved on the GA's, else the feasible design
+// of lowest overall fitness of all the GA evaluated (genetic::Result::best); the baseline when
+// none is feasible.
 struct BestDesign {
   std::vector<genetic::Gene<3>> genome;
-  std::optional<std::size_t> individual;  // index into the population, when it is the GA's
   bool feasible = false;
   bool polished = false;
   double fitness = 0;     // overall fitness of the design (the baseline's when none is feasible)
   double ga_fitness = 0;  // the GA's best overall fitness
 };
-// The index of the feasible individual with the lowest overall fitness (0 when none is).
-std::size_t best_individual(const genetic::Population<3>& pop);
 BestDesign best_design(const StudyProblem& problem, const genetic::Result<3>& result,
                        const PolishResult<3>* polish);
 
 // What the run directory holds beyond the GA's result, computed here and written by io/.
 struct RunResults {
   BestDesign best;
+  std::string violated_most;  // without a feasible design: what the least infeasible breaks most
   std::vector<genetic::Gene<3>> baseline;
   ModelSpec best_model;  // the best design's model, named "<baseline> — optimized by <study>"
   std::vector<ObjectiveCurve> baseline_curves, best_curves;
