@@ -37,6 +37,8 @@ struct DesignVariable {
 struct Evaluation {
   std::string name;
   SweepSpec sweep;
+  // A load case on the wheels at every step (`load:`): the sweep's member-force columns.
+  std::optional<std::array<WheelLoad, 4>> load;
 };
 
 // A constant target from a tire (thesis 5.7), computed when the study is prepared
