@@ -120,10 +120,10 @@ TEST(Outputs, DevStdoutIsWrittenDirectly) {
 }
 
 // A format of several files cannot go to standard output, and a set of files appears whole or
-// not at all: an export whose vehicle file cannot be written leaves none of its siblings.
+// not at all: an export whose last file cannot be written leaves none of the others.
 TEST(Outputs, AMultiFileExportRefusesDashAndAppearsWholeOrNotAtAll) {
   const fs::path dir = fs::temp_directory_path() / ("hp_export_" + std::to_string(::getpid()));
-  fs::create_directories(dir / "car.json");  // the vehicle file's name is taken by a directory
+  fs::create_directories(dir / "car_rear_tire.json");  // the rear tyre file's name is taken by a directory
   for (const char* format : {"adams", "chrono"}) {
     const Outcome dash = hardpoint("export " + kGt3 + " --format " + format + " -o -");
     EXPECT_EQ(dash.status, 1) << format;
@@ -135,7 +135,7 @@ TEST(Outputs, AMultiFileExportRefusesDashAndAppearsWholeOrNotAtAll) {
   EXPECT_EQ(r.status, 3) << r.err;
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
-  EXPECT_THAT(left, ::testing::ElementsAre("car.json")) << "only the directory that was there";
+  EXPECT_THAT(left, ::testing::ElementsAre("car_rear_tire.json")) << "only the directory that was there";
   fs::remove_all(dir);
 }
 
