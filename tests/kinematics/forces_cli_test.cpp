@@ -178,9 +178,9 @@ std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
 // evaluation under the same case: its objectives read link_force_max like any channel.
 TEST(SimulateCommand, ACaseAddsTheMembersForcesAndAStudyReadsThem) {
   const std::string cases = std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/load-cases.yaml";
-  const fs::path csv = scratch("braking.csv");
+  const fs::path csv = scratch("left_turn.csv");
   const Outcome r = hardpoint("simulate " + kGt3 + " --motion heave --range -10:10:10 --case " + cases +
-                              " --case-name braking --quiet --csv " + csv.string());
+                              " --case-name left_turn --quiet --csv " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = csv_rows(csv);
   ASSERT_EQ(rows.size(), 3u);
@@ -188,8 +188,8 @@ TEST(SimulateCommand, ACaseAddsTheMembersForcesAndAStudyReadsThem) {
   ASSERT_EQ(at.status, 0) << at.err;
   const nlohmann::json j = nlohmann::json::parse(at.out);
   for (const auto& c : j["cases"])
-    if (c["name"] == "braking")
-      for (const std::string corner : {"fl", "rr"}) {
+    if (c["name"] == "left_turn")  // every corner's load its own
+      for (const std::string corner : {"fl", "fr", "rl", "rr"}) {
         double most = 0;
         for (const auto& m : c["corners"][corner]["members"]) {
           const std::string column = "force_" + m["name"].get<std::string>() + "_" + corner;
@@ -209,6 +209,8 @@ TEST(SimulateCommand, ACaseAddsTheMembersForcesAndAStudyReadsThem) {
                             "evaluations:\n  braking: {motion: heave, range: [-10, 10, 10], load: {file: " + cases + ", case: braking}}\n"
                             "objectives:\n  - {name: below_1e9, evaluation: braking, channel: link_force_max_fl, target: 1e9, penalty: above}\n"
                             "  - {name: above_0, evaluation: braking, channel: link_force_max_fl, target: 0, penalty: above}\n"
+                            "constraints:\n  - {name: links_1MN, evaluation: braking, channel: link_force_max_fl, max: 1e6}\n"
+                            "  - {name: links_1kN, evaluation: braking, channel: link_force_max_fl, max: 1000}\n"
                             "ga: {population: 4, generations: 1}\n";
   const fs::path s = scratch("study.yaml"), table = scratch("objectives.csv");
   hardpoint::test::spit(s, study);
@@ -217,6 +219,10 @@ TEST(SimulateCommand, ACaseAddsTheMembersForcesAndAStudyReadsThem) {
   const std::string text = hardpoint::test::slurp(table);
   EXPECT_TRUE(std::regex_search(text, std::regex("below_1e9,heave,link_force_max_fl,N,1,0,"))) << text;
   EXPECT_TRUE(std::regex_search(text, std::regex("above_0,heave,link_force_max_fl,N,1,[1-9][0-9]*\\.?[0-9]*,"))) << text;
+  // As hard constraints ("no link above 1 kN" is broken, 1 MN kept).
+  EXPECT_TRUE(std::regex_search(e.out, std::regex("links_1MN +hard +0 "))) << e.out;
+  EXPECT_TRUE(std::regex_search(e.out, std::regex("links_1kN +hard +[1-9]"))) << e.out;
+  EXPECT_NE(e.out.find("1 hard constraint broken"), std::string::npos) << e.out;
   std::string bad = study;
   bad.replace(bad.find("case: braking"), 13, "case: nope");
   hardpoint::test::spit(s, bad);

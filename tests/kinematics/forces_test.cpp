@@ -122,6 +122,13 @@ TEST(MemberForces, ASweepUnderALoadHasTheForcesAsColumns) {
     }
   // The forces move with the pose: the spring's at full bump is not the static one.
   EXPECT_GT(std::abs(test::value(r, 4, "force_spring_fl") - F_s), 1.0);
+  // A vertical load alone: the spring carries more than any link, and is not counted.
+  opt.load = {WheelLoad{{0, 0, Fz}}, WheelLoad{{0, 0, Fz}}, WheelLoad{{0, 0, Fz}}, WheelLoad{{0, 0, Fz}}};
+  const SweepResult v = run_sweep(model, {Motion::Heave, 0, 0, 1, {}, {}, {}}, opt);
+  const PlanarHand h = planar_hand(0, 0, Fz);
+  const double links = std::max({std::abs(h.t_T), std::abs(h.t_LF), std::abs(h.t_LA), std::abs(h.t_UF), std::abs(h.t_UA)});
+  ASSERT_GT(std::abs(h.F_s), links);
+  EXPECT_NEAR(test::value(v, 0, "link_force_max_fl"), links, tol);
 }
 
 // A load the members cannot carry stops the sweep at that step, naming the corner: on a
