@@ -42,6 +42,10 @@ std::string where(Corner c) {
                      side_of(c) == Side::Left ? "left" : "right");
 }
 
+// mm: the least distance between the farthest two hardpoints of a corner (a wheel's linkage
+// spans its upright, some 150 mm on the smallest cars).
+constexpr double kLeastCornerSpan = 50;
+
 void require(bool ok, Corner c, std::string_view what) {
   if (!ok) throw ModelError(fmt::format("{}: {}", where(c), what));
 }
@@ -131,12 +135,21 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.wheel_centre = contact + m.wheel_radius * up;
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
-  // No car has a suspension point farther from its wheel (a file in metres read as mm puts them
-  // 1000 times farther out).
-  for (const TypePoint& t : layout.points)
+  // No car has a suspension point farther from its wheel (a file in mm read as metres puts them
+  // 1000 times out), nor a corner whose points all lie within a few mm (a file in metres read
+  // as mm: the whole linkage in 2 mm).
+  double span = 0;
+  std::pair<Point, Point> widest{};
+  for (const TypePoint& t : layout.points) {
     if (const double d = (at(h, t.point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
       require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t.point), kPointReach.lo,
                                     kPointReach.hi, kPointReach.unit, d));
+    for (const TypePoint& u : layout.points)
+      if (const double d = (at(h, t.point) - at(h, u.point)).norm(); d > span) span = d, widest = {t.point, u.point};
+  }
+  require(span >= kLeastCornerSpan, c,
+          fmt::format("the hardpoints span {:.6g} mm ({} to {}), expected at least {:g} mm: a file in metres read as mm?",
+                      span, point_name(widest.first), point_name(widest.second), kLeastCornerSpan));
   Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
   other_bar.z() -= ground_z;
   add_stages(m, other_bar);

@@ -104,6 +104,22 @@ TEST(BadInput, ValuesOutsideAPhysicalCarAreRefusedWithTheRange) {
   // the point is sqrt(137456^2 + 451.567^2 + 221.458^2) = 137456.9 mm from it.
   expect_error(hardpoint("check " + variant("far", "CHAS_LowFor: [137.456,", "CHAS_LowFor: [137456,")),
                "front axle, left side: CHAS_LowFor: expected 0 to 5000 mm from the corner's wheel centre, got 137457");
+  // Every hardpoint in metres (the wheels still in mm): the front linkage spans under 2 mm.
+  std::istringstream gt3(example_text("gt3/gt3.yaml"));
+  std::ostringstream metres;
+  const std::regex point(R"((\s+[A-Z]{4}_\w+: \[)([-0-9.]+), ([-0-9.]+), ([-0-9.]+)(\].*))");
+  std::smatch m;
+  for (std::string line; std::getline(gt3, line);)
+    metres << (std::regex_match(line, m, point) ? m.str(1) + std::to_string(std::stod(m.str(2)) / 1000) + ", " +
+                                                       std::to_string(std::stod(m.str(3)) / 1000) + ", " +
+                                                       std::to_string(std::stod(m.str(4)) / 1000) + m.str(5)
+                                                 : line)
+           << '\n';
+  const fs::path f = fs::temp_directory_path() / ("hp_metres_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(f) << metres.str();
+  expect_error(hardpoint("check " + f.string()),
+               "front axle, left side: the hardpoints span [01]\\.[0-9]+ mm \\([A-Z]{4}_\\w+ to [A-Z]{4}_\\w+\\), expected at "
+               "least 50 mm: a file in metres read as mm\\?");
 }
 
 TEST(BadInput, UnknownKey) {
