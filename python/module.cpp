@@ -371,8 +371,9 @@ py::dict evaluate(const std::filesystem::path& study_file, const std::optional<s
 
 // A study for optimizers outside hardpoint (scipy, pymoo, nevergrad): its design variables as
 // one vector x of 3 coordinates (mm) per point, in the study's order; each design scored by the
-// study's objectives (eq. 30), their mean (eq. 31) and constraint values (how far each point
-// lies outside its region, mm: 0 inside). Read once; evaluations release the GIL.
+// study's objectives (eq. 30), their overall fitness (eq. 31 or the study's `overall`), how far
+// it breaks each hard constraint (0: kept; what the GA ranks by) and how far each point lies
+// outside its region (mm: 0 inside). Read once; evaluations release the GIL.
 class PyStudy {
  public:
   explicit PyStudy(study::StudyProblem problem) : problem_(std::move(problem)) {}
@@ -401,6 +402,15 @@ class PyStudy {
     std::vector<std::string> n;
     for (const auto& o : problem_.study().objectives) n.push_back(o.name);
     return n;
+  }
+  // The hard constraints' names, in the order of evaluate()'s "constraints": the study's, then
+  // the model's packaging.
+  std::vector<std::string> constraints() const {
+    const auto all = problem_.constraint_names();
+    std::vector<std::string> hard;
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (problem_.hard(k)) hard.push_back(all[k]);
+    return hard;
   }
   // (dimension, 2): each coordinate's lower and upper bound (its region's bounding box).
   py::array_t<double> bounds() const {
@@ -455,24 +465,28 @@ class PyStudy {
     io::write_model_spec(spec, file);
   }
 
-  // One design: {"objectives": array, "overall": float, "constraints": array, "feasible": bool}.
-  // A design that cannot be swept is infeasible, its objectives and overall infinite.
+  // One design: {"objectives": array, "overall": float, "constraints": array, "regions": array,
+  // "feasible": bool}. A design that cannot be swept has infinite objectives, overall and
+  // constraints; one that breaks a hard constraint is scored all the same. Feasible: swept and
+  // every hard constraint kept (as hardpoint evaluate says it).
   py::dict evaluate(const py::object& x) {
     const auto genome = genome_of(x);
-    std::vector<double> f(problem_.objective_count()), c(problem_.loci().size());
-    bool feasible = false;
+    std::vector<double> f(problem_.objective_count()), c(problem_.constraint_count()), r(problem_.loci().size());
+    bool swept = false;
     {
       py::gil_scoped_release unlocked;
       const std::lock_guard lock(single_);
       if (!workspace_) workspace_.emplace(problem_.make_workspace());
-      feasible = genetic::evaluate_one(problem_, std::span(genome), *workspace_, std::span(f)) == genetic::failure::none;
-      constraints(genome, c);
+      swept = genetic::evaluate_one(problem_, std::span(genome), *workspace_, std::span(f), std::span(c)) ==
+              genetic::failure::none;
+      outside(genome, r);
     }
     py::dict d;
     d["objectives"] = array(f);
-    d["overall"] = overall(f, feasible);
+    d["overall"] = overall(f, swept);
+    d["feasible"] = kept(c, swept);
     d["constraints"] = array(c);
-    d["feasible"] = feasible;
+    d["regions"] = array(r);
     return d;
   }
 
@@ -483,7 +497,8 @@ class PyStudy {
     if (X.ndim() != 2 || std::size_t(X.shape(1)) != dimension())
       throw py::value_error("evaluate_batch: expected an array of shape (N, " + std::to_string(dimension()) + "), got " +
                             shape_text(X));
-    const std::size_t n = std::size_t(X.shape(0)), m = problem_.objective_count(), p = problem_.loci().size();
+    const std::size_t n = std::size_t(X.shape(0)), m = problem_.objective_count(), p = problem_.loci().size(),
+                      k = problem_.constraint_count();
     std::vector<genetic::Gene<3>> genes(n * p);
     std::memcpy(genes.data(), X.data(), n * dimension() * sizeof(double));
     for (double v : std::span<const double>(X.data(), n * dimension()))
@@ -492,27 +507,30 @@ class PyStudy {
     if (t < 1 || t > 1024) throw py::value_error("evaluate_batch: threads must be 1 to 1024, got " + std::to_string(t));
     py::array_t<double> objectives({py::ssize_t(n), py::ssize_t(m)});
     py::array_t<double> overalls{py::ssize_t(n)};
-    py::array_t<double> constraint({py::ssize_t(n), py::ssize_t(p)});
+    py::array_t<double> constraint({py::ssize_t(n), py::ssize_t(k)});
+    py::array_t<double> region({py::ssize_t(n), py::ssize_t(p)});
     py::array_t<bool> feasible{py::ssize_t(n)};
-    double *f = objectives.mutable_data(), *o = overalls.mutable_data(), *c = constraint.mutable_data();
+    double *f = objectives.mutable_data(), *o = overalls.mutable_data(), *c = constraint.mutable_data(),
+           *r = region.mutable_data();
     bool* ok_out = feasible.mutable_data();
-    std::vector<std::uint8_t> ok(n);
+    std::vector<std::uint8_t> swept(n);
     {
       py::gil_scoped_release unlocked;
       const std::lock_guard lock(batch_);
       if (!threads_ || threads_count_ != t) threads_.emplace(problem_, t), threads_count_ = t;
-      threads_->evaluate({p, m, genes, std::span<double>(f, n * m), ok});
+      threads_->evaluate({p, m, genes, std::span<double>(f, n * m), swept, {}, k, std::span<double>(c, n * k)});
       for (std::size_t i = 0; i < n; ++i) {
-        o[i] = overall(std::span<const double>(f + i * m, m), ok[i]);
-        ok_out[i] = ok[i] != 0;
-        constraints(std::span<const genetic::Gene<3>>(genes).subspan(i * p, p), std::span<double>(c + i * p, p));
+        o[i] = overall(std::span<const double>(f + i * m, m), swept[i]);
+        ok_out[i] = kept(std::span<double>(c + i * k, k), swept[i]);
+        outside(std::span<const genetic::Gene<3>>(genes).subspan(i * p, p), std::span<double>(r + i * p, p));
       }
     }
     py::dict d;
     d["objectives"] = objectives;
     d["overall"] = overalls;
-    d["constraints"] = constraint;
     d["feasible"] = feasible;
+    d["constraints"] = constraint;
+    d["regions"] = region;
     return d;
   }
 
@@ -538,14 +556,18 @@ class PyStudy {
     return g;
   }
   ModelSpec spec_of(const py::object& x) const { return problem_.design(genome_of(x)); }
-  static double overall(std::span<const double> f, bool feasible) {
-    if (!feasible) return genetic::infinity;
-    double sum = 0;
-    for (double v : f) sum += v;
-    return sum / double(f.size());
+  double overall(std::span<const double> f, bool swept) const {
+    return swept ? problem_.study().ga.overall(f) : genetic::infinity;
+  }
+  // Every hard constraint kept. The violations are made >= 0 on the way (a packaging check
+  // gives the GA its margin, negative when kept).
+  static bool kept(std::span<double> violations, bool swept) {
+    bool all = swept;
+    for (double& v : violations) v = std::max(v, 0.0), all = all && v == 0;
+    return all;
   }
   // How far each point lies outside its region (or inside an exclusion), mm.
-  void constraints(std::span<const genetic::Gene<3>> genome, std::span<double> c) const {
+  void outside(std::span<const genetic::Gene<3>> genome, std::span<double> c) const {
     for (std::size_t i = 0; i < genome.size(); ++i) {
       const auto& region = problem_.loci()[i].region;
       const auto q = region.nearest(genome[i]);
@@ -639,6 +661,8 @@ PYBIND11_MODULE(hardpoint, m) {
       .def_property_readonly("points", &PyStudy::points, "the design variables' keys, e.g. CHAS_TiePnt_front")
       .def_property_readonly("variables", &PyStudy::variables, "each coordinate's name, e.g. CHAS_TiePnt_front_x")
       .def_property_readonly("objectives", &PyStudy::objectives, "the objectives' names")
+      .def_property_readonly("constraints", &PyStudy::constraints,
+                             "the hard constraints' names (the study's, then the model's packaging)")
       .def_property_readonly("bounds", &PyStudy::bounds, "(dimension, 2) array: each coordinate's region's bounding box, mm")
       .def_property_readonly("regions", &PyStudy::regions, "each point's region: type, numbers, hard, exclusions")
       .def_property_readonly("baseline", &PyStudy::baseline, "the baseline design's vector")
@@ -646,7 +670,8 @@ PYBIND11_MODULE(hardpoint, m) {
       .def("design", &PyStudy::design, py::arg("x"), "the baseline with x's points, as a Model")
       .def("save_design", &PyStudy::save_design, py::arg("x"), py::arg("path"), "write the design x as a model file")
       .def("evaluate", &PyStudy::evaluate, py::arg("x"),
-           "one design: objectives (array), overall (their mean, eq. 31), constraints (mm outside each region), feasible")
+           "one design: objectives (array), overall (eq. 31), constraints (each hard constraint's violation, 0: kept), "
+           "regions (mm outside each point's region), feasible (swept, every hard constraint kept)")
       .def("evaluate_batch", &PyStudy::evaluate_batch, py::arg("X"), py::arg("threads") = py::none(),
            "the rows of X on threads (default: every core): the keys of evaluate(), as arrays of N rows");
 

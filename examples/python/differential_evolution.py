@@ -7,7 +7,9 @@ hardpoint.Study gives the design variables' bounds (each point's region's boundi
 scores whole generations at once: scipy's vectorized mode hands over every trial vector of a
 generation, which evaluate_batch spreads over the cores. A point outside its region (the
 bounds are boxes, a region may be a sphere or have keep-outs) is penalised by its distance
-outside, as scipy knows nothing of regions; a design that cannot be swept scores infinity.
+outside, as scipy knows nothing of regions, and so is a design by its hard constraints'
+violations (the study's and the model's packaging); a design that cannot be swept scores
+infinity.
 The best design is written as a model file and scored once more with hardpoint.evaluate."""
 import sys
 
@@ -19,7 +21,7 @@ import hardpoint
 study_file, out = sys.argv[1], sys.argv[2]
 maxiter = int(sys.argv[3]) if len(sys.argv) > 3 else 30
 study = hardpoint.Study.load(study_file)
-PENALTY = 10.0  # per mm outside a region
+PENALTY = 10.0  # per mm outside a region, per unit of a constraint's violation
 evaluations = 0
 
 
@@ -28,7 +30,7 @@ def fitness(X):
     global evaluations
     evaluations += X.shape[1]
     scores = study.evaluate_batch(X.T)
-    return scores["overall"] + PENALTY * scores["constraints"].sum(axis=1)
+    return scores["overall"] + PENALTY * (scores["regions"].sum(axis=1) + scores["constraints"].sum(axis=1))
 
 
 result = differential_evolution(fitness, study.bounds, vectorized=True, updating="deferred", maxiter=maxiter,

@@ -5,6 +5,7 @@ import math
 import os
 import pathlib
 import pickle
+import re
 import subprocess
 import unittest
 import warnings
@@ -15,6 +16,7 @@ import hardpoint
 from test_hardpoint import CLI, GT3, RUN01, SOURCE, Scratch
 
 CASE = os.path.join(SOURCE, "examples", "gt3", "case-study.yaml")
+CONSTRAINED = os.path.join(SOURCE, "examples", "gt3", "case-study-constrained.yaml")
 
 
 def load(path):
@@ -58,18 +60,57 @@ class Evaluation(Scratch):
                 self.assertAlmostEqual(batch["overall"][i], fitness.mean(), delta=1e-12 * fitness.mean())
             self.assertTrue(batch["feasible"][0], "the baseline")
 
+    def test_overall_is_the_study_s_overall(self):
+        with open(CASE) as f:
+            text = f.read()
+        self.assertNotIn("\noverall:", text)
+        text = text.replace("\nmodel: gt3.yaml", "\nmodel: " + GT3 + "\noverall: max", 1)
+        path = os.path.join(self.dir, "max.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        s = load(path)
+        r = s.evaluate(s.baseline)
+        self.assertEqual(r["overall"], r["objectives"].max())
+        self.assertNotAlmostEqual(r["overall"], r["objectives"].mean())
+        self.assertEqual(s.evaluate_batch(np.array([s.baseline]), threads=1)["overall"][0], r["overall"])
+
     def test_single_threaded_and_batch_agree_bit_for_bit(self):
         s = load(RUN01)
         X = designs(s, 5, 3)
         one = s.evaluate_batch(X, threads=1)
         three = s.evaluate_batch(X, threads=3)
-        for key in ("objectives", "overall", "constraints", "feasible"):
+        for key in ("objectives", "overall", "constraints", "regions", "feasible"):
             np.testing.assert_array_equal(one[key], three[key], err_msg=key)
         for i, x in enumerate(X):
             r = s.evaluate(x)
             np.testing.assert_array_equal(r["objectives"], one["objectives"][i])
             self.assertEqual(r["overall"], one["overall"][i])
             self.assertEqual(r["feasible"], one["feasible"][i])
+
+    def test_hard_constraints_equal_those_hardpoint_evaluate_prints(self):
+        s = load(CONSTRAINED)
+        X = designs(s, 3, 11)
+        batch = s.evaluate_batch(X, threads=2)
+        self.assertEqual(batch["constraints"].shape, (len(X), len(s.constraints)))
+        broken = 0
+        for i, x in enumerate(X):
+            model = os.path.join(self.dir, f"design{i}.yaml")
+            s.save_design(x, model)
+            done = subprocess.run([CLI, "evaluate", CONSTRAINED, "--design", model], capture_output=True, text=True)
+            if done.returncode != 0:  # cannot be swept
+                self.assertFalse(batch["feasible"][i])
+                self.assertTrue(np.all(np.isinf(batch["constraints"][i])))
+                continue
+            # the CLI's table: name, hard|soft, violation (6 significant digits), the value
+            rows = re.findall(r"^(\S+) +(hard|soft) +(\S+)  ", done.stdout, re.MULTILINE)
+            hard = {name: float(v) for name, kind, v in rows if kind == "hard"}
+            self.assertEqual(list(hard), s.constraints)
+            np.testing.assert_allclose(batch["constraints"][i], [hard[n] for n in s.constraints], rtol=1e-5, atol=0,
+                                       err_msg=f"design {i}")
+            self.assertEqual(batch["feasible"][i], "every hard constraint kept: a feasible design" in done.stdout)
+            self.assertTrue(np.isfinite(batch["overall"][i]), "a design that breaks a constraint is scored")
+            broken += any(v > 0 for v in hard.values())
+        self.assertGreater(broken, 0, "no design broke a constraint: the test compares only zeros")
 
     def test_constraints_measure_the_distance_outside_each_region(self):
         s = load(RUN01)
@@ -84,8 +125,8 @@ class Evaluation(Scratch):
         x[0] = b[0, 1] + 3.0  # 3 mm beyond the first box's upper x, y and z inside
         x[1:3] = (b[1:3, 0] + b[1:3, 1]) / 2
         r = s.evaluate(x)
-        self.assertAlmostEqual(r["constraints"][0], 3.0, places=9)
-        self.assertTrue(np.all(r["constraints"][1:] >= 0))
+        self.assertAlmostEqual(r["regions"][0], 3.0, places=9)
+        self.assertTrue(np.all(r["regions"][1:] >= 0))
 
     def test_a_design_that_cannot_be_assembled_is_infeasible(self):
         s = load(RUN01)
