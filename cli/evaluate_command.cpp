@@ -65,12 +65,7 @@ void print_constraints(const Design& d, const People& say) {
     say("{:<28} {:<5} {:>12.6g}  {}\n", names[k], d.problem.hard(k) ? "hard" : "soft", values[k].violation,
         d.problem.describe(k, values[k]));
   }
-  const study::Study& s = d.problem.study();
-  for (const auto& [e, v] : d.problem.packaging_violations(d.genome)) {
-    const SweepSpec& sweep = s.evaluations[e].sweep;
-    say("packaging, {} {}: {} by {:.2f} mm {}\n", s.evaluations[e].name, corner_name(v.corner), v.parts, v.by,
-        v.step ? "at " + motion_step_name(sweep.swept, sweep.value(*v.step)) : "at every step");
-  }
+  for (const auto& [e, v] : d.problem.packaging_violations(d.genome)) say("packaging, {}\n", d.problem.describe(e, v));
   say("{}\n", broken == 0 ? "every hard constraint kept: a feasible design"
                           : fmt::format("{} hard constraint{} broken: an infeasible design", broken, broken == 1 ? "" : "s"));
 }

@@ -75,6 +75,25 @@ std::string failures(const SweepResult& r) {
   return text;
 }
 
+// Every constraint of the study at a design, as `hardpoint evaluate` prints them: each with its
+// value as a phrase and its violation (0: kept), the packaging parts beyond their limits, and
+// whether every hard one is kept.
+json constraints_json(const study::StudyProblem& p, std::span<const study::StudyProblem::Gene> genome) {
+  const std::vector<std::string> names = p.constraint_names();
+  const std::vector<study::ConstraintValue> values = p.constraint_values(genome);
+  json list = json::array(), packaging = json::array();
+  bool feasible = true;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    feasible = feasible && !(p.hard(k) && values[k].violation > 0);
+    list.push_back({{"name", names[k]}, {"hard", p.hard(k)}, {"value", values[k].value},
+                    {"violation", values[k].violation}, {"text", p.describe(k, values[k])}});
+  }
+  for (const auto& [e, v] : p.packaging_violations(genome))
+    packaging.push_back({{"evaluation", p.study().evaluations[e].name}, {"corner", corner_name(v.corner)},
+                         {"parts", v.parts}, {"by", v.by}, {"text", p.describe(e, v)}});
+  return {{"list", list}, {"packaging", packaging}, {"feasible", feasible}};
+}
+
 }  // namespace
 
 std::vector<SweepSpec> default_sweeps() {
@@ -208,6 +227,7 @@ json Session::study_json(const ModelSpec& spec) const {
     }
     out["objectives"] = objectives;
     out["overall"] = overall;
+    out["constraints"] = constraints_json(*problem_, genome);
   } catch (const study::Infeasible& e) {
     out["error"] = fmt::format("the design cannot be evaluated under the study: {}", e.what());
   }

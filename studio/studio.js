@@ -302,15 +302,17 @@
     $('redo').disabled = !redo.length;
   }
 
-  // The study's panel: its table made once per study (and opened design), its numbers and the
-  // region messages set with every move.
+  // The study's panel: its tables made once per study (and opened design), their numbers and
+  // the region, constraint and packaging messages set with every move.
   let panelKey = null;
   function studyPanel() {
     const s = state.header.study, el = $('study');
     if (!s) { el.innerHTML = ''; return; }
     const esc = t => String(t).replace(/[&<>"]/g, c => '&#' + c.charCodeAt(0) + ';');
     const start = overlays.length && overlays[0].header.study;
-    const key = s.file + (s.objectives || []).map(o => o.name).join() + (start && start.overall);
+    const limits = s.constraints ? s.constraints.list : [];
+    const key = s.file + (s.objectives || []).map(o => o.name).join() + limits.map(c => c.name).join() +
+      (start && start.overall);
     if (key !== panelKey) {
       panelKey = key;
       let html = `<div><b>study</b> ${esc(s.name)} <span class="dim">${esc(s.file)}</span></div><div id="study-notes"></div>`;
@@ -325,13 +327,40 @@
         });
         html += '</table>';
       }
+      if (limits.length) {
+        html += '<div class="overall" id="feasible"></div><table id="limits"><tr><th>constraint</th><th>type</th>' +
+          '<th>violation</th><th>value</th></tr>';
+        limits.forEach((c, i) => {
+          html += `<tr id="limit-${i}"><td>${esc(c.name)}</td><td>${c.hard ? 'hard' : 'soft'}</td>` +
+            `<td id="violation-${i}"></td><td id="limit-text-${i}" class="text"></td></tr>`;
+        });
+        html += '</table>';
+      }
       el.innerHTML = html;
     }
     let notes = '';
     for (const r of s.regions.filter(r => r.violated && !r.exclude))
       notes += `<div class="violation">${esc(r.point)} (${esc(r.axle)}, ${esc(r.corner)}) is outside its ${r.hard ? 'hard' : 'soft'} design region</div>`;
     if (s.error) notes += `<div class="violation">${esc(s.error)}</div>`;
+    // A broken constraint: which, by how much (its violation, as hardpoint evaluate prints it)
+    // and its value against its limits; a packaging check: which parts, where, how many mm.
+    for (const c of limits.filter(c => c.violation > 0))
+      notes += `<div class="violation limit" data-name="${esc(c.name)}" data-violation="${c.violation}">` +
+        `${c.hard ? 'hard' : 'soft'} constraint ${esc(c.name)} broken by ${+c.violation.toPrecision(6)}: ${esc(c.text)}</div>`;
+    for (const q of s.constraints ? s.constraints.packaging : [])
+      notes += `<div class="violation packaging" data-corner="${esc(q.corner)}" data-by="${q.by}">packaging, ${esc(q.text)}</div>`;
     if ($('study-notes').innerHTML !== notes) $('study-notes').innerHTML = notes;
+    if (limits.length && $('feasible')) {
+      const broken = limits.filter(c => c.hard && c.violation > 0).length;
+      $('feasible').textContent = broken ? `${broken} hard constraint${broken > 1 ? 's' : ''} broken: an infeasible design`
+        : 'every hard constraint kept: a feasible design';
+      $('feasible').className = 'overall' + (broken ? ' violation' : '');
+      limits.forEach((c, i) => {
+        $('limit-' + i).className = c.violation > 0 ? 'violation' : '';
+        $('violation-' + i).textContent = +c.violation.toPrecision(6);
+        $('limit-text-' + i).textContent = c.text;
+      });
+    }
     if (!s.objectives || !$('overall')) return;
     $('overall').textContent = fmt(s.overall);
     s.objectives.forEach((o, i) => {

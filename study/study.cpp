@@ -434,6 +434,12 @@ std::vector<std::pair<std::size_t, PackagingViolation>> StudyProblem::packaging_
   return out;
 }
 
+std::string StudyProblem::describe(std::size_t e, const PackagingViolation& v) const {
+  const SweepSpec& sweep = study_.evaluations[e].sweep;
+  return fmt::format("{} {}: {} by {:.2f} mm {}", study_.evaluations[e].name, corner_name(v.corner), v.parts, v.by,
+                     v.step ? "at " + motion_step_name(sweep.swept, sweep.value(*v.step)) : "at every step");
+}
+
 void StudyProblem::evaluate(std::span<const Gene> genome, Workspace& ws, std::span<double> objectives) const {
   evaluate(genome, ws, objectives, ws.constraints);
 }

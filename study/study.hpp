@@ -211,8 +211,10 @@ class StudyProblem {
   // The hard constraint a design breaks most (by its violation), as describe() says it with its
   // name; empty when it keeps them all. For "no feasible design" messages.
   std::string violated_most(std::span<const Gene> genome) const;
-  // The packaging checks beyond their limits at a design, per evaluation index.
+  // The packaging checks beyond their limits at a design, per evaluation index, and one of
+  // them as a phrase ("heave rl: UPRI_TiePnt and the rim by 3.20 mm at heave +50 mm").
   std::vector<std::pair<std::size_t, PackagingViolation>> packaging_violations(std::span<const Gene> genome) const;
+  std::string describe(std::size_t evaluation, const PackagingViolation& v) const;
   // Why evaluate() threw, for the genetic library to pass back with the batch (reason_of()).
   std::uint32_t failure_code(const Infeasible& e) const { return code_of(e.reason); }
 

@@ -6,6 +6,7 @@ curves compared with `hardpoint simulate` of the moved point to the CSV's printe
 move, save and `hardpoint check`, the file edited on disk, and Ctrl-C. Writes OUT_DIR/studio.png
 (docs/studio.md shows it). Exit 77 (skipped) without Chromium or python3-websocket.
 Usage: studio_check.py HARDPOINT SOURCE_DIR OUT_DIR"""
+import atexit
 import csv
 import json
 import math
@@ -34,7 +35,9 @@ os.makedirs(out)
 model = os.path.join(out, "gt3.yaml")
 study = os.path.join(out, "case-study.yaml")
 shutil.copy(os.path.join(source, "examples/gt3/gt3.yaml"), model)
-shutil.copy(os.path.join(source, "examples/gt3/case-study.yaml"), study)
+# The constrained case study: the plain one's objectives and regions, with its limits and the
+# model's packaging as constraints (issue 22: the page flags the broken ones).
+shutil.copy(os.path.join(source, "examples/gt3/case-study-constrained.yaml"), study)
 # The studio's default sweeps (studio/session.cpp default_sweeps, docs/studio.md).
 SWEEPS = {"heave": "-50:50:5", "roll": "-1.5:1.5:0.25", "pitch": "-1:1:0.25", "steer": "-180:180:10"}
 
@@ -111,6 +114,9 @@ def _():
 
 
 server = devtools.Studio(hardpoint, model, "--study", study, "--port", "0")
+# Whatever ends the script, no server or Chromium outlives it (a Chromium left running keeps
+# writing its profile under the test's scratch folder, which the next test run empties).
+atexit.register(lambda: server.proc.poll() is None and server.proc.kill())
 original = open(model).read()
 state0, values0 = server.decode(server.request("/api/state")[2])
 
@@ -194,8 +200,9 @@ def _():
 
 
 page = devtools.Page()
+atexit.register(page.close)
 page.open(server.address)
-page.wait("window.studio && window.studio.ready")
+page.wait("window.studio && window.studio.ready", timeout=90)   # SwiftShader on a loaded machine
 
 
 def drawn(key):
@@ -348,6 +355,82 @@ def _():
     settle()
     page.screenshot(os.path.join(out, "studio.png"))
     expect(os.path.getsize(os.path.join(out, "studio.png")) > 50000, "screenshot too small")
+
+
+def evaluated_constraints(design_file):
+    """`hardpoint evaluate`'s constraint table of a design: ({name: (type, violation, text)},
+    [packaging lines]) as it prints them (cli/evaluate_command.cpp)."""
+    text = subprocess.run([hardpoint, "evaluate", study, "--design", design_file], capture_output=True, text=True,
+                          check=True).stdout
+    table = text[text.index("\nconstraint "):].splitlines()[2:]
+    rows = {}
+    for line in table:
+        m = re.match(r"(\S+) +(hard|soft) +(\S+)  (.*)$", line)
+        if m:
+            rows[m.group(1)] = (m.group(2), float(m.group(3)), m.group(4))
+    return rows, [line[len("packaging, "):] for line in table if line.startswith("packaging, ")], text
+
+
+def flags():
+    """What the page flags: ({name: (type, violation, text)} of the broken constraints,
+    [packaging texts], the feasibility line), read from the page's text."""
+    broken = {}
+    for text in page.js("Array.from(document.querySelectorAll('#study-notes .limit')).map(e => e.textContent)"):
+        m = re.match(r"(hard|soft) constraint (\S+) broken by (\S+): (.*)$", text)
+        expect(m, f"a flag that does not say which constraint and by how much: {text!r}")
+        broken[m.group(2)] = (m.group(1), float(m.group(3)), m.group(4))
+    packaging = [t[len("packaging, "):] for t in
+                 page.js("Array.from(document.querySelectorAll('#study-notes .packaging')).map(e => e.textContent)")]
+    return broken, packaging, page.js("document.getElementById('feasible').textContent")
+
+
+@check("a move that breaks constraints: the page flags which and by how much, as hardpoint evaluate does")
+def _():
+    # The API's constraints of the opened design are evaluate's, each to its printed digits.
+    rows, packaging, printed = evaluated_constraints(model)
+    got = state0["study"]["constraints"]
+    expect([c["name"] for c in got["list"]] == list(rows), f"{[c['name'] for c in got['list']]} against {list(rows)}")
+    for c in got["list"]:
+        kind, violation, text = rows[c["name"]]
+        expect((c["hard"], c["text"]) == (kind == "hard", text), f"{c} against {rows[c['name']]}")
+        expect(float(f"{c['violation']:.6g}") == violation, f"{c['name']}: {c['violation']} against {violation}")
+    expect([q["text"] for q in got["packaging"]] == packaging, f"{got['packaging']} against {packaging}")
+    expect(got["feasible"] == ("every hard constraint kept" in printed), printed)
+    # The rear tie-rod point 60 mm outboard (y 810 -> 870 mm): beyond the rim's mounting face
+    # (the wheel-centre plane at y 847 mm, the face 20 mm outboard of it, 10 mm of clearance).
+    before = flags()
+    key = "UPRI_TiePnt_rl"
+    page.js(f"window.studio.pick('{key}')")
+    p = page.js(f"window.studio.design()['{key}']")
+    target = [p[0], p[1] + 60, p[2]]
+    page.js(f"""(() => {{ const v = {json.dumps(target)}; ['px', 'py', 'pz'].forEach((id, i) =>
+        document.getElementById(id).value = v[i]); document.getElementById('apply').click(); }})()""")
+    page.wait(f"window.studio.design()['{key}'][1] === {target[1]!r}")
+    settle()
+    broken, shown, feasible = flags()
+    saved = os.path.join(out, "broken.yaml")
+    status, _, body = server.request("/api/save", body={"path": saved})
+    expect(status == 200, f"save: {status} {body[:200]}")
+    rows, packaging, printed = evaluated_constraints(saved)
+    expected = {n: r for n, r in rows.items() if r[1] > 0}
+    new = "rl: UPRI_TiePnt and the rim"
+    expect("packaging_rim" in expected and any(new in line for line in packaging) and
+           not any(new in line for line in before[1]), f"the move breaks no new packaging check: {printed}")
+    expect(broken.keys() == expected.keys(), f"flagged {sorted(broken)}, evaluate breaks {sorted(expected)}")
+    for name, (kind, violation, text) in expected.items():
+        got = broken[name]
+        expect(got[0] == kind and got[2] == text, f"{name}: page {got}, evaluate {kind} {text!r}")
+        expect(abs(got[1] - violation) <= 1e-5 * abs(violation), f"{name}: by {got[1]} in the page, {violation} by evaluate")
+    expect(shown == packaging, f"packaging: page {shown}, evaluate {packaging}")
+    hard = sum(1 for kind, v, _ in expected.values() if kind == "hard")
+    expect(feasible.startswith(f"{hard} hard constraint"), f"the page says {feasible!r}, {hard} hard ones broken")
+    colour = page.js("getComputedStyle(document.querySelector('#study-notes .limit')).color")
+    expect(colour == "rgb(192, 0, 0)", f"the flag is not red: {colour}")
+    page.screenshot(os.path.join(out, "constraints.png"))
+    page.js("document.getElementById('undo').click()")
+    settle()
+    expect(page.js(f"window.studio.design()['{key}']") == p, "undo")
+    expect(flags() == before, f"undo: the flags {flags()} are not those before the move {before}")
 
 
 @check("the model file edited on disk: the page follows; a broken one is reported")
