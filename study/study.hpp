@@ -20,6 +20,7 @@
 #include "kinematics/sweep.hpp"
 #include "study/constraints.hpp"
 #include "study/polish.hpp"
+#include "tire/magic_formula.hpp"
 
 namespace hardpoint::study {
 
@@ -36,12 +37,25 @@ struct DesignVariable {
 struct Evaluation {
   std::string name;
   SweepSpec sweep;
+  // A load case on the wheels at every step (`load:`): the sweep's member-force columns.
+  std::optional<std::array<WheelLoad, 4>> load;
+};
+
+// A constant target from a tire (thesis 5.7), computed when the study is prepared
+// (StudyProblem): the camber that maximizes the outside wheel's peak cornering force at `load`,
+// or the Ackerman angle that puts both front tires at their peak-force slip angle together.
+struct TireTarget {
+  tire::Tire tire;
+  enum class Of { Camber, Ackerman } of = Of::Camber;
+  double load = 0, inside_load = 0, outside_load = 0;  // N: the camber's; the Ackerman angle's
+  std::string where;  // "file:line: objectives[i].target.tire", for its warnings
 };
 
 // What an objective's channel should be at each step.
 struct Target {
   enum class Kind {
     Constant,     // value
+    Tire,         // value, computed from `tire` by StudyProblem
     Table,        // (input, value) pairs, linear interpolation
     Baseline,     // the baseline design's own curve + value
     BaselineStatic,  // the baseline design's value at the static step + value, at every step
@@ -52,6 +66,7 @@ struct Target {
   double value = 0;
   std::vector<std::pair<double, double>> table;
   std::string channel;
+  std::optional<TireTarget> tire;
 };
 
 struct Weight {
