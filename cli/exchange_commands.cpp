@@ -1,6 +1,8 @@
 // `hardpoint import` and `hardpoint export`: Chrono, Adams/Car and CSV hardpoints (docs/import.md).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
 #include "io/atomic_file.hpp"
@@ -64,6 +66,13 @@ void import(const ImportArgs& a) {
   }
   const People say({a.out}, false);
   std::vector<std::string> notes = ex.notes;
+  // A file without one point of the model (a table of its header alone, or of other names) is
+  // no import, even where a template could give every axle.
+  if (std::ranges::all_of(kAxles, [&](Axle ax) { return ex.axle(ax).left.empty() && ex.axle(ax).right.empty(); }))
+    throw InputError(fmt::format("{}: no point of the model in the file{} (the model's points: {})",
+                                 fmt::join(a.files, ", "),
+                                 ex.unknown.empty() ? "" : fmt::format("; not points of the model: {}", fmt::join(ex.unknown, ", ")),
+                                 fmt::join(io::exchange_point_names(), ", ")));
   // An axle the file does not describe comes from the template model.
   for (Axle ax : kAxles)
     if (ex.axle(ax).left.empty() && opt.base) {
@@ -90,10 +99,15 @@ void export_model(const std::string& model, const std::string& format, const std
   } catch (const ModelError& e) {
     throw io::InputError(fmt::format("{}: {}", model, e.what()));
   }
-  if (format != "csv" && (io::is_stdout(out) || out.starts_with("/dev/") || out.starts_with("/proc/")))
+  // A set of files is named after -o: a stream has no name, a directory (or "dir/") gives none
+  // (adams would write "/tmp_front.sub" beside /tmp).
+  const bool stream = io::is_stdout(out) || out.starts_with("/dev/") || out.starts_with("/proc/");
+  if (format != "csv" && (stream || fs::is_directory(out) || fs::path(out).filename().empty()))
     throw InputError(fmt::format("export --format {}: writes a set of files named after -o ({}); give a file name, "
-                                 "not '{}' (only --format csv writes to standard output)",
-                                 format, format == "adams" ? "NAME_front.sub, NAME_rear.sub" : "NAME.json and its siblings", out));
+                                 "not {}",
+                                 format, format == "adams" ? "NAME_front.sub, NAME_rear.sub" : "NAME.json and its siblings",
+                                 stream ? fmt::format("'{}' (only --format csv writes to standard output)", out)
+                                        : fmt::format("the directory '{}'", out)));
   const People say({out}, false);
   std::vector<fs::path> written;
   if (format == "chrono") written = io::write_chrono(ex, out);

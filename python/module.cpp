@@ -616,7 +616,8 @@ PYBIND11_MODULE(hardpoint, m) {
   });
   // Registered after it, so tried first: kinds of those above.
   py::register_exception<ModelError>(m, "ModelError", input_error.ptr());
-  py::register_exception<study::Infeasible>(m, "Infeasible", PyExc_RuntimeError);
+  // A design that cannot be swept: bad input, as `hardpoint evaluate` says it (exit 1).
+  py::register_exception<study::Infeasible>(m, "Infeasible", input_error.ptr());
   study_warning = PyErr_NewExceptionWithDoc("hardpoint.StudyWarning", "A study's warning (e.g. a region that misses its baseline point)",
                                             PyExc_UserWarning, nullptr);
   m.attr("StudyWarning") = py::handle(study_warning);

@@ -14,6 +14,8 @@ namespace fs = std::filesystem;
 
 void RunOptions::validate() const {
   if (dir.empty()) throw InputError("optimize: the run directory is missing (--out, or --resume RUN_DIR)");
+  if (io::is_stdout(dir))
+    throw InputError("optimize: a run is a directory of files; give its name, not '-' (standard output cannot hold one)");
   if (resume && !study_file.empty())
     throw InputError("optimize: give STUDY --out RUN_DIR, or --resume RUN_DIR, not both");
   if (!resume && study_file.empty()) throw InputError("optimize: the study file is missing (STUDY --out RUN_DIR)");
@@ -202,11 +204,26 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
 
   std::optional<io::RunLock> lock;  // held until the run is written: a second run here is refused
   if (leader) {
-    fs::create_directories(dir);
+    std::error_code made;
+    fs::create_directories(dir, made);
+    if (made || !fs::is_directory(dir))  // said with the directory first, not libstdc++'s "filesystem error: ..."
+      throw IoError(fmt::format("{}: cannot create the run directory: {}", dir.string(),
+                                made ? made.message() : "a file of that name is in the way"));
     lock.emplace(dir);
     if (resuming && !fs::exists(checkpoint))
       throw InputError(fmt::format("{}: missing; the run cannot be resumed (start it again with --out)",
                                    checkpoint.string()));
+    if (resuming)  // run.json and the checkpoint both hold the seed and population: run.json's fault if an intact one disagrees
+      if (const std::optional<genetic::CheckpointHeader> h = genetic::checkpoint_header(checkpoint))
+        for (auto [key, used, written, overridden] :
+             {std::tuple{"seed", ga.seed, h->seed, record.overrides.seed.has_value()},
+              {"population", std::uint64_t(ga.population_size), std::uint64_t(h->population_size),
+               record.overrides.population.has_value()}})
+          if (used != written)
+            throw InputError(fmt::format("{}: \"{}{}\": expected {}, the value its run's checkpoint {} was written with, "
+                                         "got {}; run.json was edited or is another run's",
+                                         (dir / "run.json").string(), overridden ? "overrides." : "", key, written,
+                                         checkpoint.string(), used));
     if (!resuming) io::clear_run(dir);  // a finished run's files, curves/ included, do not linger
     record.study_file = study_file.string();
     record.hardpoint_version = HARDPOINT_VERSION;
