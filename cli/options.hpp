@@ -17,7 +17,7 @@ inline CLI::Validator number_that(const char* what, bool (*ok)(double)) {
       [=](const std::string& text) {
         double v = 0;
         const std::string problem = read_number(text, v);
-        if (!problem.empty()) return fmt::format("expected {} number: {}", what, number_error(text, problem));
+        if (!problem.empty()) return number_error(text, problem);  // not "expected a positive number: expected a number, ..."
         if (!ok(v)) return fmt::format("expected {} number, got '{}'", what, text);
         return std::string();
       },

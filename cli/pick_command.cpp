@@ -68,7 +68,7 @@ void pick(const PickArgs& a) {
 void add_pick_command(CLI::App& app) {
   auto a = std::make_shared<PickArgs>();
   CLI::App* cmd = app.add_subcommand("pick", "Write one design of a run's archive as a model file (docs/study.md)");
-  cmd->add_option("run", a->run, "Run directory (hardpoint optimize --out)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("run", a->run, "Run directory (hardpoint optimize --out)")->required();  // the reader says a missing one (exit 3)
   cmd->add_option("--design", a->design, "The design's index in archive.csv (the report's parallel coordinates)");
   cmd->add_option("--best", a->best, "Instead: the archive's design of least fitness of this objective");
   cmd->add_option("-o,--out", a->out, "Model file to write")->required();

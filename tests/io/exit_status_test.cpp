@@ -231,6 +231,7 @@ TEST(Audit, EveryReaderAndOutputHasItsStatusAndSaysWhere) {
       {"import " + csv + " -o " + d + "x.yaml", 1, d + "open.csv:3: a quote (\") is not closed on this line"},
       {"report " + d + "run -o " + d + "r.html", 1, d + "run/summary.json:1: invalid JSON"},
       {"forces " + fsae + " --case " + d + "cases.yaml --quiet", 1, d + "cases.yaml:3: cases.a.fl.Fz is given twice"},
+      {"tire " + kTire + " --loads 1e300", 1, "--loads: expected a number, got '1e300': 1e+300 is too large"},
       // 1: an output that cannot be one
       {"simulate " + kGt3 + sweep + " --csv ''", 1, "--csv: an empty value"},
       {"export " + kGt3 + " --format adams -o " + d + "empty", 1, "give a file name, not the directory '" + d + "empty'"},
@@ -243,6 +244,7 @@ TEST(Audit, EveryReaderAndOutputHasItsStatusAndSaysWhere) {
       {"simulate " + kGt3 + sweep + " --quiet --csv " + d + "empty", 3, d + "empty: cannot write: Is a directory"},
       {"simulate " + kGt3 + sweep + " --quiet --csv " + d + "no/x.csv", 3, d + "no/x.csv: cannot create a file in " + d + "no"},
       {"optimize " + study + " --out " + d + "afile", 3, d + "afile: cannot create the run directory: "},
+      {"pick " + d + "nothere --design 0 -o " + d + "x.yaml", 3, d + "nothere: no such directory"},
   };
   for (const Case& c : cases) {
     const Outcome r = hardpoint(c.args);
