@@ -353,6 +353,19 @@ Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptio
   }
 }
 
+// An instantaneous step to s1 in halves (up to SweepOptions::max_bisections deep) where the
+// axis does not settle: where a centre runs off (the FSAE car's rear roll centre, towards 1 deg
+// of roll) the axes at a whole step's two ends can lie too far apart for the iteration.
+Failure instant_advance(const Model& model, const SweepSpec& spec, const SweepOptions& opt, Car& car,
+                        const MotionState& s1, int depth) {
+  const Car start = car;
+  const Failure f = instant_step(model, spec, opt, car, s1);
+  if (!f || !f->axis || !std::isfinite(f->residual) || depth == opt.max_bisections) return f;
+  car = start;
+  const Failure first = instant_advance(model, spec, opt, car, lerp(start.state, s1, 0.5), depth + 1);
+  return first ? first : instant_advance(model, spec, opt, car, s1, depth + 1);
+}
+
 // Moves the whole car to `target` (the solved corners, in corner order, up to the first that
 // fails: car.failed), then records its geometry and toe rates.
 void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt, const ChannelLayout& layout,
@@ -364,7 +377,7 @@ void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt,
   if (spec.instant_roll || spec.instant_pitch) {
     const MotionState from = car.state;
     for (int k = 1; k <= int(pieces) && !car.failed; ++k)
-      car.failed = instant_step(model, spec, opt, car, k == int(pieces) ? target : lerp(from, target, k / pieces));
+      car.failed = instant_advance(model, spec, opt, car, k == int(pieces) ? target : lerp(from, target, k / pieces), 0);
   } else {
     for (Corner c : kCorners) {
       if (!plan.solve[int(c)] || car.failed) continue;

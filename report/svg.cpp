@@ -227,7 +227,11 @@ std::vector<double> ticks(double lo, double hi, Scale scale) {
     return out;
   }
   const double step = nice_step(hi - lo);
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; ++k) out.push_back(k * step);
+  // Counted from the first: past |lo| / step = 2^53 (a pitch centre 1e17 mm away moving by
+  // 50 mm) ++k no longer moves k, and that loop grew the vector until memory ran out. A span
+  // has at most 9 ticks (nice_step), so 32 bounds only such an axis, whose labels are all alike.
+  const double first = std::ceil(lo / step - 1e-9);
+  for (int i = 0; i < 32 && (first + i) * step <= hi + step * 1e-9; ++i) out.push_back((first + i) * step);
   return out;
 }
 

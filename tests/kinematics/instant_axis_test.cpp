@@ -202,6 +202,21 @@ TEST(InstantRollAxis, RollIsMirrorSymmetric) {
   }
 }
 
+// In 0.25 deg steps the FSAE car's instantaneous roll axis settles at 0.5 deg but not on the
+// whole step to 0.75 deg (its rear roll centre runs off sideways, docs/conventions.md): the
+// step is made in halves, 0.625 then 0.75 deg, each about the axis through its own end's
+// centres. Together they turn the body by 0.25 deg (two turns of 0.125 deg about axes only
+// slightly apart). Towards 1 deg no halving settles: that step is reported.
+TEST(InstantRollAxis, AStepWhoseAxisDoesNotSettleIsMadeInHalves) {
+  const SweepResult r = sweep(test::fsae(), Motion::Roll, 0, 2, 0.25, true);
+  ASSERT_EQ(r.rows, 4u);  // 0 to 0.75 deg
+  EXPECT_NEAR(angle_deg(increment(r, 2, 3)), 0.25, 1e-3);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0].axis, Motion::Roll);
+  EXPECT_NE(r.failures[0].message().find("roll +1 deg: the instantaneous roll axis did not settle"), std::string::npos)
+      << r.failures[0].message();
+}
+
 TEST(InstantRollAxis, AnAxisThatDoesNotSettleIsReportedWithTheMotionAndTheStep) {
   SweepSpec spec{Motion::Roll, 0, 2, 1, {}, {}, {}};
   spec.instant_roll = true;

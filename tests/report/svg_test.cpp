@@ -140,6 +140,12 @@ TEST(Svg, Ticks) {
   EXPECT_THAT(hp::ticks(1, 1e4, hp::Scale::log), ElementsAre(1, 10, 100, 1000, 10000));
   EXPECT_THAT(hp::ticks(1, 100, hp::Scale::log), ElementsAre(1, 2, 5, 10, 20, 50, 100));
   EXPECT_THAT(hp::ticks(1e-6, 1e12, hp::Scale::log), ElementsAre(1e-6, 1e-3, 1, 1e3, 1e6, 1e9, 1e12));
+  // A span of 64 at 1e17 (the Chrono car's pitch centre in heave: its side-view lines are
+  // almost parallel): ticks every 10, whose index 1e16 is past 2^53. It ran out of memory.
+  const std::vector<double> far = hp::ticks(1e17, 1e17 + 64, hp::Scale::linear);
+  EXPECT_FALSE(far.empty());
+  EXPECT_LE(far.size(), 32u);
+  for (double t : far) EXPECT_TRUE(t >= 1e17 && t <= 1e17 + 64) << t;
 }
 
 TEST(Svg, EscapesText) {
