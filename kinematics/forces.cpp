@@ -178,10 +178,8 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   }
   std::array<double, 10> tension{};  // by member
   Loads loads;  // on the moving bodies: the upright's and the stage bodies' besides the bearings
-  auto fail = [&](std::string_view why) {
-    out.problem = why;
-    return out;
-  };
+  // Every return is of `out` itself, which is then built in place (no copy of the lists).
+  auto fail = [&](std::string_view why) { out.problem = why; };
 
   // The anti-roll bar: the drop link's tension from the bar arm's balance about its axis (U-bar)
   // or from the axle (T-bar); its force on the link's lower end, tension along the link.
@@ -195,7 +193,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
       const Stage& arm = *stage_of(m, kBarArm);
       const Vec3 q = end_b[i] - arm.pivot;
       const double lever = arm.axis.dot(q.cross(e));
-      if (!(std::abs(lever) > kDeadPoint * q.norm())) return fail("the drop link cannot turn the bar arm (a dead point)");
+      if (!(std::abs(lever) > kDeadPoint * q.norm())) { fail("the drop link cannot turn the bar arm (a dead point)"); return out; }
       t = bar.torque / lever;  // the tube's torque and the link's -t e at q balance
       out.bar_torque = bar.torque / 1000;
     }
@@ -210,7 +208,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   const Vec3& e_spring = along[std::size_t(s.spring)];
   const double length_rate = e_spring.dot(velocity(spring.pa) - velocity(spring.pb));
   const double power = load.force.dot(omega.cross(load.point - centre) + v0) + load.moment.dot(omega) + bar_power;
-  if (!(std::abs(length_rate) > kDeadPoint)) return fail("the spring cannot hold the corner in bump (motion ratio 0)");
+  if (!(std::abs(length_rate) > kDeadPoint)) { fail("the spring cannot hold the corner in bump (motion ratio 0)"); return out; }
   const double spring_force = power / length_rate;
   tension[std::size_t(s.spring)] = spring_force;
   loads.push({spring.pa.body, end_a[std::size_t(s.spring)], -spring_force * e_spring});
@@ -224,7 +222,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     const Vec3 e = -along[i];  // from the outer end to the rocker
     const Vec3 q = end_b[i] - r.pivot;
     const double lever = r.axis.dot(q.cross(e));
-    if (!(std::abs(lever) > kDeadPoint * q.norm())) return fail("the rod cannot turn the rocker (a dead point)");
+    if (!(std::abs(lever) > kDeadPoint * q.norm())) { fail("the rod cannot turn the rocker (a dead point)"); return out; }
     const double t = axial_moment(loads, kRocker, r.pivot, r.axis) / lever;
     tension[std::size_t(s.rod)] = t;
     loads.push({kRocker, end_b[i], -t * e});

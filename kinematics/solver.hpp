@@ -42,11 +42,12 @@ struct Factors {
   MatB<bodies> jacobian;
   bool exact = false;  // lu is jacobian's own: factored at the returned pose
   Vector solve(const Vector& rhs) const { return refined(rhs, lu.solve(rhs)); }
-  // J^T x = rhs (the statics of the constraint forces, forces.hpp), refined the same way
-  // unless the factors are exact.
+  // J^T x = rhs (the statics of the constraint forces, forces.hpp). Factors of a nearby pose
+  // are not refined but replaced by the Jacobian's own: one small LU costs less than the two or
+  // three refinement steps it saves, and is exact.
   Vector solve_transposed(const Vector& rhs) const {
-    const Vector x = lu.transpose().solve(rhs);
-    return exact ? x : refined<true>(rhs, x);
+    if (exact) return lu.transpose().solve(rhs);
+    return Eigen::PartialPivLU<MatB<bodies>>(jacobian.transpose()).solve(rhs);
   }
   // x (lu's solution of rhs) refined until the error left is below kRefinedError, at most
   // kMaxRefinements times; `converged`, if given, says whether it got there. Each step shrinks
