@@ -79,9 +79,10 @@ std::string failures(const SweepResult& r) {
 // value as a phrase and its violation (0: kept), the packaging parts beyond their limits, and
 // whether every hard one is kept.
 json constraints_json(const study::StudyProblem& p, std::span<const study::StudyProblem::Gene> genome) {
-  const std::vector<std::string> names = p.constraint_names();
-  const std::vector<study::ConstraintValue> values = p.constraint_values(genome);
   json list = json::array(), packaging = json::array();
+  const std::vector<std::string> names = p.constraint_names();
+  if (names.empty()) return {{"list", list}, {"packaging", packaging}, {"feasible", true}};  // no sweeps again
+  const std::vector<study::ConstraintValue> values = p.constraint_values(genome);
   bool feasible = true;
   for (std::size_t k = 0; k < names.size(); ++k) {
     feasible = feasible && !(p.hard(k) && values[k].violation > 0);
