@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Islands through the whole run (CTest mpi_islands), on the parametric run 1 (population 50):
+# Islands through the whole run (CTest mpi_islands), on the parametric run 1 (population 50)
+# with a hard constraint (toe_fl within +-0.6 deg over the heave: the baseline breaks it, -2.76
+# deg at -50 mm; after 10 generations of 4 islands about a tenth of the individuals still do),
+# so that constraint values travel with migrants, gathers and checkpoints:
 #  1. islands: {count: 1} writes the run directory of the same study without islands;
 #  2. 4 islands on 1 process x 1 and 2 threads, and under mpirun on 2 ranks x 1 and 2 threads and
 #     4 ranks x 1 thread, write the same run directory (every file; from run.json and
@@ -18,9 +21,11 @@ hp=$build/hardpoint hpmpi=$build/hardpoint-mpi
 fail() { echo "FAIL: $*" >&2; exit 1; }
 mpirun() { timeout 120 "$mpiexec" --oversubscribe "$@"; }
 
-# The study with its model by absolute path, with or without an islands line.
+# The study with its model by absolute path and the constraint, with or without an islands line.
 study() {  # FILE [ISLANDS]
-  sed -e "s|^model: model.yaml|model: $src/examples/parametric/model.yaml|" "$src/examples/parametric/run01.yaml" >"$1"
+  sed -e "s|^model: model.yaml|model: $src/examples/parametric/model.yaml|" \
+    -e 's|^ga:|constraints:\n  - {name: toe_fl_heave, evaluation: heave, channel: toe_fl, min: -0.6, max: 0.6}\nga:|' \
+    "$src/examples/parametric/run01.yaml" >"$1"
   if [[ -n ${2:-} ]]; then echo "  islands: $2" >>"$1"; fi
 }
 # Every file of two run directories equal but for what says where and how fast it ran.
