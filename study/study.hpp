@@ -20,6 +20,7 @@
 #include "kinematics/sweep.hpp"
 #include "study/constraints.hpp"
 #include "study/polish.hpp"
+#include "tire/magic_formula.hpp"
 
 namespace hardpoint::study {
 
@@ -40,10 +41,21 @@ struct Evaluation {
   std::optional<std::array<WheelLoad, 4>> load;
 };
 
+// A constant target from a tire (thesis 5.7), computed when the study is prepared
+// (StudyProblem): the camber that maximizes the outside wheel's peak cornering force at `load`,
+// or the Ackerman angle that puts both front tires at their peak-force slip angle together.
+struct TireTarget {
+  tire::Tire tire;
+  enum class Of { Camber, Ackerman } of = Of::Camber;
+  double load = 0, inside_load = 0, outside_load = 0;  // N: the camber's; the Ackerman angle's
+  std::string where;  // "file:line: objectives[i].target.tire", for its warnings
+};
+
 // What an objective's channel should be at each step.
 struct Target {
   enum class Kind {
     Constant,     // value
+    Tire,         // value, computed from `tire` by StudyProblem
     Table,        // (input, value) pairs, linear interpolation
     Baseline,     // the baseline design's own curve + value
     BaselineStatic,  // the baseline design's value at the static step + value, at every step
@@ -54,6 +66,7 @@ struct Target {
   double value = 0;
   std::vector<std::pair<double, double>> table;
   std::string channel;
+  std::optional<TireTarget> tire;
 };
 
 struct Weight {
@@ -213,8 +226,10 @@ class StudyProblem {
   // The hard constraint a design breaks most (by its violation), as describe() says it with its
   // name; empty when it keeps them all. For "no feasible design" messages.
   std::string violated_most(std::span<const Gene> genome) const;
-  // The packaging checks beyond their limits at a design, per evaluation index.
+  // The packaging checks beyond their limits at a design, per evaluation index, and one of
+  // them as a phrase ("heave rl: UPRI_TiePnt and the rim by 3.20 mm at heave +50 mm").
   std::vector<std::pair<std::size_t, PackagingViolation>> packaging_violations(std::span<const Gene> genome) const;
+  std::string describe(std::size_t evaluation, const PackagingViolation& v) const;
   // Why evaluate() threw, for the genetic library to pass back with the batch (reason_of()).
   std::uint32_t failure_code(const Infeasible& e) const { return code_of(e.reason); }
 

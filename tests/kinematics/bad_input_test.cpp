@@ -100,6 +100,26 @@ TEST(BadInput, ValuesOutsideAPhysicalCarAreRefusedWithTheRange) {
                "vehicle.mass: expected 50 to 50000 kg, got 0.001");
   expect_error(hardpoint("check " + variant("cfactor", "c_factor: 60.4", "c_factor: 1e8")),
                "front axle: steering.c_factor: expected 10 to 500 mm per steering-wheel revolution, got 1e\\+08");
+  // 137 m ahead of its wheel: the wheel centre is 868.517 mm out and half the 663 mm tyre up, so
+  // the point is sqrt(137456^2 + 451.567^2 + 221.458^2) = 137456.9 mm from it.
+  expect_error(hardpoint("check " + variant("far", "CHAS_LowFor: [137.456,", "CHAS_LowFor: [137456,")),
+               "front axle, left side: CHAS_LowFor: expected 0 to 5000 mm from the corner's wheel centre, got 137457");
+  // Every hardpoint in metres (the wheels still in mm): the front linkage spans under 2 mm.
+  std::istringstream gt3(example_text("gt3/gt3.yaml"));
+  std::ostringstream metres;
+  const std::regex point(R"((\s+[A-Z]{4}_\w+: \[)([-0-9.]+), ([-0-9.]+), ([-0-9.]+)(\].*))");
+  std::smatch m;
+  for (std::string line; std::getline(gt3, line);)
+    metres << (std::regex_match(line, m, point) ? m.str(1) + std::to_string(std::stod(m.str(2)) / 1000) + ", " +
+                                                       std::to_string(std::stod(m.str(3)) / 1000) + ", " +
+                                                       std::to_string(std::stod(m.str(4)) / 1000) + m.str(5)
+                                                 : line)
+           << '\n';
+  const fs::path f = fs::temp_directory_path() / ("hp_metres_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(f) << metres.str();
+  expect_error(hardpoint("check " + f.string()),
+               "front axle, left side: the hardpoints span [01]\\.[0-9]+ mm \\([A-Z]{4}_\\w+ to [A-Z]{4}_\\w+\\), expected at "
+               "least 50 mm: a file in metres read as mm\\?");
 }
 
 TEST(BadInput, UnknownKey) {
@@ -245,8 +265,9 @@ TEST(BadInput, RockerThatCannotReachStopsTheSweepAndSaysWhere) {
   const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + kFsae;
   const Outcome r = hardpoint("simulate " + model + " --motion heave --range -100:0:5");
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave -[0-9]+ mm: corner r[lr] could not be assembled: a rocker or "
-                                                  "anti-roll-bar arm cannot be assembled")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave -[0-9.]+ mm: corner r[lr] could not be assembled: the rocker's "
+                                                  "rod cannot reach: it is [0-9.e-]+ mm too (long|short) at every rocker "
+                                                  "angle")))
       << r.err;
 }
 
@@ -290,8 +311,9 @@ TEST(BadInput, TBarThatCannotReachStopsTheSweepAndSaysWhere) {
                                    "TBAR_LnkPnt: [-90.0, 160.0, 480.0]");
   const Outcome r = hardpoint("simulate " + f + " --motion heave --range -60:60:2");
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave [-+][0-9]+ mm: corner fl could not be assembled: a rocker or "
-                                                  "anti-roll-bar arm cannot be assembled")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("heave [-+][0-9.]+ mm: corner fl could not be assembled: the T-bar "
+                                                  "cannot be assembled: at the nearest pose found its (left|right) drop "
+                                                  "link is [0-9.e-]+ mm too (long|short)")))
       << r.err;
 }
 
