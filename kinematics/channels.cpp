@@ -61,6 +61,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   g.coil_rate = length_rate(m.layout.spring);
   // A coil-over: one element.
   g.damper_rate = m.layout.damper == m.layout.spring ? g.coil_rate : length_rate(m.layout.damper);
+  if (m.layout.actuation.rocker()) g.rocker_rate = point_rate.angle_rate(kRocker);
   if (m.layout.bar.type == BarSpec::Type::UBar) {
     g.bar_rate = point_rate.angle_rate(kBarArm);
   } else if (m.layout.bar.type == BarSpec::Type::TBar) {
@@ -120,10 +121,13 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.motion_ratio = -g.coil_rate / g.centre_rise_rate;
   // Mirror-image motions give equal angles: the right rocker's axis is the mirrored left's.
   c.rocker_angle = m.side * deg(g.rocker_angle);
+  c.rocker_angle_rate = m.side * deg(g.rocker_rate / g.centre_rise_rate);
   const Point rod = mount_point(layout.actuation.rod_on, true);
   c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
   c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
   c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
+  // Both sides' arms turn about the one bar axis, as bar_twist takes them: unsigned by side.
+  c.bar_arm_angle = deg(g.bar_angle);
   // The spring's force k x on its own travel x = MR z acts at the wheel as MR k x (virtual
   // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
   const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
@@ -231,7 +235,7 @@ AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
 namespace {
 
 // What an axle must have for a column to exist.
-enum class Needs { Nothing, Rack, Rocker, Bar, TBar, Rate };
+enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate };
 
 struct CornerField {
   std::string_view name;
@@ -262,9 +266,11 @@ constexpr CornerField kCornerFields[] = {
     {"anti_lift", &CornerChannels::anti_brake, false, true},
     {"anti_squat", &CornerChannels::anti_drive, false, true},
     {"rocker_angle", &CornerChannels::rocker_angle, true, true, Needs::Rocker},
+    {"rocker_angle_rate", &CornerChannels::rocker_angle_rate, true, true, Needs::Rocker},
     {"rod_length", &CornerChannels::rod_length, true, true, Needs::Rocker},
     {"damper_length", &CornerChannels::damper_length, true, true, Needs::Rocker},
     {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Rocker},
+    {"bar_arm_angle", &CornerChannels::bar_arm_angle, true, true, Needs::UBar},
 };
 
 struct AxleField {
@@ -293,6 +299,7 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Rack: return layout.steering[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
+    case Needs::UBar: return layout.axle[int(a)].bar.type == BarSpec::Type::UBar;
     case Needs::TBar: return layout.axle[int(a)].bar.type == BarSpec::Type::TBar;
     case Needs::Rate: return layout.rates[int(a)];
     default: return true;
@@ -368,8 +375,8 @@ struct Reads {
 // The rates of CornerGeometry a channel reads: the carriers' bump velocities (roll and pitch
 // centres, anti features), and with them the elements' (motion ratios and wheel rates).
 Rates rates_of(std::string_view name) {
-  for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "wheel_rate_heave", "wheel_rate_roll",
-                                   "roll_stiffness", "bar_motion_ratio"})
+  for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "rocker_angle_rate", "wheel_rate_heave",
+                                   "wheel_rate_roll", "roll_stiffness", "bar_motion_ratio"})
     if (name == element) return Rates::All;
   for (std::string_view carrier : {"roll_centre_y", "roll_centre_z", "pitch_centre_", "anti_"})
     if (name.starts_with(carrier)) return Rates::Carrier;

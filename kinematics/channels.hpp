@@ -22,7 +22,7 @@ struct CornerGeometry {
   double damper_rate = 0;                // d(damper length)/d(bump)
   double centre_rise_rate = 0;           // d(wheel centre along body z)/d(bump)
   double rocker_angle = 0, bar_angle = 0;  // rad from static about their axes (rocker.hpp)
-  double bar_rate = 0;                   // d(bar_angle)/d(bump)
+  double rocker_rate = 0, bar_rate = 0;  // d(rocker_angle)/d(bump), d(bar_angle)/d(bump)
   // T-bar: bar_angle and bar_rate are set per axle (tbar.hpp), and its points; this is the
   // drop link's lower end's bump velocity, which the T-bar's rates need.
   Vec3 bar_point_rate = Vec3::Zero();
@@ -49,7 +49,8 @@ struct CornerChannels {
   double coilover_length, motion_ratio;
   double wheel_rate_heave, wheel_rate_roll;  // N/mm, with the axle's spring_rate
   // Axles with a rocker.
-  double rocker_angle, rod_length, damper_length, damper_motion_ratio;
+  double rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio;
+  double bar_arm_angle;  // an axle with a U-bar
   double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
   double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
 };

@@ -62,6 +62,7 @@ CornerGeometry mirrored(const CornerGeometry& g) {
   // The rocker turns about the mirrored axis, the other way; the bar arms turn about the one
   // bar axis, which a mirror in y keeps.
   m.rocker_angle = -m.rocker_angle;
+  m.rocker_rate = -m.rocker_rate;
   return m;
 }
 

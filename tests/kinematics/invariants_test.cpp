@@ -328,8 +328,8 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
         for (const TypePoint& t : model.corner(left).layout.points)
           ASSERT_LT((position(r, i, t.point, right) - mirror(position(r, i, t.point, left))).norm(), 1e-9)
               << what << " row " << i << " " << point_name(t.point);
-        for (const char* ch : {"rocker_angle", "rod_length", "coilover_length", "motion_ratio", "damper_length",
-                               "damper_motion_ratio"})
+        for (const char* ch : {"rocker_angle", "rocker_angle_rate", "rod_length", "coilover_length", "motion_ratio",
+                               "damper_length", "damper_motion_ratio", "bar_arm_angle"})
           ASSERT_NEAR(test::value(r, i, fmt::format("{}_{}", ch, corner_name(left))),
                       test::value(r, i, fmt::format("{}_{}", ch, corner_name(right))), 1e-9)
               << what << " row " << i << " " << ch;

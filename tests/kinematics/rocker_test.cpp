@@ -192,6 +192,8 @@ TEST(PlanarUBar, TwistIsZeroInHeaveAndMatchesTheHandCalculationInRoll) {
       }
       const double twist = test::value(r, i, "bar_twist_front");
       EXPECT_NEAR(twist, deg(phi[0] - phi[1]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
+      EXPECT_NEAR(test::value(r, i, "bar_arm_angle_fl"), deg(phi[0]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
+      EXPECT_NEAR(test::value(r, i, "bar_arm_angle_fr"), deg(phi[1]), 1e-9) << motion_name(m) << " " << r.at(i, 0);
       if (m == Motion::Heave) {
         EXPECT_NEAR(twist, 0.0, 1e-9);
       }
@@ -211,7 +213,7 @@ double wheel_travel(const SweepResult& r, std::size_t row, Corner c) {
   return (frame * (centre - test::position(r, row, P::CHAS_LowFor, c))).z();
 }
 
-TEST(RockerRates, MotionRatiosEqualCentralDifferencesOfTheLengthsInHeave) {
+TEST(RockerRates, MotionRatiosAndTheRockerRateEqualCentralDifferencesInHeave) {
   const Model model = test::fsae();
   SweepOptions opt;
   opt.positions = true;
@@ -228,6 +230,11 @@ TEST(RockerRates, MotionRatiosEqualCentralDifferencesOfTheLengthsInHeave) {
         const double fd = -(col(length, 2) - col(length, 0)) / travel;
         EXPECT_NEAR(col(ratio, 1), fd, 1e-6) << ratio << " " << corner_name(c) << " heave " << at;
       }
+      const std::string angle = fmt::format("rocker_angle_{}", corner_name(c));
+      const double fd = (test::value(r, 2, angle) - test::value(r, 0, angle)) / travel;
+      EXPECT_NEAR(test::value(r, 1, fmt::format("rocker_angle_rate_{}", corner_name(c))), fd, 1e-6)
+          << corner_name(c) << " heave " << at;
+      EXPECT_GT(std::abs(fd), 0.1);  // deg/mm: the rockers do turn
     }
   }
 }
