@@ -140,12 +140,12 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   // as mm: the whole linkage in 2 mm).
   double span = 0;
   std::pair<Point, Point> widest{};
-  for (const TypePoint& t : layout.points) {
-    if (const double d = (at(h, t.point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
-      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t.point), kPointReach.lo,
+  for (auto t = layout.points.begin(); t != layout.points.end(); ++t) {
+    if (const double d = (at(h, t->point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
+      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t->point), kPointReach.lo,
                                     kPointReach.hi, kPointReach.unit, d));
-    for (const TypePoint& u : layout.points)
-      if (const double d = (at(h, t.point) - at(h, u.point)).norm(); d > span) span = d, widest = {t.point, u.point};
+    for (auto u = std::next(t); u != layout.points.end(); ++u)  // each pair once
+      if (const double d = (at(h, t->point) - at(h, u->point)).norm(); d > span) span = d, widest = {t->point, u->point};
   }
   require(span >= kLeastCornerSpan, c,
           fmt::format("the hardpoints span {:.6g} mm ({} to {}), expected at least {:g} mm: a file in metres read as mm?",
