@@ -38,7 +38,9 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
       g.elements.push_back({kind, fmt::format("{}_{}", point_name(ends.first), corner_name(c)),
                             fmt::format("{}_{}", point_name(ends.second), corner_name(c))});
     };
-    if (layout.spring == layout.damper) {
+    if (!layout.coil_spring()) {  // a torsion bar on the rocker axis: the damper alone has ends
+      element(Element::Kind::damper, layout.damper);
+    } else if (layout.spring == layout.damper) {
       element(Element::Kind::coilover, layout.spring);
     } else {
       element(Element::Kind::spring, layout.spring);

@@ -160,7 +160,7 @@ Mount read_mount(const YamlContext& ctx, const YAML::Node& n, std::string_view k
 // hardpoints give ROCK_DmpPnt or CHAS_DmpPnt.
 ActuationSpec read_actuation(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
                              const YAML::Node& hardpoints) {
-  ctx.check_keys(n, path, {"type", "rod_on"});
+  ctx.check_keys(n, path, {"type", "rod_on", "spring"});
   ActuationSpec a;
   const std::string type = ctx.text(n, "type", path);
   if (type == "push_rod") {
@@ -178,6 +178,12 @@ ActuationSpec read_actuation(const YamlContext& ctx, const YAML::Node& n, const 
     a.rod_on = read_mount(ctx, n, "rod_on", path);
   }
   a.damper = a.rocker() && hardpoints.IsMap() && (hardpoints["ROCK_DmpPnt"] || hardpoints["CHAS_DmpPnt"]);
+  if (n["spring"]) {
+    const std::string spring = ctx.text(n, "spring", path);
+    if (spring != "coil" && spring != "torsion_bar")
+      ctx.fail(n["spring"], fmt::format("{}.spring: unknown spring '{}' (expected coil or torsion_bar)", path, spring));
+    a.torsion_bar = spring == "torsion_bar";
+  }
   return a;
 }
 
@@ -257,12 +263,22 @@ SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const st
   return s;
 }
 
-// The axle's rates (docs/model.md, "Rates"): spring_rate, N/mm.
+// The axle's rates (docs/model.md, "Rates"): spring_rate, N/mm, or with a torsion bar
+// torsion_bar_rate, N m/deg.
 void read_rates(const YamlContext& ctx, const YAML::Node& n, const std::string& path, AxleSpec& a) {
-  if (!n["spring_rate"]) return;
-  a.spring_rate = ctx.number(n, "spring_rate", path);
-  if (!(*a.spring_rate > 0))
-    ctx.fail(n["spring_rate"], fmt::format("{}.spring_rate: expected a positive rate (N/mm), got {}", path, *a.spring_rate));
+  const bool torsion = a.actuation.torsion_bar;
+  const char* key = torsion ? "torsion_bar_rate" : "spring_rate";
+  const char* other = torsion ? "spring_rate" : "torsion_bar_rate";
+  if (n[other])
+    ctx.fail(n[other], torsion ? fmt::format("{}.spring_rate: this axle's spring is a torsion bar: give "
+                                             "torsion_bar_rate (N m/deg) instead", path)
+                               : fmt::format("{}.torsion_bar_rate: this axle has no torsion bar "
+                                             "(actuation.spring: torsion_bar); its spring's rate is spring_rate (N/mm)", path));
+  if (!n[key]) return;
+  const double rate = ctx.number(n, key, path);
+  if (!(rate > 0))
+    ctx.fail(n[key], fmt::format("{}.{}: expected a positive rate ({}), got {}", path, key, torsion ? "N m/deg" : "N/mm", rate));
+  (torsion ? a.torsion_bar_rate : a.spring_rate) = rate;
 }
 
 // A stiffness in N/mm: positive, or `rigid`.
@@ -326,7 +342,7 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
 
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
-                           "wheel_right", "steering", "spring_rate", "tire", "bushings"});
+                           "wheel_right", "steering", "spring_rate", "torsion_bar_rate", "tire", "bushings"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -340,6 +356,7 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   if (n["anti_roll_bar"]) a.bar = read_bar(ctx, n["anti_roll_bar"], path + ".anti_roll_bar");
   if (const std::string problem = layout_problem(a.type, a.actuation, a.bar); !problem.empty())
     ctx.fail(n[problem.starts_with("actuation") ? "actuation" : "anti_roll_bar"], fmt::format("{}.{}", path, problem));
+  read_rates(ctx, n, path, a);  // before the points: a rate of the wrong spring says so first
   const AxleLayout layout = a.layout();
   a.left = read_hardpoints(ctx, points, path + ".hardpoints", layout);
   if (n["hardpoints_right"])
@@ -347,7 +364,6 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   a.wheel_left = read_wheel(ctx, ctx.child(n, "wheel", path), path + ".wheel");
   if (n["wheel_right"]) a.wheel_right = read_wheel(ctx, n["wheel_right"], path + ".wheel_right");
   a.steering = read_steering(ctx, ctx.child(n, "steering", path), path + ".steering");
-  read_rates(ctx, n, path, a);
   read_compliance(ctx, n, path, a);
   return a;
 }
@@ -492,10 +508,13 @@ std::string model_text(const ModelSpec& spec) {
     out << YAML::Key << std::string(axle_name(a)) << YAML::Value << YAML::BeginMap;
     if (ax.type != SuspensionType::DoubleWishbone)
       out << YAML::Key << "type" << YAML::Value << std::string(layout.type->name);
-    if (ax.actuation.rocker())
+    if (ax.actuation.rocker()) {
       out << YAML::Key << "actuation" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
           << std::string(actuation_name(ax.actuation.type)) << YAML::Key << "rod_on" << YAML::Value
-          << std::string(mount_name(ax.actuation.rod_on)) << YAML::EndMap;
+          << std::string(mount_name(ax.actuation.rod_on));
+      if (ax.actuation.torsion_bar) out << YAML::Key << "spring" << YAML::Value << "torsion_bar";
+      out << YAML::EndMap;
+    }
     if (ax.bar.type != BarSpec::Type::None)
       out << YAML::Key << "anti_roll_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
           << std::string(bar_name(ax.bar.type)) << YAML::Key << "on" << YAML::Value << std::string(mount_name(ax.bar.on)) << YAML::Key
@@ -518,6 +537,7 @@ std::string model_text(const ModelSpec& spec) {
       out << YAML::Key << "c_factor" << YAML::Value << shortest(ax.steering.c_factor);
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
+    if (ax.torsion_bar_rate) out << YAML::Key << "torsion_bar_rate" << YAML::Value << shortest(*ax.torsion_bar_rate);
     emit_compliance(out, ax);
     out << YAML::EndMap;
   }

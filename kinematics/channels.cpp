@@ -130,8 +130,14 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.bar_arm_angle = deg(g.bar_angle);
   // The spring's force k x on its own travel x = MR z acts at the wheel as MR k x (virtual
   // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
-  const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
-  c.wheel_rate_heave = spring ? *spring * c.motion_ratio * c.motion_ratio : 0;
+  const AxleSpec& axle = model.spec.axle(axle_of(m.corner));
+  c.wheel_rate_heave = axle.spring_rate ? *axle.spring_rate * c.motion_ratio * c.motion_ratio : 0;
+  // A torsion bar twists by the rocker angle: its rate k_t (N m/deg) is 1000 k_t rad(1) N mm per
+  // deg^2 of twist, so by the same virtual work the wheel rate is that times (dtheta/dz)^2.
+  c.torsion_bar_twist = c.rocker_angle;
+  c.torsion_bar_twist_rate = c.rocker_angle_rate;
+  if (axle.torsion_bar_rate)
+    c.wheel_rate_heave = 1000 * *axle.torsion_bar_rate * rad(1) * c.rocker_angle_rate * c.rocker_angle_rate;
   c.wheel_rate_roll = c.wheel_rate_heave;  // plus the anti-roll bar's share (add_bar_roll_rates)
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
@@ -235,7 +241,7 @@ AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
 namespace {
 
 // What an axle must have for a column to exist.
-enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate };
+enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate, Coil, TorsionBar };
 
 struct CornerField {
   std::string_view name;
@@ -257,8 +263,8 @@ constexpr CornerField kCornerFields[] = {
     {"wheel_centre_z", &CornerChannels::wheel_centre_z, true, true},
     {"contact_patch_x", &CornerChannels::contact_patch_x, true, true},
     {"contact_patch_y", &CornerChannels::contact_patch_y, true, true},
-    {"coilover_length", &CornerChannels::coilover_length, true, true},
-    {"motion_ratio", &CornerChannels::motion_ratio, true, true},
+    {"coilover_length", &CornerChannels::coilover_length, true, true, Needs::Coil},
+    {"motion_ratio", &CornerChannels::motion_ratio, true, true, Needs::Coil},
     {"wheel_rate_heave", &CornerChannels::wheel_rate_heave, true, true, Needs::Rate},
     {"wheel_rate_roll", &CornerChannels::wheel_rate_roll, true, true, Needs::Rate},
     {"anti_dive", &CornerChannels::anti_brake, true, false},
@@ -271,6 +277,8 @@ constexpr CornerField kCornerFields[] = {
     {"damper_length", &CornerChannels::damper_length, true, true, Needs::Rocker},
     {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Rocker},
     {"bar_arm_angle", &CornerChannels::bar_arm_angle, true, true, Needs::UBar},
+    {"torsion_bar_twist", &CornerChannels::torsion_bar_twist, true, true, Needs::TorsionBar},
+    {"torsion_bar_twist_rate", &CornerChannels::torsion_bar_twist_rate, true, true, Needs::TorsionBar},
 };
 
 struct AxleField {
@@ -302,6 +310,8 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::UBar: return layout.axle[int(a)].bar.type == BarSpec::Type::UBar;
     case Needs::TBar: return layout.axle[int(a)].bar.type == BarSpec::Type::TBar;
     case Needs::Rate: return layout.rates[int(a)];
+    case Needs::Coil: return layout.axle[int(a)].coil_spring();
+    case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
     default: return true;
   }
 }
@@ -375,7 +385,7 @@ struct Reads {
 // The rates of CornerGeometry a channel reads: the carriers' bump velocities (roll and pitch
 // centres, anti features), and with them the elements' (motion ratios and wheel rates).
 Rates rates_of(std::string_view name) {
-  for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "rocker_angle_rate", "wheel_rate_heave",
+  for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "rocker_angle_rate", "torsion_bar_twist_rate", "wheel_rate_heave",
                                    "wheel_rate_roll", "roll_stiffness", "bar_motion_ratio"})
     if (name == element) return Rates::All;
   for (std::string_view carrier : {"roll_centre_y", "roll_centre_z", "pitch_centre_", "anti_"})
@@ -421,7 +431,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
-    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
+    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
     if (forces && model.has(a))
       for (const CornerStatics::Member& m : corner_statics(model.corner(corner_of(a, Side::Left))).members)
         layout.members[int(a)].push_back(m.name);

@@ -47,10 +47,11 @@ struct CornerChannels {
   double camber, camber_body, toe, caster, kpi, scrub_radius, mechanical_trail, spindle_length;
   double wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y;
   double coilover_length, motion_ratio;
-  double wheel_rate_heave, wheel_rate_roll;  // N/mm, with the axle's spring_rate
+  double wheel_rate_heave, wheel_rate_roll;  // N/mm, with the axle's spring_rate or torsion_bar_rate
   // Axles with a rocker.
   double rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio;
   double bar_arm_angle;  // an axle with a U-bar
+  double torsion_bar_twist, torsion_bar_twist_rate;  // a torsion bar on the rocker axis
   double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
   double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
 };
@@ -113,7 +114,7 @@ struct ChannelLayout {
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
   std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
-  std::array<bool, 2> rates{};     // axles whose rate columns exist (a spring_rate)
+  std::array<bool, 2> rates{};     // axles whose rate columns exist (a spring_rate or torsion_bar_rate)
   std::array<AxleLayout, 2> axle{};  // per axle: whose points the positions list, rocker, bar
   std::vector<std::string> selection;  // as given to make(); empty: every column
   std::vector<char> kept;              // per column of the full layout (input excluded)

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <fmt/format.h>
 
 namespace hardpoint {
 
@@ -107,6 +108,11 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 CornerStatics corner_statics(const CornerModel& m) {
+  // A torsion bar acts on the rocker as a torque about its axis, no member between two ends.
+  if (m.layout.actuation.torsion_bar)
+    throw ModelError(fmt::format("{} axle: its spring is a torsion bar on the rocker axis, which the member forces "
+                                 "and the K&C rig do not carry yet (give the rocker a coil-over for them)",
+                                 axle_name(axle_of(m.corner))));
   CornerStatics s;
   using Member = CornerStatics::Member;
   const Linkage& l = m.linkage;

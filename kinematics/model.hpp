@@ -63,6 +63,9 @@ struct AxleSpec {
   // Rate of the spring element (its force per mm of its own travel), N/mm, positive; without
   // it the axle has no wheel-rate and roll-stiffness channels (docs/channels.md).
   std::optional<double> spring_rate;
+  // With actuation.torsion_bar: the torsion bar's rate, N m per deg of twist (for the same channels).
+  std::optional<double> torsion_bar_rate;
+  bool has_rates() const { return spring_rate || torsion_bar_rate; }
   std::vector<BushingSpec> bushings;  // the left side's; the right mirrors them (y -> -y)
   TireStiffness tire;
 

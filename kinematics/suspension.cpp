@@ -131,6 +131,10 @@ std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSp
   if (a.rocker() && !has_mount(type, a, a.rod_on))
     return fmt::format("actuation: a {} starts on the {}, which a {} axle does not have (it has: {})",
                        actuation_name(a.type), mount_name(a.rod_on), type.name, mounts(type, a));
+  if (a.torsion_bar && !a.rocker())
+    return "actuation.spring: a torsion bar lies on a rocker's axis; a direct actuation has no rocker";
+  if (a.torsion_bar && !a.damper)
+    return "actuation.spring: a torsion bar on the rocker axis needs a separate damper (ROCK_DmpPnt, CHAS_DmpPnt)";
   if (b.type != BarSpec::Type::None && !has_mount(type, a, b.on))
     return fmt::format("anti_roll_bar.on: {}: this {} axle with actuation {} has no {} (it has: {})",
                        mount_name(b.on), type.name, actuation_name(a.type), mount_name(b.on), mounts(type, a));
@@ -166,22 +170,29 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
     add(P::CHAS_RocAx2, kChassis);
     add(P::ROCK_RodPnt, kRocker);
     add(rod, kMountBody[std::size_t(a.rod_on)]);
-    add(P::ROCK_SprPnt, kRocker);
-    add(P::CHAS_SprPnt, kChassis);
+    const bool coil = !a.torsion_bar;  // a torsion bar is the rocker's axis: no spring points
+    if (coil) {
+      add(P::ROCK_SprPnt, kRocker);
+      add(P::CHAS_SprPnt, kChassis);
+    }
     pair(P::CHAS_RocAx1, P::CHAS_RocAx2);
     pair(rod, P::ROCK_RodPnt);
-    pair(P::ROCK_SprPnt, P::CHAS_SprPnt);
+    if (coil) pair(P::ROCK_SprPnt, P::CHAS_SprPnt);
     l.off_axis.push(kRockerOffAxis);
-    for (auto [p, q] : {std::pair{rod, anchor(a.rod_on)}, {P::ROCK_RodPnt, P::ROCK_SprPnt},
-                        {P::ROCK_RodPnt, P::CHAS_RocAx1}, {P::ROCK_SprPnt, P::CHAS_RocAx1}})
-      l.links.push({p, q});
-    l.spring = l.damper = {P::ROCK_SprPnt, P::CHAS_SprPnt};
+    l.links.push({rod, anchor(a.rod_on)});
+    if (coil) l.links.push({P::ROCK_RodPnt, P::ROCK_SprPnt});
+    l.links.push({P::ROCK_RodPnt, P::CHAS_RocAx1});
+    if (coil) {
+      l.links.push({P::ROCK_SprPnt, P::CHAS_RocAx1});
+      l.spring = l.damper = {P::ROCK_SprPnt, P::CHAS_SprPnt};
+    }
     if (a.damper) {
       add(P::ROCK_DmpPnt, kRocker);
       add(P::CHAS_DmpPnt, kChassis);
       pair(P::ROCK_DmpPnt, P::CHAS_DmpPnt);
       l.links.push({P::ROCK_DmpPnt, P::CHAS_RocAx1});
       l.damper = {P::ROCK_DmpPnt, P::CHAS_DmpPnt};
+      if (a.torsion_bar) l.spring = l.damper;
     }
   }
   if (b.type == BarSpec::Type::UBar) {

@@ -65,6 +65,9 @@ struct ActuationSpec {
   Actuation type = Actuation::Direct;
   Mount rod_on = Mount::LowerArm;  // push rod: the lower arm; pull rod: the upper arm; or the upright
   bool damper = false;             // a separate damper ROCK_DmpPnt-CHAS_DmpPnt; else the spring's
+  // The rocker's spring is a torsion bar on the rocker axis (twisting by the rocker angle), not
+  // a coil-over ROCK_SprPnt-CHAS_SprPnt; it needs the separate damper.
+  bool torsion_bar = false;
   bool rocker() const { return type != Actuation::Direct; }
 };
 struct BarSpec {
@@ -99,7 +102,9 @@ struct AxleLayout {
   FixedList<std::pair<Point, Point>, 32> distinct;
   FixedList<OffAxis, 8> off_axis;
   FixedList<std::pair<Point, Point>, 32> links;
-  std::pair<Point, Point> spring, damper;  // (moving end, chassis end)
+  // (moving end, chassis end); with a torsion bar the spring has no ends: both are the damper's.
+  std::pair<Point, Point> spring, damper;
+  bool coil_spring() const { return !actuation.torsion_bar; }  // the spring has ends (coilover_length)
   bool has(Point p) const;
   int body(Point p) const;  // the body carrying p (p must be one of the axle's points)
   std::string point_names() const;  // "CHAS_LowFor, ..."

@@ -462,7 +462,7 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
     }
     const AxleSpec& spec = model.spec.axle(a);
     const bool wheels = layout.corner_channels[l] && layout.corner_channels[r];
-    if (wheels && spec.spring_rate && spec.bar.type != BarSpec::Type::None)
+    if (wheels && spec.has_rates() && spec.bar.type != BarSpec::Type::None)
       add_bar_roll_rates(spec.bar.stiffness, *geo[l], *geo[r], ch.corner[l], ch.corner[r]);
     if (!layout.axle_channels[int(a)]) continue;
     AxleChannels& ax = ch.axle[int(a)];

@@ -317,6 +317,15 @@ TEST(BadInput, TBarThatCannotReachStopsTheSweepAndSaysWhere) {
       << r.err;
 }
 
+TEST(BadInput, TorsionBarWithoutADamperOrWithACoilRate) {
+  const std::string no_damper = variant_of(kFsae, "torsion_no_damper", "type: push_rod ", "spring: torsion_bar\n    type: push_rod ");
+  expect_error(hardpoint("check " + no_damper), no_damper + ":[0-9]+: front.actuation.spring: a torsion bar on the rocker "
+                                                            "axis needs a separate damper \\(ROCK_DmpPnt, CHAS_DmpPnt\\)");
+  const std::string coil_rate = variant_of(kFsae, "torsion_coil_rate", "type: pull_rod ", "spring: torsion_bar\n    type: pull_rod ");
+  expect_error(hardpoint("check " + coil_rate), coil_rate + ":[0-9]+: rear.spring_rate: this axle's spring is a torsion bar: "
+                                                            "give torsion_bar_rate \\(N m/deg\\) instead");
+}
+
 TEST(Examples, FsaeCarSimulatesEveryMotion) {
   for (const std::string& example : {kFsae, kFsaeTBar})
     expect_every_motion_simulates(example, {"heave --range -40:40:5", "roll --range -3:3:0.5", "pitch --range -2:2:0.5",

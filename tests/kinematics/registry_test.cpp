@@ -17,14 +17,17 @@ TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
   for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
   const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
-  // FSAE: rockers and anti-roll bars (U-bars, T-bars).
-  // Heave again under a load: the force channels.
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar()})
+  // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars on the rocker axes.
+  // Heave again under a load: the force channels (refused with a torsion bar).
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(3, 4)})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
       opt.positions = true;
-      if (k == kMotions.size()) opt.load.emplace();
+      if (k == kMotions.size()) {
+        if (model.spec.axle(Axle::Front).actuation.torsion_bar) continue;
+        opt.load.emplace();
+      }
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
       for (const std::string& c : r.layout.columns) {
         EXPECT_FALSE(channel_unit(c).empty()) << c;

@@ -453,5 +453,76 @@ TEST(RockerDrawing, TheDrawingsLinkTheRodRockerSpringDamperAndBar) {
   EXPECT_FALSE(t.points.count("CHAS_BarPnt_fl"));          // no U-bar tube
 }
 
+// The angle (deg) the rocker turned from row `from` to row `row` of a sweep with positions:
+// ROCK_RodPnt about CHAS_RocAx1 -> CHAS_RocAx2, both rows seen in the body frame, times the
+// side sign (as rocker_angle counts the right side).
+double rocker_turn(const SweepResult& r, std::size_t from, std::size_t row, Corner c) {
+  auto in_body = [&](std::size_t i, P p) { return Vec3(body_frame(r, i, axle_of(c)) * (test::position(r, i, p, c) - test::position(r, i, P::CHAS_RocAx1, c))); };
+  const Vec3 axis = in_body(from, P::CHAS_RocAx2).normalized();
+  const auto across = [&](const Vec3& v) { return Vec3(v - v.dot(axis) * axis); };
+  const Vec3 p0 = across(in_body(from, P::ROCK_RodPnt)), p = across(in_body(row, P::ROCK_RodPnt));
+  return side_sign(side_of(c)) * deg(std::atan2(axis.dot(p0.cross(p)), p0.dot(p)));
+}
+
+TEST(TorsionBar, ItsTwistIsTheRockerAngleMeasuredFromThePositions) {
+  const Model model = test::fsae_torsion_bars(3, 4);
+  SweepOptions opt;
+  opt.positions = true;
+  for (const SweepSpec& sweep : {SweepSpec{Motion::Heave, -30, 30, 5, {}, {}, {}}, SweepSpec{Motion::Roll, -2, 2, 0.5, {}, {}, {}}}) {
+    const SweepResult r = run_sweep(model, sweep, opt);
+    ASSERT_TRUE(r.complete());
+    const std::size_t zero = r.rows / 2;  // the static row: the ranges are symmetric about 0
+    ASSERT_EQ(r.at(zero, 0), 0.0);
+    for (std::size_t i = 0; i < r.rows; ++i)
+      for (Corner c : kCorners) {
+        const double twist = test::value(r, i, fmt::format("torsion_bar_twist_{}", corner_name(c)));
+        EXPECT_NEAR(twist, rocker_turn(r, zero, i, c), 1e-9) << corner_name(c) << " " << r.at(i, 0);
+        EXPECT_EQ(twist, test::value(r, i, fmt::format("rocker_angle_{}", corner_name(c))));
+        if (i != zero && sweep.swept == Motion::Heave) {
+          EXPECT_GT(std::abs(twist), 0.5);  // the bars do twist
+        }
+      }
+    EXPECT_FALSE(r.layout.find("coilover_length_fl"));  // a torsion bar has no ends
+    EXPECT_FALSE(r.layout.find("motion_ratio_rr"));
+  }
+}
+
+TEST(TorsionBar, WheelRateIsTheBarRateTimesTheSquaredTwistRateFromCentralDifferences) {
+  // The bar stores U = 1/2 K theta^2 with K = 1000 k_t 180/pi N mm/rad (k_t in N m/deg, theta
+  // in rad). The wheel rate is d2U/dz2 at the step (without the change of dtheta/dz, as k MR^2
+  // for a coil-over): K (dtheta_rad/dz)^2 = 1000 k_t (180/pi) (pi/180)^2 (dtheta_deg/dz)^2
+  // = 1000 k_t (pi/180) (dtheta_deg/dz)^2 N/mm, dtheta_deg/dz in deg of twist per mm of wheel
+  // travel, here from a central difference of the twist over +-1e-3 mm of heave.
+  const double k_front = 3, k_rear = 4.5, pi = std::acos(-1.0);  // N m/deg
+  const Model model = test::fsae_torsion_bars(k_front, k_rear);
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-3;
+  for (double at : {-20.0, 0.0, 15.0}) {
+    const SweepResult r = run_sweep(model, {Motion::Heave, at - h, at + h, h, {}, {}, {}}, opt);
+    ASSERT_TRUE(r.complete() && r.rows == 3);
+    for (Corner c : kCorners) {
+      const std::string twist = fmt::format("torsion_bar_twist_{}", corner_name(c));
+      const double rate = (test::value(r, 2, twist) - test::value(r, 0, twist)) / (wheel_travel(r, 2, c) - wheel_travel(r, 0, c));
+      EXPECT_NEAR(test::value(r, 1, fmt::format("torsion_bar_twist_rate_{}", corner_name(c))), rate, 1e-6) << corner_name(c);
+      const double k_t = axle_of(c) == Axle::Front ? k_front : k_rear;
+      const double wheel_rate = 1000 * k_t * (pi / 180) * rate * rate;  // N/mm
+      EXPECT_NEAR(test::value(r, 1, fmt::format("wheel_rate_heave_{}", corner_name(c))), wheel_rate, 1e-5 * wheel_rate)
+          << corner_name(c) << " heave " << at;
+      EXPECT_GT(wheel_rate, 5.0);
+    }
+  }
+}
+
+TEST(TorsionBar, TheMemberForcesRefuseItNamingTheAxle) {
+  const Model model = test::fsae_torsion_bars(3, 4);
+  try {
+    ChannelLayout::make(model, Motion::Heave, false, {}, true);
+    ADD_FAILURE() << "a torsion bar was taken for a member";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("front axle: its spring is a torsion bar on the rocker axis"));
+  }
+}
+
 }  // namespace
 }  // namespace hardpoint

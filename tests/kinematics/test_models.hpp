@@ -22,6 +22,24 @@ inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "
 inline Model fsae() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml"); }
 inline Model fsae_tbar() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-tbar.yaml"); }
 
+// The FSAE car with each rocker's spring a torsion bar on the rocker axis, rates k_t (N m/deg);
+// the front's coil-over ends become its damper's (the rear keeps its own damper).
+inline Model fsae_torsion_bars(double front, double rear) {
+  ModelSpec s = fsae().spec;
+  for (Axle a : kAxles) {
+    AxleSpec& axle = s.axle(a);
+    if (!axle.actuation.damper) {
+      at(axle.left, Point::ROCK_DmpPnt) = at(axle.left, Point::ROCK_SprPnt);
+      at(axle.left, Point::CHAS_DmpPnt) = at(axle.left, Point::CHAS_SprPnt);
+      axle.actuation.damper = true;
+    }
+    axle.actuation.torsion_bar = true;
+    axle.spring_rate.reset();
+    axle.torsion_bar_rate = a == Axle::Front ? front : rear;
+  }
+  return build_model(s);
+}
+
 // A point's position column (with SweepOptions::positions) at a row.
 inline Vec3 position(const SweepResult& r, std::size_t row, Point p, Corner c) {
   const std::string base = fmt::format("{}_{}_", point_name(p), corner_name(c));
