@@ -13,7 +13,7 @@
 #include "cli/tire_commands.hpp"
 #include "io/forces_table.hpp"
 #include "io/kc_table.hpp"
-#include "io/geometry.hpp"
+#include "kinematics/drawing.hpp"
 #include "io/load_case_file.hpp"
 #include "io/table.hpp"
 #include "report/forces_page.hpp"
@@ -157,7 +157,7 @@ void run_forces(const ForcesArgs& a) {
   if (!a.plot.empty()) {
     report::ForcesPage page{fmt::format("{}: member forces", model.spec.name), HARDPOINT_VERSION,
                             {{"model", a.model}, {"pose", pose_text(state)}},
-                            *io::geometry_at(model, a.model, state), out, {}};
+                            *geometry_at(model, a.model, state), out, {}};
     for (Corner k : kCorners) page.corners[std::size_t(k)] = model.has(axle_of(k));
     report::write_forces_page(page, a.plot);
   }

@@ -8,7 +8,7 @@
 #include "cli/load_cases.hpp"
 #include "cli/options.hpp"
 #include "cli/output.hpp"
-#include "io/geometry.hpp"
+#include "kinematics/drawing.hpp"
 #include "io/model_file.hpp"
 #include "base/numbers.hpp"
 #include "io/table.hpp"
@@ -216,13 +216,13 @@ void simulate(const SimulateArgs& a) {
     report::SimulationPage page{fmt::format("{}: {} sweep", model.spec.name, motion_name(spec.swept)),
                                 HARDPOINT_VERSION,
                                 {channel_table(a.model, a.positions ? r : run_sweep(model, spec, with_positions))},
-                                {io::static_geometry(model, a.model)}};
+                                {static_geometry(model, a.model)}};
     if (!a.compare.empty()) {
       const Model other = io::load_model(a.compare);
       const SweepResult o = run_sweep(other, spec, with_positions);
       if (!o.complete()) incomplete += (incomplete.empty() ? "" : "; ") + a.compare + ": " + failures(o);
       page.designs.push_back(channel_table(a.compare, o));
-      page.geometry.push_back(io::static_geometry(other, a.compare));
+      page.geometry.push_back(static_geometry(other, a.compare));
     }
     report::write_simulation_page(page, a.plot);
   }

@@ -31,7 +31,7 @@ WheelLoad read_wheel_load(const YamlContext& ctx, const YAML::Node& n, const std
 }  // namespace
 
 std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const ModelSpec& model) {
-  const YamlContext ctx{file.string()};
+  const YamlContext ctx{file.string(), "a load-case file"};
   const YAML::Node root = ctx.load();
   ctx.check_keys(root, "load cases", {"cases"});
   const YAML::Node cases = ctx.child(root, "cases", "load cases");

@@ -23,7 +23,7 @@ void YamlContext::fail(const YAML::Node& node, const std::string& what) const {
 YAML::Node YamlContext::load() const {
   // yaml-cpp holds every node in memory (~200 bytes each), so a file far larger than any model
   // or study is refused before it is parsed, not after it has taken gigabytes.
-  return parse(read_input(file, kMaxYamlBytes, "a model or study file"));
+  return parse(read_input(file, kMaxYamlBytes, kind));
 }
 
 YAML::Node YamlContext::parse(const std::string& text) const {

@@ -25,6 +25,7 @@ std::string model_text(const ModelSpec& spec);  // what write_model_spec writes
 // Helpers shared with the other YAML readers (study files).
 struct YamlContext {
   std::string file;
+  std::string_view kind = "a model or study file";  // what the file should be, for load()'s messages
   std::string where(const YAML::Node& node) const;  // "file:line"
   [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const;
   // Parses the file; IoError for a missing or unreadable file, InputError for an oversized one

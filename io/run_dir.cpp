@@ -16,7 +16,6 @@
 #include "base/input_text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
-#include "io/geometry.hpp"
 #include "io/model_file.hpp"
 #include "io/table.hpp"
 
@@ -131,15 +130,21 @@ json region_json(const study::StudyProblem& p) {
 
 namespace {
 
+json design_json(const Geometry& g) {
+  json points = json::object(), wheels = json::object();
+  for (const auto& [k, p] : g.points) points[k] = p;
+  for (const auto& [k, w] : g.wheels)
+    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}};
+  return {{"label", g.label}, {"points", points}, {"wheels", wheels}};
+}
+
 json geometry(const study::StudyProblem& p, const study::RunResults& results) {
-  const ModelSpec& best = results.best_model;
-  const Geometry base = static_geometry(build_model(p.study().baseline), "baseline");
-  const Geometry opt = static_geometry(build_model(best), "best");
+  const Geometry& base = results.baseline_geometry;
   const json regions = region_json(p);
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});
-  return {{"links", base.links}, {"elements", elements}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
+  return {{"links", base.links}, {"elements", elements}, {"designs", {design_json(base), design_json(results.best_geometry)}}, {"regions", regions},
           {"sweeps", sweep_positions(p, results)}};
 }
 
@@ -211,12 +216,10 @@ json overall_json(const study::Study& s) {
 }
 
 // Every constraint at the best design: name, hard, value, violation and the phrase.
-json constraints_json(const study::StudyProblem& p, const Genome& best) {
+json constraints_json(const study::StudyProblem& p, const std::vector<study::ConstraintValue>& values) {
   json out = json::array();
   const auto names = p.constraint_names();
-  if (names.empty()) return out;
-  const auto values = p.constraint_values(best);
-  for (std::size_t k = 0; k < names.size(); ++k)
+  for (std::size_t k = 0; k < values.size(); ++k)
     out.push_back({{"name", names[k]}, {"hard", p.hard(k)}, {"value", values[k].value},
                    {"violation", values[k].violation}, {"text", p.describe(k, values[k])}});
   return out;
@@ -546,7 +549,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"best_overall_fitness", best.fitness},
       {"best_generation", feasible ? json(result.best_generation) : json(nullptr)},
       {"overall", overall_json(s)},
-      {"constraints", constraints_json(p, best_genome)},
+      {"constraints", constraints_json(p, results.constraints)},
       {"archive", archive.size()},
       {"feasible", feasible},
       {"polish", polish_json},

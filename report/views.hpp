@@ -9,12 +9,12 @@
 
 namespace hardpoint::report {
 
-// The drawn data is io/'s (io/drawing.hpp); these names keep the drawing code short.
-using Vec3 = io::Point3;
-using io::Element;
-using io::Geometry;
+// The drawn data (kinematics/drawing.hpp, io/drawing.hpp); these names keep the drawing code short.
+using Vec3 = Point3;
+using hardpoint::Element;
+using hardpoint::Geometry;
 using io::Region;
-using io::Wheel;
+using hardpoint::Wheel;
 
 // Front views of the front and of the rear axle (looking along -X, from the front: +Y to the
 // right), a side view of the left corners (from the left: +X to the left) and a top view of all

@@ -5,7 +5,7 @@
 #include <bit>
 #include <cstring>
 
-#include "io/geometry.hpp"
+#include "kinematics/drawing.hpp"
 #include "io/model_file.hpp"
 #include "base/numbers.hpp"
 #include "io/run_dir.hpp"   // region_json
@@ -188,7 +188,7 @@ Evaluation Session::evaluate_design(const ModelSpec& spec) const {
               {"ground_z", ground_z(spec)},
               {"points", points},
               {"mirrors", mirrors},
-              {"animation", report::to_json(report::animation(io::static_geometry(model, "design"), {}))},
+              {"animation", report::to_json(report::animation(static_geometry(model, "design"), {}))},
               {"sweeps", sweeps},
               {"study", study_json(spec)}};
   return e;

@@ -139,10 +139,13 @@ RunResults run_results(const StudyProblem& p, const genetic::Result<3>& result, 
     if (!order.empty() && result.population.evaluated[order[0]])
       r.violated_most = p.violated_most(result.population.genome(order[0]));
   }
+  if (!p.constraint_names().empty()) r.constraints = p.constraint_values(r.best.genome);
   if (r.best.feasible) r.sensitivity = sensitivity(p, r.best.genome);
   SweepOptions positions;
   positions.positions = true;
   const Model base = build_model(p.study().baseline), best = build_model(r.best_model);
+  r.baseline_geometry = static_geometry(base, "baseline");
+  r.best_geometry = static_geometry(best, "best");
   for (const auto& e : p.study().evaluations) {
     positions.load = e.load;
     r.sweeps.push_back({run_sweep(base, e.sweep, positions), run_sweep(best, e.sweep, positions),

@@ -16,7 +16,8 @@
 // with a checkpoint every `checkpoint_every` generations (infeasible.csv first, so that a
 // crash leaves it ahead, never behind), then the study's polish stage unless it is off;
 // (4) computes what the run directory holds beyond the GA's result (best_design(), the
-// objectives' curves, sensitivities, sweeps: RunResults) and writes the directory.
+// objectives' curves, constraints, sensitivities, drawings, sweeps: RunResults) and has io/
+// write the directory.
 // A run stopped by a callback or a signal is written whole and resumable (complete = false).
 // Bad input throws InputError, file failures IoError (base/errors.hpp). The library never
 // prints: people's text goes to callbacks.note.
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/drawing.hpp"
 #include "kinematics/sweep.hpp"
 #include "genetic/islands.hpp"
 #include "study/infeasible.hpp"
@@ -123,7 +125,9 @@ struct RunResults {
   std::vector<genetic::Gene<3>> baseline;
   ModelSpec best_model;  // the best design's model, named "<baseline> — optimized by <study>"
   std::vector<ObjectiveCurve> baseline_curves, best_curves;
+  std::vector<ConstraintValue> constraints;  // every constraint's at the best design
   std::optional<Sensitivity> sensitivity;  // of the best design, when it is feasible
+  Geometry baseline_geometry, best_geometry;  // at the static position, labelled "baseline" and "best"
   struct Sweeps {
     SweepResult baseline, best;  // with positions
     std::size_t first_position = 0;  // the first column of positions in both

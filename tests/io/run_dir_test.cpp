@@ -136,7 +136,7 @@ TEST_F(RunDirTest, ResumeContinuesFromTheCheckpointAndEndsAsAnUninterruptedRun) 
   const io::RunDir stopped = io::read_run_dir(dir_ / "parts");
   // geometry.json keeps the coil-overs (one per front corner) for the drawings' symbols.
   ASSERT_EQ(stopped.designs.at(0).elements.size(), 2u);
-  EXPECT_EQ(stopped.designs[0].elements[0].kind, io::Element::Kind::coilover);
+  EXPECT_EQ(stopped.designs[0].elements[0].kind, Element::Kind::coilover);
   EXPECT_EQ(stopped.designs[0].elements[0].from, "NSMA_AttPnt_fl");
   EXPECT_EQ(stopped.designs[0].elements[1].to, "CHAS_AttPnt_fr");
   EXPECT_FALSE(stopped.summary.complete);

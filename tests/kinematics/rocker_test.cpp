@@ -6,7 +6,7 @@
 #include <random>
 #include <tuple>
 
-#include "io/geometry.hpp"
+#include "kinematics/drawing.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/tbar.hpp"
 #include "test_models.hpp"
@@ -415,14 +415,14 @@ TEST(TBarInvariants, DropLinksKeptTheTRigidAndItsAnglesAsDrawnAtEveryStep) {
 }
 
 // The drawing links a and b, and has both points.
-bool linked(const io::Geometry& g, const std::string& a, const std::string& b) {
+bool linked(const Geometry& g, const std::string& a, const std::string& b) {
   for (const auto& [p, q] : g.links)
     if ((p == a && q == b) || (p == b && q == a)) return g.points.count(a) && g.points.count(b);
   return false;
 }
 
 TEST(RockerDrawing, TheDrawingsLinkTheRodRockerSpringDamperAndBar) {
-  const io::Geometry g = io::static_geometry(test::fsae(), "fsae");
+  const Geometry g = static_geometry(test::fsae(), "fsae");
   const auto has = [&](const std::string& a, const std::string& b) { return linked(g, a, b); };
   EXPECT_TRUE(has("LOWA_RodPnt_fl", "ROCK_RodPnt_fl"));   // push rod
   EXPECT_TRUE(has("UPPA_RodPnt_rr", "ROCK_RodPnt_rr"));   // pull rod
@@ -434,7 +434,7 @@ TEST(RockerDrawing, TheDrawingsLinkTheRodRockerSpringDamperAndBar) {
   EXPECT_FALSE(g.points.count("NSMA_AttPnt_fl"));          // no coil-over on the upright
   // Drawn as symbols, moving end first: a coil-over on each front rocker; at the rear a
   // spring and a separate damper on each rocker.
-  using K = io::Element::Kind;
+  using K = Element::Kind;
   std::vector<std::tuple<K, std::string, std::string>> elements;
   for (const auto& e : g.elements) elements.emplace_back(e.kind, e.from, e.to);
   EXPECT_THAT(elements, ::testing::UnorderedElementsAre(
@@ -444,7 +444,7 @@ TEST(RockerDrawing, TheDrawingsLinkTheRodRockerSpringDamperAndBar) {
                             std::tuple{K::damper, "ROCK_DmpPnt_rl", "CHAS_DmpPnt_rl"},
                             std::tuple{K::spring, "ROCK_SprPnt_rr", "CHAS_SprPnt_rr"},
                             std::tuple{K::damper, "ROCK_DmpPnt_rr", "CHAS_DmpPnt_rr"}));
-  const io::Geometry t = io::static_geometry(test::fsae_tbar(), "fsae t-bar");
+  const Geometry t = static_geometry(test::fsae_tbar(), "fsae t-bar");
   const auto t_has = [&](const std::string& a, const std::string& b) { return linked(t, a, b); };
   EXPECT_TRUE(t_has("CHAS_TbrPiv_fl", "CHAS_TbrAxs_fl"));  // pivot axis
   EXPECT_TRUE(t_has("CHAS_TbrPiv_rl", "TBAR_Junc_rl"));    // shaft

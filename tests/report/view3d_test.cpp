@@ -22,8 +22,8 @@ hp::Geometry geometry() {
   g.links = {{"UPRI_LowPnt_fl", "UPRI_UppPnt_fl"}, {"ROCK_Pivot_fl", "ROCK_PushPnt_fl"},
              {"ROCK_PushPnt_fl", "UPRI_LowPnt_fl"}, {"UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   g.wheels["fl"] = {{0, 800, 300}, {0, 1, 0}, 600, 250};
-  g.elements = {{hardpoint::io::Element::Kind::coilover, "ROCK_PushPnt_fl", "ROCK_Pivot_fl"},
-                {hardpoint::io::Element::Kind::damper, "UPRI_LowPnt_fl", "NOT_APoint_fl"}};
+  g.elements = {{hardpoint::Element::Kind::coilover, "ROCK_PushPnt_fl", "ROCK_Pivot_fl"},
+                {hardpoint::Element::Kind::damper, "UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   return g;
 }
 

@@ -1,10 +1,10 @@
-#include "io/geometry.hpp"
+#include "kinematics/drawing.hpp"
 
 #include <fmt/format.h>
 
 #include "kinematics/sweep.hpp"
 
-namespace hardpoint::io {
+namespace hardpoint {
 
 Geometry static_geometry(const Model& model, const std::string& label) {
   std::optional<Geometry> g = geometry_at(model, label, {});
@@ -59,12 +59,4 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
   return g;
 }
 
-nlohmann::json to_json(const Geometry& g) {
-  nlohmann::json points = nlohmann::json::object(), wheels = nlohmann::json::object();
-  for (const auto& [k, p] : g.points) points[k] = p;
-  for (const auto& [k, w] : g.wheels)
-    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}};
-  return {{"label", g.label}, {"points", points}, {"wheels", wheels}};
-}
-
-}  // namespace hardpoint::io
+}  // namespace hardpoint
