@@ -132,8 +132,17 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
   }
 }
 
+// An element the forces do not carry is refused before anything runs, naming the file.
+void refuse_unsupported(const Model& model, const std::string& file) {
+  for (Axle x : kAxles)
+    if (model.has(x))
+      if (const std::string why = forces_refusal(model.corner(corner_of(x, Side::Left)).layout, x); !why.empty())
+        throw InputError(fmt::format("{}: {}", file, why));
+}
+
 void run_forces(const ForcesArgs& a) {
   const Model model = io::load_model(a.model);
+  refuse_unsupported(model, a.model);
   const MotionState state = pose_from(a.motions);
   const std::vector<LoadCase> cases = load_cases(model, a.model, a.load);
   const SolvedCar car = solve_car(model, state);
@@ -207,6 +216,7 @@ void print_summary(const Model& model, const KcResult& r, const People& say) {
 
 void run_kc(const KcArgs& a) {
   const Model model = io::load_model(a.model);
+  refuse_unsupported(model, a.model);
   KcOptions opt;
   for (const auto& [event, text] : a.ranges) set_range(opt, event, text, fmt::format("--{}", kc_event_name(event)));
   opt.validate();

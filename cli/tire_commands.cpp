@@ -231,7 +231,7 @@ void run_loads(LoadsArgs a) {
 
 std::string lltd_from_model(const Model& model, const std::string& file, double& lltd) {
   for (Axle ax : kAxles)
-    if (!model.spec.axle(ax).spring_rate)
+    if (!model.spec.axle(ax).has_rates())
       throw io::InputError(fmt::format("{}: no {}.spring_rate: give --lltd-front, or spring rates on both axles for "
                                        "the LLTD from the roll stiffnesses",
                                        file, axle_name(ax)));

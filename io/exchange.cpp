@@ -227,7 +227,7 @@ Exchange from_model_spec(const ModelSpec& spec) {
     if (!spec.has(a))
       throw ModelError(fmt::format("no {} axle: exchange files carry both axles", axle_name(a)));
     const AxleSpec& ax = spec.axle(a);
-    if (ax.type != SuspensionType::DoubleWishbone || ax.actuation.rocker() || ax.bar.type != BarSpec::Type::None)
+    if (ax.type != SuspensionType::DoubleWishbone || ax.actuation.separate_damper() || ax.bar.type != BarSpec::Type::None)
       throw ModelError(fmt::format("{} axle: a {}; exchange files carry double A-arm axles with a direct coil-over only",
                                    axle_name(a), ax.layout().what()));
     ExchangeAxle& x = ex.axle(a);

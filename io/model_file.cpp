@@ -160,7 +160,7 @@ Mount read_mount(const YamlContext& ctx, const YAML::Node& n, std::string_view k
 // hardpoints give ROCK_DmpPnt or CHAS_DmpPnt.
 ActuationSpec read_actuation(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
                              const YAML::Node& hardpoints) {
-  ctx.check_keys(n, path, {"type", "rod_on", "spring"});
+  ctx.check_keys(n, path, {"type", "rod_on", "spring", "spring_on"});
   ActuationSpec a;
   const std::string type = ctx.text(n, "type", path);
   if (type == "push_rod") {
@@ -177,6 +177,7 @@ ActuationSpec read_actuation(const YamlContext& ctx, const YAML::Node& n, const 
     if (!a.rocker()) ctx.fail(n["rod_on"], fmt::format("{}.rod_on: a direct actuation has no rod", path));
     a.rod_on = read_mount(ctx, n, "rod_on", path);
   }
+  if (n["spring_on"]) a.spring_on = read_mount(ctx, n, "spring_on", path);
   a.damper = a.rocker() && hardpoints.IsMap() && (hardpoints["ROCK_DmpPnt"] || hardpoints["CHAS_DmpPnt"]);
   if (n["spring"]) {
     const std::string spring = ctx.text(n, "spring", path);
@@ -198,6 +199,21 @@ BarSpec read_bar(const YamlContext& ctx, const YAML::Node& n, const std::string&
   b.stiffness = ctx.number_or(n, "stiffness", path, 0);
   if (b.stiffness < 0) ctx.fail(n["stiffness"], fmt::format("{}.stiffness: must not be negative (N m/deg)", path));
   return b;
+}
+
+// `third_spring: {on: rockers, rate: N/mm}` (docs/model.md).
+ThirdSpringSpec read_third_spring(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+  ctx.check_keys(n, path, {"on", "rate"});
+  ThirdSpringSpec t;
+  t.present = true;
+  if (n["on"] && ctx.text(n, "on", path) != "rockers")
+    ctx.fail(n["on"], fmt::format("{}.on: unknown '{}' (expected rockers; a third spring on a T-bar is not modelled yet)",
+                                  path, ctx.text(n, "on", path)));
+  if (n["rate"]) {
+    t.rate = ctx.number(n, "rate", path);
+    if (!(*t.rate > 0)) ctx.fail(n["rate"], fmt::format("{}.rate: expected a positive rate (N/mm), got {}", path, *t.rate));
+  }
+  return t;
 }
 
 WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
@@ -342,7 +358,7 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
 
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
-                           "wheel_right", "steering", "spring_rate", "torsion_bar_rate", "tire", "bushings"});
+                           "wheel_right", "steering", "spring_rate", "torsion_bar_rate", "third_spring", "tire", "bushings"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -354,8 +370,11 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   const YAML::Node points = ctx.child(n, "hardpoints", path);
   if (n["actuation"]) a.actuation = read_actuation(ctx, n["actuation"], path + ".actuation", points);
   if (n["anti_roll_bar"]) a.bar = read_bar(ctx, n["anti_roll_bar"], path + ".anti_roll_bar");
-  if (const std::string problem = layout_problem(a.type, a.actuation, a.bar); !problem.empty())
-    ctx.fail(n[problem.starts_with("actuation") ? "actuation" : "anti_roll_bar"], fmt::format("{}.{}", path, problem));
+  if (n["third_spring"]) a.third_spring = read_third_spring(ctx, n["third_spring"], path + ".third_spring");
+  if (const std::string problem = layout_problem(a.type, a.actuation, a.bar, a.third_spring.present); !problem.empty()) {
+    const std::string_view key = problem.substr(0, problem.find_first_of(":."));
+    ctx.fail(n[std::string(key)], fmt::format("{}.{}", path, problem));
+  }
   read_rates(ctx, n, path, a);  // before the points: a rate of the wrong spring says so first
   const AxleLayout layout = a.layout();
   a.left = read_hardpoints(ctx, points, path + ".hardpoints", layout);
@@ -508,11 +527,12 @@ std::string model_text(const ModelSpec& spec) {
     out << YAML::Key << std::string(axle_name(a)) << YAML::Value << YAML::BeginMap;
     if (ax.type != SuspensionType::DoubleWishbone)
       out << YAML::Key << "type" << YAML::Value << std::string(layout.type->name);
-    if (ax.actuation.rocker()) {
+    if (ax.actuation.separate_damper()) {
       out << YAML::Key << "actuation" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
-          << std::string(actuation_name(ax.actuation.type)) << YAML::Key << "rod_on" << YAML::Value
-          << std::string(mount_name(ax.actuation.rod_on));
+          << std::string(actuation_name(ax.actuation.type));
+      if (ax.actuation.rocker()) out << YAML::Key << "rod_on" << YAML::Value << std::string(mount_name(ax.actuation.rod_on));
       if (ax.actuation.torsion_bar) out << YAML::Key << "spring" << YAML::Value << "torsion_bar";
+      if (ax.actuation.spring_on) out << YAML::Key << "spring_on" << YAML::Value << std::string(mount_name(*ax.actuation.spring_on));
       out << YAML::EndMap;
     }
     if (ax.bar.type != BarSpec::Type::None)
@@ -538,6 +558,11 @@ std::string model_text(const ModelSpec& spec) {
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
     if (ax.torsion_bar_rate) out << YAML::Key << "torsion_bar_rate" << YAML::Value << shortest(*ax.torsion_bar_rate);
+    if (ax.third_spring.present) {
+      out << YAML::Key << "third_spring" << YAML::Value << YAML::BeginMap << YAML::Key << "on" << YAML::Value << "rockers";
+      if (ax.third_spring.rate) out << YAML::Key << "rate" << YAML::Value << shortest(*ax.third_spring.rate);
+      out << YAML::EndMap;
+    }
     emit_compliance(out, ax);
     out << YAML::EndMap;
   }

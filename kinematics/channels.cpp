@@ -68,6 +68,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     const Point lower = mount_point(m.layout.bar.on, false);
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
+  if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
   return g;
 }
 
@@ -211,6 +212,20 @@ void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const Corn
   r.wheel_rate_roll += k * b_r * (b_l + b_r);
 }
 
+ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeometry& right) {
+  const Vec3 d = left[Point::ROCK_3rdPnt] - right[Point::ROCK_3rdPnt];
+  const Vec3 e = d.normalized();  // from the right end to the left one
+  return {d.norm(), e.dot(left.third_point_rate) / left.centre_rise_rate,
+          -e.dot(right.third_point_rate) / right.centre_rise_rate};
+}
+
+void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r) {
+  l.wheel_rate_heave += rate * s.left * (s.left + s.right);
+  r.wheel_rate_heave += rate * s.right * (s.left + s.right);
+  l.wheel_rate_roll += rate * s.left * (s.left - s.right);
+  r.wheel_rate_roll += rate * s.right * (s.right - s.left);
+}
+
 double roll_stiffness(double rate_left, double rate_right, double track) {
   return (rate_left + rate_right) * 0.25 * track * track * rad(1) / 1000;  // N*mm/rad -> N*m/deg
 }
@@ -241,7 +256,7 @@ AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
 namespace {
 
 // What an axle must have for a column to exist.
-enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate, Coil, TorsionBar };
+enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring };
 
 struct CornerField {
   std::string_view name;
@@ -274,8 +289,8 @@ constexpr CornerField kCornerFields[] = {
     {"rocker_angle", &CornerChannels::rocker_angle, true, true, Needs::Rocker},
     {"rocker_angle_rate", &CornerChannels::rocker_angle_rate, true, true, Needs::Rocker},
     {"rod_length", &CornerChannels::rod_length, true, true, Needs::Rocker},
-    {"damper_length", &CornerChannels::damper_length, true, true, Needs::Rocker},
-    {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Rocker},
+    {"damper_length", &CornerChannels::damper_length, true, true, Needs::Damper},
+    {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Damper},
     {"bar_arm_angle", &CornerChannels::bar_arm_angle, true, true, Needs::UBar},
     {"torsion_bar_twist", &CornerChannels::torsion_bar_twist, true, true, Needs::TorsionBar},
     {"torsion_bar_twist_rate", &CornerChannels::torsion_bar_twist_rate, true, true, Needs::TorsionBar},
@@ -300,18 +315,23 @@ constexpr AxleField kAxleFields[] = {
     {"bar_motion_ratio", &AxleChannels::bar_motion_ratio, Needs::Bar},
     {"tbar_heave_angle", &AxleChannels::tbar_heave_angle, Needs::TBar},
     {"roll_stiffness", &AxleChannels::roll_stiffness, Needs::Rate},
+    {"third_spring_length", &AxleChannels::third_spring_length, Needs::ThirdSpring},
+    {"third_spring_travel", &AxleChannels::third_spring_travel, Needs::ThirdSpring},
+    {"third_spring_motion_ratio", &AxleChannels::third_spring_motion_ratio, Needs::ThirdSpring},
 };
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
     case Needs::Rack: return layout.steering[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
+    case Needs::Damper: return layout.axle[int(a)].actuation.separate_damper();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
     case Needs::UBar: return layout.axle[int(a)].bar.type == BarSpec::Type::UBar;
     case Needs::TBar: return layout.axle[int(a)].bar.type == BarSpec::Type::TBar;
     case Needs::Rate: return layout.rates[int(a)];
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
+    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
     default: return true;
   }
 }
@@ -386,14 +406,14 @@ struct Reads {
 // centres, anti features), and with them the elements' (motion ratios and wheel rates).
 Rates rates_of(std::string_view name) {
   for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "rocker_angle_rate", "torsion_bar_twist_rate", "wheel_rate_heave",
-                                   "wheel_rate_roll", "roll_stiffness", "bar_motion_ratio"})
+                                   "wheel_rate_roll", "roll_stiffness", "bar_motion_ratio", "third_spring_motion_ratio"})
     if (name == element) return Rates::All;
   for (std::string_view carrier : {"roll_centre_y", "roll_centre_z", "pitch_centre_", "anti_"})
     if (name.starts_with(carrier)) return Rates::Carrier;
   return Rates::None;
 }
 
-Reads reads_of(std::string_view name, std::string_view where, std::string_view xyz) {
+Reads reads_of(const ChannelLayout& layout, std::string_view name, std::string_view where, std::string_view xyz) {
   Reads r;
   std::optional<Corner> corner;  // a corner column's
   for (Corner c : kCorners)
@@ -401,9 +421,11 @@ Reads reads_of(std::string_view name, std::string_view where, std::string_view x
   for (Corner c : kCorners) {
     const bool own = corner == c, axle = where == axle_name(axle_of(c));
     const bool side = where.empty() && name.ends_with(side_of(c) == Side::Left ? "_left" : "_right");
-    // A wheel's rate in roll has the anti-roll bar's share, from both wheels of its axle, and
-    // a T-bar's points are solved from both.
-    const bool bar = (name == "wheel_rate_roll" || name.starts_with("TBAR_")) && corner && axle_of(*corner) == axle_of(c);
+    // A wheel's rate in roll has the anti-roll bar's share, from both wheels of its axle (in
+    // heave and roll a third spring's), and a T-bar's points are solved from both.
+    const bool both = name == "wheel_rate_roll" || name.starts_with("TBAR_") ||
+                      (name == "wheel_rate_heave" && layout.axle[int(axle_of(c))].third_spring);
+    const bool bar = both && corner && axle_of(*corner) == axle_of(c);
     const bool force = (name.starts_with("force_") || name == "link_force_max") && corner && axle_of(*corner) == axle_of(c);
     r.geometry[int(c)] = own || axle || side || bar || force;
     if (force) r.forces[int(axle_of(c))] = true;
@@ -444,7 +466,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     for (std::string_view part : {where, xyz})
       if (!part.empty()) (col += '_') += part;
     all.push_back(std::move(col));
-    reads.push_back(reads_of(name, where, xyz));
+    reads.push_back(reads_of(layout, name, where, xyz));
     values.push_back(std::move(value));
   });
   layout.kept.assign(all.size(), selection.empty());

@@ -26,6 +26,7 @@ struct CornerGeometry {
   // T-bar: bar_angle and bar_rate are set per axle (tbar.hpp), and its points; this is the
   // drop link's lower end's bump velocity, which the T-bar's rates need.
   Vec3 bar_point_rate = Vec3::Zero();
+  Vec3 third_point_rate = Vec3::Zero();  // ROCK_3rdPnt's bump velocity (a third spring's end)
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
 
@@ -66,6 +67,9 @@ struct AxleChannels {
   // An axle with an anti-roll bar.
   double bar_twist, bar_motion_ratio;
   double tbar_heave_angle;  // a T-bar's rotation about its pivot axis, deg
+  // A third spring: its length (mm), its travel from static (mm, + shorter) and its travel
+  // per mm of both wheels' travel in heave.
+  double third_spring_length, third_spring_travel, third_spring_motion_ratio;
 };
 // Without `geometric` the geometric roll centre (two instant-centre constructions) is left 0.
 AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
@@ -83,6 +87,16 @@ double roll_stiffness(double rate_left, double rate_right, double track);
 // Adds an anti-roll bar's share (stiffness in N m/deg of twist) to both corners' wheel_rate_roll.
 void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const CornerGeometry& right,
                         CornerChannels& l, CornerChannels& r);
+// A third spring's length and d(length)/d(wheel travel) of each side's own wheel (a_l, a_r):
+// its ends are both corners' ROCK_3rdPnt.
+struct ThirdSpringState {
+  double length, left, right;
+};
+ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeometry& right);
+// Adds a third spring's share (rate k, N/mm) to both corners' wheel rates: it stores
+// U = k (a_l z_l + a_r z_r)^2 / 2, so in heave (z_l = z_r) the left wheel's rate gains
+// k a_l (a_l + a_r) and in roll (z_r = -z_l) k a_l (a_l - a_r); likewise on the right.
+void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 

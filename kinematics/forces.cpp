@@ -107,12 +107,14 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
   return q;
 }
 
+std::string forces_refusal(const AxleLayout& layout, Axle a) {
+  if (!layout.actuation.torsion_bar && !layout.third_spring) return {};
+  return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
+                     layout.third_spring ? "third spring couples the two rockers" : "spring is a torsion bar on the rocker axis");
+}
+
 CornerStatics corner_statics(const CornerModel& m) {
-  // A torsion bar acts on the rocker as a torque about its axis, no member between two ends.
-  if (m.layout.actuation.torsion_bar)
-    throw ModelError(fmt::format("{} axle: its spring is a torsion bar on the rocker axis, which the member forces "
-                                 "and the K&C rig do not carry yet (give the rocker a coil-over for them)",
-                                 axle_name(axle_of(m.corner))));
+  if (const std::string why = forces_refusal(m.layout, axle_of(m.corner)); !why.empty()) throw ModelError(why);
   CornerStatics s;
   using Member = CornerStatics::Member;
   const Linkage& l = m.linkage;

@@ -55,7 +55,12 @@ struct CornerStatics {
   int top_mount_row = -1;  // MacPherson: the two rows holding the top mount on the strut axis
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
 };
+// Throws ModelError for an element the member forces do not carry (forces_refusal).
 CornerStatics corner_statics(const CornerModel& m);
+// Empty if the member forces (and so the K&C rig) carry every element of the axle's layout,
+// else why not, naming the axle: a torsion bar acts as a torque on the rocker, a third spring
+// couples the corners that are solved one by one.
+std::string forces_refusal(const AxleLayout& layout, Axle a);
 
 struct MemberForce {
   std::string_view name;  // docs/forces.md lists them

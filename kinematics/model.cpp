@@ -85,7 +85,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const Side side = side_of(c);
   const double s = side_sign(side);
   const SuspensionTypeInfo& type = suspension_type(axle.type);
-  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar);
+  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.present);
   require(problem.empty(), c, problem);
   const AxleLayout layout = axle.layout();
   Hardpoints h = axle.hardpoints(side);
@@ -289,6 +289,11 @@ Model build_model(const ModelSpec& spec) {
   for (CornerModel& m : model.corners)
     if (m.type) m.linkage = type_linkage(m);
   for (Axle a : kAxles)
+    if (spec.has(a) && spec.axle(a).third_spring.present && !(model.third_spring_length(a) > kDegenerate))
+      throw ModelError(fmt::format("{} axle: the left and right ROCK_3rdPnt coincide; the third spring runs between them "
+                                   "(with mirrored hardpoints ROCK_3rdPnt must be off the centre plane y = 0)",
+                                   axle_name(a)));
+  for (Axle a : kAxles)
     if (spec.has(a) && spec.axle(a).bar.type == BarSpec::Type::TBar)
       model.tbars[int(a)] = make_tbar(model.corner(corner_of(a, Side::Left)), model.corner(corner_of(a, Side::Right)),
                                       spec.axle(a).bar.on);
@@ -298,6 +303,10 @@ Model build_model(const ModelSpec& spec) {
 double Model::track(Axle a) const {
   return spec.axle(a).wheel(Side::Left).half_track + spec.axle(a).wheel(Side::Left).lateral_offset +
          spec.axle(a).wheel(Side::Right).half_track + spec.axle(a).wheel(Side::Right).lateral_offset;
+}
+
+double Model::third_spring_length(Axle a) const {
+  return (corner(corner_of(a, Side::Left))[Point::ROCK_3rdPnt] - corner(corner_of(a, Side::Right))[Point::ROCK_3rdPnt]).norm();
 }
 
 double Model::wheelbase() const {

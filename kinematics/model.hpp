@@ -55,6 +55,7 @@ struct AxleSpec {
   SuspensionType type = SuspensionType::DoubleWishbone;  // which points and constraints
   ActuationSpec actuation;                // direct (the type's coil-over) or a rod and rocker
   BarSpec bar;                            // anti-roll bar, if any
+  ThirdSpringSpec third_spring;           // between the rockers, if any
   Hardpoints left{};                      // the left side (the layout's points); the right mirrors it...
   std::optional<Hardpoints> right;        // ...unless given explicitly (asymmetric car)
   WheelSpec wheel_left;
@@ -65,12 +66,12 @@ struct AxleSpec {
   std::optional<double> spring_rate;
   // With actuation.torsion_bar: the torsion bar's rate, N m per deg of twist (for the same channels).
   std::optional<double> torsion_bar_rate;
-  bool has_rates() const { return spring_rate || torsion_bar_rate; }
+  bool has_rates() const { return spring_rate || torsion_bar_rate || third_spring.rate; }
   std::vector<BushingSpec> bushings;  // the left side's; the right mirrors them (y -> -y)
   TireStiffness tire;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
-  AxleLayout layout() const { return axle_layout(type, actuation, bar); }  // its points, checks, links
+  AxleLayout layout() const { return axle_layout(type, actuation, bar, third_spring.present); }  // its points, checks, links
   const WheelSpec& wheel(Side s) const;
 };
 
@@ -150,6 +151,7 @@ struct Model {
   // single-axle model.
   double wheelbase() const;
   Vec3 cg() const;              // static centre of gravity, on the centreline
+  double third_spring_length(Axle a) const;  // static, between both sides' ROCK_3rdPnt, mm
 };
 
 // Derives the solver model; throws ModelError for an inconsistent or degenerate description.

@@ -124,8 +124,18 @@ Point mount_point(Mount m, bool rod) {
   return (rod ? rods : bars)[std::size_t(m)];
 }
 
-std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b) {
+Point spring_point(Mount m) {
+  constexpr std::array<Point, 4> springs{P::ROCK_SprPnt, P::LOWA_SprPnt, P::UPPA_SprPnt, P::UPRI_SprPnt};
+  return springs[std::size_t(m)];
+}
+
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring) {
   const SuspensionTypeInfo& type = suspension_type(t);
+  if (a.spring_on && a.rocker())
+    return "actuation.spring_on: a rocker's spring is on the rocker (ROCK_SprPnt); spring_on is for a direct actuation";
+  if (a.spring_on && (*a.spring_on == Mount::Rocker || !has_mount(type, a, *a.spring_on)))
+    return fmt::format("actuation.spring_on: {}: a direct {} axle has no {} (it has: {})", mount_name(*a.spring_on),
+                       type.name, mount_name(*a.spring_on), mounts(type, a));
   if (a.rocker() && a.rod_on == Mount::Rocker)
     return "actuation.rod_on: the rod cannot start on the rocker it drives (expected lower_arm, upper_arm or upright)";
   if (a.rocker() && !has_mount(type, a, a.rod_on))
@@ -135,18 +145,21 @@ std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSp
     return "actuation.spring: a torsion bar lies on a rocker's axis; a direct actuation has no rocker";
   if (a.torsion_bar && !a.damper)
     return "actuation.spring: a torsion bar on the rocker axis needs a separate damper (ROCK_DmpPnt, CHAS_DmpPnt)";
+  if (third_spring && !a.rocker())
+    return "third_spring: it runs between the axle's two rockers; a direct actuation has none (give a push_rod or pull_rod)";
   if (b.type != BarSpec::Type::None && !has_mount(type, a, b.on))
     return fmt::format("anti_roll_bar.on: {}: this {} axle with actuation {} has no {} (it has: {})",
                        mount_name(b.on), type.name, actuation_name(a.type), mount_name(b.on), mounts(type, a));
   return {};
 }
 
-AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& b) {
-  if (const std::string problem = layout_problem(t, a, b); !problem.empty()) throw std::invalid_argument(problem);
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring) {
+  if (const std::string problem = layout_problem(t, a, b, third_spring); !problem.empty()) throw std::invalid_argument(problem);
   AxleLayout l;
   l.type = &suspension_type(t);
   l.actuation = a;
   l.bar = b;
+  l.third_spring = third_spring;
   const bool rocker = a.rocker();
   const auto coilover = [&](Point p) {
     return rocker && l.type->element_only_spring && (p == l.type->element_moving || p == l.type->element_chassis);
@@ -194,6 +207,18 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
       l.damper = {P::ROCK_DmpPnt, P::CHAS_DmpPnt};
       if (a.torsion_bar) l.spring = l.damper;
     }
+  }
+  if (a.spring_on) {  // the spring apart; the type's element stays, as the damper
+    const Point end = spring_point(*a.spring_on);
+    add(end, kMountBody[std::size_t(*a.spring_on)]);
+    add(P::CHAS_SprPnt, kChassis);
+    pair(end, P::CHAS_SprPnt);
+    l.links.push({end, anchor(*a.spring_on)});
+    l.spring = {end, P::CHAS_SprPnt};
+  }
+  if (third_spring) {  // its other end is the other side's: drawn across the car (drawing.cpp)
+    add(P::ROCK_3rdPnt, kRocker);
+    l.links.push({P::ROCK_3rdPnt, P::CHAS_RocAx1});
   }
   if (b.type == BarSpec::Type::UBar) {
     add(P::CHAS_BarPnt, kChassis);
@@ -247,6 +272,7 @@ std::string AxleLayout::what() const {
   std::string s = fmt::format("{} suspension", type->name);
   if (actuation.rocker()) s += fmt::format(" with a {}", actuation_name(actuation.type));
   if (bar.type != BarSpec::Type::None) s += fmt::format(" {} a {}", actuation.rocker() ? "and" : "with", bar_name(bar.type));
+  if (third_spring) s += " and a third spring";
   return s;
 }
 

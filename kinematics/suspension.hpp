@@ -68,7 +68,11 @@ struct ActuationSpec {
   // The rocker's spring is a torsion bar on the rocker axis (twisting by the rocker angle), not
   // a coil-over ROCK_SprPnt-CHAS_SprPnt; it needs the separate damper.
   bool torsion_bar = false;
+  // Direct: the spring apart from the type's element, LOWA_/UPPA_/UPRI_SprPnt to CHAS_SprPnt on
+  // this body; the type's element (coil-over points, strut) is then the damper.
+  std::optional<Mount> spring_on;
   bool rocker() const { return type != Actuation::Direct; }
+  bool separate_damper() const { return rocker() || spring_on; }  // damper_length's own element
 };
 struct BarSpec {
   // UBar: a tube with an arm per side; TBar: a T shared by both sides (docs/model.md).
@@ -76,6 +80,12 @@ struct BarSpec {
   Type type = Type::None;
   Mount on = Mount::Rocker;  // where the drop link's lower end is
   double stiffness = 0;      // N m per deg of twist; kinematics does not use it (rates do)
+};
+// A third (heave) spring between the axle's two rockers, ROCK_3rdPnt left to ROCK_3rdPnt right:
+// it shortens as both wheels rise and keeps its length, to first order, as they roll.
+struct ThirdSpringSpec {
+  bool present = false;
+  std::optional<double> rate;  // N/mm along the spring; without it no rate channels change
 };
 std::string_view actuation_name(Actuation a);  // "direct", "push_rod", "pull_rod"
 std::string_view mount_name(Mount m);          // "rocker", "lower_arm", "upper_arm", "upright"
@@ -98,6 +108,7 @@ struct AxleLayout {
   const SuspensionTypeInfo* type = nullptr;
   ActuationSpec actuation;
   BarSpec bar;
+  bool third_spring = false;  // ROCK_3rdPnt on each rocker (ThirdSpringSpec)
   FixedList<TypePoint, kPointCount> points;
   FixedList<std::pair<Point, Point>, 32> distinct;
   FixedList<OffAxis, 8> off_axis;
@@ -112,10 +123,11 @@ struct AxleLayout {
 };
 // Empty if the actuation and bar fit the type, else why not (a pull rod without an upper arm,
 // a bar on a rocker the axle does not have, ...), listing what exists.
-std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b);
-AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {});
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring = false);
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {}, bool third_spring = false);
 // The point on `m` that a rod (rod = true) or drop link ends at: LOWA_RodPnt, ROCK_BarPnt, ...
 Point mount_point(Mount m, bool rod);
+Point spring_point(Mount m);  // a spring's moving end on `m`: ROCK_SprPnt, LOWA_SprPnt, ...
 
 const SuspensionTypeInfo& suspension_type(SuspensionType t);
 std::span<const SuspensionTypeInfo> suspension_types();

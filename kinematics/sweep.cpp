@@ -464,11 +464,19 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
     const bool wheels = layout.corner_channels[l] && layout.corner_channels[r];
     if (wheels && spec.has_rates() && spec.bar.type != BarSpec::Type::None)
       add_bar_roll_rates(spec.bar.stiffness, *geo[l], *geo[r], ch.corner[l], ch.corner[r]);
+    std::optional<ThirdSpringState> third;
+    if (spec.third_spring.present && geo[l] && geo[r]) third = third_spring_state(*geo[l], *geo[r]);
+    if (wheels && third && spec.third_spring.rate) add_third_spring_rates(*spec.third_spring.rate, *third, ch.corner[l], ch.corner[r]);
     if (!layout.axle_channels[int(a)]) continue;
     AxleChannels& ax = ch.axle[int(a)];
     ax = axle_channels(model.corner(Corner(l)).layout, *geo[l], *geo[r], toe[l], toe[r],
                        layout.geometric_centre[int(a)]);
     ax.tbar_heave_angle = deg(car.tbar[int(a)].heave);
+    if (third) {
+      ax.third_spring_length = third->length;
+      ax.third_spring_travel = model.third_spring_length(a) - third->length;
+      ax.third_spring_motion_ratio = -(third->left + third->right);  // heave: both wheels' travel
+    }
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = spec.steering.c_factor * car.state[Motion::Steer] / 360;
     ax.steering_ratio = 0;

@@ -57,7 +57,7 @@ CornerGeometry mirrored(const CornerGeometry& g) {
   CornerGeometry m = g;
   for (Vec3& p : m.point) p = mirror(p);
   for (Vec3* v : {&m.wheel_centre, &m.contact, &m.spin_axis, &m.body_up, &m.body_forward, &m.contact_rate,
-                  &m.centre_rate, &m.bar_point_rate})
+                  &m.centre_rate, &m.bar_point_rate, &m.third_point_rate})
     *v = mirror(*v);
   // The rocker turns about the mirrored axis, the other way; the bar arms turn about the one
   // bar axis, which a mirror in y keeps.

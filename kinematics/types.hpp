@@ -43,8 +43,12 @@ enum class Point {
   // T-bar: its chassis pivot axis, the junction of shaft and lever, the lever's end (its drop
   // link then ends at ROCK_BarPnt ... like the U-bar's).
   CHAS_TbrPiv, CHAS_TbrAxs, TBAR_Junc, TBAR_LnkPnt,
+  // Third (heave) spring between the two rockers: this side's end, on its rocker.
+  ROCK_3rdPnt,
+  // A direct actuation's spring apart from the type's element (then the damper): its moving end.
+  LOWA_SprPnt, UPPA_SprPnt, UPRI_SprPnt,
 };
-inline constexpr std::size_t kPointCount = 32;
+inline constexpr std::size_t kPointCount = 36;
 constexpr std::string_view point_name(Point p) {
   constexpr std::array<std::string_view, kPointCount> names{
       "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
@@ -52,7 +56,8 @@ constexpr std::string_view point_name(Point p) {
       "CHAS_StrPnt", "UPRI_StrPnt", "CHAS_RocAx1", "CHAS_RocAx2", "ROCK_RodPnt", "LOWA_RodPnt",
       "UPPA_RodPnt", "UPRI_RodPnt", "ROCK_SprPnt", "CHAS_SprPnt", "ROCK_DmpPnt", "CHAS_DmpPnt",
       "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt",
-      "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt"};
+      "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt", "ROCK_3rdPnt", "LOWA_SprPnt",
+      "UPPA_SprPnt", "UPRI_SprPnt"};
   return names[std::size_t(p)];
 }
 std::optional<Point> point_from_name(std::string_view name);

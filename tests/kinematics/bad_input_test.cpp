@@ -326,8 +326,22 @@ TEST(BadInput, TorsionBarWithoutADamperOrWithACoilRate) {
                                                             "give torsion_bar_rate \\(N m/deg\\) instead");
 }
 
+TEST(BadInput, ThirdSpringOnAnAxleWithoutRockers) {
+  const std::string f = variant("third_no_rockers", "  steering:", "  third_spring: {rate: 50}\n  steering:");
+  expect_error(hardpoint("check " + f), f + ":[0-9]+: front.third_spring: it runs between the axle's two rockers; "
+                                            "a direct actuation has none");
+}
+
+TEST(BadInput, SeparateSpringOnARockerAxleOrABodyTheAxleDoesNotHave) {
+  const std::string rocker = variant_of(kFsae, "spring_on_rocker", "type: push_rod ", "spring_on: lower_arm\n    type: push_rod ");
+  expect_error(hardpoint("check " + rocker), rocker + ":[0-9]+: front.actuation.spring_on: a rocker's spring is on the rocker");
+  const std::string strut = variant_of(kStrut, "spring_on_strut", "  hardpoints:", "  actuation: {type: direct, spring_on: upper_arm}\n  hardpoints:");
+  expect_error(hardpoint("check " + strut), strut + ":[0-9]+: front.actuation.spring_on: upper_arm: a direct macpherson axle "
+                                                    "has no upper_arm \\(it has: lower_arm, upright\\)");
+}
+
 TEST(Examples, FsaeCarSimulatesEveryMotion) {
-  for (const std::string& example : {kFsae, kFsaeTBar})
+  for (const std::string& example : {kFsae, kFsaeTBar, std::string("fsae/model-third-spring.yaml")})
     expect_every_motion_simulates(example, {"heave --range -40:40:5", "roll --range -3:3:0.5", "pitch --range -2:2:0.5",
                                             "steer --range -150:150:30"});
 }

@@ -105,6 +105,13 @@ TEST(ForcesCommand, BadCompliance) {
 
 // The K&C rig: a load the compliant linkage cannot hold names the event, the load and the
 // corner; the summary's JSON alone on standard output is the mirror image side to side.
+TEST(ForcesCommand, TorsionBarsAndThirdSpringsAreRefusedNamingTheFileAndAxle) {
+  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml";
+  for (const std::string command : {"forces " + model + " --case combined", "kc " + model})
+    expect_error(hardpoint(command), model + ": front axle: its third spring couples the two rockers, which the member "
+                                             "forces and the K&C rig do not carry yet");
+}
+
 TEST(KcCommand, ALoadTooLargeIsNamedAndTheSummaryIsSymmetric) {
   const std::string fsae = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml";
   expect_error(hardpoint("kc " + fsae + " --lateral 3e6:1e6"),

@@ -17,9 +17,9 @@ TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
   for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
   const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
-  // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars on the rocker axes.
+  // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars and third springs.
   // Heave again under a load: the force channels (refused with a torsion bar).
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(3, 4)})
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring()})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;

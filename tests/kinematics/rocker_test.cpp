@@ -95,14 +95,10 @@ Eigen::Matrix3d body_frame(const SweepResult& r, std::size_t row, Axle a) {
 // The angle at `a` in the triangle of sides a-b (ab), a-c (ac) and b-c (bc): law of cosines.
 double cosine_law(double ab, double ac, double bc) { return std::acos((ab * ab + ac * ac - bc * bc) / (2 * ab * ac)); }
 
-TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
-  const Model model = build_model(planar_rocker(Mount::LowerArm));
-  SweepOptions opt;
-  opt.positions = true;
-  const SweepResult r = run_sweep(model, {Motion::Heave, -40, 40, 10, {}, {}, {}}, opt);
-  ASSERT_TRUE(r.complete()) << r.failures[0].message();
-  // Front view (y, z): rocker axis O, rod on the rocker Q0, rod on the arm R0 at static.
-  const double Oy = 404, Oz = 495, Qy = 350, Qz = 450, Ry = 600, Rz = 150;
+// The planar rocker's angle (rad) at row i of a sweep with positions, by hand.
+// Front view (y, z): rocker axis O, rod on the rocker Q0, rod on the arm R0 at static.
+constexpr double Oy = 404, Oz = 495, Qy = 350, Qz = 450, Ry = 600, Rz = 150;
+double planar_rocker_angle(const SweepResult& r, std::size_t i) {
   const double radius = std::hypot(Qy - Oy, Qz - Oz), rod = std::hypot(Qy - Ry, Qz - Rz);
   // Q is where the circle about O (the rocker) meets the circle about R (the rod): at the angle
   // of O->R plus or minus the triangle's angle at O; the sign is the one that gives Q0.
@@ -112,15 +108,24 @@ TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
   };
   const double q0 = std::atan2(Qz - Oz, Qy - Oy);
   const double sign = std::abs(rocker_point_angle(Ry, Rz, 1) - q0) < 1e-9 ? 1 : -1;
-  ASSERT_NEAR(rocker_point_angle(Ry, Rz, sign), q0, 1e-9);
+  EXPECT_NEAR(rocker_point_angle(Ry, Rz, sign), q0, 1e-9);
+  const Eigen::Matrix3d frame = body_frame(r, i, Axle::Front);
+  // The rod's arm end turns with the arm: 400 mm from the pivot axis at the arm's angle.
+  const double alpha = lower_arm_angle(test::position(r, i, P::UPRI_LowPnt, Corner::FL),
+                                       test::position(r, i, P::CHAS_LowFor, Corner::FL), frame);
+  const double ry = 200 + 400 * std::cos(alpha), rz = 150 + 400 * std::sin(alpha);
+  // Turning about +x takes y towards z: the rocker angle is the growth of atan2(z, y).
+  return rocker_point_angle(ry, rz, sign) - q0;
+}
+
+TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
+  const Model model = build_model(planar_rocker(Mount::LowerArm));
+  SweepOptions opt;
+  opt.positions = true;
+  const SweepResult r = run_sweep(model, {Motion::Heave, -40, 40, 10, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete()) << r.failures[0].message();
   for (std::size_t i = 0; i < r.rows; ++i) {
-    const Eigen::Matrix3d frame = body_frame(r, i, Axle::Front);
-    // The rod's arm end turns with the arm: 400 mm from the pivot axis at the arm's angle.
-    const double alpha = lower_arm_angle(test::position(r, i, P::UPRI_LowPnt, Corner::FL),
-                                         test::position(r, i, P::CHAS_LowFor, Corner::FL), frame);
-    const double ry = 200 + 400 * std::cos(alpha), rz = 150 + 400 * std::sin(alpha);
-    // Turning about +x takes y towards z: the rocker angle is the growth of atan2(z, y).
-    const double expected = deg(rocker_point_angle(ry, rz, sign) - q0);
+    const double expected = deg(planar_rocker_angle(r, i));
     EXPECT_NEAR(test::value(r, i, "rocker_angle_fl"), expected, 1e-9) << "heave " << r.at(i, 0);
     EXPECT_NEAR(test::value(r, i, "rocker_angle_fr"), expected, 1e-9) << "heave " << r.at(i, 0);
   }
@@ -521,6 +526,125 @@ TEST(TorsionBar, TheMemberForcesRefuseItNamingTheAxle) {
     ADD_FAILURE() << "a torsion bar was taken for a member";
   } catch (const ModelError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("front axle: its spring is a torsion bar on the rocker axis"));
+  }
+}
+
+TEST(ThirdSpring, ItsTravelInHeaveIsTheHandValueOfThePlanarRockers) {
+  // The planar rockers turn about x through (y 404, z 495); the third spring's left end at
+  // (y 380, z 560) turns with the left rocker by its angle theta (by hand: the law of cosines,
+  // planar_rocker_angle), the right end is its mirror image, so the spring lies along y:
+  //   L = 2 (Oy + rho cos(phi0 + theta)), rho = hypot(380 - 404, 560 - 495),
+  //   phi0 = atan2(560 - 495, 380 - 404), travel = 2 * 380 - L.
+  ModelSpec spec = planar_rocker(Mount::LowerArm);
+  for (Axle a : kAxles) {
+    spec.axle(a).third_spring.present = true;
+    at(spec.axle(a).left, P::ROCK_3rdPnt) = {a == Axle::Front ? 0.0 : -2500.0, 380, 560};
+  }
+  SweepOptions opt;
+  opt.positions = true;
+  const SweepResult r = run_sweep(build_model(spec), {Motion::Heave, -40, 40, 10, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete()) << r.failures[0].message();
+  const double rho = std::hypot(380.0 - Oy, 560.0 - Oz), phi0 = std::atan2(560.0 - Oz, 380.0 - Oy);
+  for (std::size_t i = 0; i < r.rows; ++i) {
+    const double length = 2 * (Oy + rho * std::cos(phi0 + planar_rocker_angle(r, i)));
+    EXPECT_NEAR(test::value(r, i, "third_spring_length_front"), length, 1e-9) << "heave " << r.at(i, 0);
+    EXPECT_NEAR(test::value(r, i, "third_spring_travel_front"), 760 - length, 1e-9) << "heave " << r.at(i, 0);
+  }
+  EXPECT_GT(std::abs(test::value(r, 0, "third_spring_travel_front")), 10.0);  // it does move
+}
+
+TEST(ThirdSpring, InRollOfTheSymmetricCarItsLengthIsStationaryAndInHeaveItsRatioIsTheCentralDifference) {
+  const Model model = test::fsae_third_spring();
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-3;  // deg of roll, mm of heave
+  const SweepResult roll = run_sweep(model, {Motion::Roll, -h, h, h, {}, {}, {}}, opt);
+  const SweepResult heave = run_sweep(model, {Motion::Heave, -h, h, h, {}, {}, {}}, opt);
+  ASSERT_TRUE(roll.complete() && heave.complete());
+  for (Axle a : kAxles) {
+    const std::string length = fmt::format("third_spring_length_{}", axle_name(a));
+    const Corner l = corner_of(a, Side::Left), rr = corner_of(a, Side::Right);
+    // Heave: both wheels travel alike; the ratio is the spring's shortening per mm of that.
+    const double travel = wheel_travel(heave, 2, l) - wheel_travel(heave, 0, l);
+    EXPECT_NEAR(travel, wheel_travel(heave, 2, rr) - wheel_travel(heave, 0, rr), 1e-9);
+    const double ratio = -(test::value(heave, 2, length) - test::value(heave, 0, length)) / travel;
+    EXPECT_NEAR(test::value(heave, 1, fmt::format("third_spring_motion_ratio_{}", axle_name(a))), ratio, 1e-6) << axle_name(a);
+    EXPECT_GT(ratio, 0.3) << axle_name(a);  // it shortens in bump
+    // Roll: one wheel rises as far as the other falls; by the mirror symmetry L(phi) = L(-phi).
+    const double roll_travel = wheel_travel(roll, 2, l) - wheel_travel(roll, 0, l);
+    EXPECT_GT(std::abs(roll_travel), 1e-2);
+    EXPECT_NEAR((test::value(roll, 2, length) - test::value(roll, 0, length)) / roll_travel, 0.0, 1e-8) << axle_name(a);
+  }
+}
+
+TEST(ThirdSpring, ItsRateStiffensHeaveByRateTimesTheRatioSquaredAndLeavesRollStiffnessAlone) {
+  // U = k3 dL^2 / 2 with dL = -MR3 z in heave (z both wheels' travel): the axle's heave force is
+  // k3 MR3^2 z, half on each wheel of the symmetric car; in roll dL = 0 to first order.
+  const Model with = test::fsae_third_spring();
+  ModelSpec spec = with.spec;
+  for (Axle a : kAxles) spec.axle(a).third_spring.rate.reset();
+  const Model without = build_model(spec);
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-3;
+  const SweepResult r = run_sweep(with, {Motion::Heave, -h, h, h, {}, {}, {}}, opt);
+  const SweepResult r0 = run_sweep(without, {Motion::Heave, -h, h, h, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete() && r0.complete());
+  for (Axle a : kAxles) {
+    const double k3 = *with.spec.axle(a).third_spring.rate;
+    const std::string length = fmt::format("third_spring_length_{}", axle_name(a));
+    const Corner l = corner_of(a, Side::Left);
+    const double mr3 = -(test::value(r, 2, length) - test::value(r, 0, length)) / (wheel_travel(r, 2, l) - wheel_travel(r, 0, l));
+    for (Corner c : {l, corner_of(a, Side::Right)}) {
+      const std::string heave = fmt::format("wheel_rate_heave_{}", corner_name(c)), roll = fmt::format("wheel_rate_roll_{}", corner_name(c));
+      EXPECT_NEAR(test::value(r, 1, heave) - test::value(r0, 1, heave), k3 * mr3 * mr3 / 2, 1e-5) << corner_name(c);
+      EXPECT_NEAR(test::value(r, 1, roll) - test::value(r0, 1, roll), 0.0, 1e-9) << corner_name(c);
+    }
+    const std::string stiffness = fmt::format("roll_stiffness_{}", axle_name(a));
+    EXPECT_NEAR(test::value(r, 1, stiffness), test::value(r0, 1, stiffness), 1e-9) << axle_name(a);
+    EXPECT_GT(k3 * mr3 * mr3 / 2, 5.0);
+  }
+}
+
+TEST(SeparateSpring, ASpringOnTheLowerArmAndTheDamperOnTheUprightByHand) {
+  // The planar double wishbone's front with its spring apart on the lower arm: LOWA_SprPnt
+  // (y 500, z 150) is 300 mm out along the arm from its pivot axis (y 200, z 150), CHAS_SprPnt
+  // at (y 450, z 520); in the front view about the pivot the spring runs from
+  // 300 (cos a, sin a) to (250, 370), a the arm's angle, so L = |300 (cos a, sin a) - (250, 370)|.
+  // The coil-over points stay as the damper, NSMA_AttPnt (upright) to CHAS_AttPnt.
+  ModelSpec spec = test::Planar{}.spec();
+  AxleSpec& front = spec.axle(Axle::Front);
+  front.actuation.spring_on = Mount::LowerArm;
+  at(front.left, P::LOWA_SprPnt) = {0, 500, 150};
+  at(front.left, P::CHAS_SprPnt) = {0, 450, 520};
+  const Model model = build_model(spec);
+  SweepOptions opt;
+  opt.positions = true;
+  const SweepResult r = run_sweep(model, {Motion::Heave, -40, 40, 10, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete()) << r.failures[0].message();
+  for (std::size_t i = 0; i < r.rows; ++i) {
+    const double a = lower_arm_angle(test::position(r, i, P::UPRI_LowPnt, Corner::FL),
+                                     test::position(r, i, P::CHAS_LowFor, Corner::FL), body_frame(r, i, Axle::Front));
+    const double length = std::hypot(300 * std::cos(a) - 250, 300 * std::sin(a) - 370);
+    const double damper = (test::position(r, i, P::NSMA_AttPnt, Corner::FL) - test::position(r, i, P::CHAS_AttPnt, Corner::FL)).norm();
+    for (const char* c : {"fl", "fr"}) {
+      EXPECT_NEAR(test::value(r, i, fmt::format("coilover_length_{}", c)), length, 1e-9) << c << " heave " << r.at(i, 0);
+      EXPECT_NEAR(test::value(r, i, fmt::format("damper_length_{}", c)), damper, 1e-9) << c << " heave " << r.at(i, 0);
+    }
+  }
+  EXPECT_FALSE(r.layout.find("damper_length_rl"));  // the rear keeps its coil-over, one element
+  // Each element's motion ratio is its shortening over the wheel's travel, by central differences.
+  const double h = 1e-3;
+  for (double at : {-30.0, 0.0, 25.0}) {
+    const SweepResult d = run_sweep(model, {Motion::Heave, at - h, at + h, h, {}, {}, {}}, opt);
+    ASSERT_TRUE(d.complete() && d.rows == 3);
+    for (Corner c : {Corner::FL, Corner::FR}) {
+      const double travel = wheel_travel(d, 2, c) - wheel_travel(d, 0, c);
+      for (auto [ratio, length] : {std::pair{"motion_ratio", "coilover_length"}, {"damper_motion_ratio", "damper_length"}}) {
+        const auto col = [&](const char* name, std::size_t row) { return test::value(d, row, fmt::format("{}_{}", name, corner_name(c))); };
+        EXPECT_NEAR(col(ratio, 1), -(col(length, 2) - col(length, 0)) / travel, 1e-6) << ratio << " " << corner_name(c) << " " << at;
+      }
+    }
   }
 }
 

@@ -20,6 +20,9 @@ inline double value(const SweepResult& r, std::size_t row, const std::string& co
 
 inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml"); }
 inline Model fsae() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml"); }
+inline Model fsae_third_spring() {
+  return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml");
+}
 inline Model fsae_tbar() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-tbar.yaml"); }
 
 // The FSAE car with each rocker's spring a torsion bar on the rocker axis, rates k_t (N m/deg);
