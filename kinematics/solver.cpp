@@ -17,6 +17,51 @@ Pose perturbed(const CornerModel& m, const Pose& pose, const VecN& delta) {
 }
 
 namespace {
+
+// lu's factors transposed, for J^T x = rhs: (P^T L U)^T = U^T L^T P, and U^T = L' D with L'
+// unit lower triangular and D U's diagonal. Copied out once per solve, because Eigen's
+// triangular solves on a transposed view are not unrolled (three times the cost at 6 x 6), and
+// with D apart no substitution divides (a chain of division latencies).
+template <int bodies>
+class TransposedLU {
+ public:
+  using Vector = VecB<bodies>;
+  explicit TransposedLU(const Eigen::PartialPivLU<MatB<bodies>>& lu)
+      : t_(lu.matrixLU().transpose()), inverse_diagonal_(t_.diagonal().cwiseInverse()), p_(lu.permutationP()) {
+    for (int j = 0; j + 1 < t_.cols(); ++j) t_.col(j).tail(t_.rows() - 1 - j) *= inverse_diagonal_[j];
+  }
+  Vector solve(const Vector& rhs) const {
+    Vector y = rhs;
+    t_.template triangularView<Eigen::UnitLower>().solveInPlace(y);
+    y.array() *= inverse_diagonal_.array();
+    t_.template triangularView<Eigen::UnitUpper>().solveInPlace(y);
+    return p_.transpose() * y;
+  }
+
+ private:
+  MatB<bodies> t_;  // L' below the diagonal, L^T above it
+  Vector inverse_diagonal_;
+  const Eigen::PermutationMatrix<6 * bodies, 6 * bodies>& p_;
+};
+
+}  // namespace
+
+template <int bodies>
+typename Factors<bodies>::Vector Factors<bodies>::solve_transposed(const Vector& rhs) const {
+  const TransposedLU<bodies> t(lu);
+  if (exact) return t.solve(rhs);
+  bool converged = false;
+  const Vector x = refine(
+      t.solve(rhs), [&](const Vector& y) -> Vector { return rhs - jacobian.transpose() * y; },
+      [&](const Vector& r) { return t.solve(r); }, &converged);
+  if (converged) return x;
+  return Eigen::PartialPivLU<MatB<bodies>>(jacobian.transpose()).solve(rhs);
+}
+template VecB<1> Factors<1>::solve_transposed(const VecB<1>&) const;
+template VecB<2> Factors<2>::solve_transposed(const VecB<2>&) const;
+template VecB<3> Factors<3>::solve_transposed(const VecB<3>&) const;
+
+namespace {
 template <bool transposed>
 VecN solve_with(const SolveReport& r, const VecN& rhs) {
   return std::visit(

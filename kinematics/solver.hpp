@@ -42,27 +42,25 @@ struct Factors {
   MatB<bodies> jacobian;
   bool exact = false;  // lu is jacobian's own: factored at the returned pose
   Vector solve(const Vector& rhs) const { return refined(rhs, lu.solve(rhs)); }
-  // J^T x = rhs (the statics of the constraint forces, forces.hpp). Factors of a nearby pose
-  // are not refined but replaced by the Jacobian's own: one small LU costs less than the two or
-  // three refinement steps it saves, and is exact.
-  Vector solve_transposed(const Vector& rhs) const {
-    if (exact) return lu.transpose().solve(rhs);
-    return Eigen::PartialPivLU<MatB<bodies>>(jacobian.transpose()).solve(rhs);
-  }
+  // J^T x = rhs (the statics of the constraint forces, forces.hpp): lu's transpose refined
+  // like solve(), or the Jacobian's own LU when the refinement does not reach kRefinedError.
+  Vector solve_transposed(const Vector& rhs) const;
   // x (lu's solution of rhs) refined until the error left is below kRefinedError, at most
   // kMaxRefinements times; `converged`, if given, says whether it got there. Each step shrinks
   // the error by a constant factor: after a step s (relative) the error left is about s times
   // that factor, which is s itself after the first step and s over the previous step after.
-  template <bool transposed = false>
   Vector refined(const Vector& rhs, Vector x, bool* converged = nullptr) const {
+    return refine(
+        x, [&](const Vector& y) -> Vector { return rhs - jacobian * y; },
+        [&](const Vector& r) -> Vector { return lu.solve(r); }, converged);
+  }
+  // The same with the residual of x and lu's solve given.
+  template <class Residual, class Solve>
+  static Vector refine(Vector x, const Residual& residual, const Solve& solve, bool* converged) {
     double step2 = 1;  // squared relative size of the last step
     bool done = false;
     for (int k = 0; k < kMaxRefinements && !done; ++k) {
-      Vector dx;
-      if constexpr (transposed)
-        dx = lu.transpose().solve(rhs - jacobian.transpose() * x);
-      else
-        dx = lu.solve(rhs - jacobian * x);
+      const Vector dx = solve(residual(x));
       x += dx;
       const double s2 = dx.squaredNorm() / x.squaredNorm();
       if (k > 0 && !(s2 < step2)) break;  // not shrinking: the factors are too far off

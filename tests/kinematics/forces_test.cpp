@@ -373,5 +373,32 @@ TEST(MemberForces, ALoadAlongALinkGivesThatLinksForceAndNoOther) {
   }
 }
 
+// The statics' transposed solve (solver.hpp Factors::solve_transposed) on each of its paths: the
+// factors the Jacobian's own, a nearby matrix's (refined), a far one's (its own LU instead). The
+// expected value is another decomposition's (full-pivoting LU) of the same J^T x = b.
+template <int bodies>
+void check_transposed_solve() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto random = [&](double scale) { return MatB<bodies>(MatB<bodies>::NullaryExpr([&] { return scale * u(rng); })); };
+  const MatB<bodies> J = random(1) + 4 * MatB<bodies>::Identity();
+  const VecB<bodies> b = VecB<bodies>::NullaryExpr([&] { return 1000 * u(rng); });
+  const VecB<bodies> expected = J.transpose().fullPivLu().solve(b);
+  for (const double off : {0.0, 1e-7, 0.3}) {
+    Factors<bodies> f;
+    f.jacobian = J;
+    f.lu.compute(J + random(off));
+    f.exact = off == 0;
+    const VecB<bodies> x = f.solve_transposed(b);
+    EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm()) << 6 * bodies << " rows, factors off by " << off;
+  }
+}
+
+TEST(MemberForces, TheTransposedSolveIsExactOnEveryPath) {
+  check_transposed_solve<1>();
+  check_transposed_solve<2>();
+  check_transposed_solve<3>();
+}
+
 }  // namespace
 }  // namespace hardpoint
