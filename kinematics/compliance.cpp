@@ -22,16 +22,46 @@ constexpr double kDifference = 1e-6;
 struct Balance {
   VecN f, balance;
   double load_scale = 0;  // the largest generalised force of the load and the elements
+  std::string_view problem;  // why there is none (the T-bar cannot be assembled)
 };
 
+// A T-bar's twist moment (N mm) with this corner at `pose` and the other corner's drop-link end
+// at `other_lower`, and the twist's rate per mm of this corner's lower end's move along the link
+// (the link's unit vector u, from the lower end up): J d(heave, twist) = (u . d lower) e_side,
+// J the links' length rates in (heave, twist) (tbar.hpp). nullopt: the T cannot be assembled.
+struct TBarTwist {
+  double moment = 0, rate = 0;
+  Vec3 u = Vec3::Zero();
+};
+std::optional<TBarTwist> tbar_twist(const CornerCompliance& k, const Pose& pose, const Vec3& other_lower) {
+  const TBar& t = *k.tbar;
+  std::array<Vec3, 2> lower;
+  lower[std::size_t(k.side)] = pose.apply(k.lower);
+  lower[std::size_t(1 - k.side)] = other_lower;
+  const std::optional<TBarPose> at = solve_tbar(t, lower, {});
+  if (!at) return std::nullopt;
+  Eigen::Matrix2d j;
+  tbar_residual(t, *at, lower, &j);
+  const Vec3 u = (tbar_point(t, *at, t.end[std::size_t(k.side)]) - lower[std::size_t(k.side)]).normalized();
+  return TBarTwist{k.bar * at->twist, j.inverse()(1, k.side), u};
+}
+
 Balance balance_at(const CornerModel& m, const CornerCompliance& k, const CornerInput& in, const BodyPose& body,
-                   const WheelLoad& load, double other_bar, const Pose& pose, const VecN& t, MatN* jacobian) {
+                   const WheelLoad& load, const Pose* other, const Pose& pose, const VecN& t, MatN* jacobian) {
   const Linkage& l = m.linkage;
   Balance b;
   MatN J;
   linkage_residual(l, in, pose, b.f, &J);
   VecN q = upright_load(l, pose, wheel_wrench(m, in, pose, body, load));
-  const Stage* arm = k.bar > 0 ? stage_of(m, kBarArm) : nullptr;
+  const Stage* arm = k.bar > 0 && !k.tbar ? stage_of(m, kBarArm) : nullptr;
+  std::optional<TBarTwist> tbar;
+  if (k.tbar) {
+    tbar = tbar_twist(k, pose, other ? other->apply(k.other_lower) : k.other_lower.p);
+    if (!tbar) {
+      b.problem = "the T-bar cannot be assembled on the compliant corners";
+      return b;
+    }
+  }
   // An A-arm's turn about its pivot axis, from static, and the axis's across direction at its
   // ball joint (the joint's velocity along it over the radius is the turn's rate).
   struct Torsion {
@@ -50,19 +80,20 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
     const double turn = std::atan2(axis.dot(r0.cross(r)), r0.dot(r));
     torsion.push({k.arm_torsion[std::size_t(i)] * turn, ball, axis.cross(r) / r.squaredNorm()});
   }
-  if (k.spring > 0 || arm || torsion.count) {
+  if (k.spring > 0 || arm || tbar || torsion.count) {
     // The elements' energy gradient: their stretch times their rate per unit of each unknown.
     const std::pair<Point, Point>& s = m.layout.spring;
     const BodyPoint end = m.body_point(s.first), base = m.body_point(s.second);
     const Vec3 e = pose.apply(end) - pose.apply(base);
     const double stretch = k.spring * (e.norm() - k.spring_length);
     const std::size_t slot = std::size_t(kBarArm - kMaxBodies);
-    const double twist = arm ? k.bar * (pose.angle[slot] - other_bar) : 0;
+    const double twist = arm ? k.bar * (pose.angle[slot] - (other ? other->angle[slot] : 0)) : 0;
     for (int i = 0; i < l.unknowns(); ++i) {
       const VecN unit = VecN::Unit(l.unknowns(), i);
       const PointVelocities v(l, m.stage_list(), pose, unit);
       if (k.spring > 0) q[i] -= stretch * e.normalized().dot(v(end) - v(base));
       if (arm) q[i] -= twist * v.angle_rate(kBarArm);
+      if (tbar) q[i] -= tbar->moment * tbar->rate * tbar->u.dot(v(k.lower));
       for (const Torsion& t : torsion) q[i] -= t.moment * t.across.dot(v(t.ball));
     }
   }
@@ -153,26 +184,39 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
   if (spec.spring_rate) k.spring = 1 / (1 / *spec.spring_rate + spring_give);
   k.spring_length = (m[m.layout.spring.first] - m[m.layout.spring.second]).norm();
   // N mm per rad from N m per deg.
-  if (spec.bar.type == BarSpec::Type::UBar) k.bar = 1000 * spec.bar.stiffness / rad(1);
+  if (spec.bar.type != BarSpec::Type::None) k.bar = 1000 * spec.bar.stiffness / rad(1);
+  if ((k.tbar = model.tbar(axle_of(c)))) {
+    k.side = int(side_of(c));
+    k.lower = m.body_point(k.tbar->lower);
+    k.other_lower = model.corner(corner_of(axle_of(c), Side(1 - k.side))).body_point(k.tbar->lower);
+  }
   k.tire_lateral = spec.tire.lateral;
   return k;
 }
 
 CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, const CornerInput& in,
-                               const BodyPose& body, const WheelLoad& load, double other_bar, Pose& pose,
+                               const BodyPose& body, const WheelLoad& load, const Pose* other, Pose& pose,
                                const SolveReport& solved, const CompliantOptions& opt) {
   opt.validate();
   const Linkage& l = m.linkage;
   const int rows = l.rows, unknowns = l.unknowns(), size = rows + unknowns;
   CompliantSolve out;
   // The rows' forces that balance the load at the kinematic pose: with every row rigid, the answer.
-  Balance b = balance_at(m, k, in, body, load, other_bar, pose, VecN::Zero(rows), nullptr);
+  Balance b = balance_at(m, k, in, body, load, other, pose, VecN::Zero(rows), nullptr);
+  if (!b.problem.empty()) {
+    out.problem = b.problem;
+    return out;
+  }
   out.force = solved.solve_transposed(-b.balance);
   MatN J;
   MatS A(size, size);
   VecS rhs(size);
   for (out.iterations = 0;; ++out.iterations) {
-    b = balance_at(m, k, in, body, load, other_bar, pose, out.force, &J);
+    b = balance_at(m, k, in, body, load, other, pose, out.force, &J);
+    if (!b.problem.empty()) {
+      out.problem = b.problem;
+      return out;
+    }
     const VecN give = b.f - k.rows * out.force;
     out.residual = give.cwiseAbs().maxCoeff();
     const double unbalanced = b.balance.cwiseAbs().maxCoeff();
@@ -200,8 +244,12 @@ CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, 
         out.problem = "a rocker or bar arm cannot follow the compliant upright";
         return out;
       }
-      A.block(rows, i, unknowns, 1) =
-          (balance_at(m, k, in, body, load, other_bar, moved, out.force, nullptr).balance - b.balance) / kDifference;
+      const Balance near = balance_at(m, k, in, body, load, other, moved, out.force, nullptr);
+      if (!near.problem.empty()) {
+        out.problem = near.problem;
+        return out;
+      }
+      A.block(rows, i, unknowns, 1) = (near.balance - b.balance) / kDifference;
     }
     rhs.head(rows) = -give;
     rhs.tail(unknowns) = -b.balance;

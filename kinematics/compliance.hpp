@@ -10,7 +10,8 @@
 // (C_kl = e_k . K^-1 e_l over a bushing at the ends of rows k and l, e their directions at the
 // design position) and the tyre's 1/k on the ground row. The rows' forces balance the wheel
 // load and the elements: J(x)^T t = Q(x) - dV/dx, V the spring's, the bar's and the arms'
-// pivot bushings' elastic energy (an arm's turn about its pivot axis follows its ball joint).
+// pivot bushings' elastic energy (an arm's turn about its pivot axis follows its ball joint; a
+// T-bar's twist follows both drop links' lower ends, the other side's held).
 // Newton on (x, t) together: J analytic, the second-order block (J's change times t, the load's
 // and the elements' change with the pose) from forward differences; fixed-size matrices. With
 // every C zero (no bushing, a rigid tyre) the kinematic pose is the solution, left untouched.
@@ -32,7 +33,12 @@ struct CornerCompliance {
   bool rigid = true;        // C is zero: the kinematic pose
   double spring = 0;        // N/mm along the spring element (with a top mount's axial give); 0: none
   double spring_length = 0; // mm, at the design position
-  double bar = 0;           // N mm per rad of a U-bar's twist (0: none, or a T-bar)
+  double bar = 0;           // N mm per rad of the anti-roll bar's twist (0: none)
+  // A T-bar (tbar.hpp; null: none, or a U-bar): this corner's side of it, and its drop links'
+  // lower ends, this corner's and the other's (the other corner's body point, at its static).
+  const TBar* tbar = nullptr;
+  int side = 0;
+  BodyPoint lower, other_lower;
   // N mm per rad of the lower and upper A-arm's turn about its pivot axis, from its bushings.
   std::array<double, 2> arm_torsion{};
   double tire_lateral = 0;  // N/mm (infinite: rigid), for the contact patch's lateral stiffness
@@ -57,10 +63,11 @@ struct CompliantSolve {
 };
 
 // From `pose`, solved kinematically at `in` (`solved` its converged report), to the
-// equilibrium under `load`; `other_bar` is the other side's bar-arm angle (rad) that a U-bar's
-// twist is measured against. `pose` (stages included) is updated.
+// equilibrium under `load`; `other` is the pose of the axle's other corner, which holds the
+// anti-roll bar (a U-bar's arm angle, a T-bar's drop-link end) while this one is solved;
+// nullptr: at its design position. `pose` (stages included) is updated.
 CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, const CornerInput& in,
-                               const BodyPose& body, const WheelLoad& load, double other_bar, Pose& pose,
+                               const BodyPose& body, const WheelLoad& load, const Pose* other, Pose& pose,
                                const SolveReport& solved, const CompliantOptions& opt = {});
 
 }  // namespace hardpoint

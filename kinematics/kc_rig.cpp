@@ -13,8 +13,9 @@ constexpr std::array<std::string_view, 8> kNames{"bump",    "roll",     "lateral
 constexpr std::array<std::string_view, 8> kInputs{"pad_travel_mm", "roll_deg", "fy_N",        "fy_left_N",
                                                   "fx_contact_N",  "fx_centre_N", "mz_Nm",    "steer_deg"};
 
-// An axle's U-bar twist converges when the arms' angles move less than this (rad).
-constexpr double kBarSettled = 1e-13;
+// An axle's anti-roll bar settles when a U-bar's arms turn less than the first (rad), a
+// T-bar's drop links' lower ends move less than the second (mm), between passes.
+constexpr double kBarSettled = 1e-13, kTBarSettled = 1e-11;
 constexpr int kBarPasses = 30;
 
 // The range and step of an event's input.
@@ -115,25 +116,26 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
               return out;
             }
           }
-          // The compliant corners; a U-bar couples them through its twist, each solved with the
-          // other's arm held until neither moves.
+          // The compliant corners; the anti-roll bar couples them through its twist, each solved
+          // with the other's bar end held until neither moves.
           std::array<Pose, 2> pose = walk.pose;
           std::array<CompliantSolve, 2> solved;
           for (int pass = 0; pass < kBarPasses; ++pass) {
-            double moved = 0;
+            double moved = 0;  // the bar ends' largest move, over its settled bound
             for (int s = 0; s < 2; ++s) {
+              const CornerCompliance& k = compliance[std::size_t(corners[s])];
               Pose p = walk.pose[s];
-              solved[s] = solve_compliant(model.corner(corners[s]), compliance[std::size_t(corners[s])], at[s].first,
-                                          BodyPose{}, at[s].second, pose[1 - s].angle[arm], p, walk.report[s],
-                                          opt.compliant);
+              solved[s] = solve_compliant(model.corner(corners[s]), k, at[s].first, BodyPose{}, at[s].second,
+                                          &pose[1 - s], p, walk.report[s], opt.compliant);
               if (!solved[s].converged) {
                 out.failure = KcFailure{e, v, corners[s], std::string(solved[s].problem)};
                 return out;
               }
-              moved = std::max(moved, std::abs(p.angle[arm] - pose[s].angle[arm]));
+              moved = std::max(moved, k.tbar ? (p.apply(k.lower) - pose[s].apply(k.lower)).norm() / kTBarSettled
+                                             : std::abs(p.angle[arm] - pose[s].angle[arm]) / kBarSettled);
               pose[s] = p;
             }
-            if (compliance[std::size_t(corners[0])].bar == 0 || moved < kBarSettled) break;
+            if (compliance[std::size_t(corners[0])].bar == 0 || moved < 1) break;
           }
           for (int s = 0; s < 2; ++s) {
             const CornerModel& m = model.corner(corners[s]);

@@ -129,7 +129,7 @@ void compliant_step(benchmark::State& state) {
   const WheelLoad load{{-1500, 3000, 0}, {0, 0, 40}, Vec3::Zero()};
   for (auto _ : state) {
     Pose pose = rest;
-    const CompliantSolve s = solve_compliant(m, k, {}, BodyPose{}, load, 0, pose, rep);
+    const CompliantSolve s = solve_compliant(m, k, {}, BodyPose{}, load, nullptr, pose, rep);
     benchmark::DoNotOptimize(s.iterations);
     benchmark::DoNotOptimize(pose.body[0].translation);
   }

@@ -40,7 +40,7 @@ Solved compliant(const Model& model, Corner c, const CornerInput& in, const Whee
   s.report = solve_corner(model.corner(c), in, s.pose);
   EXPECT_TRUE(s.report.ok());
   const CornerCompliance k = corner_compliance(model, c);
-  s.compliant = solve_compliant(model.corner(c), k, in, BodyPose{}, load, 0, s.pose, s.report);
+  s.compliant = solve_compliant(model.corner(c), k, in, BodyPose{}, load, nullptr, s.pose, s.report);
   EXPECT_TRUE(s.compliant.converged) << s.compliant.problem;
   return s;
 }
@@ -81,7 +81,7 @@ TEST(Compliance, RigidIsTheKinematicSweepBitForBit) {
       ASSERT_TRUE(rep.ok());
       Pose compliant = pose;
       const CompliantSolve s =
-          solve_compliant(m, k, in, BodyPose{}, {{-2000, 3000, 500}, {0, 0, 40}, Vec3::Zero()}, 0, compliant, rep);
+          solve_compliant(m, k, in, BodyPose{}, {{-2000, 3000, 500}, {0, 0, 40}, Vec3::Zero()}, nullptr, compliant, rep);
       EXPECT_TRUE(s.converged);
       EXPECT_EQ(s.iterations, 0);
       EXPECT_TRUE(same_bits(compliant, pose)) << "heave " << z;
@@ -223,7 +223,7 @@ TEST(Compliance, ALoadTooLargeIsReported) {
   Pose pose;
   const SolveReport rep = solve_corner(model.corner(Corner::FL), {}, pose);
   const CompliantSolve s = solve_compliant(model.corner(Corner::FL), corner_compliance(model, Corner::FL), {},
-                                           BodyPose{}, {{0, 5e7, 0}, Vec3::Zero(), Vec3::Zero()}, 0, pose, rep);
+                                           BodyPose{}, {{0, 5e7, 0}, Vec3::Zero(), Vec3::Zero()}, nullptr, pose, rep);
   EXPECT_FALSE(s.converged);
   EXPECT_FALSE(s.problem.empty());
 }
@@ -267,30 +267,36 @@ TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
 // own travel W rise^2, and with the tyre 1 / (1 / (W rise^2) + 1 / k_tyre). The axle's roll
 // stiffness likewise: 1 / (1 / (K rise^2) + 1 / K_tyres), K_tyres = k_tyre track^2 / 2 per rad
 // (both tyres at half the track). `rise` from a heave sweep: the wheel centre's travel relative
-// to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md).
+// to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md), and
+// FSAE with T-bars, whose K includes the T's twist (its heave is free: nothing in heave).
 TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
-  ModelSpec spec = rigid(test::fsae().spec);
-  const double k_tyre = 110;
-  for (Axle a : kAxles) spec.axle(a).tire.vertical = k_tyre;
-  const Model model = build_model(spec);
-  const KcResult r = kc_rig(model, small_steps());
-  ASSERT_FALSE(r.failure) << r.failure->message();
-  const SweepResult s = run_sweep(model, {Motion::Heave, -0.01, 0.01, 0.01, {}, {}, {}});
-  ASSERT_EQ(s.rows, 3u);
-  std::array<double, 4> rise{};
-  for (Corner c : kCorners) {
-    const std::string k(corner_name(c));
-    auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
-    rise[std::size_t(c)] = -(travel(2) - travel(0)) / 0.02;
-    const double wheel = test::value(s, 1, "wheel_rate_heave_" + k), x = rise[std::size_t(c)];
-    EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << k;
-    EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel) << k;
-  }
-  for (Axle a : kAxles) {
-    const double x = rise[std::size_t(corner_of(a, Side::Left))];
-    const double roll = test::value(s, 1, fmt::format("roll_stiffness_{}", axle_name(a)));
-    const double track = model.track(a), tyres = k_tyre * track * track / 2 / 1000 * (kPi / 180);  // N m/deg
-    EXPECT_NEAR(gradient(r, "roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll);
+  for (const Model& base : {test::fsae(), test::fsae_tbar()}) {
+    ModelSpec spec = rigid(base.spec);
+    const double k_tyre = 110;
+    for (Axle a : kAxles) spec.axle(a).tire.vertical = k_tyre;
+    const Model model = build_model(spec);
+    const std::string name = model.spec.name;
+    const KcResult r = kc_rig(model, small_steps());
+    ASSERT_FALSE(r.failure) << r.failure->message();
+    const SweepResult s = run_sweep(model, {Motion::Heave, -0.01, 0.01, 0.01, {}, {}, {}});
+    ASSERT_EQ(s.rows, 3u);
+    std::array<double, 4> rise{};
+    for (Corner c : kCorners) {
+      const std::string k(corner_name(c));
+      auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
+      rise[std::size_t(c)] = -(travel(2) - travel(0)) / 0.02;
+      const double wheel = test::value(s, 1, "wheel_rate_heave_" + k), x = rise[std::size_t(c)];
+      EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << name << " " << k;
+      EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel)
+          << name << " " << k;
+    }
+    for (Axle a : kAxles) {
+      const double x = rise[std::size_t(corner_of(a, Side::Left))];
+      const double roll = test::value(s, 1, fmt::format("roll_stiffness_{}", axle_name(a)));
+      const double track = model.track(a), tyres = k_tyre * track * track / 2 / 1000 * (kPi / 180);  // N m/deg
+      EXPECT_NEAR(gradient(r, "roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll)
+          << name << " " << axle_name(a);
+    }
   }
 }
 
