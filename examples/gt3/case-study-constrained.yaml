@@ -17,6 +17,10 @@ design:   # symmetric: the left point varies, the right one mirrors it; hard bou
   - {point: UPRI_UppPnt, axle: front, sphere: {centre: [0, 650, 350], radius: 150}}
   - {point: UPRI_LowPnt, axle: front, sphere: {centre: [0, 700, 275], radius: 150}}
   - {point: UPRI_TiePnt, axle: front, sphere: {centre: [-200, 700, 300], radius: 100}}
+  # The coil-over's mounts (not in the thesis's design space): an engineer who moves the arms
+  # moves them too, or the arms cross it (docs/study.md). 50 mm about the baseline's.
+  - {point: NSMA_AttPnt, axle: front, sphere: {centre: [-23.454, 716.320, 207.556], radius: 50}}
+  - {point: CHAS_AttPnt, axle: front, sphere: {centre: [-35.285, 520.874, 496.428], radius: 50}}
   # Rear (Tables 17-18).
   - {point: CHAS_TiePnt, axle: rear, box: [[-2770, 235, 100], [-2920, 485, 300]]}
   - {point: CHAS_LowFor, axle: rear, box: [[-2474.3, 237.8, 94.0], [-2454.3, 537.8, 294.5]]}
@@ -26,6 +30,8 @@ design:   # symmetric: the left point varies, the right one mirrors it; hard bou
   - {point: UPRI_UppPnt, axle: rear, sphere: {centre: [-2630, 750, 400], radius: 150}}
   - {point: UPRI_LowPnt, axle: rear, sphere: {centre: [-2630, 800, 230], radius: 100}}
   - {point: UPRI_TiePnt, axle: rear, sphere: {centre: [-2780, 850, 250], radius: 100}}
+  - {point: NSMA_AttPnt, axle: rear, sphere: {centre: [-2562.000, 707.000, 222.352], radius: 50}}
+  - {point: CHAS_AttPnt, axle: rear, sphere: {centre: [-2636.998, 505.822, 661.113], radius: 50}}
 
 evaluations:   # section 5.7: heave +-50 mm, roll +-1.5 deg about y = 0 on the ground, pitch +-1 deg, steering +-270 deg
   heave: {motion: heave, range: [-50, 50, 5]}
@@ -89,11 +95,19 @@ constraints:
   - {name: kpi_fl_steering, evaluation: steering, channel: kpi_fl, max: 15}
   # Mechanical trail between 10 and 60 mm at the static position (the baseline: 29.3 mm).
   - {name: trail_fl_static, evaluation: heave, channel: mechanical_trail_fl, at: static, min: 10, max: 60, scale: 10}
+  # The spring and damper were chosen for the baseline's motion ratio (0.769 front, 0.798
+  # rear): moving the coil-over's mounts may change it by at most about 0.08 (the wheel rate by
+  # about 20 %).
+  - {name: motion_ratio_fl, evaluation: heave, channel: motion_ratio_fl, at: static, min: 0.69, max: 0.85, scale: 0.01}
+  - {name: motion_ratio_rl, evaluation: heave, channel: motion_ratio_rl, at: static, min: 0.72, max: 0.88, scale: 0.01}
 
-ga:   # the fast set-up of bench/study/time-to-fitness (80,000 evaluations with the polish)
+ga:   # the fast set-up of bench/study/time-to-fitness (80,000 evaluations with the polish), but
+  # for the selection: binary tournaments by Deb's rules, the pairing his rules were made for.
+  # The ranked selection's rank 1 is the least infeasible design alone while no design is
+  # feasible (docs/study.md), and 4 seeds of 5 found none.
   population: 100
   evaluations: 30000
-  selection: {type: ranked, ranks: 1}
+  selection: {type: tournament, size: 50, tournament: 2}
   replacement: {type: steady_state, size: 50}
   crossover: {type: blx_voluminal, alpha: 2}
   mutation: {type: gaussian, rate: 0.05, sigma: 2}
