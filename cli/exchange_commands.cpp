@@ -79,6 +79,7 @@ void import(const ImportArgs& a) {
       const io::Exchange base = io::from_model_spec(*opt.base);
       ex.axle(ax).left = base.axle(ax).left;
       ex.axle(ax).right = base.axle(ax).right;
+      ex.axle(ax).layout = base.axle(ax).layout;
       notes.push_back(fmt::format("{} axle: not in the file, taken from {}", axle_name(ax), a.template_model));
     }
   const std::string source = fmt::format("{}", fmt::join(a.files, ", "));
@@ -110,11 +111,16 @@ void export_model(const std::string& model, const std::string& format, const std
                                         : fmt::format("the directory '{}'", out)));
   const People say({out}, false);
   std::vector<fs::path> written;
+  std::vector<std::string> notes;
   if (format == "chrono") written = io::write_chrono(ex, out);
-  else if (format == "adams") written = io::write_adams(ex, out);
+  else if (format == "adams") written = io::write_adams(ex, out, notes);
   else if (format == "csv") io::write_point_table(ex, out), written = {out};
   else throw std::invalid_argument(fmt::format("--format {}: expected chrono, adams or csv", format));
   for (const auto& f : written) say("wrote {}\n", f.string());
+  // What the files cannot hold (Chrono's templates refuse what they cannot).
+  if (format != "chrono")
+    for (const auto& n : io::not_carried_by_points(ex)) say("not exported (no place for it in {}): {}\n", format, n);
+  for (const auto& n : notes) say("note: {}\n", n);
 }
 
 }  // namespace

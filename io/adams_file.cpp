@@ -24,6 +24,29 @@ constexpr std::pair<std::string_view, std::string_view> kNames[] = {
     {"spring_upper", "CHAS_AttPnt"}, {"wheel_center", kWheelCentre},
 };
 
+// A model point without a name in Adams/Car's double-wishbone template (a strut, a rocker, a
+// rod, a bar) goes by its thesis name in lower case (rock_rodpnt): hardpoint's own, for a
+// template of the user's.
+std::string own_name(std::string_view point) {
+  std::string s(point);
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+using Names = std::pair<std::string_view, std::string_view>;
+bool has_template_name(std::string_view point) {
+  return std::ranges::find(kNames, point, &Names::second) != std::end(kNames);
+}
+
+// The model point an Adams hardpoint name stands for, if any.
+std::optional<std::string> model_point(const std::string& adams) {
+  if (const auto mapped = std::ranges::find(kNames, adams, &Names::first); mapped != std::end(kNames))
+    return std::string(mapped->second);
+  for (const std::string& name : exchange_point_names())
+    if (own_name(name) == own_name(adams) && !has_template_name(name)) return name;
+  return std::nullopt;
+}
+
 // Adams' default axes (X rearward, Y right, Z up) to ISO 8855 and back: a half turn about Z.
 Vec3 iso(const Vec3& adams) { return {0.0 - adams.x(), 0.0 - adams.y(), adams.z()}; }
 
@@ -190,15 +213,15 @@ void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::str
         if (name.starts_with(prefix)) name = name.substr(4), side = s;
     const Vec3 p = mm * iso({t.number(l, xyz[0], name + " x"), t.number(l, xyz[1], name + " y"),
                              t.number(l, xyz[2], name + " z")});
-    const auto mapped = std::ranges::find(kNames, name, &std::pair<std::string_view, std::string_view>::first);
-    if (mapped == std::end(kNames) || side == "single") {
+    const std::optional<std::string> mapped = model_point(name);
+    if (!mapped || side == "single") {
       unknown.push_back(fmt::format("{}:{}: {} ({})", t.file, l.number, name, side.empty() ? "no side" : side));
       continue;
     }
     if (side != "left/right" && side != "left" && side != "right")
       t.fail(l.number, fmt::format("{}: symmetry '{}': expected left/right, left, right or single", name, side));
     auto& points = side == "right" ? axle.right : axle.left;
-    if (!points.emplace(std::string(mapped->second), p).second)
+    if (!points.emplace(*mapped, p).second)
       t.fail(l.number, fmt::format("{} ({}) is given twice", name, side == "right" ? "right" : "left"));
   }
   // Camber and toe from the parameter table (deg; positive toe is toe-in, as in the model).
@@ -234,10 +257,25 @@ Exchange read_adams(const std::vector<fs::path>& files) {
   return ex;
 }
 
-std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
+std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file, std::vector<std::string>& notes) {
   std::vector<std::pair<fs::path, std::string>> files;  // written together: both or none
   for (Axle a : kAxles) {
     const ExchangeAxle& x = ex.axle(a);
+    const bool macpherson = x.layout && x.layout->type == SuspensionType::MacPherson;
+    // Every point by the template's name, in its order, then the others by their own (said).
+    std::vector<std::pair<std::string, std::string>> names;  // model point, Adams name
+    for (auto [adams, point] : kNames)
+      if (x.left.count(std::string(point))) names.emplace_back(point, adams);
+    std::vector<std::string> own;
+    for (const auto& kv : x.left)
+      if (!has_template_name(kv.first)) {
+        names.emplace_back(kv.first, own_name(kv.first));
+        own.push_back(own_name(kv.first));
+      }
+    if (!own.empty())
+      notes.push_back(fmt::format("{} axle: {} have no hardpoint in Adams/Car's {} template: written by hardpoint's own "
+                                  "names, for a template of your own",
+                                  axle_name(a), fmt::join(own, ", "), macpherson ? "MacPherson" : "double-wishbone"));
     const fs::path out = file.parent_path() / fmt::format("{}_{}.sub", file.stem().string(), axle_name(a));
     std::ostringstream os;
     {
@@ -248,15 +286,16 @@ std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file) {
       os << " FILE_TYPE  =  'sub'\n FILE_VERSION  =  4.0\n FILE_FORMAT  =  'ASCII'\n(COMMENTS)\n{comment_string}\n"
          << fmt::format("'{} {} suspension, written by hardpoint'\n", ex.name, axle_name(a));
       title("SUBSYSTEM_HEADER");
-      os << " TEMPLATE_NAME  =  '<shared>/templates.tbl/_double_wishbone.tpl'\n MAJOR_ROLE  =  'suspension'\n"
+      os << fmt::format(" TEMPLATE_NAME  =  '<shared>/templates.tbl/{}.tpl'\n MAJOR_ROLE  =  'suspension'\n",
+                        macpherson ? "_macpherson" : "_double_wishbone")
          << fmt::format(" MINOR_ROLE  =  '{}'\n", axle_name(a));
       title("UNITS");
       os << " LENGTH  =  'mm'\n ANGLE  =  'deg'\n FORCE  =  'newton'\n MASS  =  'kg'\n TIME  =  'sec'\n";
       title("HARDPOINT");
       os << "{hardpoint_name  symmetry  x_value  y_value  z_value}\n";
       for (const auto& [sides, side] : {std::pair{&x.left, x.right.empty() ? "left/right" : "left"}, {&x.right, "right"}})
-        for (auto [adams, point] : kNames)
-          if (const auto it = sides->find(std::string(point)); it != sides->end()) {
+        for (const auto& [point, adams] : names)
+          if (const auto it = sides->find(point); it != sides->end()) {
             const Vec3 p = iso(it->second);  // its own inverse
             os << fmt::format("'{}'  '{}'  {}  {}  {}\n", adams, side, p.x(), p.y(), p.z());
           }

@@ -13,8 +13,11 @@ namespace hardpoint::io {
 // given (front first).
 Exchange read_adams(const std::vector<std::filesystem::path>& files);
 
-// One double-wishbone subsystem per axle, in mm and Adams' axes: <stem>_front.sub and
-// <stem>_rear.sub beside `file`. Returns the files written.
-std::vector<std::filesystem::path> write_adams(const Exchange& ex, const std::filesystem::path& file);
+// One subsystem per axle, in mm and Adams' axes: <stem>_front.sub and <stem>_rear.sub beside
+// `file`; the double-wishbone template's names where it has the point, else hardpoint's own
+// (the thesis name in lower case: rock_rodpnt), each axle's said in `notes`. Returns the files
+// written.
+std::vector<std::filesystem::path> write_adams(const Exchange& ex, const std::filesystem::path& file,
+                                               std::vector<std::string>& notes);
 
 }  // namespace hardpoint::io

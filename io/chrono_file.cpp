@@ -6,6 +6,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <span>
 
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
@@ -22,9 +23,10 @@ using json = nlohmann::json;
 
 constexpr double kMm = 1000;  // Chrono's metres to mm
 
-// The DoubleWishbone template's points (block, key) and their thesis names. In Chrono the
+// A template's points (block, key) and their thesis names. In Chrono's DoubleWishbone the
 // spring's lower end is on the lower control arm; the model's coil-over end moves with the
-// upright (docs/import.md).
+// upright (docs/import.md). A MacPhersonStrut's strut slides along its spring's axis, from
+// the upright's end to the chassis's.
 struct Mapped {
   const char* block;
   const char* key;
@@ -42,6 +44,29 @@ constexpr Mapped kDoubleWishbone[] = {
     {"Spring", "Location Chassis", "CHAS_AttPnt"},
     {"Spring", "Location Arm", "NSMA_AttPnt"},
     {"Spindle", "COM", kWheelCentre},
+};
+constexpr Mapped kMacPhersonStrut[] = {
+    {"Control Arm", "Location Chassis Front", "CHAS_LowFor"},
+    {"Control Arm", "Location Chassis Back", "CHAS_LowAft"},
+    {"Control Arm", "Location Upright", "UPRI_LowPnt"},
+    {"Tierod", "Location Chassis", "CHAS_TiePnt"},
+    {"Tierod", "Location Upright", "UPRI_TiePnt"},
+    {"Spring", "Location Chassis", "CHAS_StrPnt"},
+    {"Spring", "Location Upright", "UPRI_StrPnt"},
+    {"Spindle", "COM", kWheelCentre},
+};
+
+// The templates imported, their type and the body Chrono hangs an anti-roll bar's drop link
+// on (ChSuspension::GetAntirollBody: the lower control arm of both).
+struct Template {
+  std::string_view name;
+  std::span<const Mapped> points;
+  SuspensionType type;
+  Mount antiroll_body;
+};
+constexpr Template kTemplates[] = {
+    {"DoubleWishbone", kDoubleWishbone, SuspensionType::DoubleWishbone, Mount::LowerArm},
+    {"MacPhersonStrut", kMacPhersonStrut, SuspensionType::MacPherson, Mount::LowerArm},
 };
 
 struct Doc {
@@ -84,13 +109,13 @@ fs::path resolve(const fs::path& from, const std::string& name, const Doc& doc) 
   doc.fail(fmt::format("\"{}\" not found in the vehicle file's folder or any folder above it", name));
 }
 
-void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
-  const std::string tmpl = d.text(d.root, "Template");
-  if (tmpl == "MacPhersonStrut")
-    d.fail("Template \"MacPhersonStrut\": only \"DoubleWishbone\" is imported (a MacPherson axle is written as a "
-           "model file: docs/model.md)");
-  if (tmpl != "DoubleWishbone") d.fail(fmt::format("Template \"{}\": only \"DoubleWishbone\" is imported", tmpl));
-  for (const Mapped& m : kDoubleWishbone)
+const Template& read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
+  const std::string name = d.text(d.root, "Template");
+  const auto tmpl = std::ranges::find(kTemplates, name, &Template::name);
+  if (tmpl == std::end(kTemplates))
+    d.fail(fmt::format("Template \"{}\": the templates imported are DoubleWishbone and MacPhersonStrut", name));
+  axle.layout = ExchangeLayout{tmpl->type, {}, {}};
+  for (const Mapped& m : tmpl->points)
     axle.left[std::string(m.point)] =
         kMm * (d.vec3(d.at(d.at(d.root, m.block, ""), m.key, m.block), fmt::format("{}.{}", m.block, m.key)) + location);
   // Every other location in the file has no counterpart: listed, not dropped silently.
@@ -100,7 +125,7 @@ void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std
     if (!entry.value().is_object()) continue;
     for (const auto& item : entry.value().items()) {
       const std::string& key = item.key();
-      const bool mapped = std::ranges::any_of(kDoubleWishbone, [&](const Mapped& m) { return block == m.block && key == m.key; });
+      const bool mapped = std::ranges::any_of(tmpl->points, [&](const Mapped& m) { return block == m.block && key == m.key; });
       const std::string u = fmt::format("{}: {}.{}", d.file.string(), block, key);
       if (!mapped && key.starts_with("Location") && std::ranges::find(unknown, u) == unknown.end()) unknown.push_back(u);
     }
@@ -108,6 +133,53 @@ void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std
   for (auto [key, field] : {std::pair{"Camber Angle (deg)", &ExchangeAxle::static_camber},
                             {"Toe Angle (deg)", &ExchangeAxle::static_toe}})
     if (d.root.contains(key)) axle.*field = d.number(d.root, key, "");
+  return *tmpl;
+}
+
+// An AntirollBarRSD (Chrono's ChAntirollBarRSD) is a U-bar: in its frame at `location` the
+// tube turns about the Y axis, each arm runs from (0, ±L, 0) to (W, ±L, 0) and its drop link
+// goes down (or up) H to the suspension's anti-roll body (Arm Length L, Arm Width W, Droplink
+// Height H); the RSD's spring is the twist's, N m/rad. Another template is named in `unknown`.
+void read_antiroll_bar(const Doc& d, const Vec3& location, const Template& suspension, ExchangeAxle& axle,
+                       std::vector<std::string>& unknown) {
+  const std::string name = d.text(d.root, "Template");
+  if (name != "AntirollBarRSD") {
+    unknown.push_back(fmt::format("{}: Template \"{}\" (the anti-roll bar imported is AntirollBarRSD)", d.file.string(), name));
+    return;
+  }
+  const json& arm = d.at(d.root, "Arm", "");
+  const double length = d.number(arm, "Length", "Arm"), width = d.number(arm, "Width", "Arm"),
+               height = d.number(d.at(d.root, "Droplink", ""), "Height", "Droplink");
+  const double stiffness = d.number(d.at(d.root, "RSD", ""), "Spring Coefficient", "RSD");
+  BarSpec bar{BarSpec::Type::UBar, suspension.antiroll_body, stiffness * kPi / 180};
+  axle.layout->bar = bar;
+  axle.left["CHAS_BarPnt"] = kMm * (location + Vec3(0, length, 0));
+  axle.left["BARA_LnkPnt"] = kMm * (location + Vec3(width, length, 0));
+  axle.left[std::string(point_name(mount_point(bar.on, false)))] = kMm * (location + Vec3(width, length, height));
+}
+
+// The U-bar as an AntirollBarRSD (read_antiroll_bar's shape) and its location in `entry`:
+// refused when its arm does not run along X from the bearing or its drop link is not vertical.
+json antiroll_bar_json(const std::string& title, const ExchangeAxle& x, const BarSpec& bar, const std::string& axle,
+                       json& entry) {
+  const Vec3 bearing = x.left.at("CHAS_BarPnt") / kMm, end = x.left.at("BARA_LnkPnt") / kMm,
+             drop = x.left.at(std::string(point_name(mount_point(bar.on, false)))) / kMm;
+  const Vec3 arm = end - bearing, link = drop - end;
+  constexpr double kTolerance = 1e-9;  // m: the shape is exact or it is not Chrono's
+  if (std::abs(arm.y()) > kTolerance || std::abs(arm.z()) > kTolerance || std::abs(link.x()) > kTolerance ||
+      std::abs(link.y()) > kTolerance)
+    throw InputError(fmt::format("{} axle: the U-bar is not an AntirollBarRSD: Chrono's arm runs along X from the "
+                                 "bearing (BARA_LnkPnt - CHAS_BarPnt = [{:.6g}, {:.6g}, {:.6g}] mm) and its drop link "
+                                 "is vertical ({} - BARA_LnkPnt = [{:.6g}, {:.6g}, {:.6g}] mm); export it with --format csv or adams",
+                                 axle, kMm * arm.x(), kMm * arm.y(), kMm * arm.z(), point_name(mount_point(bar.on, false)),
+                                 kMm * link.x(), kMm * link.y(), kMm * link.z()));
+  entry["Antirollbar Location"] = {bearing.x(), 0.0, bearing.z()};
+  return {{"Name", title + " anti-roll bar"},
+          {"Type", "Antirollbar"},
+          {"Template", "AntirollBarRSD"},
+          {"Arm", {{"Length", bearing.y()}, {"Width", arm.x()}}},
+          {"Droplink", {{"Height", link.z()}}},
+          {"RSD", {{"Spring Coefficient", bar.stiffness * 180 / kPi}}}};
 }
 
 }  // namespace
@@ -132,7 +204,12 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
     const std::string path = fmt::format("Axles[{}]", int(a));
     const Doc s = load(resolve(file, d.text(entry, "Suspension Input File"), d));
     ExchangeAxle& axle = ex.axle(a);
-    read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown);
+    const Template& tmpl =
+        read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown);
+    if (entry.contains("Antirollbar Input File"))
+      read_antiroll_bar(load(resolve(file, d.text(entry, "Antirollbar Input File"), d)),
+                        d.vec3(d.at(entry, "Antirollbar Location", path), path + ".Antirollbar Location"), tmpl, axle,
+                        ex.unknown);
     axle.rack = entry.contains("Steering Index");
     if (!*axle.rack) continue;
     // Rack travel per pinion revolution: the circumference of the pinion.
@@ -185,14 +262,21 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
       throw InputError(fmt::format("{} axle: Chrono's templates mirror the left side; this model gives the right side "
                                    "explicitly", axle_name(a)));
     const std::string name(axle_name(a));
+    const ExchangeLayout layout = x.layout.value_or(ExchangeLayout{});
+    const auto tmpl = std::ranges::find(kTemplates, layout.type, &Template::type);
+    if (tmpl == std::end(kTemplates) || layout.actuation.rocker() ||
+        (layout.bar.type != BarSpec::Type::None && (layout.bar.type != BarSpec::Type::UBar || layout.bar.on != tmpl->antiroll_body)))
+      throw InputError(fmt::format("{} axle: a {}: Chrono's DoubleWishbone and MacPhersonStrut templates have no rocker "
+                                   "and its AntirollBarRSD is a U-bar on the lower arm; export it with --format csv or adams",
+                                   name, axle_layout(layout.type, layout.actuation, layout.bar).what()));
     // The suspension frame sits at the wheel centres' x, as in Chrono's own vehicles.
     const Vec3 location(x.left.at(std::string(kWheelCentre)).x() / kMm, 0, 0);
     json s = {{"Name", fmt::format("{} {} (hardpoint export: geometry only)", ex.name, name)},
               {"Type", "Suspension"},
-              {"Template", "DoubleWishbone"},
+              {"Template", tmpl->name},
               {"Camber Angle (deg)", x.static_camber.value_or(0)},
               {"Toe Angle (deg)", x.static_toe.value_or(0)}};
-    for (const Mapped& m : kDoubleWishbone) {
+    for (const Mapped& m : tmpl->points) {
       const Vec3 p = x.left.at(std::string(m.point)) / kMm - location;
       s[m.block][m.key] = {p.x(), p.y(), p.z()};
     }
@@ -208,6 +292,11 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
     add(tire, sibling("_" + name + "_tire"));
     json entry = {{"Suspension Input File", file.filename().string()},
                   {"Suspension Location", {location.x(), location.y(), location.z()}}};
+    if (layout.bar.type != BarSpec::Type::None) {
+      const fs::path bar_file = sibling("_" + name + "_antirollbar");
+      add(antiroll_bar_json(ex.name + " " + name, x, layout.bar, name, entry), bar_file);
+      entry["Antirollbar Input File"] = bar_file.filename().string();
+    }
     if (x.rack.value_or(false)) {
       entry["Steering Index"] = steering.size();
       json rack = {{"Name", fmt::format("{} {} rack", ex.name, name)},

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <tuple>
+
 #include "io/model_file.hpp"
 
 namespace hardpoint::io {
@@ -18,18 +21,85 @@ std::string where(Axle a, Side s) {
   return fmt::format("{} axle, {} side", axle_name(a), s == Side::Left ? "left" : "right");
 }
 
-Hardpoints points_of(const std::map<std::string, Vec3>& given, const std::string& source, Axle a, Side s) {
-  Hardpoints h{};
-  std::vector<std::string> missing;
-  for (const TypePoint& t : suspension_type(SuspensionType::DoubleWishbone).points) {
-    const auto it = given.find(std::string(point_name(t.point)));
-    if (it == given.end()) missing.emplace_back(point_name(t.point));
-    else at(h, t.point) = it->second;
+AxleLayout layout(const ExchangeLayout& l) { return axle_layout(l.type, l.actuation, l.bar); }
+
+// The layout's point names and kWheelCentre, sorted.
+std::vector<std::string> names_of(const ExchangeLayout& l) {
+  std::vector<std::string> names{std::string(kWheelCentre)};
+  for (const TypePoint& t : layout(l).points) names.emplace_back(point_name(t.point));
+  std::ranges::sort(names);
+  return names;
+}
+
+std::vector<std::string> names_of(const std::map<std::string, Vec3>& points) {
+  std::vector<std::string> names;
+  for (const auto& kv : points) names.push_back(kv.first);
+  return names;  // a map's keys: sorted
+}
+
+// Every layout there is, once: the rod labelled a pull rod on the upper arm, else a push rod
+// (the label changes nothing but the name); bars without their stiffness.
+std::vector<ExchangeLayout> all_layouts() {
+  std::vector<ActuationSpec> actuations{{}};
+  for (Mount m : {Mount::LowerArm, Mount::UpperArm, Mount::Upright})
+    for (auto [damper, torsion_bar] : {std::pair{false, false}, {true, false}, {true, true}})
+      actuations.push_back({m == Mount::UpperArm ? Actuation::PullRod : Actuation::PushRod, m, damper, torsion_bar});
+  std::vector<BarSpec> bars{{}};
+  for (BarSpec::Type t : {BarSpec::Type::UBar, BarSpec::Type::TBar})
+    for (Mount m : {Mount::Rocker, Mount::LowerArm, Mount::UpperArm, Mount::Upright}) bars.push_back({t, m, 0});
+  std::vector<ExchangeLayout> out;
+  for (const SuspensionTypeInfo& t : suspension_types())
+    for (const ActuationSpec& a : actuations)
+      for (const BarSpec& b : bars)
+        if (layout_problem(t.type, a, b).empty()) out.push_back({t.type, a, b});
+  return out;
+}
+
+// The axle's layout: the file's, else the template's where it has the points given, else the
+// one the points make (said in a note). Without one, the nearest (fewest points missing or
+// extra; the template's first) names what is missing and what does not belong.
+ExchangeLayout layout_for(const ExchangeAxle& x, const AxleSpec* base, const std::string& source, Axle a,
+                          std::vector<std::string>& notes) {
+  if (x.layout) return *x.layout;
+  const std::vector<std::string> given = names_of(x.left);
+  if (base) {
+    const ExchangeLayout from_base{base->type, base->actuation, base->bar};
+    if (names_of(from_base) == given) return from_base;
   }
-  if (!given.count(std::string(kWheelCentre))) missing.emplace_back(kWheelCentre);
-  if (!missing.empty())
-    throw InputError(fmt::format("{}: {}: missing points {} (the model needs {})", source, where(a, s),
-                                 fmt::join(missing, ", "), fmt::join(exchange_point_names(), ", ")));
+  if (const std::optional<ExchangeLayout> l = layout_of(given)) {
+    if (!(*l == exchange_layouts().front()))
+      notes.push_back(fmt::format("{} axle: a {}, as its points say (the file does not name its layout){}", axle_name(a),
+                                  layout(*l).what(),
+                                  l->bar.type == BarSpec::Type::None
+                                      ? ""
+                                      : "; the anti-roll bar's stiffness is not in the file: 0 N m/deg (no bar rates; "
+                                        "give it in the model file or with --template)"));
+    return *l;
+  }
+  std::vector<ExchangeLayout> candidates(exchange_layouts().begin(), exchange_layouts().end());
+  if (base) candidates.insert(candidates.begin(), ExchangeLayout{base->type, base->actuation, base->bar});
+  const auto distance = [&](const ExchangeLayout& l) {
+    std::vector<std::string> differ;
+    std::ranges::set_symmetric_difference(names_of(l), given, std::back_inserter(differ));
+    return differ.size();
+  };
+  return *std::ranges::min_element(candidates, {}, distance);
+}
+
+Hardpoints points_of(const std::map<std::string, Vec3>& given, const ExchangeLayout& l, const std::string& source,
+                     Axle a, Side s) {
+  const std::vector<std::string> want = names_of(l), have = names_of(given);
+  std::vector<std::string> missing, extra;
+  std::ranges::set_difference(want, have, std::back_inserter(missing));
+  std::ranges::set_difference(have, want, std::back_inserter(extra));
+  if (!missing.empty() || !extra.empty())
+    throw InputError(fmt::format("{}: {}: {}{}{} (a {} has {})", source, where(a, s),
+                                 missing.empty() ? "" : fmt::format("missing points {}", fmt::join(missing, ", ")),
+                                 missing.empty() || extra.empty() ? "" : "; ",
+                                 extra.empty() ? "" : fmt::format("points {} are not of this layout", fmt::join(extra, ", ")),
+                                 layout(l).what(), fmt::join(want, ", ")));
+  Hardpoints h{};
+  for (const TypePoint& t : layout(l).points) at(h, t.point) = given.at(std::string(point_name(t.point)));
   return h;
 }
 
@@ -58,12 +128,60 @@ void plausible(double v, double lo, double hi, const std::string& source, const 
 
 }  // namespace
 
+bool ExchangeLayout::operator==(const ExchangeLayout& o) const {
+  const auto key = [](const ExchangeLayout& l) {
+    const bool rod = l.actuation.rocker(), bar = l.bar.type != BarSpec::Type::None;
+    return std::tuple(l.type, l.actuation.type, rod ? l.actuation.rod_on : Mount::Rocker, rod && l.actuation.damper,
+                      rod && l.actuation.torsion_bar, l.bar.type, bar ? l.bar.on : Mount::Rocker,
+                      bar ? l.bar.stiffness : 0.0);
+  };
+  return key(*this) == key(o);
+}
+
+std::span<const ExchangeLayout> exchange_layouts() {
+  static const std::vector<ExchangeLayout> layouts = all_layouts();
+  return layouts;
+}
+
+std::optional<ExchangeLayout> layout_of(const std::vector<std::string>& names) {
+  std::vector<std::string> sorted = names;
+  std::ranges::sort(sorted);
+  if (std::ranges::find(sorted, kWheelCentre) == sorted.end()) {
+    sorted.emplace_back(kWheelCentre);
+    std::ranges::sort(sorted);
+  }
+  for (const ExchangeLayout& l : exchange_layouts())
+    if (names_of(l) == sorted) return l;
+  return std::nullopt;
+}
+
 std::vector<std::string> exchange_point_names() {
+  std::vector<Point> points;
+  for (const ExchangeLayout& l : exchange_layouts())
+    for (const TypePoint& t : layout(l).points)
+      if (std::ranges::find(points, t.point) == points.end()) points.push_back(t.point);
+  std::ranges::sort(points);
   std::vector<std::string> names;
-  for (const TypePoint& t : suspension_type(SuspensionType::DoubleWishbone).points)
-    names.emplace_back(point_name(t.point));
+  for (Point p : points) names.emplace_back(point_name(p));
   names.emplace_back(kWheelCentre);
   return names;
+}
+
+std::vector<std::string> not_carried_by_points(const Exchange& ex) {
+  std::vector<std::string> out;
+  for (Axle a : kAxles) {
+    const ExchangeAxle& x = ex.axle(a);
+    if (!x.layout) continue;
+    const std::optional<ExchangeLayout> read_back = layout_of(names_of(x.left));
+    ExchangeLayout labels = *x.layout;
+    labels.bar.stiffness = 0;
+    if (!read_back || !(*read_back == labels))
+      out.push_back(fmt::format("{} axle: that it is a {} (read back without --template as {})", axle_name(a),
+                                layout(*x.layout).what(), read_back ? layout(*read_back).what() : "nothing"));
+    if (x.layout->bar.type != BarSpec::Type::None && x.layout->bar.stiffness != 0)
+      out.push_back(fmt::format("{} axle: the anti-roll bar's stiffness, {} N m/deg", axle_name(a), x.layout->bar.stiffness));
+  }
+  return out;
 }
 
 void ImportOptions::validate() const {
@@ -114,10 +232,14 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
     const AxleSpec* b = opt.base ? &opt.base->axle(a) : nullptr;
     const std::string name(axle_name(a));
     AxleSpec& ax = spec.axle(a);
-    ax.left = points_of(x.left, source, a, Side::Left);
+    const ExchangeLayout l = layout_for(x, b, source, a, notes);
+    ax.type = l.type;
+    ax.actuation = l.actuation;
+    ax.bar = l.bar;
+    ax.left = points_of(x.left, l, source, a, Side::Left);
     centre[int(a)][0] = x.left.at(std::string(kWheelCentre));
     const bool asymmetric = !x.right.empty() && !mirrors(x.left, x.right);
-    if (asymmetric) ax.right = points_of(x.right, source, a, Side::Right);
+    if (asymmetric) ax.right = points_of(x.right, l, source, a, Side::Right);
     centre[int(a)][1] = asymmetric ? x.right.at(std::string(kWheelCentre)) : mirror(centre[int(a)][0]);
     if (centre[int(a)][0].y() <= 0)
       throw InputError(fmt::format("{}: {} axle: the left wheel centre is at y = {:.6g} mm: does the file's Y axis point "
@@ -200,7 +322,7 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
   const Vec3 shift(x0, 0, ground);
   for (Axle a : kAxles) {
     AxleSpec& ax = spec.axle(a);
-    for (const TypePoint& t : suspension_type(ax.type).points) {
+    for (const TypePoint& t : ax.layout().points) {
       at(ax.left, t.point) -= shift;
       if (ax.right) at(*ax.right, t.point) -= shift;
     }
@@ -227,16 +349,14 @@ Exchange from_model_spec(const ModelSpec& spec) {
     if (!spec.has(a))
       throw ModelError(fmt::format("no {} axle: exchange files carry both axles", axle_name(a)));
     const AxleSpec& ax = spec.axle(a);
-    if (ax.type != SuspensionType::DoubleWishbone || ax.actuation.rocker() || ax.bar.type != BarSpec::Type::None)
-      throw ModelError(fmt::format("{} axle: a {}; exchange files carry double A-arm axles with a direct coil-over only",
-                                   axle_name(a), ax.layout().what()));
     ExchangeAxle& x = ex.axle(a);
+    x.layout = ExchangeLayout{ax.type, ax.actuation, ax.bar};
     const bool asymmetric = ax.right || ax.wheel_right;
     for (Side s : {Side::Left, Side::Right}) {
       if (s == Side::Right && !asymmetric) continue;
       auto& points = s == Side::Left ? x.left : x.right;
       const Hardpoints h = ax.hardpoints(s);
-      for (const TypePoint& t : suspension_type(ax.type).points) points[std::string(point_name(t.point))] = at(h, t.point);
+      for (const TypePoint& t : ax.layout().points) points[std::string(point_name(t.point))] = at(h, t.point);
       points[std::string(kWheelCentre)] = model.corner(corner_of(a, s)).wheel_centre + Vec3(0, 0, ground);
     }
     const WheelSpec& w = ax.wheel_left;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,22 @@ namespace hardpoint::io {
 // The wheel centre, the one point every format gives in place of the model's wheel parameters.
 inline constexpr std::string_view kWheelCentre = "TIRE_WheelCentre";
 
+// What an axle's points belong to: its type, how its spring is driven, its anti-roll bar
+// (kinematics/suspension.hpp).
+struct ExchangeLayout {
+  SuspensionType type = SuspensionType::DoubleWishbone;
+  ActuationSpec actuation;
+  BarSpec bar;
+  bool operator==(const ExchangeLayout&) const;  // the same points and the same labels (bar stiffness too)
+};
+
 struct ExchangeAxle {
   // Thesis point names and kWheelCentre -> mm, ISO 8855, in the file's own origin. The right
   // side is empty when it mirrors the left.
   std::map<std::string, Vec3> left, right;
+  // Set by a format that names it (a Chrono template); else the --template model's, or the one
+  // layout whose points are those given (layout_of).
+  std::optional<ExchangeLayout> layout;
   std::optional<double> tire_diameter, rim_diameter, tire_width, static_camber, static_toe;
   std::optional<bool> rack;         // steered by a rack; unset: the format does not say
   std::optional<double> c_factor;   // mm of rack travel per steering-wheel revolution
@@ -53,7 +66,16 @@ Exchange from_model_spec(const ModelSpec& spec);
 // real cars; the message says which unit or axis mistake would give the value found.
 void check_plausible(const ModelSpec& spec, const std::string& source);
 
-// Point names of the model (thesis) plus kWheelCentre, in the model's order.
+// Point names of every layout (thesis) plus kWheelCentre, in the model's order.
 std::vector<std::string> exchange_point_names();
+
+// The layouts a file's point names can describe, each once, a double A-arm with a direct
+// coil-over first; layout_of: the first whose points (kWheelCentre aside) are exactly `names`.
+std::span<const ExchangeLayout> exchange_layouts();
+std::optional<ExchangeLayout> layout_of(const std::vector<std::string>& names);
+
+// What a format that carries points alone (CSV, Adams) loses of `ex`: per axle, a layout its
+// points do not tell (read back as layout_of(points)) and a bar stiffness, for the output.
+std::vector<std::string> not_carried_by_points(const Exchange& ex);
 
 }  // namespace hardpoint::io

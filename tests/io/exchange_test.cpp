@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <functional>
 #include <sys/wait.h>
 
 #include "io/adams_file.hpp"
@@ -185,7 +186,9 @@ TEST(RoundTrip, Chrono) {
 
 TEST(RoundTrip, Adams) {
   const ModelSpec a = chrono_car();
-  const auto files = write_adams(from_model_spec(a), temp("car.sub"));
+  std::vector<std::string> notes;
+  const auto files = write_adams(from_model_spec(a), temp("car.sub"), notes);
+  EXPECT_THAT(notes, ::testing::IsEmpty());  // a double A-arm car: every point has its template name
   ASSERT_EQ(files.size(), 2u);
   ImportOptions opt;
   opt.base = a;  // tyre sizes and the c-factor: not in a subsystem file (the points are)
@@ -385,6 +388,159 @@ TEST(ImportCommand, ListsWhatIsNotImportedAndNamesWhatIsMissing) {
   const std::string other = write("other.csv", "name,x,y,z\nUNKNOWN_Pnt,1,2,3\n").string();
   EXPECT_EQ(run("import " + other + " --template " + gt3 + " -o " + model, out), 1);
   EXPECT_THAT(out, HasSubstr("no point of the model in the file; not points of the model: " + other + ":2: UNKNOWN_Pnt"));
+}
+
+// ---- Every type: MacPherson struts, rockers, rods and bars (issue 23, "Exchange for every type")
+
+const fs::path kExamples = fs::path(HARDPOINT_SOURCE_DIR) / "examples";
+
+ExchangeLayout layout_of_axle(const AxleSpec& a) { return {a.type, a.actuation, a.bar}; }
+
+// hardpoint_macpherson.json is examples/macpherson's front written in the keys of Chrono's
+// MacPhersonStrut template (metres, its frame 0.3 m above the ground, camber and toe 0; the
+// strut is its spring's axis). Alone, with --wheelbase 2600, it gives both axles: each point is
+// the example's (the rear 2600 mm back), since the 632 mm tyre puts the contact patch 0.316 m
+// under the 0.016 m spindle, on the example's ground.
+TEST(ChronoImport, AMacPhersonStrutIsTheMacPhersonType) {
+  const Exchange ex = read_chrono(kData / "chrono/hardpoint_macpherson.json", 2600.0);
+  const ModelSpec m = import(ex, tyre_and_rack(632));
+  const AxleSpec& want = read_model_spec(kExamples / "macpherson/model.yaml").axle(Axle::Front);
+  for (Axle a : kAxles) {
+    EXPECT_EQ(m.axle(a).type, SuspensionType::MacPherson) << axle_name(a);
+    for (const TypePoint& t : want.layout().points) {
+      const Vec3 p = at(want.left, t.point) - Vec3(a == Axle::Rear ? 2600 : 0, 0, 0);
+      EXPECT_LT((at(m.axle(a).left, t.point) - p).norm(), 1e-9) << axle_name(a) << " " << point_name(t.point);
+    }
+    EXPECT_NEAR(m.axle(a).wheel_left.half_track, 760, 1e-9);
+  }
+  EXPECT_THAT(ex.unknown, ::testing::Contains(HasSubstr("Shock.Location Chassis")));
+}
+
+// hardpoint_antirollbar.json is an AntirollBarRSD (Arm Length L 0.52 m, Width W 0.2 m,
+// Droplink Height H -0.07 m, 3000 N m/rad) at (-0.26, 0, -0.05) m on the front axle of
+// hardpoint_vehicle_arb.json, whose template frame is 0.3 m above the ground (as above). By
+// Chrono's ChAntirollBarRSD the tube turns about Y; the left arm runs from (0, L, 0) to
+// (W, L, 0) and the drop link goes H down to the lower control arm: CHAS_BarPnt (-260, 520,
+// 250) mm, BARA_LnkPnt (-60, 520, 250), LOWA_BarPnt (-60, 520, 180); 3000 N m/rad is
+// 3000 pi / 180 N m/deg.
+TEST(ChronoImport, AnAntirollBarRSDIsAUBarOnTheLowerArm) {
+  const Exchange ex = read_chrono(kData / "chrono/hardpoint_vehicle_arb.json", std::nullopt);
+  const ModelSpec m = import(ex, tyre(632));
+  const AxleSpec& f = m.axle(Axle::Front);
+  EXPECT_EQ(f.bar.type, BarSpec::Type::UBar);
+  EXPECT_EQ(f.bar.on, Mount::LowerArm);
+  EXPECT_NEAR(f.bar.stiffness, 3000 * kPi / 180, 1e-9);
+  EXPECT_LT((at(f.left, Point::CHAS_BarPnt) - Vec3(-260, 520, 250)).norm(), 1e-9);
+  EXPECT_LT((at(f.left, Point::BARA_LnkPnt) - Vec3(-60, 520, 250)).norm(), 1e-9);
+  EXPECT_LT((at(f.left, Point::LOWA_BarPnt) - Vec3(-60, 520, 180)).norm(), 1e-9);
+  EXPECT_EQ(m.axle(Axle::Rear).bar.type, BarSpec::Type::None);
+  EXPECT_NO_THROW(build_model(m));
+  // A bar of another template is named, never dropped silently.
+  fs::create_directories(temp("chrono"));
+  for (const char* f : {"hardpoint_macpherson.json", "hardpoint_rack.json"})
+    fs::copy_file(kData / "chrono" / f, temp("chrono") / f, fs::copy_options::overwrite_existing);
+  write("chrono/hardpoint_antirollbar.json",
+        replaced(slurp_text(kData / "chrono/hardpoint_antirollbar.json"), "AntirollBarRSD", "AntirollBarBeam"));
+  const Exchange other = read_chrono(write("arb.json", slurp_text(kData / "chrono/hardpoint_vehicle_arb.json")), std::nullopt);
+  EXPECT_THAT(other.unknown, ::testing::Contains(HasSubstr(
+                                 "hardpoint_antirollbar.json: Template \"AntirollBarBeam\" (the anti-roll bar imported is AntirollBarRSD)")));
+  EXPECT_EQ(import(other, tyre(632)).axle(Axle::Front).bar.type, BarSpec::Type::None);
+}
+
+// Every layout a file's points can describe has points of its own, which name it back.
+TEST(Exchange, EveryLayoutIsToldByItsPoints) {
+  ASSERT_FALSE(exchange_layouts().empty());
+  for (const ExchangeLayout& l : exchange_layouts()) {
+    std::vector<std::string> names;
+    for (const TypePoint& t : axle_layout(l.type, l.actuation, l.bar).points) names.emplace_back(point_name(t.point));
+    const std::optional<ExchangeLayout> back = layout_of(names);
+    ASSERT_TRUE(back) << axle_layout(l.type, l.actuation, l.bar).what();
+    EXPECT_TRUE(*back == l) << axle_layout(l.type, l.actuation, l.bar).what() << " read back as "
+                            << axle_layout(back->type, back->actuation, back->bar).what();
+  }
+}
+
+// What neither a table nor a subsystem file gives: the wheels and the steering, as options.
+ImportOptions wheels_of(const ModelSpec& m) {
+  ImportOptions o;
+  for (Axle a : kAxles) {
+    const WheelSpec& w = m.axle(a).wheel_left;
+    ExchangeAxle& x = o.overrides[int(a)];
+    x.tire_diameter = w.tire_diameter, x.rim_diameter = w.rim_diameter, x.tire_width = w.tire_width;
+    x.static_camber = w.static_camber, x.static_toe = w.static_toe;
+    x.rack = m.axle(a).steering.type == SteeringSpec::Type::Rack;
+    if (*x.rack) x.c_factor = m.axle(a).steering.c_factor;
+  }
+  return o;
+}
+
+// Export then import, through a CSV table and Adams subsystem files, gives the same points to
+// 1e-9 mm for rockers with push and pull rods, a separate damper, U-bars and T-bars on rockers
+// and lower arms and MacPherson struts; with the model as --template the same layout, bar
+// stiffness included; without it the layout from the points alone (the stiffness 0).
+TEST(RoundTrip, RockersRodsBarsAndStrutsThroughCsvAndAdams) {
+  for (const char* name : {"fsae/model.yaml", "fsae/model-tbar.yaml", "macpherson/model.yaml"}) {
+    SCOPED_TRACE(name);
+    const ModelSpec a = read_model_spec(kExamples / name);
+    const Exchange ex = from_model_spec(a);
+    write_point_table(ex, temp("every.csv"));
+    std::vector<std::string> notes;
+    const auto files = write_adams(ex, temp("every.sub"), notes);
+    const auto read_csv = [&] { return read_point_table(temp("every.csv")); };
+    const auto read_sub = [&] { return read_adams({files[0], files[1]}); };
+    ImportOptions with = wheels_of(a), bare = wheels_of(a);
+    with.base = a;
+    for (const auto& [format, read] : std::vector<std::pair<const char*, std::function<Exchange()>>>{
+             {"csv", read_csv}, {"adams", read_sub}}) {
+      SCOPED_TRACE(format);
+      const ModelSpec b = import(read(), with), c = import(read(), bare);
+      expect_same(a, b);
+      expect_same(a, c);
+      for (Axle ax : kAxles) {
+        EXPECT_TRUE(layout_of_axle(b.axle(ax)) == layout_of_axle(a.axle(ax))) << axle_name(ax);
+        ExchangeLayout labels = layout_of_axle(a.axle(ax));
+        labels.bar.stiffness = 0;
+        EXPECT_TRUE(layout_of_axle(c.axle(ax)) == labels) << axle_name(ax);
+      }
+    }
+  }
+}
+
+// Chrono's templates carry MacPherson struts and AntirollBarRSD U-bars (on the lower arm, its
+// arm along X, its drop link vertical): export then import gives the same points and bar.
+TEST(RoundTrip, ChronoMacPhersonStrutsAndAntirollBar) {
+  for (const ModelSpec& a : {read_model_spec(kExamples / "macpherson/model.yaml"),
+                             import(read_chrono(kData / "chrono/hardpoint_vehicle_arb.json", std::nullopt), tyre(632))}) {
+    write_chrono(from_model_spec(a), temp("strut.json"));
+    ImportOptions opt;
+    for (Axle ax : kAxles) {
+      const TireSize t = read_chrono_tire(temp(fmt::format("strut_{}_tire.json", axle_name(ax))));
+      auto& o = opt.overrides[int(ax)];
+      o.tire_diameter = t.diameter, o.tire_width = t.width, o.rim_diameter = t.rim_diameter;
+    }
+    const ModelSpec b = import(read_chrono(temp("strut.json"), std::nullopt), opt);
+    expect_same(a, b);
+    for (Axle ax : kAxles) EXPECT_TRUE(layout_of_axle(b.axle(ax)) == layout_of_axle(a.axle(ax))) << a.name << " " << axle_name(ax);
+  }
+}
+
+// What a format cannot carry is refused by name (Chrono: a rocker) or said (a table: the bar's
+// stiffness; Adams: the points without a name in its template).
+TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
+  const std::string fsae = (kExamples / "fsae/model.yaml").string();
+  std::string out;
+  EXPECT_EQ(run("export " + fsae + " --format chrono -o " + temp("fsae.json").string(), out), 1);
+  EXPECT_THAT(out, HasSubstr("front axle: a double_wishbone suspension with a push_rod and a u_bar: Chrono's "
+                             "DoubleWishbone and MacPhersonStrut templates have no rocker"));
+  EXPECT_FALSE(fs::exists(temp("fsae.json")));
+  ASSERT_EQ(run("export " + fsae + " --format csv -o " + temp("fsae.csv").string(), out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): front axle: the anti-roll bar's stiffness, 2 N m/deg"));
+  EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): rear axle: the anti-roll bar's stiffness, 1.5 N m/deg"));
+  ASSERT_EQ(run("export " + fsae + " --format adams -o " + temp("fsae.sub").string(), out), 0) << out;
+  EXPECT_THAT(out, HasSubstr("note: front axle: bara_lnkpnt, chas_barpnt, chas_rocax1, chas_rocax2, chas_sprpnt, "
+                             "lowa_rodpnt, rock_barpnt, rock_rodpnt, rock_sprpnt have no hardpoint in Adams/Car's "
+                             "double-wishbone template"));
+  EXPECT_THAT(slurp_text(temp("fsae_front.sub")), HasSubstr("'rock_rodpnt'  'left/right'  0  -250  460\n"));
 }
 
 }  // namespace
