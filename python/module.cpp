@@ -17,9 +17,11 @@
 #include <thread>
 #include <vector>
 
+#include "io/load_case_file.hpp"
 #include "io/model_file.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
+#include "kinematics/forces.hpp"
 #include "kinematics/sweep.hpp"
 #include "study/run.hpp"
 #include "study/study.hpp"
@@ -56,6 +58,81 @@ study::StudyProblem read_problem(const std::filesystem::path& file) {
   } catch (const study::StudyError& e) {
     throw InputError(file.string() + ": " + e.what());
   }
+}
+
+// The load on every wheel (docs/forces.md, "Loads"): a dict as one case of a load-case file,
+// {'fl': {'Fx': .., 'Fz': .., 'Mz': .., 'wheel_centre': {'Fx': ..}}, ...} (N, N m; keys not
+// given are 0) for every corner the model has and no other, or a load-case file's path and
+// `name` one of its cases (needed when it has several), as simulate --case FILE --case-name.
+py::dict as_dict(const py::handle& value, const std::string& what, const std::string& expected) {
+  if (!py::isinstance<py::dict>(value)) throw py::type_error(what + ": expected " + expected + ", got " + std::string(py::repr(value)));
+  return py::reinterpret_borrow<py::dict>(value);
+}
+
+std::array<WheelLoad, 4> wheel_loads(const Model& model, const py::object& load, const py::object& name) {
+  if (py::isinstance<py::str>(load) || py::isinstance(load, py::module_::import("os").attr("PathLike"))) {
+    const std::filesystem::path file = load.cast<std::filesystem::path>();
+    std::vector<LoadCase> cases;
+    {
+      py::gil_scoped_release unlocked;
+      cases = io::read_load_cases(file, model.spec);
+    }
+    const std::string wanted = name.is_none() ? "" : cast<std::string>(name, "case", "a case name (str)");
+    std::string names;
+    for (const LoadCase& c : cases) {
+      if (c.name == wanted || (wanted.empty() && cases.size() == 1)) return c.wheel;
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    throw InputError(file.string() + ": " + (wanted.empty() ? "give one of its cases with case=" : "no case '" + wanted + "'") +
+                     " (it has: " + names + ")");
+  }
+  if (!name.is_none()) throw py::type_error("case: only with a load-case file's path as the load");
+  const auto corners = as_dict(load, "load", "a dict of the corners' loads or a load-case file's path");
+  static const std::array<std::string, 3> kForce{"Fx", "Fy", "Fz"}, kMoment{"Mx", "My", "Mz"};
+  auto index = [](const std::array<std::string, 3>& names, const std::string& k) {
+    return int(std::find(names.begin(), names.end(), k) - names.begin());  // 3: none of them
+  };
+  auto number = [](const py::handle& v, const std::string& what) {
+    const double x = cast<double>(v, what, "a number");
+    if (!std::isfinite(x)) throw py::value_error(what + ": expected a finite number, got " + std::string(py::repr(v)));
+    return x;
+  };
+  std::string has;
+  for (Corner c : kCorners)
+    if (model.has(axle_of(c))) has += (has.empty() ? "" : ", ") + std::string(corner_name(c));
+  std::array<WheelLoad, 4> out{};
+  std::array<bool, 4> given{};
+  for (const auto& [key, value] : corners) {
+    const std::string corner = py::str(key), what = "load['" + corner + "']";
+    std::optional<Corner> c;
+    for (Corner k : kCorners)
+      if (corner_name(k) == corner && model.has(axle_of(k))) c = k;
+    if (!c) throw py::key_error("load: '" + corner + "' is not a corner of the model (it has: " + has + ")");
+    WheelLoad& w = out[std::size_t(*c)];
+    given[std::size_t(*c)] = true;
+    for (const auto& [k_, v] : as_dict(value, what, "a dict of Fx, Fy, Fz, Mx, My, Mz, wheel_centre")) {
+      const std::string k = py::str(k_), at = what + "['" + k + "']";
+      if (k == "wheel_centre") {
+        for (const auto& [ck_, cv] : as_dict(v, at, "a dict of Fx, Fy, Fz")) {
+          const std::string ck = py::str(ck_);
+          const int i = index(kForce, ck);
+          if (i == 3) throw py::key_error(at + ": unknown key '" + ck + "' (expected Fx, Fy, Fz)");
+          w.centre_force[i] = number(cv, at + "['" + ck + "']");
+        }
+      } else if (const int i = index(kForce, k); i < 3) {
+        w.force[i] = number(v, at);
+      } else if (const int j = index(kMoment, k); j < 3) {
+        w.moment[j] = number(v, at);
+      } else {
+        throw py::key_error(what + ": unknown key '" + k + "' (expected Fx, Fy, Fz, Mx, My, Mz, wheel_centre)");
+      }
+    }
+  }
+  for (Corner c : kCorners)
+    if (model.has(axle_of(c)) && !given[std::size_t(c)])
+      throw py::key_error("load: no load for corner '" + std::string(corner_name(c)) +
+                          "' (give every corner the model has, {} for none: " + has + ")");
+  return out;
 }
 
 // A sweep as named columns: the CSV's header names, one numpy array (one value per solved
@@ -123,7 +200,8 @@ class PyModel {
   }
 
   Table simulate(const std::string& motion, double from, double to, double step, const py::dict& hold,
-                 bool positions, const py::object& roll_axis, const py::object& pitch_axis) const {
+                 bool positions, const py::object& roll_axis, const py::object& pitch_axis, const py::object& load,
+                 const py::object& case_name) const {
     SweepSpec spec;
     motion_axis(roll_axis, "roll_axis", spec.roll_axis, spec.instant_roll);
     motion_axis(pitch_axis, "pitch_axis", spec.pitch_axis, spec.instant_pitch);
@@ -140,10 +218,51 @@ class PyModel {
     SweepOptions options;
     options.positions = positions;
     const std::shared_ptr<const Model> model = model_;
+    if (!load.is_none()) options.load = wheel_loads(*model, load, case_name);
+    else if (!case_name.is_none()) throw py::type_error("case: only with a load");
     py::gil_scoped_release unlocked;
     spec.validate();
     const SweepResult r = run_sweep(*model, spec, options);
     return Table(r, motion);
+  }
+
+  // The member forces at a pose, as `hardpoint forces` (docs/forces.md): by corner, each
+  // member's axial force (N, tension positive), each pickup's reaction on the chassis (N,
+  // ground frame) and a U-bar's torque on this side's arm (N m).
+  py::dict forces(const py::object& load, const py::object& case_name, const py::dict& pose) const {
+    const std::shared_ptr<const Model> model = model_;
+    const std::array<WheelLoad, 4> loads = wheel_loads(*model, load, case_name);
+    MotionState state;
+    for (const auto& [key, value] : pose) {
+      const std::string name = py::str(key);
+      state[motion_of(name)] = cast<double>(value, "pose['" + name + "']", "a number");
+    }
+    SolvedCar car;
+    std::array<CornerForces, 4> f;
+    {
+      py::gil_scoped_release unlocked;
+      car = solve_car(*model, state);
+      if (!car.failure) f = car_forces(*model, car, loads);
+    }
+    if (car.failure)
+      throw InputError("the pose cannot be solved: corner " + std::string(corner_name(car.failure->corner)) +
+                       " could not be assembled: " + std::string(describe(car.failure->status)));
+    py::dict out;
+    for (Corner c : kCorners) {
+      if (!model->has(axle_of(c))) continue;
+      const CornerForces& k = f[std::size_t(c)];
+      if (!k.problem.empty())
+        throw InputError("corner " + std::string(corner_name(c)) + ": the pose cannot carry the load: " + std::string(k.problem));
+      py::dict members, pickups, corner;
+      for (const MemberForce& m : k.members) members[py::str(std::string(m.name))] = m.force;
+      for (const PickupForce& p : k.pickups)
+        pickups[py::str(std::string(point_name(p.point)))] = py::make_tuple(p.force.x(), p.force.y(), p.force.z());
+      corner["members"] = members;
+      corner["pickups"] = pickups;
+      if (model->spec.axle(axle_of(c)).bar.type == BarSpec::Type::UBar) corner["bar_torque"] = k.bar_torque;
+      out[py::str(std::string(corner_name(c)))] = corner;
+    }
+    return out;
   }
 
   // roll_axis / pitch_axis as simulate --roll-axis / --pitch-axis: None (the default axis),
@@ -645,9 +764,16 @@ PYBIND11_MODULE(hardpoint, m) {
       .def("check", &PyModel::check, "the static position's channels: column -> value")
       .def("simulate", &PyModel::simulate, py::arg("motion"), py::arg("start"), py::arg("stop"), py::arg("step"),
            py::arg("hold") = py::dict(), py::arg("positions") = false, py::arg("roll_axis") = py::none(),
-           py::arg("pitch_axis") = py::none(),
+           py::arg("pitch_axis") = py::none(), py::arg("load") = py::none(), py::arg("case") = py::none(),
            "sweep `motion` from start to stop (inclusive) by step, holding the others, e.g. hold={'steer': 90}; "
-           "roll_axis / pitch_axis: 'instant' or ((x, y, z), (dx, dy, dz)) as simulate --roll-axis / --pitch-axis")
+           "roll_axis / pitch_axis: 'instant' or ((x, y, z), (dx, dy, dz)) as simulate --roll-axis / --pitch-axis; "
+           "load: the wheels' loads at every step, adding the member-force columns (as simulate --case): "
+           "{'fl': {'Fx': .., 'Fz': .., 'Mz': .., 'wheel_centre': {'Fx': ..}}, ...} (N, N m) or a load-case file, "
+           "case its case's name")
+      .def("forces", &PyModel::forces, py::arg("load"), py::arg("case") = py::none(), py::arg("pose") = py::dict(),
+           "member forces at a pose for a load (as simulate's load), as hardpoint forces: "
+           "{'fl': {'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m}, ...}; "
+           "pose: {'heave': mm, 'roll': deg, 'pitch': deg, 'steer': deg}, default static")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")
       .def("save", &PyModel::save, py::arg("path"), "write the model file")

@@ -1,6 +1,7 @@
 """The hardpoint Python module against the hardpoint command line (CTest python_module).
 Needs HARDPOINT_BINARY_DIR and HARDPOINT_SOURCE_DIR, and PYTHONPATH=<build>/python."""
 import csv
+import json
 import os
 import shutil
 import subprocess
@@ -231,6 +232,92 @@ class Optimize(Scratch):
 
         with self.assertRaisesRegex(ZeroDivisionError, "from the callback"):
             hardpoint.optimize(RUN01, out=os.path.join(self.dir, "z"), generations=5, progress=progress)
+
+
+CASES = os.path.join(SOURCE, "examples", "gt3", "load-cases.yaml")
+CORNERS = ("fl", "fr", "rl", "rr")
+
+
+class Forces(Scratch):
+    """Model.forces and simulate(load=...) (docs/python.md, docs/forces.md)."""
+
+    def test_forces_equal_the_cli_json(self):
+        # One case with every key, as a load-case file (for the CLI and Model.forces) and as a dict.
+        load = {"fl": {"Fx": -900, "Fy": 2400, "Fz": 1500, "Mx": 12, "My": -30, "Mz": 60},
+                "fr": {"Fy": 7900, "Fz": 4900, "Mz": 180, "wheel_centre": {"Fx": 800, "Fy": -50, "Fz": 20}},
+                "rl": {"Fz": 2200, "wheel_centre": {"Fx": 3500}}, "rr": {}}
+        cases = os.path.join(self.dir, "case.yaml")
+        with open(cases, "w") as f:
+            f.write("cases:\n  every_key:\n")
+            for c, w in load.items():
+                keys = ", ".join(f"{k}: {v}" if k != "wheel_centre" else
+                                 "wheel_centre: {" + ", ".join(f"{a}: {b}" for a, b in v.items()) + "}" for k, v in w.items())
+                f.write(f"    {c}: {{{keys}}}\n")
+        path = os.path.join(self.dir, "forces.json")
+        done = cli("forces", GT3, "--case", cases, "--motion", "roll=0.5", "--json", path, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(path) as f:
+            want = json.load(f)["cases"][0]["corners"]
+        m = hardpoint.Model.load(GT3)
+        for given in (load, cases):
+            got = m.forces(given, pose={"roll": 0.5})
+            for corner in CORNERS:
+                self.assertEqual(list(got[corner]["members"]), [t["name"] for t in want[corner]["members"]])
+                for t in want[corner]["members"]:
+                    self.assertAlmostEqual(got[corner]["members"][t["name"]], t["force_N"], delta=1e-9 * abs(t["force_N"]) + 1e-9,
+                                           msg=f"{given if given is cases else 'dict'} {corner} {t['name']}")
+                for p in want[corner]["pickups"]:
+                    np.testing.assert_allclose(got[corner]["pickups"][p["point"]], p["force_N"], rtol=1e-12, atol=1e-9)
+
+    def test_statics_are_linear_and_mirror_symmetric(self):
+        # At a fixed pose the members' forces are linear in the load: twice the load, twice
+        # every force. GT3 is a mirror image: a right wheel's load mirrored (Fy, Mx, Mz
+        # negated) from the left's gives the left's member forces.
+        m = hardpoint.Model.load(GT3)
+        left = {"Fx": -900, "Fy": 2100, "Fz": 3500, "Mx": 15, "Mz": 40, "wheel_centre": {"Fx": 300}}
+        right = dict(left, Fy=-2100, Mx=-15, Mz=-40)
+        load = {"fl": left, "fr": right, "rl": {"Fz": 2000}, "rr": {"Fz": 2000}}
+        double = {c: {k: (2 * v if k != "wheel_centre" else {"Fx": 2 * v["Fx"]}) for k, v in w.items()} for c, w in load.items()}
+        once, twice = m.forces(load), m.forces(double)
+        for c in CORNERS:
+            for name, t in once[c]["members"].items():
+                self.assertAlmostEqual(twice[c]["members"][name], 2 * t, delta=1e-9 * max(1, abs(t)), msg=c + " " + name)
+        for name, t in once["fl"]["members"].items():
+            self.assertAlmostEqual(once["fr"]["members"][name], t, delta=1e-9 * max(1, abs(t)), msg=name)
+        self.assertGreater(max(abs(t) for t in once["fl"]["members"].values()), 1000)
+
+    def test_a_sweep_under_a_load_has_the_forces_at_each_step(self):
+        m = hardpoint.Model.load(GT3)
+        r = m.simulate("heave", -20, 20, 10, load=CASES, case="braking")
+        self.assertTrue(r.complete, r.failures)
+        heave = list(r["heave_mm"])
+        for step in (0, 3):
+            f = m.forces(CASES, case="braking", pose={"heave": heave[step]})
+            for c in CORNERS:
+                for name, t in f[c]["members"].items():
+                    self.assertAlmostEqual(r[f"force_{name}_{c}"][step], t, delta=1e-9 * max(1, abs(t)))
+        self.assertEqual(r.units["force_tie_rod_fl"], "N")
+
+    def test_bad_loads_raise(self):
+        m = hardpoint.Model.load(GT3)
+        none = {c: {} for c in CORNERS}
+        for load, kind, text in [
+                ({"fl": {}}, KeyError, "no load for corner 'fr'"),
+                (dict(none, fl={"Fq": 1}), KeyError, "load['fl']: unknown key 'Fq'"),
+                (dict(none, fl={"Fz": float("nan")}), ValueError, "load['fl']['Fz']: expected a finite number"),
+                (dict(none, fl={"wheel_centre": {"Mz": 1}}), KeyError, "load['fl']['wheel_centre']: unknown key 'Mz'"),
+                (dict(none, xx={}), KeyError, "'xx' is not a corner of the model"),
+                (dict(none, fl=5), TypeError, "load['fl']: expected a dict"),
+                (CASES, hardpoint.InputError, "give one of its cases with case= (it has: braking, left_turn, traction)")]:
+            with self.assertRaises(kind, msg=text) as e:
+                m.forces(load)
+            self.assertIn(text, str(e.exception))
+        with self.assertRaisesRegex(hardpoint.InputError, "no case 'x'"):
+            m.simulate("heave", -1, 1, 1, load=CASES, case="x")
+        with self.assertRaisesRegex(TypeError, "case: only with a load"):
+            m.simulate("heave", -1, 1, 1, case="braking")
+        with self.assertRaisesRegex(hardpoint.InputError, "the pose cannot be solved: corner fl"):
+            m.forces(none, pose={"heave": 1000})
 
 
 if __name__ == "__main__":
