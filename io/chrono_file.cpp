@@ -220,8 +220,13 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
                          steering.is_array() ? steering.size() : 0, given.dump()));
     const auto index = given.get<std::size_t>();
     const Doc st = load(resolve(file, d.text(steering[index], "Input File"), d));
-    if (d.text(st.root, "Template") == "RackPinion")
+    const std::string steering_template = d.text(st.root, "Template");
+    if (steering_template == "RackPinion")
       axle.c_factor = 2 * std::numbers::pi * kMm * st.number(st.at(st.root, "Pinion", ""), "Radius", "Pinion");
+    else  // a PitmanArm, RotaryArm, ...: its linkage is not imported, the axle steers by a rack
+      ex.notes.push_back(fmt::format("{}: steering template \"{}\" has no counterpart: the {} axle steers with a rack "
+                                     "moving CHAS_TiePnt sideways (the c-factor: --c-factor or --template)",
+                                     st.file.string(), steering_template, axle_name(a)));
   }
   return ex;
 }

@@ -96,7 +96,7 @@ Hardpoints points_of(const std::map<std::string, Vec3>& given, const ExchangeLay
     throw InputError(fmt::format("{}: {}: {}{}{} (a {} has {})", source, where(a, s),
                                  missing.empty() ? "" : fmt::format("missing points {}", fmt::join(missing, ", ")),
                                  missing.empty() || extra.empty() ? "" : "; ",
-                                 extra.empty() ? "" : fmt::format("points {} are not of this layout", fmt::join(extra, ", ")),
+                                 extra.empty() ? "" : fmt::format("not points of it: {}", fmt::join(extra, ", ")),
                                  layout(l).what(), fmt::join(want, ", ")));
   Hardpoints h{};
   for (const TypePoint& t : layout(l).points) at(h, t.point) = given.at(std::string(point_name(t.point)));

@@ -543,5 +543,40 @@ TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
   EXPECT_THAT(slurp_text(temp("fsae_front.sub")), HasSubstr("'rock_rodpnt'  'left/right'  0  -250  460\n"));
 }
 
+// Points that make no layout are refused with the nearest layout's missing and extra points:
+// the GT3's front with a push rod's outer end too is a double A-arm with one point extra (a
+// push-rod layout would miss five: the rocker axis, ROCK_RodPnt, ROCK_SprPnt, CHAS_SprPnt);
+// without its coil-over's lower end, a double A-arm missing one.
+TEST(Import, PointsThatMakeNoLayoutNameTheNearest) {
+  const ModelSpec gt3 = read_model_spec(kExamples / "gt3/gt3.yaml");
+  Exchange extra = from_model_spec(gt3);
+  extra.axle(Axle::Front).layout.reset();
+  Exchange missing = extra;
+  extra.axle(Axle::Front).left["LOWA_RodPnt"] = Vec3(0, 500, 150);
+  missing.axle(Axle::Front).left.erase("NSMA_AttPnt");
+  EXPECT_THAT(error_of([&] { import(extra, wheels_of(gt3)); }),
+              HasSubstr("test: front axle, left side: not points of it: LOWA_RodPnt (a double_wishbone suspension has "
+                        "CHAS_AttPnt, CHAS_LowAft,"));
+  EXPECT_THAT(error_of([&] { import(missing, wheels_of(gt3)); }),
+              HasSubstr("test: front axle, left side: missing points NSMA_AttPnt (a double_wishbone suspension has "));
+}
+
+// A steering subsystem other than a RackPinion (Chrono's PitmanArm) is said, not taken
+// silently: the axle steers by a rack whose c-factor the file does not give.
+TEST(ChronoImport, APitmanArmIsSaid) {
+  fs::create_directories(temp("chrono"));
+  fs::copy_file(kData / "chrono/DoubleWishbone.json", temp("chrono/DoubleWishbone.json"),
+                fs::copy_options::overwrite_existing);
+  write("chrono/pitman.json", R"({"Name": "a Pitman arm", "Type": "Steering", "Template": "PitmanArm"})");
+  const fs::path vehicle = write("pitman_vehicle.json",
+                                 replaced(slurp_text(kData / "chrono/hardpoint_vehicle.json"), "chrono/hardpoint_rack.json",
+                                          "chrono/pitman.json"));
+  const Exchange ex = read_chrono(vehicle, std::nullopt);
+  EXPECT_THAT(ex.notes, ::testing::Contains(HasSubstr(
+                            "pitman.json: steering template \"PitmanArm\" has no counterpart: the front axle steers with a rack")));
+  EXPECT_TRUE(ex.axle(Axle::Front).rack.value_or(false));
+  EXPECT_FALSE(ex.axle(Axle::Front).c_factor);
+}
+
 }  // namespace
 }  // namespace hardpoint::io
