@@ -118,6 +118,7 @@ void export_model(const std::string& model, const std::string& format, const std
   else throw std::invalid_argument(fmt::format("--format {}: expected chrono, adams or csv", format));
   for (const auto& f : written) say("wrote {}\n", f.string());
   // What the files cannot hold (Chrono's templates refuse what they cannot).
+  for (const auto& n : io::not_exchanged(spec)) say("not exported (no exchange format carries it): {}\n", n);
   if (format != "chrono")
     for (const auto& n : io::not_carried_by_points(ex)) say("not exported (no place for it in {}): {}\n", format, n);
   for (const auto& n : notes) say("note: {}\n", n);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "io/model_file.hpp"
@@ -165,6 +166,26 @@ std::vector<std::string> exchange_point_names() {
   for (Point p : points) names.emplace_back(point_name(p));
   names.emplace_back(kWheelCentre);
   return names;
+}
+
+std::vector<std::string> not_exchanged(const ModelSpec& spec) {
+  const VehicleSpec& v = spec.vehicle;
+  std::vector<std::string> out{fmt::format(
+      "the vehicle data (mass {} kg, front_mass_fraction {}, cg_height {} mm, brake_front_fraction {}, "
+      "drive_front_fraction {})",
+      v.mass, v.front_mass_fraction, v.cg_height, v.brake_front_fraction, v.drive_front_fraction)};
+  for (Axle a : kAxles) {
+    if (!spec.has(a)) continue;
+    const AxleSpec& ax = spec.axle(a);
+    std::vector<std::string> what;
+    if (ax.spring_rate) what.push_back(fmt::format("spring_rate {} N/mm", *ax.spring_rate));
+    if (ax.torsion_bar_rate) what.push_back(fmt::format("torsion_bar_rate {} N m/deg", *ax.torsion_bar_rate));
+    if (!ax.bushings.empty()) what.push_back(fmt::format("{} bushings", ax.bushings.size()));
+    if (std::isfinite(ax.tire.vertical) || std::isfinite(ax.tire.lateral)) what.push_back("the tyre's stiffness");
+    if (!what.empty()) out.push_back(fmt::format("{} axle: {}", axle_name(a), fmt::join(what, ", ")));
+  }
+  if (spec.packaging.present) out.push_back("the packaging solids");
+  return out;
 }
 
 std::vector<std::string> not_carried_by_points(const Exchange& ex) {

@@ -74,6 +74,10 @@ std::vector<std::string> exchange_point_names();
 std::span<const ExchangeLayout> exchange_layouts();
 std::optional<ExchangeLayout> layout_of(const std::vector<std::string>& names);
 
+// What of the model no exchange format carries (its vehicle data, spring rates, bushings,
+// tyre stiffness, packaging solids), for `export` to name: --template gives them back.
+std::vector<std::string> not_exchanged(const ModelSpec& spec);
+
 // What a format that carries points alone (CSV, Adams) loses of `ex`: per axle, a layout its
 // points do not tell (read back as layout_of(points)) and a bar stiffness, for the output.
 std::vector<std::string> not_carried_by_points(const Exchange& ex);

@@ -525,7 +525,8 @@ TEST(RoundTrip, ChronoMacPhersonStrutsAndAntirollBar) {
 }
 
 // What a format cannot carry is refused by name (Chrono: a rocker) or said (a table: the bar's
-// stiffness; Adams: the points without a name in its template).
+// stiffness; Adams: the points without a name in its template; every format: the vehicle data,
+// rates, bushings and tyre stiffness).
 TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
   const std::string fsae = (kExamples / "fsae/model.yaml").string();
   std::string out;
@@ -534,6 +535,11 @@ TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
                              "DoubleWishbone and MacPhersonStrut templates have no rocker"));
   EXPECT_FALSE(fs::exists(temp("fsae.json")));
   ASSERT_EQ(run("export " + fsae + " --format csv -o " + temp("fsae.csv").string(), out), 0) << out;
+  // examples/fsae/model.yaml's vehicle block, the front's spring rate, five bushings, tyre.
+  EXPECT_THAT(out, HasSubstr("not exported (no exchange format carries it): the vehicle data (mass 300 kg, "
+                             "front_mass_fraction 0.47, cg_height 290 mm, brake_front_fraction 0.65, drive_front_fraction 0)"));
+  EXPECT_THAT(out, HasSubstr("not exported (no exchange format carries it): front axle: spring_rate 35 N/mm, 5 bushings, "
+                             "the tyre's stiffness"));
   EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): front axle: the anti-roll bar's stiffness, 2 N m/deg"));
   EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): rear axle: the anti-roll bar's stiffness, 1.5 N m/deg"));
   ASSERT_EQ(run("export " + fsae + " --format adams -o " + temp("fsae.sub").string(), out), 0) << out;
