@@ -72,10 +72,9 @@ LoadCase named_case(const Model& model, const std::string& model_file, const Nam
   m.lateral_g = a.lateral_g.value_or(n.lateral);
   m.longitudinal_g = a.longitudinal_g.value_or(n.longitudinal);
   m.vertical_g = a.vertical_g.value_or(n.vertical);
-  if (!a.lltd->count()) {
-    if (m.lateral_g != 0) lltd_from_model(model, model_file, m.lltd_front);
-    else m.lltd_front = 0.5;  // no lateral transfer to share
-  }
+  if (a.lltd_front) m.lltd_front = *a.lltd_front;
+  else if (m.lateral_g != 0) lltd_from_model(model, model_file, m.lltd_front);
+  else m.lltd_front = 0.5;  // no lateral transfer to share
   const VehicleSpec& v = model.vehicle();
   const tire::Vehicle vehicle{v.mass, v.front_mass_fraction, v.cg_height, model.track(Axle::Front),
                               model.track(Axle::Rear), model.wheelbase()};
@@ -243,10 +242,10 @@ CLI::Option* add_case_options(CLI::App* f, CaseArgs& a, const std::string& what)
   f->add_option("--downforce-front", a.manoeuvre.downforce_front, "Named case: front share of the downforce, 0..1")
       ->check(CLI::Range(0.0, 1.0));
   f->add_option("--air-density", a.manoeuvre.air_density, "Named case: air density [kg/m^3]")->check(kNonNegative);
-  a.lltd = f->add_option("--lltd-front", a.manoeuvre.lltd_front,
-                         "Named case: front share of the lateral load transfer, 0..1; default: the front share of "
-                         "the model's roll stiffness")
-               ->check(CLI::Range(0.0, 1.0));
+  f->add_option("--lltd-front", a.lltd_front,
+                "Named case: front share of the lateral load transfer, 0..1; default: the front share of the "
+                "model's roll stiffness")
+      ->check(CLI::Range(0.0, 1.0));
   f->add_flag("--inboard-brakes", a.inboard_brakes, "Named case: braking forces at the wheel centres, not the contact patches");
   return option;
 }

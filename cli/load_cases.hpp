@@ -17,7 +17,7 @@ struct CaseArgs {
   std::string cases;          // --case FILE_OR_NAME
   tire::Manoeuvre manoeuvre;  // aero and LLTD; the accelerations come from the named case
   std::optional<double> lateral_g, longitudinal_g, vertical_g;
-  const CLI::Option* lltd = nullptr;
+  std::optional<double> lltd_front;  // default: the front share of the model's roll stiffness
   bool inboard_brakes = false;
 };
 

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "io/load_case_file.hpp"
+#include "cli/load_cases.hpp"
 #include "io/model_file.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
@@ -62,31 +62,63 @@ study::StudyProblem read_problem(const std::filesystem::path& file) {
 
 // The load on every wheel (docs/forces.md, "Loads"): a dict as one case of a load-case file,
 // {'fl': {'Fx': .., 'Fz': .., 'Mz': .., 'wheel_centre': {'Fx': ..}}, ...} (N, N m; keys not
-// given are 0) for every corner the model has and no other, or a load-case file's path and
-// `name` one of its cases (needed when it has several), as simulate --case FILE --case-name.
+// given are 0) for every corner the model has and no other; a load-case file's path and `name`
+// one of its cases (needed when it has several), as simulate --case FILE --case-name; or a
+// named steady-state case ('cornering', ...) with `conditions` its options (the CLI's
+// --lateral-g ... as lateral_g ...).
 py::dict as_dict(const py::handle& value, const std::string& what, const std::string& expected) {
   if (!py::isinstance<py::dict>(value)) throw py::type_error(what + ": expected " + expected + ", got " + std::string(py::repr(value)));
   return py::reinterpret_borrow<py::dict>(value);
 }
 
-std::array<WheelLoad, 4> wheel_loads(const Model& model, const py::object& load, const py::object& name) {
+std::array<WheelLoad, 4> wheel_loads(const Model& model, const py::object& load, const py::object& name,
+                                     const py::dict& conditions) {
   if (py::isinstance<py::str>(load) || py::isinstance(load, py::module_::import("os").attr("PathLike"))) {
-    const std::filesystem::path file = load.cast<std::filesystem::path>();
+    cli::CaseArgs a;
+    a.cases = load.cast<std::filesystem::path>().string();
+    for (const auto& [key, value] : conditions) {
+      const std::string k = py::str(key), what = "conditions['" + k + "']";
+      if (k == "inboard_brakes") {
+        a.inboard_brakes = cast<bool>(value, what, "True or False");
+        continue;
+      }
+      const double v = cast<double>(value, what, "a number");
+      // The CLI's checks of the same options.
+      const bool share = k == "downforce_front" || k == "lltd_front", positive = k == "vertical_g";
+      const bool non_negative = k == "speed" || k == "cla" || k == "air_density";
+      if (!std::isfinite(v) || (share && !(v >= 0 && v <= 1)) || (positive && !(v > 0)) || (non_negative && !(v >= 0)))
+        throw py::value_error(what + ": expected " +
+                              (share ? "a share, 0..1" : positive ? "a positive number" : non_negative ? "a number >= 0" : "a finite number") +
+                              ", got " + std::string(py::repr(value)));
+      if (k == "lateral_g") a.lateral_g = v;
+      else if (k == "longitudinal_g") a.longitudinal_g = v;
+      else if (k == "vertical_g") a.vertical_g = v;
+      else if (k == "lltd_front") a.lltd_front = v;
+      else if (k == "speed") a.manoeuvre.speed = v;
+      else if (k == "cla") a.manoeuvre.cla = v;
+      else if (k == "downforce_front") a.manoeuvre.downforce_front = v;
+      else if (k == "air_density") a.manoeuvre.air_density = v;
+      else
+        throw py::key_error("conditions: unknown key '" + k + "' (expected lateral_g, longitudinal_g, vertical_g, speed, "
+                            "cla, downforce_front, air_density, lltd_front, inboard_brakes)");
+    }
     std::vector<LoadCase> cases;
     {
       py::gil_scoped_release unlocked;
-      cases = io::read_load_cases(file, model.spec);
+      cases = cli::load_cases(model, model.spec.name, a);
     }
+    if (conditions.size() && cases.size() != 1) throw py::type_error("conditions: only with a named case");
     const std::string wanted = name.is_none() ? "" : cast<std::string>(name, "case", "a case name (str)");
     std::string names;
     for (const LoadCase& c : cases) {
       if (c.name == wanted || (wanted.empty() && cases.size() == 1)) return c.wheel;
       names += (names.empty() ? "" : ", ") + c.name;
     }
-    throw InputError(file.string() + ": " + (wanted.empty() ? "give one of its cases with case=" : "no case '" + wanted + "'") +
+    throw InputError(a.cases + ": " + (wanted.empty() ? "give one of its cases with case=" : "no case '" + wanted + "'") +
                      " (it has: " + names + ")");
   }
   if (!name.is_none()) throw py::type_error("case: only with a load-case file's path as the load");
+  if (conditions.size()) throw py::type_error("conditions: only with a named case");
   const auto corners = as_dict(load, "load", "a dict of the corners' loads or a load-case file's path");
   static const std::array<std::string, 3> kForce{"Fx", "Fy", "Fz"}, kMoment{"Mx", "My", "Mz"};
   auto index = [](const std::array<std::string, 3>& names, const std::string& k) {
@@ -201,7 +233,7 @@ class PyModel {
 
   Table simulate(const std::string& motion, double from, double to, double step, const py::dict& hold,
                  bool positions, const py::object& roll_axis, const py::object& pitch_axis, const py::object& load,
-                 const py::object& case_name) const {
+                 const py::object& case_name, const py::dict& conditions) const {
     SweepSpec spec;
     motion_axis(roll_axis, "roll_axis", spec.roll_axis, spec.instant_roll);
     motion_axis(pitch_axis, "pitch_axis", spec.pitch_axis, spec.instant_pitch);
@@ -218,8 +250,8 @@ class PyModel {
     SweepOptions options;
     options.positions = positions;
     const std::shared_ptr<const Model> model = model_;
-    if (!load.is_none()) options.load = wheel_loads(*model, load, case_name);
-    else if (!case_name.is_none()) throw py::type_error("case: only with a load");
+    if (!load.is_none()) options.load = wheel_loads(*model, load, case_name, conditions);
+    else if (!case_name.is_none() || conditions.size()) throw py::type_error("case, conditions: only with a load");
     py::gil_scoped_release unlocked;
     spec.validate();
     const SweepResult r = run_sweep(*model, spec, options);
@@ -229,9 +261,9 @@ class PyModel {
   // The member forces at a pose, as `hardpoint forces` (docs/forces.md): by corner, each
   // member's axial force (N, tension positive), each pickup's reaction on the chassis (N,
   // ground frame) and a U-bar's torque on this side's arm (N m).
-  py::dict forces(const py::object& load, const py::object& case_name, const py::dict& pose) const {
+  py::dict forces(const py::object& load, const py::object& case_name, const py::dict& conditions, const py::dict& pose) const {
     const std::shared_ptr<const Model> model = model_;
-    const std::array<WheelLoad, 4> loads = wheel_loads(*model, load, case_name);
+    const std::array<WheelLoad, 4> loads = wheel_loads(*model, load, case_name, conditions);
     MotionState state;
     for (const auto& [key, value] : pose) {
       const std::string name = py::str(key);
@@ -257,6 +289,12 @@ class PyModel {
       for (const MemberForce& m : k.members) members[py::str(std::string(m.name))] = m.force;
       for (const PickupForce& p : k.pickups)
         pickups[py::str(std::string(point_name(p.point)))] = py::make_tuple(p.force.x(), p.force.y(), p.force.z());
+      const WheelLoad& w = loads[std::size_t(c)];
+      corner["load"] = py::dict(py::arg("Fx") = w.force.x(), py::arg("Fy") = w.force.y(), py::arg("Fz") = w.force.z(),
+                                py::arg("Mx") = w.moment.x(), py::arg("My") = w.moment.y(), py::arg("Mz") = w.moment.z(),
+                                py::arg("wheel_centre") = py::dict(py::arg("Fx") = w.centre_force.x(),
+                                                                   py::arg("Fy") = w.centre_force.y(),
+                                                                   py::arg("Fz") = w.centre_force.z()));
       corner["members"] = members;
       corner["pickups"] = pickups;
       if (model->spec.axle(axle_of(c)).bar.type == BarSpec::Type::UBar) corner["bar_torque"] = k.bar_torque;
@@ -765,14 +803,17 @@ PYBIND11_MODULE(hardpoint, m) {
       .def("simulate", &PyModel::simulate, py::arg("motion"), py::arg("start"), py::arg("stop"), py::arg("step"),
            py::arg("hold") = py::dict(), py::arg("positions") = false, py::arg("roll_axis") = py::none(),
            py::arg("pitch_axis") = py::none(), py::arg("load") = py::none(), py::arg("case") = py::none(),
+           py::arg("conditions") = py::dict(),
            "sweep `motion` from start to stop (inclusive) by step, holding the others, e.g. hold={'steer': 90}; "
            "roll_axis / pitch_axis: 'instant' or ((x, y, z), (dx, dy, dz)) as simulate --roll-axis / --pitch-axis; "
            "load: the wheels' loads at every step, adding the member-force columns (as simulate --case): "
-           "{'fl': {'Fx': .., 'Fz': .., 'Mz': .., 'wheel_centre': {'Fx': ..}}, ...} (N, N m) or a load-case file, "
-           "case its case's name")
-      .def("forces", &PyModel::forces, py::arg("load"), py::arg("case") = py::none(), py::arg("pose") = py::dict(),
+           "{'fl': {'Fx': .., 'Fz': .., 'Mz': .., 'wheel_centre': {'Fx': ..}}, ...} (N, N m), a load-case file "
+           "(case: its case's name) or a named case ('cornering', 'braking', 'combined', 'bump'; conditions: "
+           "{'lateral_g': .., 'lltd_front': .., ...} as its CLI options)")
+      .def("forces", &PyModel::forces, py::arg("load"), py::arg("case") = py::none(), py::arg("conditions") = py::dict(),
+           py::arg("pose") = py::dict(),
            "member forces at a pose for a load (as simulate's load), as hardpoint forces: "
-           "{'fl': {'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m}, ...}; "
+           "{'fl': {'load': {...}, 'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m}, ...}; "
            "pose: {'heave': mm, 'roll': deg, 'pitch': deg, 'steer': deg}, default static")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")

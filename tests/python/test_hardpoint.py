@@ -298,6 +298,37 @@ class Forces(Scratch):
                     self.assertAlmostEqual(r[f"force_{name}_{c}"][step], t, delta=1e-9 * max(1, abs(t)))
         self.assertEqual(r.units["force_tie_rod_fl"], "N")
 
+    def test_named_cases_as_the_cli(self):
+        fsae = os.path.join(SOURCE, "examples", "fsae", "model.yaml")
+        m = hardpoint.Model.load(fsae)
+        # A bump of 3 G: the tyres carry three times the car's weight (300 kg).
+        bump = m.forces("bump")
+        self.assertAlmostEqual(sum(bump[c]["load"]["Fz"] for c in CORNERS), 3 * 300 * 9.81, delta=1e-9)
+        path = os.path.join(self.dir, "cornering.json")
+        done = cli("forces", fsae, "--case", "cornering", "--lateral-g", "1.2", "--lltd-front", "0.4", "--inboard-brakes",
+                   "--json", path, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(path) as f:
+            want = json.load(f)["cases"][0]["corners"]
+        got = m.forces("cornering", conditions={"lateral_g": 1.2, "lltd_front": 0.4, "inboard_brakes": True})
+        for c in CORNERS:
+            self.assertEqual([got[c]["load"][k] for k in ("Fx", "Fy", "Fz")], want[c]["load"]["contact_patch_force_N"])
+            for t in want[c]["members"]:
+                self.assertAlmostEqual(got[c]["members"][t["name"]], t["force_N"], delta=1e-9 * abs(t["force_N"]) + 1e-9)
+        r = m.simulate("heave", -10, 10, 10, load="braking", conditions={"longitudinal_g": -1.0})
+        self.assertTrue(r.complete, r.failures)
+        self.assertIn("force_push_rod_fl", r)
+        with self.assertRaisesRegex(KeyError, "conditions: unknown key 'lateral'"):
+            m.forces("cornering", conditions={"lateral": 1})
+        with self.assertRaisesRegex(ValueError, r"conditions\['lltd_front'\]: expected a share, 0..1, got 2"):
+            m.forces("cornering", conditions={"lltd_front": 2})
+        with self.assertRaisesRegex(TypeError, "conditions: only with a named case"):
+            m.forces(CASES, conditions={"lateral_g": 1})
+        with self.assertRaisesRegex(hardpoint.InputError, "not a named case"):
+            m.forces("nothing")
+        with self.assertRaisesRegex(hardpoint.InputError, "no front.spring_rate: give --lltd-front"):
+            hardpoint.Model.load(GT3).forces("cornering")
+
     def test_bad_loads_raise(self):
         m = hardpoint.Model.load(GT3)
         none = {c: {} for c in CORNERS}
@@ -314,7 +345,7 @@ class Forces(Scratch):
             self.assertIn(text, str(e.exception))
         with self.assertRaisesRegex(hardpoint.InputError, "no case 'x'"):
             m.simulate("heave", -1, 1, 1, load=CASES, case="x")
-        with self.assertRaisesRegex(TypeError, "case: only with a load"):
+        with self.assertRaisesRegex(TypeError, "case, conditions: only with a load"):
             m.simulate("heave", -1, 1, 1, case="braking")
         with self.assertRaisesRegex(hardpoint.InputError, "the pose cannot be solved: corner fl"):
             m.forces(none, pose={"heave": 1000})
