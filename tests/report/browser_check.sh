@@ -40,18 +40,13 @@ check() {
 
 # A page whose plots and views are SVG drawings (the forces and K&C pages), in a frame whose
 # script measures, as laid out (getBBox), each drawing's lines inside its plot frame, solid and
-# dashed (a tension and a compression), and counts the page's table rows; it writes them into
-# its own DOM for --dump-dom. drawn PAGE PLOTS SOLID DASHED ROWS: PAGE.html must show PLOTS
-# plots, each with at least SOLID solid and DASHED dashed lines drawn, and ROWS table rows.
+# dashed (a tension and a compression), and counts the page's table rows (frame_page).
+# drawn PAGE PLOTS SOLID DASHED ROWS: PAGE.html must show PLOTS plots, each with at least SOLID
+# solid and DASHED dashed lines drawn, and ROWS table rows.
 drawn() {
   local page=$1 plots=$2 solid=$3 dashed=$4 rows=$5 profile status=0
-  cat >"$out/$page-drawn.html" <<EOF
-<!DOCTYPE html><html><body style="margin:0">
-<iframe id="f" src="$page.html" width="1400" height="900" style="border:0"></iframe>
-<pre id="result">pending</pre>
-<script>
-document.getElementById('f').addEventListener('load', () => {
-  const doc = document.getElementById('f').contentDocument, lines = [];
+  frame_page "$out/$page-drawn.html" "$page.html" 1400 900 <<'EOF'
+  const doc = frame.document;
   // A plot or view: an SVG with its frame, its curves or members in the SVG nested in it.
   for (const svg of doc.querySelectorAll('svg')) {
     if (!svg.querySelector(':scope > rect.frame')) continue;
@@ -65,9 +60,7 @@ document.getElementById('f').addEventListener('load', () => {
     lines.push('plot ' + solid + ' ' + dashed + ' ' + svg.querySelector(':scope > text').textContent);
   }
   lines.push('rows ' + doc.querySelectorAll('table tr').length);
-  document.getElementById('result').textContent = '\n' + lines.join('\n') + '\n';
-});
-</script></body></html>
+  report();
 EOF
   profile=$(mktemp -d)
   local flags=("${headless[@]}" --user-data-dir="$profile" --allow-file-access-from-files)

@@ -14,13 +14,8 @@ mkdir -p "$out"
 # The page inside a frame: the wrapper moves the slider through window.hardpointView, reads the
 # canvas and the drawn points, and writes what it found into its own DOM for --dump-dom.
 step=${STEP:-1}
-cat >"$out/wrapper.html" <<EOF
-<!DOCTYPE html><html><body style="margin:0">
-<iframe id="f" src="heave.html" width="1000" height="700" style="border:0"></iframe>
-<pre id="result">pending</pre>
-<script>
-document.getElementById('f').addEventListener('load', () => {
-  const w = document.getElementById('f').contentWindow, view = w.hardpointView;
+frame_page "$out/wrapper.html" heave.html 1000 700 <<EOF
+  const w = frame, view = w.hardpointView;
   const canvas = w.document.querySelector('#hp3d canvas');
   const shown = new URLSearchParams(location.search).get('step');
   w.document.getElementById('hp3d').scrollIntoView();
@@ -36,7 +31,7 @@ document.getElementById('f').addEventListener('load', () => {
     for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) ++ink;
     return ink;
   };
-  const lines = ['steps ' + view.steps()];
+  lines.push('steps ' + view.steps());
   view.setStep(0);
   const first = canvas.toDataURL();
   lines.push('ink ' + pixels());
@@ -53,9 +48,7 @@ document.getElementById('f').addEventListener('load', () => {
   lines.push('tip ' + w.document.querySelector('#hp3d .hp3d-tip').textContent.split('\n')[0]);
   for (const p of view.drawn())
     if (p.design === 0) lines.push('point ' + p.key + ' ' + p.world.join(' ') + ' ' + p.screen.join(' '));
-  document.getElementById('result').textContent = '\n' + lines.join('\n') + '\n';
-});
-</script></body></html>
+  report();
 EOF
 
 flags=("${headless[@]}" --allow-file-access-from-files --virtual-time-budget=5000)
