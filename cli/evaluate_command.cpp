@@ -63,7 +63,7 @@ void evaluate(const DesignArgs& a) {
     const std::string motion(motion_name(s.evaluations[o.evaluation].sweep.swept));
     const double share = sum > 0 ? 100 * curves[i].fitness / sum : 0.0;
     fmt::print("{:<28} {:<9} {:<24} {:>14.6g} {:>8.2f}\n", o.name, motion, o.channel, curves[i].fitness, share);
-    table += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6g}\n", o.name, motion, o.channel, channel_unit(o.channel),
+    table += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.6g}\n", o.name, motion, o.channel, column_unit(*find_column(o.channel)),
                          o.scaling, curves[i].fitness, share);
   }
   fmt::print("overall fitness (eq. 31) {:.10g}\n", overall);

@@ -109,46 +109,40 @@ SweepResult solved_static(const Model& model, const std::string& file) {
 
 // Static values as three small tables: corners, axles, vehicle.
 void print_static(const Model& model, const SweepResult& r) {
-  std::map<std::string, std::map<std::string, double>> corner, axle;
-  std::vector<std::pair<std::string, double>> vehicle;
-  std::vector<std::string> corner_order, axle_order;
-  for (std::size_t c = 1; c < r.layout.columns.size(); ++c) {
-    const auto col = report::parse_channel_column(r.layout.columns[c]);
-    if (!col) continue;  // a position column
-    auto add = [&](auto& table, auto& order) {
-      if (!table.count(col->channel)) order.push_back(col->channel);
-      table[col->channel][col->where] = r.at(0, c);
-    };
-    if (report::is_corner(col->where)) add(corner, corner_order);
-    else if (!col->where.empty()) add(axle, axle_order);
-    else vehicle.emplace_back(col->channel, r.at(0, c));
+  // Per channel (in column order) its value per corner or axle.
+  std::vector<std::pair<const ChannelInfo*, std::array<std::optional<double>, 4>>> corner, axle;
+  std::vector<std::pair<const ChannelInfo*, double>> vehicle;
+  auto row = [](auto& table, const ChannelInfo& c) -> auto& {
+    if (table.empty() || table.back().first != &c) table.push_back({&c, {}});
+    return table.back().second;
+  };
+  for (std::size_t i = 1; i < r.layout.ids.size(); ++i) {
+    const Column& col = r.layout.ids[i];
+    if (col.kind != Column::Kind::Channel) continue;  // a position column
+    const ChannelInfo& c = col.info();
+    if (c.scope == Scope::Corner) row(corner, c)[int(col.corner)] = r.at(0, i);
+    else if (c.scope == Scope::Axle) row(axle, c)[int(col.axle)] = r.at(0, i);
+    else vehicle.emplace_back(&c, r.at(0, i));
   }
   fmt::print("{} — static position\n\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", model.spec.name, "corner",
              "fl", "fr", "rl", "rr");
   // The row label carries the unit from the channel registry.
-  auto label = [](const std::string& name) {
-    const ChannelInfo* c = find_channel(name);
-    return c ? fmt::format("{} [{}]", name, c->unit) : name;
-  };
-  auto cell = [](const std::map<std::string, double>& m, const char* k) {
-    auto it = m.find(k);
+  auto label = [](const ChannelInfo* c) { return fmt::format("{} [{}]", c->name, c->unit); };
+  auto cell = [](const std::optional<double>& v) {
     // + 0.0 and the rounding guard keep "-0.000" out of the table.
-    return it == m.end() ? std::string("-")
-                         : fmt::format("{:.3f}", std::abs(it->second) < 5e-4 ? 0.0 : it->second);
+    return !v ? std::string("-") : fmt::format("{:.3f}", std::abs(*v) < 5e-4 ? 0.0 : *v);
   };
-  for (const auto& name : corner_order)
-    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(name), cell(corner[name], "fl"),
-               cell(corner[name], "fr"), cell(corner[name], "rl"), cell(corner[name], "rr"));
+  for (const auto& [c, v] : corner)
+    fmt::print("{:<26}{:>12}{:>12}{:>12}{:>12}\n", label(c), cell(v[0]), cell(v[1]), cell(v[2]), cell(v[3]));
   fmt::print("\n{:<32}{:>12}{:>12}\n", "axle", "front", "rear");
-  for (const auto& name : axle_order)
-    fmt::print("{:<32}{:>12}{:>12}\n", label(name), cell(axle[name], "front"), cell(axle[name], "rear"));
+  for (const auto& [c, v] : axle) fmt::print("{:<32}{:>12}{:>12}\n", label(c), cell(v[0]), cell(v[1]));
   fmt::print("\n");
-  for (const auto& [name, v] : vehicle) fmt::print("{:<32}{:>12.3f}\n", label(name), v + 0.0);
+  for (const auto& [c, v] : vehicle) fmt::print("{:<32}{:>12.3f}\n", label(c), v + 0.0);
   fmt::print("\nChannel definitions: docs/channels.md.\n");
 }
 
 report::ChannelTable channel_table(const std::string& label, const SweepResult& r) {
-  report::ChannelTable t{label, r.layout.columns, {}};
+  report::ChannelTable t{label, r.layout.ids, {}};
   const std::size_t width = r.layout.columns.size();
   for (std::size_t i = 0; i < r.rows; ++i)
     t.rows.emplace_back(r.values.begin() + i * width, r.values.begin() + (i + 1) * width);

@@ -32,6 +32,7 @@ struct Geometry {
   std::vector<std::pair<std::string, std::string>> links;    // pairs of point keys drawn as lines
   std::map<std::string, Wheel> wheels;                       // key: corner fl fr rl rr
   std::vector<Element> elements = {};
+  std::map<std::string, std::string> corners = {};           // each point key's corner (fl fr rl rr)
 };
 
 // Where an optimization may move a pickup point (drawn on the corner it names), or, with

@@ -15,13 +15,12 @@ Geometry static_geometry(const Model& model, const std::string& label) {
   for (Corner c : kCorners) {
     if (!model.has(axle_of(c))) continue;
     const AxleLayout& layout = model.corner(c).layout;
-    std::vector<std::string> names;
-    for (const TypePoint& t : layout.points) names.emplace_back(point_name(t.point));
-    names.insert(names.end(), {"TIRE_WheelCentre", "TIRE_ContactPatch"});
-    for (const std::string& name : names) {
-      const std::string key = fmt::format("{}_{}", name, corner_name(c));
-      auto& p = g.points[key];
-      for (int k = 0; k < 3; ++k) p[k] = r.at(0, *r.layout.find(fmt::format("{}_{}", key, "xyz"[k])));
+    for (std::size_t i = 0; i < r.layout.ids.size(); ++i) {
+      const Column& col = r.layout.ids[i];
+      if (col.kind != Column::Kind::Position || col.corner != c) continue;
+      const std::string key = position_key(col);
+      g.points[key][std::size_t(col.xyz)] = r.at(0, i);
+      g.corners[key] = corner_name(c);
     }
     for (auto [a, b] : layout.links)
       g.links.emplace_back(fmt::format("{}_{}", point_name(a), corner_name(c)),

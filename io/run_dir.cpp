@@ -77,13 +77,15 @@ json sweep_positions(const study::StudyProblem& p, const Model& base, const Mode
     json designs = json::array(), columns = json::array();
     for (const Model* m : {&base, &best}) {
       const SweepResult r = run_sweep(*m, e.sweep, opt);
-      const std::size_t first = ChannelLayout::make(*m, e.sweep.swept, false).columns.size();
+      std::vector<std::size_t> positions;
+      for (std::size_t c = 1; c < r.layout.ids.size(); ++c)
+        if (r.layout.ids[c].kind == Column::Kind::Position) positions.push_back(c);
       columns = {r.layout.columns[0]};
-      for (std::size_t c = first; c < r.layout.columns.size(); ++c) columns.push_back(r.layout.columns[c]);
+      for (std::size_t c : positions) columns.push_back(r.layout.columns[c]);
       json rows = json::array();
       for (std::size_t i = 0; i < r.rows; ++i) {
         json row = {r.at(i, 0)};
-        for (std::size_t c = first; c < r.layout.columns.size(); ++c) row.push_back(std::round(r.at(i, c) * 1000) / 1000);
+        for (std::size_t c : positions) row.push_back(std::round(r.at(i, c) * 1000) / 1000);
         rows.push_back(std::move(row));
       }
       designs.push_back(std::move(rows));
@@ -156,7 +158,9 @@ json geometry(const study::StudyProblem& p, const ModelSpec& best) {
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});
-  return {{"links", base.links}, {"elements", elements}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
+  std::map<std::string, std::string> corners = base.corners;
+  corners.insert(opt.corners.begin(), opt.corners.end());
+  return {{"links", base.links}, {"corners", corners}, {"elements", elements}, {"designs", {to_json(base), to_json(opt)}}, {"regions", regions},
           {"sweeps", sweep_positions(p, build_model(p.study().baseline), build_model(best))}};
 }
 
@@ -407,7 +411,7 @@ bool write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     const study::Objective& o = s.objectives[i];
     const SweepSpec& sweep = s.evaluations[o.evaluation].sweep;
     objectives += fmt::format("{},{},{},{},{},{:.17g},{:.17g},{:.6g},{:.17g},{:.6g}\n", o.name,
-                              motion_name(sweep.swept), o.channel, motion_column(sweep.swept), channel_unit(o.channel),
+                              motion_name(sweep.swept), o.channel, motion_column(sweep.swept), column_unit(*find_column(o.channel)),
                               o.scaling, base_curves[i].fitness, share(base_curves[i].fitness, base_sum),
                               best_curves[i].fitness, share(best_curves[i].fitness, best_sum));
     std::string curve = fmt::format("{},baseline,best,target,weight\n", motion_column(sweep.swept));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/drawing.hpp"
+#include "kinematics/registry.hpp"
 #include "study/infeasible.hpp"
 #include "study/sensitivity.hpp"
 
@@ -132,6 +133,7 @@ struct Objective {
   std::string name, motion, channel, input, unit;
   double scaling, baseline_fitness, baseline_share, best_fitness, best_share;
   Curve curve;
+  Column channel_column, input_column;  // what `channel` and `input` name (registry.hpp)
 };
 
 // A row of points.csv (thesis Table 22).
@@ -151,7 +153,7 @@ struct Individuals {
 // Positions per step of one of the study's sweeps (geometry.json "sweeps"), baseline then best.
 struct SweepPositions {
   std::string name;                                       // the evaluation's name
-  std::vector<std::string> columns;                       // the input, then "<POINT>_<corner>_x|y|z"
+  std::vector<Column> columns;                            // the input, then positions
   std::vector<std::vector<std::vector<double>>> designs;  // per design, its rows
 };
 

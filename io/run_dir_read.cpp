@@ -228,6 +228,14 @@ std::vector<Objective> read_objectives(const std::filesystem::path& dir) {
     Objective o{text("objective"), text("motion"), text("channel"), text("input"), text("unit"),
                 number("scaling"), number("baseline_fitness"), number("baseline_share"), number("best_fitness"),
                 number("best_share"), {}};
+    for (auto [name, column, kind] : {std::tuple{&o.channel, &o.channel_column, Column::Kind::Channel},
+                                      {&o.input, &o.input_column, Column::Kind::Input}}) {
+      const std::optional<Column> c = find_column(*name);
+      if (!c || c->kind != kind)
+        throw error((dir / "objectives.csv").string(), fmt::format("line {}: '{}' is not {}", r + 2, *name,
+                                                       kind == Column::Kind::Input ? "a sweep's input" : "a channel"));
+      *column = *c;
+    }
     o.curve = read_curve(dir / "curves" / curve_file_name(o.name), o.input);
     out.push_back(std::move(o));
   }
@@ -262,6 +270,9 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
   const json j = read_json(file);
   const std::string w = file.string();
   const auto links = get<std::vector<std::pair<std::string, std::string>>>(j, "links", w);
+  // Each point key's corner; older run directories have none, and their keys end in it.
+  std::map<std::string, std::string> corners;
+  if (j.contains("corners")) corners = get<std::map<std::string, std::string>>(j, "corners", w);
   std::vector<Element> elements;  // optional: older run directories draw them as links
   if (j.contains("elements")) {
     const json& list = j.at("elements");
@@ -282,6 +293,11 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
     Geometry g;
     g.label = get<std::string>(designs[d], "label", where);
     g.points = get<std::map<std::string, Point3>>(designs[d], "points", where);
+    g.corners = corners;
+    if (!j.contains("corners"))
+      for (const auto& [key, p] : g.points)
+        for (Corner c : kCorners)
+          if (key.ends_with(fmt::format("_{}", corner_name(c)))) g.corners[key] = corner_name(c);
     g.links = links;
     g.elements = elements;
     for (const auto& [corner, wheel] : member(designs[d], "wheels", where).items()) {
@@ -296,9 +312,17 @@ void read_geometry(const std::filesystem::path& file, RunDir& run) {
     if (!sweeps.is_array()) throw error(w, "\"sweeps\" must be an array");
     for (size_t i = 0; i < sweeps.size(); ++i) {
       const std::string where = fmt::format("{} sweeps[{}]", w, i);
-      SweepPositions s{get<std::string>(sweeps[i], "name", where),
-                       get<std::vector<std::string>>(sweeps[i], "columns", where),
+      SweepPositions s{get<std::string>(sweeps[i], "name", where), {},
                        get<std::vector<std::vector<std::vector<double>>>>(sweeps[i], "designs", where)};
+      for (const std::string& name : get<std::vector<std::string>>(sweeps[i], "columns", where)) {
+        const std::optional<Column> c = find_column(name);
+        if (!c || (s.columns.empty() ? c->kind != Column::Kind::Input : c->kind != Column::Kind::Position))
+          throw error(where, fmt::format("column \"{}\" is not {}", name,
+                                         s.columns.empty() ? "a sweep's input (heave_mm, roll_deg, pitch_deg, steer_deg)"
+                                                           : "a position (<POINT>_<corner>_x|y|z)"));
+        s.columns.push_back(*c);
+      }
+      if (s.columns.empty()) throw error(where, "\"columns\" is empty: the input column comes first");
       for (size_t d = 0; d < s.designs.size(); ++d)
         for (const auto& row : s.designs[d])
           if (row.size() != s.columns.size())

@@ -219,13 +219,9 @@ double tire_target(const YamlContext& ctx, const YAML::Node& n, const std::strin
 // (file:line); whether the model has that corner or axle is checked when the study is prepared.
 std::string channel(const YamlContext& ctx, const YAML::Node& map, const std::string& path) {
   const std::string name = ctx.text(map, "channel", path);
-  if (channel_of_column(name)) return name;
-  std::vector<std::string> known;
-  for (const ChannelInfo& c : channel_registry())
-    known.push_back(fmt::format("{}{}", c.name,
-                                c.scope == Scope::Corner ? "_fl|fr|rl|rr" : c.scope == Scope::Axle ? "_front|rear" : ""));
+  if (const std::optional<Column> c = find_column(name); c && c->kind == Column::Kind::Channel) return name;
   ctx.fail(map["channel"], fmt::format("{}.channel: '{}' is not a channel (the channels: {})", path, name,
-                                       fmt::join(known, ", ")));
+                                       channel_column_patterns()));
 }
 
 // target: 0 | {table: [[x, y], ...]} | {baseline: offset} | {baseline_static: offset}

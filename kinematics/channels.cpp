@@ -136,8 +136,11 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   const double lever = 100.0 * model.wheelbase() / veh.cg_height;
   const double brake = front ? veh.brake_front_fraction : 1 - veh.brake_front_fraction;
   const double drive = front ? veh.drive_front_fraction : 1 - veh.drive_front_fraction;
-  c.anti_brake = brake * lever * sign * g.contact_rate.x() / g.contact_rate.z();
-  c.anti_drive = drive * lever * sign * g.centre_rate.x() / g.centre_rate.z();
+  const double anti_brake = brake * lever * sign * g.contact_rate.x() / g.contact_rate.z();
+  const double anti_drive = drive * lever * sign * g.centre_rate.x() / g.centre_rate.z();
+  c.anti_dive = front ? anti_brake : 0;
+  c.anti_lift = front ? anti_drive : anti_brake;
+  c.anti_squat = front ? 0 : anti_drive;
   return c;
 }
 
@@ -228,63 +231,74 @@ AxleChannels axle_channels(const AxleLayout& layout, const CornerGeometry& left,
 
 namespace {
 
-// What an axle must have for a column to exist.
-enum class Needs { Nothing, Rack, Rocker, Bar, TBar, Rate };
+// Where each channel's value is kept in StepChannels.
+double CornerChannels::*corner_field(ChannelId id) {
+  using C = CornerChannels;
+  using I = ChannelId;
+  switch (id) {
+    case I::camber: return &C::camber;
+    case I::camber_body: return &C::camber_body;
+    case I::toe: return &C::toe;
+    case I::caster: return &C::caster;
+    case I::kpi: return &C::kpi;
+    case I::scrub_radius: return &C::scrub_radius;
+    case I::mechanical_trail: return &C::mechanical_trail;
+    case I::spindle_length: return &C::spindle_length;
+    case I::wheel_centre_x: return &C::wheel_centre_x;
+    case I::wheel_centre_y: return &C::wheel_centre_y;
+    case I::wheel_centre_z: return &C::wheel_centre_z;
+    case I::contact_patch_x: return &C::contact_patch_x;
+    case I::contact_patch_y: return &C::contact_patch_y;
+    case I::coilover_length: return &C::coilover_length;
+    case I::motion_ratio: return &C::motion_ratio;
+    case I::wheel_rate_heave: return &C::wheel_rate_heave;
+    case I::wheel_rate_roll: return &C::wheel_rate_roll;
+    case I::anti_dive: return &C::anti_dive;
+    case I::anti_lift: return &C::anti_lift;
+    case I::anti_squat: return &C::anti_squat;
+    case I::rocker_angle: return &C::rocker_angle;
+    case I::rod_length: return &C::rod_length;
+    case I::damper_length: return &C::damper_length;
+    case I::damper_motion_ratio: return &C::damper_motion_ratio;
+    default: throw std::logic_error("corner_field: not a corner channel");
+  }
+}
 
-struct CornerField {
-  std::string_view name;
-  double CornerChannels::*field;
-  bool front, rear;
-  Needs needs = Needs::Nothing;
-};
-constexpr CornerField kCornerFields[] = {
-    {"camber", &CornerChannels::camber, true, true},
-    {"camber_body", &CornerChannels::camber_body, true, true},
-    {"toe", &CornerChannels::toe, true, true},
-    {"caster", &CornerChannels::caster, true, true},
-    {"kpi", &CornerChannels::kpi, true, true},
-    {"scrub_radius", &CornerChannels::scrub_radius, true, true},
-    {"mechanical_trail", &CornerChannels::mechanical_trail, true, true},
-    {"spindle_length", &CornerChannels::spindle_length, true, true},
-    {"wheel_centre_x", &CornerChannels::wheel_centre_x, true, true},
-    {"wheel_centre_y", &CornerChannels::wheel_centre_y, true, true},
-    {"wheel_centre_z", &CornerChannels::wheel_centre_z, true, true},
-    {"contact_patch_x", &CornerChannels::contact_patch_x, true, true},
-    {"contact_patch_y", &CornerChannels::contact_patch_y, true, true},
-    {"coilover_length", &CornerChannels::coilover_length, true, true},
-    {"motion_ratio", &CornerChannels::motion_ratio, true, true},
-    {"wheel_rate_heave", &CornerChannels::wheel_rate_heave, true, true, Needs::Rate},
-    {"wheel_rate_roll", &CornerChannels::wheel_rate_roll, true, true, Needs::Rate},
-    {"anti_dive", &CornerChannels::anti_brake, true, false},
-    {"anti_lift", &CornerChannels::anti_drive, true, false},
-    {"anti_lift", &CornerChannels::anti_brake, false, true},
-    {"anti_squat", &CornerChannels::anti_drive, false, true},
-    {"rocker_angle", &CornerChannels::rocker_angle, true, true, Needs::Rocker},
-    {"rod_length", &CornerChannels::rod_length, true, true, Needs::Rocker},
-    {"damper_length", &CornerChannels::damper_length, true, true, Needs::Rocker},
-    {"damper_motion_ratio", &CornerChannels::damper_motion_ratio, true, true, Needs::Rocker},
-};
+double AxleChannels::*axle_field(ChannelId id) {
+  using A = AxleChannels;
+  using I = ChannelId;
+  switch (id) {
+    case I::roll_centre_y: return &A::roll_centre_y;
+    case I::roll_centre_z: return &A::roll_centre_z;
+    case I::roll_centre_geometric_y: return &A::roll_centre_geometric_y;
+    case I::roll_centre_geometric_z: return &A::roll_centre_geometric_z;
+    case I::track: return &A::track;
+    case I::steer_angle: return &A::steer_angle;
+    case I::ackerman: return &A::ackerman;
+    case I::steering_ratio: return &A::steering_ratio;
+    case I::rack_travel: return &A::rack_travel;
+    case I::bar_twist: return &A::bar_twist;
+    case I::bar_motion_ratio: return &A::bar_motion_ratio;
+    case I::tbar_heave_angle: return &A::tbar_heave_angle;
+    case I::roll_stiffness: return &A::roll_stiffness;
+    default: throw std::logic_error("axle_field: not an axle channel");
+  }
+}
 
-struct AxleField {
-  std::string_view name;
-  double AxleChannels::*field;
-  Needs needs = Needs::Nothing;
-};
-constexpr AxleField kAxleFields[] = {
-    {"roll_centre_y", &AxleChannels::roll_centre_y},
-    {"roll_centre_z", &AxleChannels::roll_centre_z},
-    {"roll_centre_geometric_y", &AxleChannels::roll_centre_geometric_y},
-    {"roll_centre_geometric_z", &AxleChannels::roll_centre_geometric_z},
-    {"track", &AxleChannels::track},
-    {"steer_angle", &AxleChannels::steer_angle, Needs::Rack},
-    {"ackerman", &AxleChannels::ackerman, Needs::Rack},
-    {"steering_ratio", &AxleChannels::steering_ratio, Needs::Rack},
-    {"rack_travel", &AxleChannels::rack_travel, Needs::Rack},
-    {"bar_twist", &AxleChannels::bar_twist, Needs::Bar},
-    {"bar_motion_ratio", &AxleChannels::bar_motion_ratio, Needs::Bar},
-    {"tbar_heave_angle", &AxleChannels::tbar_heave_angle, Needs::TBar},
-    {"roll_stiffness", &AxleChannels::roll_stiffness, Needs::Rate},
-};
+ColumnValue vehicle_value(ChannelId id) {
+  using I = ChannelId;
+  switch (id) {
+    case I::wheelbase_left: return [](const StepChannels& ch, const StepGeometry&) { return ch.wheelbase_left; };
+    case I::wheelbase_right: return [](const StepChannels& ch, const StepGeometry&) { return ch.wheelbase_right; };
+    default: {
+      const int side = int(*channel_info(id).side);
+      const bool x = id == I::pitch_centre_x_left || id == I::pitch_centre_x_right;
+      return [side, x](const StepChannels& ch, const StepGeometry&) {
+        return x ? ch.pitch_centre[side].first : ch.pitch_centre[side].second;
+      };
+    }
+  }
+}
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
@@ -297,49 +311,57 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   }
 }
 
-constexpr std::array<std::string_view, 3> kXyz{"x", "y", "z"};
-
-// The single definition of the column order: emit(name, where, xyz, value) once per column,
-// `where` a corner or axle name or empty for a vehicle channel; value(ch, geo) reads the channel
-// of a step (a ColumnValue).
+// The single definition of the column order: emit(column, value) once per column after the
+// input, value(ch, geo) reading it off a step (a ColumnValue).
 template <class Emit>
 void for_each_column(const ChannelLayout& layout, Emit&& emit) {
-  // A single-axle model has no columns for the missing axle nor the wheelbases.
+  // A single-axle model has no columns for the missing axle nor the vehicle's.
   const auto& present = layout.present;
-  for (const CornerField& f : kCornerFields)
-    for (Corner c : kCorners)
-      if (present[int(axle_of(c))] && (axle_of(c) == Axle::Front ? f.front : f.rear) &&
-          has(layout, axle_of(c), f.needs))
-        emit(f.name, corner_name(c), "",
-             [i = int(c), field = f.field](const StepChannels& ch, const StepGeometry&) { return ch.corner[i].*field; });
-  for (const AxleField& f : kAxleFields)
-    for (Axle a : kAxles)
-      if (present[int(a)] && has(layout, a, f.needs))
-        emit(f.name, axle_name(a), "",
-             [i = int(a), field = f.field](const StepChannels& ch, const StepGeometry&) { return ch.axle[i].*field; });
-  if (present[0] && present[1]) {
-    emit("wheelbase_left", "", "", [](const StepChannels& ch, const StepGeometry&) { return ch.wheelbase_left; });
-    emit("wheelbase_right", "", "", [](const StepChannels& ch, const StepGeometry&) { return ch.wheelbase_right; });
-    for (int s = 0; s < 2; ++s) {
-      const std::string_view side = s == 0 ? "left" : "right";
-      emit(fmt::format("pitch_centre_x_{}", side), "", "",
-           [s](const StepChannels& ch, const StepGeometry&) { return ch.pitch_centre[s].first; });
-      emit(fmt::format("pitch_centre_z_{}", side), "", "",
-           [s](const StepChannels& ch, const StepGeometry&) { return ch.pitch_centre[s].second; });
+  for (const ChannelInfo& info : channel_registry()) {
+    Column col{Column::Kind::Channel};
+    col.channel = info.id;
+    switch (info.scope) {
+      case Scope::Corner:
+        for (Corner c : kCorners) {
+          const Axle a = axle_of(c);
+          if (!present[int(a)] || !(a == Axle::Front ? info.front : info.rear) || !has(layout, a, info.needs)) continue;
+          col.corner = c;
+          emit(col, [i = int(c), field = corner_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+            return ch.corner[i].*field;
+          });
+        }
+        break;
+      case Scope::Axle:
+        for (Axle a : kAxles) {
+          if (!present[int(a)] || !has(layout, a, info.needs)) continue;
+          col.axle = a;
+          emit(col, [i = int(a), field = axle_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+            return ch.axle[i].*field;
+          });
+        }
+        break;
+      case Scope::Vehicle:
+        if (present[0] && present[1]) emit(col, vehicle_value(info.id));
+        break;
     }
   }
   if (!layout.positions) return;
   for (Corner c : kCorners) {
     if (!present[int(axle_of(c))]) continue;
-    auto point = [&](std::string_view name, auto get) {
-      for (int k = 0; k < 3; ++k)
-        emit(name, corner_name(c), kXyz[k],
-             [get, i = int(c), k](const StepChannels&, const StepGeometry& geo) { return get(*geo[i])[k]; });
+    Column col{Column::Kind::Position};
+    col.corner = c;
+    auto point = [&](auto get) {
+      for (col.xyz = 0; col.xyz < 3; ++col.xyz)
+        emit(col, [get, i = int(c), k = col.xyz](const StepChannels&, const StepGeometry& geo) { return get(*geo[i])[k]; });
     };
-    for (const TypePoint& t : layout.axle[int(axle_of(c))].points)
-      point(point_name(t.point), [p = t.point](const CornerGeometry& g) -> const Vec3& { return g[p]; });
-    point("TIRE_WheelCentre", [](const CornerGeometry& g) -> const Vec3& { return g.wheel_centre; });
-    point("TIRE_ContactPatch", [](const CornerGeometry& g) -> const Vec3& { return g.contact; });
+    for (const TypePoint& t : layout.axle[int(axle_of(c))].points) {
+      col.point = t.point;
+      point([p = t.point](const CornerGeometry& g) -> const Vec3& { return g[p]; });
+    }
+    col.locus = Column::Locus::WheelCentre;
+    point([](const CornerGeometry& g) -> const Vec3& { return g.wheel_centre; });
+    col.locus = Column::Locus::ContactPatch;
+    point([](const CornerGeometry& g) -> const Vec3& { return g.contact; });
   }
 }
 
@@ -351,38 +373,31 @@ struct Reads {
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
 };
 
-// The rates of CornerGeometry a channel reads: the carriers' bump velocities (roll and pitch
-// centres, anti features), and with them the elements' (motion ratios and wheel rates).
-Rates rates_of(std::string_view name) {
-  for (std::string_view element : {"motion_ratio", "damper_motion_ratio", "wheel_rate_heave", "wheel_rate_roll",
-                                   "roll_stiffness", "bar_motion_ratio"})
-    if (name == element) return Rates::All;
-  for (std::string_view carrier : {"roll_centre_y", "roll_centre_z", "pitch_centre_", "anti_"})
-    if (name.starts_with(carrier)) return Rates::Carrier;
-  return Rates::None;
-}
-
-Reads reads_of(std::string_view name, std::string_view where, std::string_view xyz) {
+Reads reads_of(const ChannelLayout& layout, const Column& col) {
   Reads r;
-  std::optional<Corner> corner;  // a corner column's
-  for (Corner c : kCorners)
-    if (where == corner_name(c)) corner = c;
+  if (col.kind == Column::Kind::Position) {
+    // A T-bar's points are solved from both corners of its axle.
+    const Axle a = axle_of(col.corner);
+    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point) == kTBar;
+    for (Corner c : kCorners) r.geometry[int(c)] = c == col.corner || (tbar && axle_of(c) == a);
+    return r;
+  }
+  const ChannelInfo& info = col.info();
   for (Corner c : kCorners) {
-    const bool own = corner == c, axle = where == axle_name(axle_of(c));
-    const bool side = where.empty() && name.ends_with(side_of(c) == Side::Left ? "_left" : "_right");
-    // A wheel's rate in roll has the anti-roll bar's share, from both wheels of its axle, and
-    // a T-bar's points are solved from both.
-    const bool bar = (name == "wheel_rate_roll" || name.starts_with("TBAR_")) && corner && axle_of(*corner) == axle_of(c);
-    r.geometry[int(c)] = own || axle || side || bar;
-    if (r.geometry[int(c)]) r.rates[int(c)] = rates_of(name);
-    r.corner_channels[int(c)] = (own && xyz.empty()) || bar || (axle && name == "roll_stiffness");
+    const bool own = info.scope == Scope::Corner && col.corner == c;
+    const bool axle = info.scope == Scope::Axle && col.axle == axle_of(c);
+    const bool side = info.side == side_of(c);
+    // Both wheels of the corner's axle (a wheel's rate in roll has the anti-roll bar's share).
+    const bool both = info.both_wheels && info.scope == Scope::Corner && axle_of(col.corner) == axle_of(c);
+    r.geometry[int(c)] = own || axle || side || both;
+    if (r.geometry[int(c)]) r.rates[int(c)] = info.rates;
+    r.corner_channels[int(c)] = own || both || (axle && info.both_wheels);
   }
   for (Axle a : kAxles) {
-    r.axle_channels[int(a)] = where == axle_name(a);
-    r.geometric_centre[int(a)] = where == axle_name(a) && name.starts_with("roll_centre_geometric");
+    r.axle_channels[int(a)] = info.scope == Scope::Axle && col.axle == a;
+    r.geometric_centre[int(a)] = r.axle_channels[int(a)] && info.geometric_centre;
   }
-  for (Side s : {Side::Left, Side::Right})
-    r.pitch_centre[int(s)] = name.starts_with("pitch_centre") && r.geometry[int(corner_of(Axle::Front, s))];
+  for (Side s : {Side::Left, Side::Right}) r.pitch_centre[int(s)] = info.pitch_centre && info.side == s;
   return r;
 }
 
@@ -399,42 +414,42 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
   }
-  std::vector<std::string> all;
-  std::vector<Reads> reads;
+  std::vector<Column> all;
+  std::vector<std::string> names;
   std::vector<ColumnValue> values;
-  for_each_column(layout, [&](std::string_view name, std::string_view where, std::string_view xyz, ColumnValue value) {
-    std::string col(name);
-    for (std::string_view part : {where, xyz})
-      if (!part.empty()) (col += '_') += part;
-    all.push_back(std::move(col));
-    reads.push_back(reads_of(name, where, xyz));
+  for_each_column(layout, [&](const Column& col, ColumnValue value) {
+    all.push_back(col);
+    names.push_back(column_name(col));
     values.push_back(std::move(value));
   });
   layout.kept.assign(all.size(), selection.empty());
   for (const std::string& name : selection) {
-    const auto it = std::find(all.begin(), all.end(), name);
-    if (it == all.end())
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end())
       throw std::invalid_argument(fmt::format("unknown channel '{}' in the selection (valid: {})", name,
-                                              fmt::join(all, ", ")));
-    layout.kept[std::size_t(it - all.begin())] = true;
+                                              fmt::join(names, ", ")));
+    layout.kept[std::size_t(it - names.begin())] = true;
   }
+  layout.ids.push_back({Column::Kind::Input, swept});
   layout.columns.emplace_back(motion_column(swept));
   auto add = [](auto& to, const auto& from) {
     for (std::size_t k = 0; k < to.size(); ++k) to[k] = to[k] || from[k];
   };
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (!layout.kept[i]) continue;
-    layout.columns.push_back(all[i]);
+    layout.ids.push_back(all[i]);
+    layout.columns.push_back(std::move(names[i]));
     layout.values.push_back(std::move(values[i]));
-    add(layout.corner_needed, reads[i].geometry);
-    add(layout.corner_channels, reads[i].corner_channels);
+    const Reads reads = reads_of(layout, all[i]);
+    add(layout.corner_needed, reads.geometry);
+    add(layout.corner_channels, reads.corner_channels);
     for (Corner c : kCorners)
-      layout.corner_rates[int(c)] = std::max(layout.corner_rates[int(c)], reads[i].rates[int(c)]);
-    add(layout.axle_channels, reads[i].axle_channels);
-    add(layout.geometric_centre, reads[i].geometric_centre);
-    add(layout.pitch_centre, reads[i].pitch_centre);
-    for (Axle a : kAxles)
-      if (all[i] == fmt::format("steering_ratio_{}", axle_name(a))) layout.steering_ratio[int(a)] = true;
+      layout.corner_rates[int(c)] = std::max(layout.corner_rates[int(c)], reads.rates[int(c)]);
+    add(layout.axle_channels, reads.axle_channels);
+    add(layout.geometric_centre, reads.geometric_centre);
+    add(layout.pitch_centre, reads.pitch_centre);
+    if (all[i].kind == Column::Kind::Channel && all[i].channel == ChannelId::steering_ratio)
+      layout.steering_ratio[int(all[i].axle)] = true;
   }
   if (selection.empty()) {  // every column: everything the model has, whatever reads_of() says
     for (Corner c : kCorners) {
@@ -451,6 +466,12 @@ std::optional<std::size_t> ChannelLayout::find(std::string_view column) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == column) return i;
   return std::nullopt;
+}
+
+std::optional<std::size_t> ChannelLayout::find(const Column& column) const {
+  const auto it = std::find(ids.begin(), ids.end(), column);
+  if (it == ids.end()) return std::nullopt;
+  return std::size_t(it - ids.begin());
 }
 
 void write_row(const ChannelLayout& layout, double input, const StepChannels& ch,

@@ -29,10 +29,10 @@ struct CornerGeometry {
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
 
-// Which of CornerGeometry's rates to compute (the others are left 0): none, the carrier's bump
-// velocities (contact_rate, centre_rate, centre_rise_rate, from the report's bump rate), or
-// also the elements' (coil_rate, damper_rate, bar_rate, bar_point_rate: point velocities).
-enum class Rates { None, Carrier, All };
+// Which of CornerGeometry's rates to compute (Rates, registry.hpp; the others are left 0):
+// none, the carrier's bump velocities (contact_rate, centre_rate, centre_rise_rate, from the
+// report's bump rate), or also the elements' (coil_rate, damper_rate, bar_rate,
+// bar_point_rate: point velocities).
 // `solved` is the solve's report at `pose` (its Jacobian factors give the rates).
 CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, const Pose& pose,
                                const BodyPose& body, const SolveReport& solved, Rates rates = Rates::All);
@@ -50,8 +50,9 @@ struct CornerChannels {
   double wheel_rate_heave, wheel_rate_roll;  // N/mm, with the axle's spring_rate
   // Axles with a rocker.
   double rocker_angle, rod_length, damper_length, damper_motion_ratio;
-  double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
-  double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
+  // Front: anti-dive (braking, eq. 9) and anti-lift (driving, eq. 10); rear: anti-lift
+  // (braking, eq. 11) and anti-squat (driving, eq. 12). The other is 0.
+  double anti_dive, anti_lift, anti_squat;
 };
 CornerChannels corner_channels(const Model& model, const CornerModel& m, const CornerGeometry& g,
                                double toe);
@@ -100,7 +101,8 @@ using ColumnValue = std::function<double(const StepChannels&, const StepGeometry
 // then (with positions) every point's coordinates. With a selection, only the selected
 // columns, and only the corners (and steering ratios' toe rates) they need are computed.
 struct ChannelLayout {
-  std::vector<std::string> columns;
+  std::vector<Column> ids;          // what each column holds (registry.hpp)
+  std::vector<std::string> columns; // their names, column_name(ids[i]): the CSV header
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
   std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
@@ -121,6 +123,7 @@ struct ChannelLayout {
   static ChannelLayout make(const Model& model, Motion swept, bool positions,
                             const std::vector<std::string>& selection = {});
   std::optional<std::size_t> find(std::string_view column) const;
+  std::optional<std::size_t> find(const Column& column) const;
 };
 // Writes one row in the layout's order (values.size() == layout.columns.size()).
 void write_row(const ChannelLayout& layout, double input, const StepChannels& ch,

@@ -1,74 +1,133 @@
 #include "kinematics/registry.hpp"
 
 #include <array>
-
-#include "kinematics/motion.hpp"
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <vector>
 
 namespace hardpoint {
 
 namespace {
 constexpr ChannelInfo kRegistry[] = {
-    {"camber", "deg", Scope::Corner, "-asin(a . z), ground frame; + top of the wheel leans outward"},
-    {"camber_body", "deg", Scope::Corner, "-asin(a . z_body); + top leans outward, relative to the body"},
-    {"toe", "deg", Scope::Corner, "atan2(a_x, s a_y), body frame; + toe-in"},
-    {"caster", "deg", Scope::Corner, "atan2(-k_x, k_z), side view; + top of the steering axis behind its bottom"},
-    {"kpi", "deg", Scope::Corner, "atan2(-s k_y, k_z), front view; + top of the steering axis inboard"},
-    {"scrub_radius", "mm", Scope::Corner, "(CP - G) . l, G where the steering axis meets the ground; + G inboard"},
-    {"mechanical_trail", "mm", Scope::Corner, "(G - CP) . h; + G ahead of the contact patch"},
-    {"spindle_length", "mm", Scope::Corner, "(WC - K) . l, K the steering axis at wheel-centre height"},
-    {"wheel_centre_x", "mm", Scope::Corner, "wheel centre x, ground frame"},
-    {"wheel_centre_y", "mm", Scope::Corner, "wheel centre y, ground frame"},
-    {"wheel_centre_z", "mm", Scope::Corner, "wheel centre z, ground frame"},
-    {"contact_patch_x", "mm", Scope::Corner, "contact patch x, ground frame"},
-    {"contact_patch_y", "mm", Scope::Corner, "contact patch y, ground frame"},
-    {"coilover_length", "mm", Scope::Corner, "length of the spring element (coil-over; a MacPherson strut; with a rocker ROCK_SprPnt-CHAS_SprPnt)"},
-    {"motion_ratio", "-", Scope::Corner, "spring travel over wheel travel in bump; + the spring shortens in bump"},
-    {"wheel_rate_heave", "N/mm", Scope::Corner, "axles with spring_rate: k MR^2, the spring's rate at the wheel in heave"},
-    {"wheel_rate_roll", "N/mm", Scope::Corner, "axles with spring_rate: the wheel rate in roll, spring (k MR^2) plus anti-roll bar"},
-    {"anti_dive", "%", Scope::Corner, "front: eq. 9, braking, from the contact patch's side-view path"},
-    {"anti_lift", "%", Scope::Corner, "front: eq. 10 (driving, wheel-centre path); rear: eq. 11 (braking, contact-patch path)"},
-    {"anti_squat", "%", Scope::Corner, "rear: eq. 12, driving, from the wheel centre's side-view path"},
-    {"roll_centre_y", "mm", Scope::Axle, "kinematic roll centre y (from the contact patches' velocities), ground frame"},
-    {"roll_centre_z", "mm", Scope::Axle, "kinematic roll centre z, ground frame"},
-    {"roll_centre_geometric_y", "mm", Scope::Axle, "roll centre y by the instant-centre construction"},
-    {"roll_centre_geometric_z", "mm", Scope::Axle, "roll centre z by the instant-centre construction"},
-    {"track", "mm", Scope::Axle, "CP_left.y - CP_right.y"},
-    {"steer_angle", "deg", Scope::Axle, "racked axles: average road-wheel angle; + left"},
-    {"ackerman", "deg", Scope::Axle, "racked axles: inner minus outer road-wheel angle; + pro-Ackerman"},
-    {"steering_ratio", "-", Scope::Axle, "racked axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative"},
-    {"rack_travel", "mm", Scope::Axle, "racked axles: c-factor x steer / 360, signed like the steering input"},
-    {"roll_stiffness", "N*m/deg", Scope::Axle, "axles with spring_rate: (k_roll_l + k_roll_r) track^2 / 4, rigid tyres"},
-    {"wheelbase_left", "mm", Scope::Vehicle, "front minus rear contact patch x, left side"},
-    {"wheelbase_right", "mm", Scope::Vehicle, "front minus rear contact patch x, right side"},
-    {"pitch_centre_x_left", "mm", Scope::Vehicle, "side-view pitch centre x, left side: where the front and rear contact patches' side-view lines meet"},
-    {"pitch_centre_z_left", "mm", Scope::Vehicle, "side-view pitch centre z, left side"},
-    {"pitch_centre_x_right", "mm", Scope::Vehicle, "side-view pitch centre x, right side"},
-    {"pitch_centre_z_right", "mm", Scope::Vehicle, "side-view pitch centre z, right side"},
-    {"rocker_angle", "deg", Scope::Corner, "rocker axles: rocker angle from static; + right-handed about CHAS_RocAx1->CHAS_RocAx2 (left; mirrored on the right)"},
-    {"rod_length", "mm", Scope::Corner, "rocker axles: push/pull rod length, its outer end to ROCK_RodPnt (constant: a check)"},
-    {"damper_length", "mm", Scope::Corner, "rocker axles: ROCK_DmpPnt-CHAS_DmpPnt, or the spring's if no separate damper"},
-    {"damper_motion_ratio", "-", Scope::Corner, "rocker axles: damper travel over wheel travel in bump; + the damper shortens in bump"},
-    {"bar_twist", "deg", Scope::Axle, "anti-roll-bar axles: U-bar, left minus right arm angle about the bar axis (towards the left bearing); T-bar, the lever's twist about CHAS_TbrPiv->TBAR_Junc; 0 in heave"},
-    {"bar_motion_ratio", "deg/mm", Scope::Axle, "anti-roll-bar axles: deg of twist per mm of wheel travel, left against right (z_left - z_right)"},
-    {"tbar_heave_angle", "deg", Scope::Axle, "T-bar axles: the T's rotation from static about its pivot axis; + right-handed about CHAS_TbrPiv->CHAS_TbrAxs"},
+    {.id = ChannelId::camber, .name = "camber", .unit = "deg", .scope = Scope::Corner,
+     .definition = "-asin(a . z), ground frame; + top of the wheel leans outward"},
+    {.id = ChannelId::camber_body, .name = "camber_body", .unit = "deg", .scope = Scope::Corner,
+     .definition = "-asin(a . z_body); + top leans outward, relative to the body"},
+    {.id = ChannelId::toe, .name = "toe", .unit = "deg", .scope = Scope::Corner,
+     .definition = "atan2(a_x, s a_y), body frame; + toe-in"},
+    {.id = ChannelId::caster, .name = "caster", .unit = "deg", .scope = Scope::Corner,
+     .definition = "atan2(-k_x, k_z), side view; + top of the steering axis behind its bottom"},
+    {.id = ChannelId::kpi, .name = "kpi", .unit = "deg", .scope = Scope::Corner,
+     .definition = "atan2(-s k_y, k_z), front view; + top of the steering axis inboard"},
+    {.id = ChannelId::scrub_radius, .name = "scrub_radius", .unit = "mm", .scope = Scope::Corner,
+     .definition = "(CP - G) . l, G where the steering axis meets the ground; + G inboard"},
+    {.id = ChannelId::mechanical_trail, .name = "mechanical_trail", .unit = "mm", .scope = Scope::Corner,
+     .definition = "(G - CP) . h; + G ahead of the contact patch"},
+    {.id = ChannelId::spindle_length, .name = "spindle_length", .unit = "mm", .scope = Scope::Corner,
+     .definition = "(WC - K) . l, K the steering axis at wheel-centre height"},
+    {.id = ChannelId::wheel_centre_x, .name = "wheel_centre_x", .unit = "mm", .scope = Scope::Corner,
+     .definition = "wheel centre x, ground frame"},
+    {.id = ChannelId::wheel_centre_y, .name = "wheel_centre_y", .unit = "mm", .scope = Scope::Corner,
+     .definition = "wheel centre y, ground frame"},
+    {.id = ChannelId::wheel_centre_z, .name = "wheel_centre_z", .unit = "mm", .scope = Scope::Corner,
+     .definition = "wheel centre z, ground frame"},
+    {.id = ChannelId::contact_patch_x, .name = "contact_patch_x", .unit = "mm", .scope = Scope::Corner,
+     .definition = "contact patch x, ground frame"},
+    {.id = ChannelId::contact_patch_y, .name = "contact_patch_y", .unit = "mm", .scope = Scope::Corner,
+     .definition = "contact patch y, ground frame"},
+    {.id = ChannelId::coilover_length, .name = "coilover_length", .unit = "mm", .scope = Scope::Corner,
+     .definition = "length of the spring element (coil-over; a MacPherson strut; with a rocker ROCK_SprPnt-CHAS_SprPnt)"},
+    {.id = ChannelId::motion_ratio, .name = "motion_ratio", .unit = "-", .scope = Scope::Corner,
+     .definition = "spring travel over wheel travel in bump; + the spring shortens in bump", .rates = Rates::All},
+    {.id = ChannelId::wheel_rate_heave, .name = "wheel_rate_heave", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "axles with spring_rate: k MR^2, the spring's rate at the wheel in heave", .needs = Needs::Rate, .rates = Rates::All},
+    {.id = ChannelId::wheel_rate_roll, .name = "wheel_rate_roll", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "axles with spring_rate: the wheel rate in roll, spring (k MR^2) plus anti-roll bar", .needs = Needs::Rate, .rates = Rates::All, .both_wheels = true},
+    {.id = ChannelId::anti_dive, .name = "anti_dive", .unit = "%", .scope = Scope::Corner,
+     .definition = "front: eq. 9, braking, from the contact patch's side-view path", .rates = Rates::Carrier, .rear = false},
+    {.id = ChannelId::anti_lift, .name = "anti_lift", .unit = "%", .scope = Scope::Corner,
+     .definition = "front: eq. 10 (driving, wheel-centre path); rear: eq. 11 (braking, contact-patch path)", .rates = Rates::Carrier},
+    {.id = ChannelId::anti_squat, .name = "anti_squat", .unit = "%", .scope = Scope::Corner,
+     .definition = "rear: eq. 12, driving, from the wheel centre's side-view path", .rates = Rates::Carrier, .front = false},
+    {.id = ChannelId::rocker_angle, .name = "rocker_angle", .unit = "deg", .scope = Scope::Corner,
+     .definition = "rocker axles: rocker angle from static; + right-handed about CHAS_RocAx1->CHAS_RocAx2 (left; mirrored on the right)", .needs = Needs::Rocker},
+    {.id = ChannelId::rod_length, .name = "rod_length", .unit = "mm", .scope = Scope::Corner,
+     .definition = "rocker axles: push/pull rod length, its outer end to ROCK_RodPnt (constant: a check)", .needs = Needs::Rocker},
+    {.id = ChannelId::damper_length, .name = "damper_length", .unit = "mm", .scope = Scope::Corner,
+     .definition = "rocker axles: ROCK_DmpPnt-CHAS_DmpPnt, or the spring's if no separate damper", .needs = Needs::Rocker},
+    {.id = ChannelId::damper_motion_ratio, .name = "damper_motion_ratio", .unit = "-", .scope = Scope::Corner,
+     .definition = "rocker axles: damper travel over wheel travel in bump; + the damper shortens in bump", .needs = Needs::Rocker, .rates = Rates::All},
+    {.id = ChannelId::roll_centre_y, .name = "roll_centre_y", .unit = "mm", .scope = Scope::Axle,
+     .definition = "kinematic roll centre y (from the contact patches' velocities), ground frame", .rates = Rates::Carrier},
+    {.id = ChannelId::roll_centre_z, .name = "roll_centre_z", .unit = "mm", .scope = Scope::Axle,
+     .definition = "kinematic roll centre z, ground frame", .rates = Rates::Carrier},
+    {.id = ChannelId::roll_centre_geometric_y, .name = "roll_centre_geometric_y", .unit = "mm", .scope = Scope::Axle,
+     .definition = "roll centre y by the instant-centre construction", .geometric_centre = true},
+    {.id = ChannelId::roll_centre_geometric_z, .name = "roll_centre_geometric_z", .unit = "mm", .scope = Scope::Axle,
+     .definition = "roll centre z by the instant-centre construction", .geometric_centre = true},
+    {.id = ChannelId::track, .name = "track", .unit = "mm", .scope = Scope::Axle,
+     .definition = "CP_left.y - CP_right.y"},
+    {.id = ChannelId::steer_angle, .name = "steer_angle", .unit = "deg", .scope = Scope::Axle,
+     .definition = "racked axles: average road-wheel angle; + left", .needs = Needs::Rack},
+    {.id = ChannelId::ackerman, .name = "ackerman", .unit = "deg", .scope = Scope::Axle,
+     .definition = "racked axles: inner minus outer road-wheel angle; + pro-Ackerman", .needs = Needs::Rack},
+    {.id = ChannelId::steering_ratio, .name = "steering_ratio", .unit = "-", .scope = Scope::Axle,
+     .definition = "racked axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative", .needs = Needs::Rack},
+    {.id = ChannelId::rack_travel, .name = "rack_travel", .unit = "mm", .scope = Scope::Axle,
+     .definition = "racked axles: c-factor x steer / 360, signed like the steering input", .needs = Needs::Rack},
+    {.id = ChannelId::bar_twist, .name = "bar_twist", .unit = "deg", .scope = Scope::Axle,
+     .definition = "anti-roll-bar axles: U-bar, left minus right arm angle about the bar axis (towards the left bearing); T-bar, the lever's twist about CHAS_TbrPiv->TBAR_Junc; 0 in heave", .needs = Needs::Bar},
+    {.id = ChannelId::bar_motion_ratio, .name = "bar_motion_ratio", .unit = "deg/mm", .scope = Scope::Axle,
+     .definition = "anti-roll-bar axles: deg of twist per mm of wheel travel, left against right (z_left - z_right)", .needs = Needs::Bar, .rates = Rates::All},
+    {.id = ChannelId::tbar_heave_angle, .name = "tbar_heave_angle", .unit = "deg", .scope = Scope::Axle,
+     .definition = "T-bar axles: the T's rotation from static about its pivot axis; + right-handed about CHAS_TbrPiv->CHAS_TbrAxs", .needs = Needs::TBar},
+    {.id = ChannelId::roll_stiffness, .name = "roll_stiffness", .unit = "N*m/deg", .scope = Scope::Axle,
+     .definition = "axles with spring_rate: (k_roll_l + k_roll_r) track^2 / 4, rigid tyres", .needs = Needs::Rate, .rates = Rates::All, .both_wheels = true},
+    {.id = ChannelId::wheelbase_left, .name = "wheelbase_left", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "front minus rear contact patch x, left side", .side = Side::Left},
+    {.id = ChannelId::wheelbase_right, .name = "wheelbase_right", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "front minus rear contact patch x, right side", .side = Side::Right},
+    {.id = ChannelId::pitch_centre_x_left, .name = "pitch_centre_x_left", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "side-view pitch centre x, left side: where the front and rear contact patches' side-view lines meet", .rates = Rates::Carrier, .pitch_centre = true, .side = Side::Left},
+    {.id = ChannelId::pitch_centre_z_left, .name = "pitch_centre_z_left", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "side-view pitch centre z, left side", .rates = Rates::Carrier, .pitch_centre = true, .side = Side::Left},
+    {.id = ChannelId::pitch_centre_x_right, .name = "pitch_centre_x_right", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "side-view pitch centre x, right side", .rates = Rates::Carrier, .pitch_centre = true, .side = Side::Right},
+    {.id = ChannelId::pitch_centre_z_right, .name = "pitch_centre_z_right", .unit = "mm", .scope = Scope::Vehicle,
+     .definition = "side-view pitch centre z, right side", .rates = Rates::Carrier, .pitch_centre = true, .side = Side::Right},
 };
+constexpr bool indexed_by_id() {
+  for (std::size_t i = 0; i < std::size(kRegistry); ++i)
+    if (std::size_t(kRegistry[i].id) != i) return false;
+  return std::size(kRegistry) == kChannelCount;
+}
+static_assert(indexed_by_id(), "kRegistry lists every ChannelId once, in the enum's order");
 
-constexpr std::array<std::string_view, 4> kCornerSuffix{"_fl", "_fr", "_rl", "_rr"};
-constexpr std::array<std::string_view, 2> kAxleSuffix{"_front", "_rear"};
+constexpr std::array<std::string_view, 3> kXyz{"x", "y", "z"};
 
-bool is_position(std::string_view column) {
-  // <POINT>_<corner>_x|y|z with POINT upper-case (CHAS_..., UPRI_..., TIRE_...).
-  if (column.size() < 6 || column.empty() || !(column[0] >= 'A' && column[0] <= 'Z')) return false;
-  const std::string_view axis = column.substr(column.size() - 2);
-  if (axis != "_x" && axis != "_y" && axis != "_z") return false;
-  const std::string_view rest = column.substr(0, column.size() - 2);
-  for (std::string_view s : kCornerSuffix)
-    if (rest.ends_with(s)) return true;
-  return false;
+// The columns a channel has: per corner, per axle, or the vehicle's one.
+template <class F>
+void for_each_channel_column(const ChannelInfo& c, F&& f) {
+  Column col{Column::Kind::Channel};
+  col.channel = c.id;
+  if (c.scope == Scope::Corner)
+    for (Corner k : kCorners) {
+      col.corner = k;
+      f(col);
+    }
+  else if (c.scope == Scope::Axle)
+    for (Axle a : kAxles) {
+      col.axle = a;
+      f(col);
+    }
+  else
+    f(col);
 }
 }  // namespace
 
 std::span<const ChannelInfo> channel_registry() { return kRegistry; }
+
+const ChannelInfo& channel_info(ChannelId id) { return kRegistry[std::size_t(id)]; }
 
 const ChannelInfo* find_channel(std::string_view name) {
   for (const ChannelInfo& c : kRegistry)
@@ -76,33 +135,77 @@ const ChannelInfo* find_channel(std::string_view name) {
   return nullptr;
 }
 
-const ChannelInfo* channel_of_column(std::string_view column) {
-  for (const ChannelInfo& c : kRegistry) {
-    if (!column.starts_with(c.name)) continue;
-    const std::string_view suffix = column.substr(c.name.size());
-    switch (c.scope) {
-      case Scope::Vehicle:
-        if (suffix.empty()) return &c;
-        break;
-      case Scope::Corner:
-        for (std::string_view s : kCornerSuffix)
-          if (suffix == s) return &c;
-        break;
-      case Scope::Axle:
-        for (std::string_view s : kAxleSuffix)
-          if (suffix == s) return &c;
-        break;
-    }
+bool Column::operator==(const Column& o) const {
+  if (kind != o.kind) return false;
+  switch (kind) {
+    case Kind::Input: return input == o.input;
+    case Kind::Channel:
+      return channel == o.channel && (info().scope != Scope::Corner || corner == o.corner) &&
+             (info().scope != Scope::Axle || axle == o.axle);
+    case Kind::Position:
+      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point == o.point) && xyz == o.xyz;
   }
-  return nullptr;
+  return false;
 }
 
-std::string_view channel_unit(std::string_view column) {
-  if (const ChannelInfo* c = channel_of_column(column)) return c->unit;
-  if (is_position(column)) return "mm";
-  for (Motion m : kMotions)
-    if (column == motion_column(m)) return m == Motion::Heave ? "mm" : "deg";
+std::string position_key(const Column& c) {
+  constexpr std::array<std::string_view, 3> loci{"", "TIRE_WheelCentre", "TIRE_ContactPatch"};
+  const std::string_view point = c.locus == Column::Locus::Point ? point_name(c.point) : loci[std::size_t(c.locus)];
+  return fmt::format("{}_{}", point, corner_name(c.corner));
+}
+
+std::string column_name(const Column& c) {
+  switch (c.kind) {
+    case Column::Kind::Input: return std::string(motion_column(c.input));
+    case Column::Kind::Channel: {
+      const ChannelInfo& info = c.info();
+      if (info.scope == Scope::Corner) return fmt::format("{}_{}", info.name, corner_name(c.corner));
+      if (info.scope == Scope::Axle) return fmt::format("{}_{}", info.name, axle_name(c.axle));
+      return std::string(info.name);
+    }
+    case Column::Kind::Position: return fmt::format("{}_{}", position_key(c), kXyz[std::size_t(c.xyz)]);
+  }
+  return {};
+}
+
+std::string_view column_unit(const Column& c) {
+  switch (c.kind) {
+    case Column::Kind::Input: return c.input == Motion::Heave ? "mm" : "deg";
+    case Column::Kind::Channel: return c.info().unit;
+    case Column::Kind::Position: return "mm";
+  }
   return "";
+}
+
+std::optional<Column> find_column(std::string_view name) {
+  std::optional<Column> found;
+  auto match = [&](const Column& col) {
+    if (!found && column_name(col) == name) found = col;
+  };
+  for (Motion m : kMotions) match({Column::Kind::Input, m});
+  for (const ChannelInfo& c : kRegistry) for_each_channel_column(c, match);
+  Column p{Column::Kind::Position};
+  for (p.corner = Corner::FL; !found && int(p.corner) < 4; p.corner = Corner(int(p.corner) + 1))
+    for (p.xyz = 0; p.xyz < 3; ++p.xyz) {
+      p.locus = Column::Locus::Point;
+      for (std::size_t i = 0; i < kPointCount; ++i) {
+        p.point = Point(i);
+        match(p);
+      }
+      p.point = {};
+      for (Column::Locus l : {Column::Locus::WheelCentre, Column::Locus::ContactPatch}) {
+        p.locus = l;
+        match(p);
+      }
+    }
+  return found;
+}
+
+std::string channel_column_patterns() {
+  std::vector<std::string> known;
+  for (const ChannelInfo& c : kRegistry)
+    known.push_back(fmt::format("{}{}", c.name, c.scope == Scope::Corner ? "_fl|fr|rl|rr" : c.scope == Scope::Axle ? "_front|rear" : ""));
+  return fmt::format("{}", fmt::join(known, ", "));
 }
 
 }  // namespace hardpoint

@@ -1,31 +1,93 @@
 #pragma once
-// The channel registry: every output channel's name, unit, scope and one-line definition, in
-// one table. The CSV header, `check`, study validation, the report's axis labels and
-// docs/channels.md (checked by a test) all read it; no unit is guessed from a name.
+// The channel registry: every output channel as a typed id with its name, unit, scope, one-line
+// definition, what an axle must have for it to exist and what it reads of a solved step, in one
+// table. A sweep's columns are typed (Column); the CSV header is their column_name(), and
+// `check`, study validation, the report's axis labels and docs/channels.md (checked by a test)
+// read the ids: no unit is guessed from a name and no column name is taken apart.
+#include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+
+#include "kinematics/motion.hpp"
 
 namespace hardpoint {
 
 enum class Scope { Corner, Axle, Vehicle };
 
+// Every channel, in column order within its scope (a sweep writes the corner channels, then the
+// axle ones, then the vehicle's).
+enum class ChannelId : std::uint8_t {
+  camber, camber_body, toe, caster, kpi, scrub_radius, mechanical_trail, spindle_length,
+  wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y,
+  coilover_length, motion_ratio, wheel_rate_heave, wheel_rate_roll, anti_dive, anti_lift, anti_squat,
+  rocker_angle, rod_length, damper_length, damper_motion_ratio,
+  roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track,
+  steer_angle, ackerman, steering_ratio, rack_travel, bar_twist, bar_motion_ratio, tbar_heave_angle,
+  roll_stiffness,
+  wheelbase_left, wheelbase_right, pitch_centre_x_left, pitch_centre_z_left, pitch_centre_x_right,
+  pitch_centre_z_right,
+};
+inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::pitch_centre_z_right) + 1;
+
+// Which of a solved corner's rates (CornerGeometry, channels.hpp) a channel reads: none, the
+// wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
+enum class Rates { None, Carrier, All };
+// What an axle must have for a channel's columns to exist.
+enum class Needs { Nothing, Rack, Rocker, Bar, TBar, Rate };
+
 struct ChannelInfo {
+  ChannelId id;
   std::string_view name;        // base name; columns add _fl.._rr (corner) or _front/_rear (axle)
   std::string_view unit;        // mm, deg, %, - (a ratio), N/mm or N*m/deg
   Scope scope;
   std::string_view definition;  // one line; docs/channels.md gives the full definition
+  Needs needs = Needs::Nothing;
+  Rates rates = Rates::None;
+  bool front = true, rear = true;  // a corner channel's axles (anti_dive: front only)
+  // What a column reads beyond its own corner's geometry and channels (an axle channel: both
+  // corners' geometry and the axle's channels; a vehicle channel of a side: that side's two
+  // corners' geometry): both corners' channels of its axle (a wheel's rate in roll has the
+  // anti-roll bar's share from both; an axle's roll stiffness sums its wheels'), the geometric
+  // roll centre's construction, the side-view pitch centre.
+  bool both_wheels = false, geometric_centre = false, pitch_centre = false;
+  std::optional<Side> side = std::nullopt;  // a vehicle channel of one side
 };
 
-std::span<const ChannelInfo> channel_registry();
+std::span<const ChannelInfo> channel_registry();  // indexed by ChannelId
+const ChannelInfo& channel_info(ChannelId id);
 const ChannelInfo* find_channel(std::string_view name);  // by base name; nullptr if unknown
 
-// The registry entry a result column belongs to ("camber_fl" -> camber), or nullopt for the
-// input column, a position column or an unknown name.
-const ChannelInfo* channel_of_column(std::string_view column);
+// One column of a sweep: the swept input, a channel of a corner, an axle or the vehicle, or one
+// coordinate of a point of a corner (a hardpoint, or the wheel centre or contact patch).
+struct Column {
+  enum class Kind : std::uint8_t { Input, Channel, Position };
+  enum class Locus : std::uint8_t { Point, WheelCentre, ContactPatch };
+  Kind kind = Kind::Input;
+  Motion input{};                 // Input
+  ChannelId channel{};            // Channel
+  Corner corner{};                // a corner channel's, a position's
+  Axle axle{};                    // an axle channel's
+  Locus locus = Locus::Point;     // Position
+  Point point{};                  // Position at a Locus::Point
+  int xyz = 0;                    // Position: 0 x, 1 y, 2 z
+  bool operator==(const Column& o) const;  // the fields of its kind (and scope) only
+  const ChannelInfo& info() const { return channel_info(channel); }  // Kind::Channel
+};
 
-// The unit of any result column: a channel's from the registry, mm for a position column
-// (<POINT>_<corner>_x|y|z), the swept input's own (heave_mm, roll_deg, ...); empty if unknown.
-std::string_view channel_unit(std::string_view column);
+// The CSV header of a column: heave_mm; camber_fl, roll_centre_z_front, wheelbase_left;
+// UPRI_LowPnt_fl_x, TIRE_WheelCentre_fl_z. The one place a column's name is made.
+std::string column_name(const Column& c);
+// The unit of a column: the channel's from the registry, mm for a position, the input's own.
+std::string_view column_unit(const Column& c);
+// A position's point as the drawings key it: UPRI_LowPnt_fl, TIRE_WheelCentre_fl (its
+// column_name() adds _x, _y or _z).
+std::string position_key(const Column& c);
+// The column a file or a user names ("camber_fl", "UPRI_LowPnt_fl_z", "heave_mm"), by exact
+// comparison with the name of every column a sweep can have; nullopt for an unknown name.
+std::optional<Column> find_column(std::string_view name);
+// Every channel column's name, as a pattern per channel: "camber_fl|fr|rl|rr", ...
+std::string channel_column_patterns();
 
 }  // namespace hardpoint

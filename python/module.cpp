@@ -31,6 +31,7 @@ py::array_t<double> array(const std::vector<double>& v) { return py::array_t<dou
 struct Table {
   std::string motion;
   std::vector<std::string> columns;
+  std::vector<std::string> unit_of;  // per column, from the channel registry
   std::size_t rows = 0;
   std::vector<double> values;  // row-major, as SweepResult
   std::vector<std::string> failures;
@@ -38,6 +39,7 @@ struct Table {
   explicit Table(const SweepResult& r, std::string motion_name)
       : motion(std::move(motion_name)), columns(r.layout.columns), rows(r.rows), values(r.values) {
     for (const SweepFailure& f : r.failures) failures.push_back(f.message());
+    for (const Column& c : r.layout.ids) unit_of.emplace_back(column_unit(c));
   }
   py::array_t<double> column(const std::string& name) const {
     const auto it = std::find(columns.begin(), columns.end(), name);
@@ -50,7 +52,7 @@ struct Table {
   }
   py::dict units() const {
     py::dict d;
-    for (const auto& c : columns) d[py::str(c)] = std::string(channel_unit(c));
+    for (std::size_t i = 0; i < columns.size(); ++i) d[py::str(columns[i])] = unit_of[i];
     return d;
   }
   py::dict arrays() const {

@@ -1,31 +1,17 @@
 #include "report/channels.hpp"
 
-#include <string_view>
+#include <fmt/format.h>
 
 namespace hardpoint::report {
-bool is_corner(std::string_view s) { return s == "fl" || s == "fr" || s == "rl" || s == "rr"; }
 
-std::optional<ChannelColumn> parse_channel_column(const std::string& column) {
-  const auto last = column.rfind('_');
-  if (last == std::string::npos) return ChannelColumn{column, ""};
-  const std::string tail = column.substr(last + 1), head = column.substr(0, last);
-  if (tail == "x" || tail == "y" || tail == "z") {
-    const auto before = head.rfind('_');
-    if (before != std::string::npos && is_corner(head.substr(before + 1))) return std::nullopt;
-  }
-  if (is_corner(tail) || tail == "front" || tail == "rear") return ChannelColumn{head, tail};
-  return ChannelColumn{column, ""};
-}
+std::string channel_label(const ChannelInfo& c) { return fmt::format("{} [{}]", c.name, c.unit); }
 
-std::string channel_label(const std::string& channel, const std::string& unit) {
-  return unit.empty() ? channel : channel + " [" + unit + "]";
-}
+std::string column_label(const Column& c) { return fmt::format("{} [{}]", column_name(c), column_unit(c)); }
 
-std::string input_label(const std::string& input) {
-  if (input == "steer_deg") return "steering wheel angle [deg]";
-  const auto cut = input.rfind('_');
-  if (cut == std::string::npos) return input;
-  return input.substr(0, cut) + " [" + input.substr(cut + 1) + "]";
+std::string input_label(Motion m) {
+  const Column input{Column::Kind::Input, m};
+  if (m == Motion::Steer) return fmt::format("steering wheel angle [{}]", column_unit(input));
+  return fmt::format("{} [{}]", motion_name(m), column_unit(input));
 }
 
 }  // namespace hardpoint::report

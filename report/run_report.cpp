@@ -210,8 +210,8 @@ std::string objectives_section(const std::vector<Objective>& objectives) {
 
 Plot curve_plot(const Objective& o) {
   const Curve& c = o.curve;
-  Plot p{fmt::format("{} ({:.2f} % of the optimized fitness)", o.name, o.best_share), Axis{input_label(c.input)},
-         Axis{channel_label(o.channel, o.unit)}};
+  Plot p{fmt::format("{} ({:.2f} % of the optimized fitness)", o.name, o.best_share), Axis{input_label(o.input_column.input)},
+         Axis{column_label(o.channel_column)}};
   const double top = std::max(1.0, c.weight.empty() ? 1.0 : *std::ranges::max_element(c.weight));
   p.y2 = Axis{"weight [-]", Scale::linear, std::pair{0.0, top}};
   // The weight as a shaded area down to zero, behind the curves.
@@ -308,7 +308,7 @@ std::string geometry_section(const RunDir& run) {
   // positions the static designs.
   std::vector<SweepScene> scenes;
   for (const auto& s : run.sweeps) {
-    SweepScene scene{s.name + ": " + input_label(s.columns.empty() ? "" : s.columns[0]), {}};
+    SweepScene scene{s.name + ": " + input_label(s.columns[0].input), {}};
     for (size_t d = 0; d < designs.size() && d < s.designs.size(); ++d)
       scene.designs.push_back(animation(designs[d], ChannelTable{designs[d].label, s.columns, s.designs[d]}));
     if (!scene.designs.empty() && !scene.designs[0].input.empty()) scenes.push_back(std::move(scene));

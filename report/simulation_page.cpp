@@ -25,9 +25,10 @@ std::vector<double> column(const ChannelTable& t, size_t c) {
 void check(const SimulationPage& page) {
   for (const auto& t : page.designs) {
     if (t.columns.empty()) throw std::invalid_argument(fmt::format("sweep of {} has no columns", t.label));
-    if (t.columns[0] != page.designs[0].columns[0])
-      throw std::invalid_argument(fmt::format("cannot overlay {} over {} and {} over {}", t.label, t.columns[0],
-                                              page.designs[0].label, page.designs[0].columns[0]));
+    if (t.columns[0].kind != Column::Kind::Input || !(t.columns[0] == page.designs[0].columns[0]))
+      throw std::invalid_argument(fmt::format("cannot overlay {} over {} and {} over {}", t.label,
+                                              column_name(t.columns[0]), page.designs[0].label,
+                                              column_name(page.designs[0].columns[0])));
     for (const auto& row : t.rows)
       if (row.size() != t.columns.size())
         throw std::invalid_argument(fmt::format("sweep of {}: a row has {} values for {} columns", t.label, row.size(),
@@ -39,23 +40,25 @@ void check(const SimulationPage& page) {
 // legend is factored: a colour per corner or axle, a line style per design.
 std::vector<Plot> channel_plots(const SimulationPage& page) {
   const bool compare = page.designs.size() > 1;
-  const std::string x_label = input_label(page.designs[0].columns[0]);
+  const std::string x_label = input_label(page.designs[0].columns[0].input);
   std::vector<Plot> plots;
   std::vector<std::vector<std::string>> wheres;   // per plot, the corners and axles drawn
   for (size_t d = 0; d < page.designs.size(); ++d) {
     const ChannelTable& t = page.designs[d];
     const std::vector<double> x = column(t, 0);
     for (size_t c = 1; c < t.columns.size(); ++c) {
-      const auto parsed = parse_channel_column(t.columns[c]);
-      if (!parsed) continue;
-      auto plot = std::ranges::find(plots, parsed->channel, &Plot::title);
+      const Column& col = t.columns[c];
+      if (col.kind != Column::Kind::Channel) continue;
+      const ChannelInfo& info = col.info();
+      auto plot = std::ranges::find(plots, info.name, &Plot::title);
       if (plot == plots.end()) {
-        plots.push_back(Plot{parsed->channel, Axis{x_label},
-                             Axis{channel_label(parsed->channel, std::string(hardpoint::channel_unit(t.columns[c])))}});
+        plots.push_back(Plot{std::string(info.name), Axis{x_label}, Axis{channel_label(info)}});
         wheres.emplace_back();
         plot = plots.end() - 1;
       }
-      const std::string& where = parsed->where;
+      const std::string where(info.scope == Scope::Corner ? corner_name(col.corner)
+                              : info.scope == Scope::Axle ? axle_name(col.axle)
+                                                          : "");
       auto& drawn = wheres[plot - plots.begin()];
       if (!where.empty() && std::ranges::find(drawn, where) == drawn.end()) drawn.push_back(where);
       const std::string name = compare ? "" : where.empty() ? t.label : where;
@@ -83,7 +86,7 @@ std::string simulation_page_html(const SimulationPage& page) {
     labels += (d ? "; " : "") + page.designs[d].label + (page.designs.size() > 1 ? (d ? " (dashed)" : " (solid)") : "");
   std::string body = "<h1>" + escape(page.title) + "</h1>\n" +
                      html::facts({{"designs", labels},
-                                  {"input", input_label(page.designs[0].columns[0])},
+                                  {"input", input_label(page.designs[0].columns[0].input)},
                                   {"steps", std::to_string(page.designs[0].rows.size())},
                                   {"hardpoint", page.version}});
   std::vector<std::string> svgs;
@@ -94,7 +97,7 @@ std::string simulation_page_html(const SimulationPage& page) {
     for (const auto& plot : three_views(page.geometry, {})) svgs.push_back(render(plot));
     body += "<h2>Suspension geometry</h2>\n<p class=\"note\">Static position; ISO 8855 axes (X forward, Y left, "
             "Z up), mm.</p>\n" + html::figures(svgs, 600);
-    SweepScene scene{input_label(page.designs[0].columns[0]), {}};
+    SweepScene scene{input_label(page.designs[0].columns[0].input), {}};
     for (size_t d = 0; d < page.geometry.size() && d < page.designs.size(); ++d)
       scene.designs.push_back(animation(page.geometry[d], page.designs[d]));
     body += "<h2>3-D view</h2>\n<p class=\"note\">The whole linkage at each step of the sweep (with position columns; "

@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/registry.hpp"
 #include "report/views.hpp"   // Geometry, Wheel
 
 namespace hardpoint::report {
 
 struct ChannelTable {                       // one design's sweep
   std::string label;                        // e.g. file name of the model
-  std::vector<std::string> columns;         // columns[0] is the input, e.g. "heave_mm"; position
-                                            // columns "<POINT>_<corner>_x|y|z" are not plotted
+  std::vector<Column> columns;              // columns[0] is the input; positions are not plotted
   std::vector<std::vector<double>> rows;
 };
 

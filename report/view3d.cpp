@@ -191,15 +191,12 @@ json to_json(const Animation& a) {
 Animation animation(const Geometry& g, const ChannelTable& sweep) {
   Animation a;
   a.label = g.label;
-  // Position columns "<key>_x|y|z" by key.
+  // Position columns by their point's key.
   std::map<std::string, std::array<int, 3>> columns;
   for (std::size_t c = 1; c < sweep.columns.size(); ++c) {
-    const std::string& name = sweep.columns[c];
-    if (name.size() < 3 || name[name.size() - 2] != '_') continue;
-    const auto axis = std::string_view("xyz").find(name.back());
-    if (axis == std::string_view::npos) continue;
-    auto& slot = columns.try_emplace(name.substr(0, name.size() - 2), std::array<int, 3>{-1, -1, -1}).first->second;
-    slot[axis] = int(c);
+    const Column& col = sweep.columns[c];
+    if (col.kind != Column::Kind::Position) continue;
+    columns.try_emplace(position_key(col), std::array<int, 3>{-1, -1, -1}).first->second[std::size_t(col.xyz)] = int(c);
   }
   bool moving = false;
   for (const auto& [key, p] : g.points) {

@@ -5,7 +5,6 @@
 #include <limits>
 #include <numbers>
 
-#include "report/channels.hpp"
 #include "report/style.hpp"
 
 namespace hardpoint::report {
@@ -39,11 +38,10 @@ Vec3 cross(Vec3 a, Vec3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[
 double norm(Vec3 a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 Vec3 unit(Vec3 a) { return (1 / norm(a)) * a; }
 
-// The corner a key like "UPRI_LowPnt_fl" belongs to; empty when it names none.
-std::string corner_of(const std::string& key) {
-  const auto cut = key.rfind('_');
-  const std::string tail = cut == std::string::npos ? key : key.substr(cut + 1);
-  return is_corner(tail) ? tail : "";
+// The corner a point key belongs to; empty when it has none (drawn in every view).
+std::string corner_of(const Geometry& g, const std::string& key) {
+  const auto it = g.corners.find(key);
+  return it == g.corners.end() ? "" : it->second;
 }
 
 bool shows(const View& view, const std::string& corner) {
@@ -200,7 +198,7 @@ Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vec
     for (const auto& [corner, wheel] : g.wheels)
       if (shows(view, corner)) add_wheel(wheels, view, wheel);
     const auto drawn = [&](const std::string& a, const std::string& b) {
-      return g.points.contains(a) && g.points.contains(b) && shows(view, corner_of(a)) && shows(view, corner_of(b));
+      return g.points.contains(a) && g.points.contains(b) && shows(view, corner_of(g, a)) && shows(view, corner_of(g, b));
     };
     Series elements{"", {}, {}, Style{colour, 1.2, style::design_dash(d)}};
     for (const auto& e : g.elements)
@@ -219,7 +217,7 @@ Plot draw(const View& view, const std::vector<Geometry>& designs, const std::vec
     }
     Series joints{"", {}, {}, Style{colour, 2.2}, Mark::points};
     for (const auto& [key, p] : g.points)
-      if (shows(view, corner_of(key))) add(joints, view, p);
+      if (shows(view, corner_of(g, key))) add(joints, view, p);
     plot.series.push_back(std::move(wheels));
     plot.series.push_back(std::move(links));
     plot.series.push_back(std::move(elements));

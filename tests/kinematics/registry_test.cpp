@@ -11,30 +11,41 @@
 namespace hardpoint {
 namespace {
 
-TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
+TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   // Front rack, rear toe link; spring rates for the rate channels.
   ModelSpec spec = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
   for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
   const Model gt3 = build_model(spec);
-  std::set<std::string_view> written;
+  std::set<ChannelId> written;
   // FSAE: rockers and anti-roll bars (U-bars, T-bars).
   for (const Model& model : {gt3, test::fsae(), test::fsae_tbar()})
     for (Motion m : kMotions) {
       SweepOptions opt;
       opt.positions = true;
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
-      for (const std::string& c : r.layout.columns) {
-        EXPECT_FALSE(channel_unit(c).empty()) << c;
-        if (const ChannelInfo* info = channel_of_column(c)) written.insert(info->name);
+      ASSERT_EQ(r.layout.ids.size(), r.layout.columns.size());
+      for (std::size_t i = 0; i < r.layout.ids.size(); ++i) {
+        const Column& c = r.layout.ids[i];
+        EXPECT_EQ(column_name(c), r.layout.columns[i]);
+        EXPECT_FALSE(column_unit(c).empty()) << r.layout.columns[i];
+        // The name leads back to the column: names are unique and find_column inverts them.
+        EXPECT_EQ(find_column(r.layout.columns[i]), c) << r.layout.columns[i];
+        EXPECT_EQ(r.layout.find(c), i) << r.layout.columns[i];
+        if (c.kind == Column::Kind::Channel) written.insert(c.channel);
       }
+      EXPECT_EQ(r.layout.ids[0].kind, Column::Kind::Input);
     }
-  for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.name)) << c.name;
-  EXPECT_EQ(channel_unit("camber_body_fl"), "deg");
-  EXPECT_EQ(channel_unit("steering_ratio_front"), "-");
-  EXPECT_EQ(channel_unit("anti_squat_rr"), "%");
-  EXPECT_EQ(channel_unit("UPRI_TiePnt_fl_z"), "mm");
-  EXPECT_EQ(channel_unit("roll_deg"), "deg");
-  EXPECT_EQ(channel_unit("camber_front"), "");  // camber is a corner channel
+  for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.id)) << c.name;
+  // By hand, from docs/channels.md:
+  EXPECT_EQ(column_unit(*find_column("camber_body_fl")), "deg");
+  EXPECT_EQ(column_unit(*find_column("steering_ratio_front")), "-");
+  EXPECT_EQ(column_unit(*find_column("anti_squat_rr")), "%");
+  EXPECT_EQ(column_unit(*find_column("UPRI_TiePnt_fl_z")), "mm");
+  EXPECT_EQ(column_unit(*find_column("roll_deg")), "deg");
+  EXPECT_EQ(find_column("roll_centre_z_rear")->axle, Axle::Rear);
+  EXPECT_EQ(find_column("TIRE_ContactPatch_rl_y")->locus, Column::Locus::ContactPatch);
+  EXPECT_FALSE(find_column("camber_front"));  // camber is a corner channel
+  EXPECT_FALSE(find_column("camber"));
 }
 
 TEST(ChannelRegistry, DocsListExactlyTheRegistrysChannelsWithTheirUnitsAndScopes) {

@@ -12,11 +12,12 @@ namespace hp = hardpoint::report;
 namespace {
 
 hp::ChannelTable sweep(const std::string& label, double change) {
-  hp::ChannelTable t{label, {"heave_mm"}, {}};
+  hp::ChannelTable t{label, {*hardpoint::find_column("heave_mm")}, {}};
   for (const char* channel : {"toe", "camber", "scrub_radius", "mechanical_trail"})
-    for (const char* corner : {"fl", "fr", "rl", "rr"}) t.columns.push_back(std::string(channel) + "_" + corner);
+    for (const char* corner : {"fl", "fr", "rl", "rr"})
+      t.columns.push_back(*hardpoint::find_column(std::string(channel) + "_" + corner));
   for (const char* column : {"roll_centre_z_front", "roll_centre_z_rear", "wheelbase_left", "UPRI_LowPnt_fl_z"})
-    t.columns.emplace_back(column);
+    t.columns.push_back(*hardpoint::find_column(column));
   for (int i = -10; i <= 10; ++i) {
     const double h = 5.0 * i;
     std::vector<double> row = {h};

@@ -1,4 +1,4 @@
-// Channel columns, their units, and the simulation page built from them.
+// Channel labels, and the simulation page built from a sweep's typed columns.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,41 +18,22 @@ size_t count(const std::string& text, const std::string& what) {
 }
 
 hp::ChannelTable sweep(const std::string& label, double toe_gain) {
-  hp::ChannelTable t{label,
-                     {"heave_mm", "toe_fl", "toe_fr", "camber_fl", "wheelbase_left", "UPRI_LowPnt_fl_x",
-                      "roll_centre_z_front"},
-                     {}};
+  hp::ChannelTable t{label, {}, {}};
+  for (const char* name : {"heave_mm", "toe_fl", "toe_fr", "camber_fl", "wheelbase_left", "UPRI_LowPnt_fl_x",
+                           "roll_centre_z_front"})
+    t.columns.push_back(*hardpoint::find_column(name));
   for (double h : {-20.0, 0.0, 20.0}) t.rows.push_back({h, toe_gain * h, -toe_gain * h, -1 - 0.02 * h, 2700 + 0.1 * h, 5, 40 - h});
   return t;
 }
 
 }  // namespace
 
-TEST(Channels, ParsesColumnNames) {
-  const auto corner = hp::parse_channel_column("toe_fl");
-  ASSERT_TRUE(corner);
-  EXPECT_EQ(corner->channel, "toe");
-  EXPECT_EQ(corner->where, "fl");
-  const auto axle = hp::parse_channel_column("roll_centre_y_rear");
-  ASSERT_TRUE(axle);
-  EXPECT_EQ(axle->channel, "roll_centre_y");
-  EXPECT_EQ(axle->where, "rear");
-  const auto vehicle = hp::parse_channel_column("wheelbase_left");
-  ASSERT_TRUE(vehicle);
-  EXPECT_EQ(vehicle->channel, "wheelbase_left");
-  EXPECT_EQ(vehicle->where, "");
-  EXPECT_FALSE(hp::parse_channel_column("UPRI_LowPnt_fl_z"));
-  const auto contact = hp::parse_channel_column("contact_patch_x_fl");
-  ASSERT_TRUE(contact);
-  EXPECT_EQ(contact->channel, "contact_patch_x");
-}
-
 TEST(Channels, Labels) {
-  EXPECT_EQ(hp::input_label("heave_mm"), "heave [mm]");
-  EXPECT_EQ(hp::input_label("roll_deg"), "roll [deg]");
-  EXPECT_EQ(hp::input_label("steer_deg"), "steering wheel angle [deg]");
-  EXPECT_EQ(hp::channel_label("toe", "deg"), "toe [deg]");
-  EXPECT_EQ(hp::channel_label("mystery", ""), "mystery");
+  EXPECT_EQ(hp::input_label(hardpoint::Motion::Heave), "heave [mm]");
+  EXPECT_EQ(hp::input_label(hardpoint::Motion::Roll), "roll [deg]");
+  EXPECT_EQ(hp::input_label(hardpoint::Motion::Steer), "steering wheel angle [deg]");
+  EXPECT_EQ(hp::channel_label(hardpoint::channel_info(hardpoint::ChannelId::toe)), "toe [deg]");
+  EXPECT_EQ(hp::channel_label(hardpoint::channel_info(hardpoint::ChannelId::roll_stiffness)), "roll_stiffness [N*m/deg]");
 }
 
 TEST(SimulationPage, OnePlotPerChannelCornersOverlaid) {
@@ -82,6 +63,7 @@ TEST(SimulationPage, ComparesTwoDesigns) {
 TEST(SimulationPage, DrawsTheGeometry) {
   hp::Geometry g{"model.yaml", {{"UPRI_LowPnt_fl", {0, 700, 200}}, {"CHAS_LowFor_fl", {200, 300, 150}}},
                  {{"UPRI_LowPnt_fl", "CHAS_LowFor_fl"}}, {}};
+  g.corners = {{"UPRI_LowPnt_fl", "fl"}, {"CHAS_LowFor_fl", "fl"}};
   const std::string page = hp::simulation_page_html({"simulate", "0.1.0", {sweep("model.yaml", 0.01)}, {g}});
   EXPECT_EQ(count(page, "class=\"frame\""), 4u + 3u);   // no front view of the empty rear axle
   EXPECT_THAT(page, HasSubstr("Side view"));
@@ -89,7 +71,7 @@ TEST(SimulationPage, DrawsTheGeometry) {
 
 TEST(SimulationPage, RejectsSweepsOfDifferentInputs) {
   hp::ChannelTable roll = sweep("b.yaml", 0.02);
-  roll.columns[0] = "roll_deg";
+  roll.columns[0] = *hardpoint::find_column("roll_deg");
   EXPECT_THROW(hp::simulation_page_html({"compare", "0.1.0", {sweep("a.yaml", 0.01), roll}, {}}), std::invalid_argument);
   hp::ChannelTable ragged = sweep("a.yaml", 0.01);
   ragged.rows[1].pop_back();

@@ -182,6 +182,7 @@ std::pair<double, double> extent(const std::vector<double>& v) {
 
 TEST(Views, ProjectEachViewOntoItsAxes) {
   hp::Geometry g{"baseline", {{"UPRI_LowPnt_fl", {10, 500, 300}}, {"UPRI_LowPnt_rl", {-2600, 510, 280}}}, {}, {}};
+  g.corners = {{"UPRI_LowPnt_fl", "fl"}, {"UPRI_LowPnt_rl", "rl"}};
   const auto views = hp::three_views({g}, {});
   ASSERT_EQ(views.size(), 4u);
   const auto& joints = [&](size_t v) -> const hp::Series& {
@@ -267,6 +268,7 @@ TEST(Views, SpringsAndDampersAreDrawnAsTheirSymbols) {
                  {{hp::Element::Kind::spring, "S1_fl", "S2_fl"},
                   {hp::Element::Kind::damper, "D1_fl", "D2_fl"},
                   {hp::Element::Kind::coilover, "C1_fl", "C2_fl"}}};
+  for (const auto& [key, p] : g.points) g.corners[key] = "fl";
   // Each design's symbols follow its links (named after the design).
   const auto symbols_of = [](const hp::Plot& plot) -> const hp::Series& {
     const auto links = std::ranges::find_if(plot.series, [](const hp::Series& s) { return s.name == "baseline"; });

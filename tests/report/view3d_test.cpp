@@ -1,5 +1,5 @@
 // The 3-D view's data: whatever points and links the geometry gives are drawn (a body the
-// view has never heard of included), each step's positions come from the sweep's columns,
+// view has no code for included), each step's positions come from the sweep's columns,
 // and the wheel is turned by the upright points that span the largest triangle.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,23 +12,26 @@ using ::testing::HasSubstr;
 
 namespace {
 
+// A column by its name (registry.hpp); the test's names are all real.
+hardpoint::Column col(const std::string& name) { return *hardpoint::find_column(name); }
+
 // One corner: an upright of three points, a wheel centre, and a rocker with a push rod.
 hp::Geometry geometry() {
   hp::Geometry g;
   g.label = "test";
   g.points = {{"UPRI_LowPnt_fl", {0, 700, 150}},  {"UPRI_UppPnt_fl", {-10, 650, 450}},
               {"UPRI_TiePnt_fl", {30, 760, 250}}, {"TIRE_WheelCentre_fl", {0, 800, 300}},
-              {"ROCK_Pivot_fl", {0, 300, 500}},    {"ROCK_PushPnt_fl", {0, 320, 540}}};
-  g.links = {{"UPRI_LowPnt_fl", "UPRI_UppPnt_fl"}, {"ROCK_Pivot_fl", "ROCK_PushPnt_fl"},
-             {"ROCK_PushPnt_fl", "UPRI_LowPnt_fl"}, {"UPRI_LowPnt_fl", "NOT_APoint_fl"}};
+              {"CHAS_RocAx1_fl", {0, 300, 500}},    {"ROCK_RodPnt_fl", {0, 320, 540}}};
+  g.links = {{"UPRI_LowPnt_fl", "UPRI_UppPnt_fl"}, {"CHAS_RocAx1_fl", "ROCK_RodPnt_fl"},
+             {"ROCK_RodPnt_fl", "UPRI_LowPnt_fl"}, {"UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   g.wheels["fl"] = {{0, 800, 300}, {0, 1, 0}, 600, 250};
   return g;
 }
 
 TEST(View3d, DrawsEveryPointAndLinkTheSweepGivesPositionsFor) {
-  hp::ChannelTable sweep{"test", {"heave_mm", "toe_fl"}, {}};
+  hp::ChannelTable sweep{"test", {col("heave_mm"), col("toe_fl")}, {}};
   for (const auto& [key, p] : geometry().points)
-    for (const char* xyz : {"_x", "_y", "_z"}) sweep.columns.push_back(key + xyz);
+    for (const char* xyz : {"_x", "_y", "_z"}) sweep.columns.push_back(col(key + xyz));
   // Step k moves every point by (k, 2k, 3k) mm.
   for (int k = 0; k < 2; ++k) {
     std::vector<double> row = {10.0 * k, 0.1};
@@ -38,7 +41,7 @@ TEST(View3d, DrawsEveryPointAndLinkTheSweepGivesPositionsFor) {
   }
   const hp::Animation a = hp::animation(geometry(), sweep);
   // Points in the geometry's (sorted) order.
-  EXPECT_THAT(a.points, ElementsAre("ROCK_Pivot_fl", "ROCK_PushPnt_fl", "TIRE_WheelCentre_fl", "UPRI_LowPnt_fl",
+  EXPECT_THAT(a.points, ElementsAre("CHAS_RocAx1_fl", "ROCK_RodPnt_fl", "TIRE_WheelCentre_fl", "UPRI_LowPnt_fl",
                                     "UPRI_TiePnt_fl", "UPRI_UppPnt_fl"));
   // The link to a point that does not exist is left out; the rocker's are kept.
   EXPECT_THAT(a.segments, ElementsAre(std::array<int, 2>{3, 5}, std::array<int, 2>{0, 1}, std::array<int, 2>{1, 3}));
@@ -58,13 +61,13 @@ TEST(View3d, DrawsEveryPointAndLinkTheSweepGivesPositionsFor) {
 }
 
 TEST(View3d, WithoutPositionColumnsTheStaticGeometry) {
-  const hp::Animation a = hp::animation(geometry(), hp::ChannelTable{"test", {"heave_mm", "toe_fl"}, {{0, 0.1}}});
+  const hp::Animation a = hp::animation(geometry(), hp::ChannelTable{"test", {col("heave_mm"), col("toe_fl")}, {{0, 0.1}}});
   ASSERT_EQ(a.xyz.size(), 1u);
   EXPECT_EQ(a.xyz[0], a.rest);
   EXPECT_EQ(a.points.size(), 6u);
   const std::string html = hp::view3d_html({{"heave [mm]", {a}}});
   EXPECT_THAT(html, HasSubstr("id=\"hp3d\""));
-  EXPECT_THAT(html, HasSubstr("ROCK_PushPnt_fl"));
+  EXPECT_THAT(html, HasSubstr("ROCK_RodPnt_fl"));
   EXPECT_EQ(html.find("<select>"), std::string::npos);  // one sweep: no selector
 }
 

@@ -205,7 +205,7 @@ TEST(SolverTolerance, TheStudysToleranceKeepsEveryChannelWellBelowWhatIsRead) {
   const std::map<std::string, std::pair<double, double>> bound{
       {"deg", {1e-6, 90}}, {"mm", {1e-4, 5000}}, {"%", {1e-4, 200}}, {"-", {1e-6, 1}}};
   const auto allowed = [&](const std::string& column, double exact) {
-    const auto [read, size] = bound.at(std::string(channel_unit(column)));
+    const auto [read, size] = bound.at(std::string(column_unit(*find_column(column))));
     return std::abs(exact) <= size ? read * std::max(1.0, size == 1 ? std::abs(exact) : 1.0) : 1e-5 * std::abs(exact);
   };
   EXPECT_GE(expect_sweeps_agree(1, true, loose, tight, allowed), 5);
