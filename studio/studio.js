@@ -33,8 +33,8 @@
   }
   async function call(path, body) {
     const init = {headers: {'X-Hardpoint-Token': token}};
-    if (body !== undefined) Object.assign(init, {method: 'POST', body: JSON.stringify(body)});
-    init.headers['Content-Type'] = 'application/json';
+    if (body !== undefined)
+      Object.assign(init, {method: 'POST', body: JSON.stringify(body), headers: {'X-Hardpoint-Token': token, 'Content-Type': 'application/json'}});
     const r = await fetch(path, init);
     const timing = /dur=([0-9.]+)/.exec(r.headers.get('Server-Timing') || '');
     const type = r.headers.get('Content-Type') || '';
@@ -109,7 +109,10 @@
     };
     overlays.forEach(o => add(o, 0.35, o.label));
     add(state, 1, 'current');
-    const w = canvas.width = canvas.clientWidth || 300, h = canvas.height = canvas.clientHeight || 190;
+    // A canvas keeps its backing store while its size stays (resizing reallocates it).
+    const w = canvas.clientWidth || 300, h = canvas.clientHeight || 190;
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
     const ctx = canvas.getContext('2d');
     ctx.clearRect(0, 0, w, h);
     const box = {l: 46, r: w - 8, t: 18, b: h - 30};
@@ -193,11 +196,9 @@
       if (d < bestD && isFinite(d)) best = [s, i], bestD = d;
     });
     if (!best) return;
-    const [s, i] = best, x = xValues(state, p.motion, split(s.name)[1]);
-    const input = state.header.sweeps.find(q => q.motion === p.motion);
+    const [s, i] = best, input = state.header.sweeps.find(q => q.motion === p.motion);
     $('readout').textContent = `${s.label}: ${s.name} = ${fmt(s.y[i])} ${unit(p.motion, s.name)}  at ` +
-      `${(xChoice[p.motion] || 'input') === 'input' ? input.label : xChoice[p.motion] + ' [mm]'} = ${fmt(s.x[i])}` +
-      (x ? '' : '');
+      `${(xChoice[p.motion] || 'input') === 'input' ? input.label : xChoice[p.motion] + ' [mm]'} = ${fmt(s.x[i])}`;
   }
 
   function chooser() {
@@ -233,6 +234,7 @@
     list[0] = Object.assign({}, list[0], {label: 'current'});
     return list;
   }
+  let drawnRegions = '';
   function drawView(rendered) {
     const list = animations();
     if (!view) {
@@ -249,7 +251,11 @@
         onDrag: dragged,
       });
     } else view.setDesigns(list, rendered);
-    if (state.header.study) view.setRegions(state.header.study.regions);
+    const regions = state.header.study ? JSON.stringify(state.header.study.regions) : '';
+    if (regions !== drawnRegions) {
+      drawnRegions = regions;
+      view.setRegions(state.header.study ? state.header.study.regions : []);
+    }
   }
   function pick(key) {
     selected = key;
@@ -296,31 +302,48 @@
     $('redo').disabled = !redo.length;
   }
 
+  // The study's panel: its table made once per study (and opened design), its numbers and the
+  // region messages set with every move.
+  let panelKey = null;
   function studyPanel() {
     const s = state.header.study, el = $('study');
     if (!s) { el.innerHTML = ''; return; }
     const esc = t => String(t).replace(/[&<>"]/g, c => '&#' + c.charCodeAt(0) + ';');
-    let html = `<div><b>study</b> ${esc(s.name)} <span class="dim">${esc(s.file)}</span></div>`;
-    const outside = s.regions.filter(r => r.violated && !r.exclude);
-    for (const r of outside)
-      html += `<div class="violation">${esc(r.point)} (${esc(r.axle)}, ${esc(r.corner)}) is outside its ${r.hard ? 'hard' : 'soft'} design region</div>`;
-    if (s.error) html += `<div class="violation">${esc(s.error)}</div>`;
-    else {
-      const start = overlays.length && overlays[0].header.study;
-      html += `<div class="overall">overall fitness <b id="overall">${fmt(s.overall)}</b>` +
-        (start && start.overall !== undefined ? ` <span class="dim">(opened: ${fmt(start.overall)})</span>` : '') + '</div>';
-      html += '<table><tr><th>objective</th><th>motion</th><th>channel</th><th>fitness</th><th>share %</th><th>opened</th></tr>';
-      s.objectives.forEach((o, i) => {
-        const was = start && start.objectives ? start.objectives[i].fitness : NaN;
-        html += `<tr><td>${esc(o.name)}</td><td>${esc(o.motion)}</td><td>${esc(o.channel)} [${esc(o.unit)}]</td>` +
-          `<td>${fmt(o.fitness)}</td><td>${o.share.toFixed(1)}</td><td class="dim">${isFinite(was) ? fmt(was) : ''}</td></tr>`;
-      });
-      html += '</table>';
+    const start = overlays.length && overlays[0].header.study;
+    const key = s.file + (s.objectives || []).map(o => o.name).join() + (start && start.overall);
+    if (key !== panelKey) {
+      panelKey = key;
+      let html = `<div><b>study</b> ${esc(s.name)} <span class="dim">${esc(s.file)}</span></div><div id="study-notes"></div>`;
+      if (s.objectives) {
+        html += `<div class="overall">overall fitness <b id="overall"></b>` +
+          (start && start.overall !== undefined ? ` <span class="dim">(opened: ${fmt(start.overall)})</span>` : '') + '</div>';
+        html += '<table><tr><th>objective</th><th>motion</th><th>channel</th><th>fitness</th><th>share %</th><th>opened</th></tr>';
+        s.objectives.forEach((o, i) => {
+          const was = start && start.objectives ? start.objectives[i].fitness : NaN;
+          html += `<tr><td>${esc(o.name)}</td><td>${esc(o.motion)}</td><td>${esc(o.channel)} [${esc(o.unit)}]</td>` +
+            `<td id="fitness-${i}"></td><td id="share-${i}"></td><td class="dim">${isFinite(was) ? fmt(was) : ''}</td></tr>`;
+        });
+        html += '</table>';
+      }
+      el.innerHTML = html;
     }
-    el.innerHTML = html;
+    let notes = '';
+    for (const r of s.regions.filter(r => r.violated && !r.exclude))
+      notes += `<div class="violation">${esc(r.point)} (${esc(r.axle)}, ${esc(r.corner)}) is outside its ${r.hard ? 'hard' : 'soft'} design region</div>`;
+    if (s.error) notes += `<div class="violation">${esc(s.error)}</div>`;
+    if ($('study-notes').innerHTML !== notes) $('study-notes').innerHTML = notes;
+    if (!s.objectives || !$('overall')) return;
+    $('overall').textContent = fmt(s.overall);
+    s.objectives.forEach((o, i) => {
+      $('fitness-' + i).textContent = fmt(o.fitness);
+      $('share-' + i).textContent = o.share.toFixed(1);
+    });
   }
+  let overlayKey = null;
   function overlayList() {
-    const el = $('overlays');
+    const el = $('overlays'), key = overlays.map(o => o.label).join('\n');
+    if (key === overlayKey) return;
+    overlayKey = key;
     el.innerHTML = overlays.length ? '<b>compared</b> (faint curves, dashed linkage): ' : '';
     overlays.forEach((o, i) => {
       const b = document.createElement('button');
@@ -370,9 +393,10 @@
         adopt(r);
         // Timings of the move (the benchmark's): from the pointer event to the curves and
         // panels drawn, and to the 3-D view drawn; the request's round trip, the server's time.
-        const t = {server: r.server, request: answered - sent};
+        const t = {server: r.server, input: sent - job.since, request: answered - sent};
         redraw(() => { t.view = performance.now() - job.since; });
         t.total = performance.now() - job.since;
+        t.page = performance.now() - answered;
         timings.push(t);
         if (state.header.file_error) say(state.header.file_error, 'error');
         else say('');

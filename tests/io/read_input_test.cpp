@@ -1,5 +1,5 @@
 // Numbers and names as the YAML readers take them in: every number passes one check
-// (io/numbers.hpp) where it is read, and every refusal names the file, the line and the key.
+// (base/numbers.hpp) where it is read, and every refusal names the file, the line and the key.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +9,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "base/input_text.hpp"
+#include "genetic/checkpoint.hpp"
 #include "io/model_file.hpp"
 #include "io/study_file.hpp"
 #include "tests/files.hpp"
@@ -67,6 +69,16 @@ TEST(ReadInput, StudyTablesAndRegionsMustBeUsableNumbers) {
 }
 
 // A channel is checked against the registry where the study names it, with its line.
+// ga.seed takes what --seed takes: every 64-bit whole number, said with its range otherwise.
+TEST(ReadInput, AStudySeedIsA64BitWholeNumber) {
+  const Edited big(kRun1, "\n  seed: 1\n", "\n  seed: 18446744073709551615\n");
+  EXPECT_EQ(read_study(big.path).ga.seed, 18446744073709551615ull);
+  const Edited over(kRun1, "\n  seed: 1\n", "\n  seed: 18446744073709551616\n");
+  EXPECT_THAT([&] { read_study(over.path); },
+              ThrowsMessage<InputError>(HasSubstr("ga.seed: expected a whole number from 0 to 18446744073709551615, "
+                                                  "got '18446744073709551616'")));
+}
+
 TEST(ReadInput, StudyChannelsAreTheRegistrysChannels) {
   const Edited typo(kRun1, "channel: toe_fl", "channel: toee_fl");
   EXPECT_THAT([&] { read_study(typo.path); },
@@ -108,17 +120,22 @@ TEST(ReadInput, AKeyMustBeAName) {
   EXPECT_THAT([&] { read_model_spec(model.path); },
               ThrowsMessage<InputError>(HasSubstr(model.path.string() + ":")));
   EXPECT_THAT([&] { read_model_spec(model.path); },
-              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got a list or mapping")));
+              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got a list")));
+  // A null key (`~: 1`) is nothing, not "a list or mapping".
+  const Edited null_key(kModel, "\nname:", "\n~: 1\nname:");
+  EXPECT_THAT([&] { read_model_spec(null_key.path); },
+              ThrowsMessage<InputError>(HasSubstr("expected a name as the key, got nothing")));
   const Edited study(kRun1, "heave: \\{motion", "[x]: {motion");
   EXPECT_THAT([&] { read_study(study.path); },
               ThrowsMessage<InputError>(HasSubstr("evaluations: expected a name as the key")));
 }
 
 TEST(ReadInput, FilesThatCannotBeReadAsSuch) {
+  // A file that cannot be read is an I/O failure (exit 3, docs/errors.md), not bad input.
   EXPECT_THAT([] { read_model_spec("/nonexistent/model.yaml"); },
-              ThrowsMessage<InputError>("/nonexistent/model.yaml: no such file"));
+              ThrowsMessage<IoError>("/nonexistent/model.yaml: no such file"));
   EXPECT_THAT([] { read_model_spec(kExamples); },
-              ThrowsMessage<InputError>(kExamples.string() + ": is a directory, expected a file"));
+              ThrowsMessage<IoError>(kExamples.string() + ": is a directory, expected a model or study file"));
   // A list of millions of numbers would take gigabytes as YAML nodes: refused by its size first.
   const fs::path big = fs::temp_directory_path() / ("hp_read_input_big_" + std::to_string(::getpid()) + ".yaml");
   {
@@ -136,7 +153,71 @@ TEST(ReadInput, AFileWithoutReadPermissionSaysSo) {
   const Edited locked(kModel, "\nname: ", "\nname:  ");
   fs::permissions(locked.path, fs::perms::none);
   EXPECT_THAT([&] { read_model_spec(locked.path); },
-              ThrowsMessage<InputError>(locked.path.string() + ": cannot read: Permission denied"));
+              ThrowsMessage<IoError>(locked.path.string() + ": cannot read: Permission denied"));
+}
+
+}  // namespace
+}  // namespace hardpoint::io
+
+namespace hardpoint {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// The one vocabulary (base/errors.hpp): every library's errors fall into the four kinds that
+// the CLI's exit status and the Python exception classes are made from.
+TEST(ErrorKind, EveryLibrarysErrorsHaveTheirKind) {
+  EXPECT_EQ(error_kind(InputError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(std::invalid_argument("an Options::validate()")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(ModelError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(genetic::CheckpointError("x")), ErrorKind::bad_input);
+  EXPECT_EQ(error_kind(Incomplete("x")), ErrorKind::incomplete);
+  EXPECT_EQ(error_kind(std::bad_alloc()), ErrorKind::incomplete);
+  EXPECT_EQ(error_kind(IoError("x")), ErrorKind::io_failure);
+  EXPECT_EQ(error_kind(std::filesystem::filesystem_error("x", std::make_error_code(std::errc::io_error))),
+            ErrorKind::io_failure);
+  // A broken promise of the code itself is never the user's bad input.
+  EXPECT_EQ(error_kind(std::logic_error("x")), ErrorKind::internal);
+  EXPECT_EQ(error_kind(std::out_of_range("x")), ErrorKind::internal);
+  EXPECT_EQ(error_kind(std::runtime_error("x")), ErrorKind::internal);
+  EXPECT_THAT(error_message(std::logic_error("no factors")), HasSubstr("internal error"));
+  EXPECT_EQ(error_message(InputError("f.yaml:3: bad")), "f.yaml:3: bad");
+}
+
+TEST(ReadInput, AByteOrderMarkIsNotPartOfTheFirstName) {
+  const fs::path file = fs::temp_directory_path() / ("hp_bom_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(file) << "\xEF\xBB\xBFname,x\n";
+  EXPECT_EQ(read_input(file, 100, "a table"), "name,x\n");
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace hardpoint
+
+namespace hardpoint::io {
+namespace {
+
+// Model files are written with the shortest text that reads back to the same double (the one
+// writer behind optimize's best.yaml, import and Python's save): 60.4 stays 60.4, and
+// 0.1 + 0.2 keeps the 17 digits it needs.
+TEST(WriteModel, NumbersAreTheShortestThatReadBackTheSame) {
+  ModelSpec spec = read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
+  spec.axle(Axle::Front).steering.c_factor = 60.4;
+  spec.vehicle.mass = 1420;
+  const double x = 0.1 + 0.2;  // 0.30000000000000004, not 0.3
+  at(spec.axle(Axle::Front).left, Point::CHAS_LowFor).x() = x;
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("hp_shortest_" + std::to_string(::getpid()) + ".yaml");
+  write_model_spec(spec, file);
+  const std::string text = hardpoint::test::slurp(file);
+  EXPECT_THAT(text, ::testing::HasSubstr("c_factor: 60.4\n"));
+  EXPECT_THAT(text, ::testing::HasSubstr("mass: 1420\n"));
+  EXPECT_THAT(text, ::testing::HasSubstr("CHAS_LowFor: [0.30000000000000004, "));
+  const ModelSpec back = read_model_spec(file);
+  EXPECT_EQ(back.axle(Axle::Front).steering.c_factor, 60.4);
+  EXPECT_EQ(at(back.axle(Axle::Front).left, Point::CHAS_LowFor).x(), x);
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -92,6 +92,24 @@ def set_point(text, axle, point, xyz):
     return text[:at] + f"    {point}: [{xyz[0]!r}, {xyz[1]!r}, {xyz[2]!r}]" + text[end:]
 
 
+@check("bad command lines: exit 1 (bad input) or 3 (the port), with the reason")
+def _():
+    fsae = os.path.join(source, "examples/fsae/model.yaml")
+    for args, status, words in (
+            ([fsae, "--sweep", "steer=-300:300:10"], 1, "the steer sweep cannot be completed"),
+            ([model, "--sweep", "yaw=-1:1:1"], 1, "--sweep yaw=-1:1:1: expected MOTION=FROM:TO:STEP"),
+            ([model, "--sweep", "heave=-1:x:1"], 1, "expected a number, got 'x'"),
+            ([model, "--sweep", "heave=1:-1:1"], 1, "")):
+        r = subprocess.run([hardpoint, "studio", *args], capture_output=True, text=True, timeout=60)
+        expect(r.returncode == status and words in r.stderr, f"{args}: {r.returncode} {r.stderr.strip()}")
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        r = subprocess.run([hardpoint, "studio", model, "--port", str(port)], capture_output=True, text=True, timeout=60)
+        expect(r.returncode == 3 and "cannot listen" in r.stderr, f"port taken: {r.returncode} {r.stderr.strip()}")
+
+
 server = devtools.Studio(hardpoint, model, "--study", study, "--port", "0")
 original = open(model).read()
 state0, values0 = server.decode(server.request("/api/state")[2])
@@ -298,6 +316,14 @@ def _():
                           "['hardpoints']['UPRI_TiePnt'])", saved], capture_output=True, text=True)
     if got.returncode == 0:   # python3-yaml is optional here
         expect(eval(got.stdout) == moved["design"]["UPRI_TiePnt_fl"], f"{got.stdout} != {moved['design']}")
+    # Every number of the saved file in its shortest form that reads back exactly (io's model
+    # writer): no shorter %g form gives the same double.
+    for text in re.findall(r"-?\d+\.?\d*(?:e[-+]?\d+)?", open(saved).read()):
+        v = float(text)
+        mantissa = re.sub(r"e.*|-", "", text)
+        # Significant digits: leading zeros never count; an integer's trailing zeros neither.
+        digits = len((mantissa.replace(".", "") if "." in mantissa else mantissa.rstrip("0")).lstrip("0")) or 1
+        expect(all(float(f"{v:.{p}g}") != v for p in range(1, digits)), f"{text} has a shorter exact form")
     expect(open(model).read() == original, "the opened file was written")
     again = page.js("window.studio.message()")
     page.js("document.getElementById('save').click()")
