@@ -83,8 +83,8 @@ void optimize(const OptimizeArgs& a) {
   cb.note = [&](const std::string& text) {
     if (!a.quiet || text.starts_with("warning: ")) fmt::print(stderr, "{}\n", text);
   };
-  cb.start_evaluation = [&](const study::StudyProblem& problem, std::size_t threads) {
-    study::RunEvaluation e = start_evaluation(problem, threads);
+  cb.start_evaluation = [&](const study::StudyProblem& problem, std::size_t threads, std::uint64_t fingerprint) {
+    study::RunEvaluation e = start_evaluation(problem, threads, fingerprint);
     if (e.leader) progress.emplace(problem.study().ga, a.quiet);
     return e;
   };
@@ -112,8 +112,10 @@ void optimize(const OptimizeArgs& a) {
     throw Incomplete(fmt::format("stopped by a signal; results so far written; continue with: hardpoint optimize --resume {}",
                                  r.dir.string()));
   if (!r.feasible)
-    throw Incomplete(fmt::format("no feasible design in the final population; the run is written with the baseline "
-                                 "as its best design and no best.yaml ({})", r.dir.string()));
+    throw Incomplete(fmt::format("no feasible design among those evaluated{}; the run is written with the baseline "
+                                 "as its best design and no best.yaml ({})",
+                                 r.violated_most.empty() ? "" : "; the least infeasible breaks " + r.violated_most,
+                                 r.dir.string()));
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 #include "io/model_file.hpp"
 
 #include <fmt/format.h>
+#include <cmath>
 #include <set>
 
 #include "io/atomic_file.hpp"
 #include "base/input_text.hpp"
 #include "base/numbers.hpp"
+#include "kinematics/compliance.hpp"
 
 namespace hardpoint::io {
 
@@ -21,7 +23,10 @@ void YamlContext::fail(const YAML::Node& node, const std::string& what) const {
 YAML::Node YamlContext::load() const {
   // yaml-cpp holds every node in memory (~200 bytes each), so a file far larger than any model
   // or study is refused before it is parsed, not after it has taken gigabytes.
-  const std::string text = read_input(file, kMaxYamlBytes, "a model or study file");
+  return parse(read_input(file, kMaxYamlBytes, "a model or study file"));
+}
+
+YAML::Node YamlContext::parse(const std::string& text) const {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(fmt::format("{}: expected a YAML mapping at the top level", file));
@@ -192,7 +197,8 @@ BarSpec read_bar(const YamlContext& ctx, const YAML::Node& n, const std::string&
 WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path,
                  {"half_track", "longitudinal_offset", "lateral_offset", "vertical_offset",
-                  "static_camber", "static_toe", "rim_diameter", "tire_diameter", "tire_width"});
+                  "static_camber", "static_toe", "rim_diameter", "tire_diameter", "tire_width", "rim_width",
+                  "rim_offset"});
   WheelSpec w;
   w.half_track = ctx.number(n, "half_track", path);
   w.longitudinal_offset = ctx.number_or(n, "longitudinal_offset", path, 0);
@@ -203,7 +209,36 @@ WheelSpec read_wheel(const YamlContext& ctx, const YAML::Node& n, const std::str
   w.rim_diameter = ctx.number(n, "rim_diameter", path);
   w.tire_diameter = ctx.number(n, "tire_diameter", path);
   w.tire_width = ctx.number(n, "tire_width", path);
+  w.rim_width = ctx.number_or(n, "rim_width", path, 0);
+  if (n["rim_width"] && !(w.rim_width > 0))
+    ctx.fail(n["rim_width"], fmt::format("{}.rim_width: expected a positive width (mm), got {}", path, w.rim_width));
+  w.rim_offset = ctx.number_or(n, "rim_offset", path, 0);
   return w;
+}
+
+// packaging: {rim_clearance: mm, link_distance: mm} (kinematics/packaging.hpp); the rim's
+// width (and offset) must then be given for every wheel.
+PackagingSpec read_packaging(const YamlContext& ctx, const YAML::Node& n, const YAML::Node& root, const ModelSpec& spec) {
+  ctx.check_keys(n, "packaging", {"rim_clearance", "link_distance"});
+  PackagingSpec p;
+  p.present = true;
+  p.rim_clearance = ctx.number_or(n, "rim_clearance", "packaging", p.rim_clearance);
+  p.link_distance = ctx.number_or(n, "link_distance", "packaging", p.link_distance);
+  for (const char* key : {"rim_clearance", "link_distance"})
+    if (n[key] && !(ctx.number(n, key, "packaging") >= 0))
+      ctx.fail(n[key], fmt::format("packaging.{}: expected a distance >= 0 (mm), got {}", key, ctx.number(n, key, "packaging")));
+  for (Axle a : kAxles) {
+    if (!spec.has(a)) continue;
+    for (Side s : {Side::Left, Side::Right}) {
+      const char* key = s == Side::Right && spec.axle(a).wheel_right ? "wheel_right" : "wheel";
+      if (!(spec.axle(a).wheel(s).rim_width > 0))
+        ctx.fail(root[std::string(axle_name(a))][key],
+                 fmt::format("missing key {}.{}.rim_width (mm): packaging checks the rim, which needs its width "
+                             "(and rim_offset, the mounting face outboard of the rim's centre plane, default 0)",
+                             axle_name(a), key));
+    }
+  }
+  return p;
 }
 
 SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
@@ -230,9 +265,68 @@ void read_rates(const YamlContext& ctx, const YAML::Node& n, const std::string& 
     ctx.fail(n["spring_rate"], fmt::format("{}.spring_rate: expected a positive rate (N/mm), got {}", path, *a.spring_rate));
 }
 
+// A stiffness in N/mm: positive, or `rigid`.
+double read_stiffness(const YamlContext& ctx, const YAML::Node& n, const std::string& what) {
+  if (n.IsScalar() && n.Scalar() == "rigid") return std::numeric_limits<double>::infinity();
+  const double k = ctx.value(n, what);
+  if (!(k > 0)) ctx.fail(n, fmt::format("{}: expected a positive stiffness (N/mm) or rigid, got {}", what, n.Scalar()));
+  return k;
+}
+
+// `tire: {vertical_stiffness, lateral_stiffness}` and `bushings: {POINT: {stiffness: [kx, ky,
+// kz], x_axis, z_axis}}` (docs/model.md, "Compliance").
+void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::string& path, AxleSpec& a) {
+  if (const YAML::Node t = n["tire"]) {
+    ctx.check_keys(t, path + ".tire", {"vertical_stiffness", "lateral_stiffness"});
+    if (t["vertical_stiffness"]) a.tire.vertical = read_stiffness(ctx, t["vertical_stiffness"], path + ".tire.vertical_stiffness");
+    if (t["lateral_stiffness"]) a.tire.lateral = read_stiffness(ctx, t["lateral_stiffness"], path + ".tire.lateral_stiffness");
+  }
+  const YAML::Node b = n["bushings"];
+  if (!b) return;
+  if (!b.IsMap()) ctx.fail(b, fmt::format("{}.bushings must map point names to {{stiffness: [kx, ky, kz]}}", path));
+  const std::vector<Point> allowed = bushing_points(a.layout());
+  std::vector<std::string_view> names;
+  for (Point p : allowed) names.push_back(point_name(p));
+  std::set<std::string> seen;
+  for (const auto& kv : b) {
+    const std::string name = ctx.key(kv.first, path + ".bushings"), where = path + ".bushings." + name;
+    const auto p = point_from_name(name);
+    if (!p || std::find(allowed.begin(), allowed.end(), *p) == allowed.end())
+      ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
+                                     where, a.layout().what(), fmt::join(names, ", ")));
+    if (!seen.insert(name).second) ctx.fail(kv.first, fmt::format("{} is given twice", where));
+    ctx.check_keys(kv.second, where, {"stiffness", "rotational", "x_axis", "z_axis"});
+    BushingSpec s;
+    s.point = *p;
+    const YAML::Node k = ctx.child(kv.second, "stiffness", where);
+    if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
+    for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
+    if (const YAML::Node r = kv.second["rotational"]) {
+      if (!arm_pivot(*p))
+        ctx.fail(r, fmt::format("{}.rotational: only an A-arm's pivot (CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, "
+                                "CHAS_UppAft) turns in its bushing; a link's end carries no moment",
+                                where));
+      if (!r.IsSequence() || r.size() != 3) ctx.fail(r, fmt::format("{}.rotational: expected [krx, kry, krz] in N m/deg", where));
+      for (int i = 0; i < 3; ++i) {
+        s.rotational[i] = ctx.value(r[i], where + ".rotational");
+        if (!(s.rotational[i] >= 0))
+          ctx.fail(r[i], fmt::format("{}.rotational: expected a stiffness of zero or more (N m/deg), got {}", where, r[i].Scalar()));
+      }
+    }
+    const Vec3 x = kv.second["x_axis"] ? ctx.vec3(kv.second["x_axis"], where + ".x_axis") : Vec3::UnitX();
+    const Vec3 z = kv.second["z_axis"] ? ctx.vec3(kv.second["z_axis"], where + ".z_axis") : Vec3::UnitZ();
+    if (!(x.norm() > 0) || !(z.norm() > 0) || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
+      ctx.fail(kv.second, fmt::format("{}: x_axis and z_axis must be non-zero and perpendicular", where));
+    s.axes.col(0) = x.normalized();
+    s.axes.col(2) = z.normalized();
+    s.axes.col(1) = s.axes.col(2).cross(s.axes.col(0));
+    a.bushings.push_back(s);
+  }
+}
+
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
   ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
-                           "wheel_right", "steering", "spring_rate"});
+                           "wheel_right", "steering", "spring_rate", "tire", "bushings"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
@@ -254,17 +348,18 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   if (n["wheel_right"]) a.wheel_right = read_wheel(ctx, n["wheel_right"], path + ".wheel_right");
   a.steering = read_steering(ctx, ctx.child(n, "steering", path), path + ".steering");
   read_rates(ctx, n, path, a);
+  read_compliance(ctx, n, path, a);
   return a;
 }
 
 }  // namespace
 
-ModelSpec read_model_spec(const std::filesystem::path& file) {
-  const YamlContext ctx{file.string()};
-  const YAML::Node root = ctx.load();
-  ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear"});
+namespace {
+
+ModelSpec model_spec(const YamlContext& ctx, const YAML::Node& root, const std::string& default_name) {
+  ctx.check_keys(root, "model", {"name", "vehicle", "front", "rear", "packaging"});
   ModelSpec spec;
-  spec.name = root["name"] ? ctx.text(root, "name", "model") : file.stem().string();
+  spec.name = root["name"] ? ctx.text(root, "name", "model") : default_name;
   const YAML::Node v = ctx.child(root, "vehicle", "model");
   ctx.check_keys(v, "vehicle", {"mass", "front_mass_fraction", "cg_height",
                                 "brake_front_fraction", "drive_front_fraction", "wheelbase"});
@@ -283,7 +378,20 @@ ModelSpec read_model_spec(const std::filesystem::path& file) {
     ctx.fail(root, "model: missing key model.front or model.rear (at least one axle)");
   if (!(spec.has(Axle::Front) && spec.has(Axle::Rear)) && !v["wheelbase"])
     ctx.fail(v, "missing key vehicle.wheelbase (mm): a model with one axle must give it");
+  if (root["packaging"]) spec.packaging = read_packaging(ctx, root["packaging"], root, spec);
   return spec;
+}
+
+}  // namespace
+
+ModelSpec read_model_spec(const std::filesystem::path& file) {
+  const YamlContext ctx{file.string()};
+  return model_spec(ctx, ctx.load(), file.stem().string());
+}
+
+ModelSpec read_model_text(const std::string& text, const std::string& name) {
+  const YamlContext ctx{name};
+  return model_spec(ctx, ctx.parse(text), name);
 }
 
 Model load_model(const std::filesystem::path& file) {
@@ -319,11 +427,53 @@ void emit_wheel(YAML::Emitter& out, const WheelSpec& w) {
       << YAML::Key << "static_toe" << YAML::Value << shortest(w.static_toe)
       << YAML::Key << "rim_diameter" << YAML::Value << shortest(w.rim_diameter)
       << YAML::Key << "tire_diameter" << YAML::Value << shortest(w.tire_diameter)
-      << YAML::Key << "tire_width" << YAML::Value << shortest(w.tire_width) << YAML::EndMap;
+      << YAML::Key << "tire_width" << YAML::Value << shortest(w.tire_width);
+  if (w.rim_width > 0)
+    out << YAML::Key << "rim_width" << YAML::Value << shortest(w.rim_width) << YAML::Key << "rim_offset"
+        << YAML::Value << shortest(w.rim_offset);
+  out << YAML::EndMap;
+}
+}  // namespace
+
+namespace {
+void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
+  auto stiffness = [&](double k) {
+    if (std::isinf(k)) out << "rigid";
+    else out << shortest(k);
+  };
+  if (!std::isinf(ax.tire.vertical) || !std::isinf(ax.tire.lateral)) {
+    out << YAML::Key << "tire" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "vertical_stiffness" << YAML::Value;
+    stiffness(ax.tire.vertical);
+    out << YAML::Key << "lateral_stiffness" << YAML::Value;
+    stiffness(ax.tire.lateral);
+    out << YAML::EndMap;
+  }
+  if (ax.bushings.empty()) return;
+  out << YAML::Key << "bushings" << YAML::Value << YAML::BeginMap;
+  for (const BushingSpec& b : ax.bushings) {
+    out << YAML::Key << std::string(point_name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
+        << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
+    out << YAML::EndSeq;
+    if (b.rotational != Vec3::Zero())
+      out << YAML::Key << "rotational" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.rotational.x())
+          << shortest(b.rotational.y()) << shortest(b.rotational.z()) << YAML::EndSeq;
+    for (auto [key, col] : {std::pair{"x_axis", 0}, {"z_axis", 2}})
+      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(b.axes(0, col))
+          << shortest(b.axes(1, col)) << shortest(b.axes(2, col)) << YAML::EndSeq;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
 }
 }  // namespace
 
 void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) {
+  const std::string text = model_text(spec);
+  write_atomically(file, [&](std::ostream& os) { os << text; });
+}
+
+std::string model_text(const ModelSpec& spec) {
   YAML::Emitter out;
   const VehicleSpec& v = spec.vehicle;
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name;
@@ -368,10 +518,16 @@ void write_model_spec(const ModelSpec& spec, const std::filesystem::path& file) 
       out << YAML::Key << "c_factor" << YAML::Value << shortest(ax.steering.c_factor);
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
+    emit_compliance(out, ax);
     out << YAML::EndMap;
   }
+  if (spec.packaging.present)
+    out << YAML::Key << "packaging" << YAML::Value << YAML::BeginMap << YAML::Key << "rim_clearance" << YAML::Value
+        << shortest(spec.packaging.rim_clearance) << YAML::Key << "link_distance" << YAML::Value
+        << shortest(spec.packaging.link_distance)
+        << YAML::EndMap;
   out << YAML::EndMap;
-  write_atomically(file, [&](std::ostream& os) { os << out.c_str() << '\n'; });
+  return std::string(out.c_str()) + '\n';
 }
 
 }  // namespace hardpoint::io

@@ -88,29 +88,6 @@ json sweep_positions(const study::StudyProblem& p, const study::RunResults& resu
   return out;
 }
 
-// A region shape's kind and defining numbers (mm): box: min, max; sphere: centre, radius;
-// cylinder: the axis's two ends, radius; ellipsoid: centre, semi-axes.
-std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
-  using Kind = genetic::Shape<3>::Kind;
-  std::vector<double> n;
-  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
-  switch (s.kind()) {
-    case Kind::box:
-      put(s.lower()), put(s.upper());
-      return {"box", n};
-    case Kind::sphere:
-      put(s.centre()), n.push_back(s.radius());
-      return {"sphere", n};
-    case Kind::cylinder:
-      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
-      return {"cylinder", n};
-    case Kind::ellipsoid:
-      put(s.centre()), put(s.semi_axes());
-      return {"ellipsoid", n};
-  }
-  return {"", n};
-}
-
 }  // namespace
 
 json region_json(const study::StudyProblem& p) {
@@ -222,6 +199,30 @@ std::string failures_csv(const study::Study& s, const std::vector<study::Failure
   return out;
 }
 
+// How the objectives combine: {"kind": "mean" | "max" | "chebyshev", with chebyshev its weights
+// by objective and rho}.
+json overall_json(const study::Study& s) {
+  const genetic::Overall& o = s.ga.overall;
+  json j = {{"kind", genetic::name(o.kind)}};
+  if (o.kind != genetic::Overall::Kind::chebyshev) return j;
+  j["rho"] = o.rho;
+  j["weights"] = json::object();
+  for (std::size_t i = 0; i < s.objectives.size(); ++i) j["weights"][s.objectives[i].name] = o.weights.empty() ? 1.0 : o.weights[i];
+  return j;
+}
+
+// Every constraint at the best design: name, hard, value, violation and the phrase.
+json constraints_json(const study::StudyProblem& p, const Genome& best) {
+  json out = json::array();
+  const auto names = p.constraint_names();
+  if (names.empty()) return out;
+  const auto values = p.constraint_values(best);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out.push_back({{"name", names[k]}, {"hard", p.hard(k)}, {"value", values[k].value},
+                   {"violation", values[k].violation}, {"text", p.describe(k, values[k])}});
+  return out;
+}
+
 std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sens) {
   std::string out = "coordinate,value_mm,step_mm,difference,overall";
   for (const auto& o : s.objectives) out += ",f_" + o.name;
@@ -233,6 +234,27 @@ std::string sensitivity_csv(const study::Study& s, const study::Sensitivity& sen
 }
 
 }  // namespace
+
+std::pair<const char*, std::vector<double>> shape_numbers(const genetic::Shape<3>& s) {
+  using Kind = genetic::Shape<3>::Kind;
+  std::vector<double> n;
+  const auto put = [&](const genetic::Gene<3>& g) { n.insert(n.end(), g.begin(), g.end()); };
+  switch (s.kind()) {
+    case Kind::box:
+      put(s.lower()), put(s.upper());
+      return {"box", n};
+    case Kind::sphere:
+      put(s.centre()), n.push_back(s.radius());
+      return {"sphere", n};
+    case Kind::cylinder:
+      put(s.ends()[0]), put(s.ends()[1]), n.push_back(s.radius());
+      return {"cylinder", n};
+    case Kind::ellipsoid:
+      put(s.centre()), put(s.semi_axes());
+      return {"ellipsoid", n};
+  }
+  return {"", n};
+}
 
 void write_failures(const fs::path& dir, const study::Study& s, const std::vector<study::FailureCounts>& log) {
   write_text(dir / "infeasible.csv", failures_csv(s, log));
@@ -263,7 +285,7 @@ RunLock::~RunLock() { ::close(fd_); }
 
 void clear_run(const fs::path& dir) {
   for (const char* f : {"run.json", "summary.json", "convergence.csv", "infeasible.csv", "polish.csv", "sensitivity.csv", "population.csv", "pareto.csv", "best.yaml",
-                        "objectives.csv", "points.csv", "geometry.json", "checkpoint.ga"})
+                        "objectives.csv", "points.csv", "geometry.json", "checkpoint.ga", "islands.csv", "migrations.csv"})
     fs::remove(dir / f);
   if (fs::is_directory(dir / "curves"))
     for (const auto& e : fs::directory_iterator(dir / "curves"))
@@ -288,6 +310,14 @@ std::uint64_t study_fingerprint(const fs::path& study_file, const study::Study& 
     }
   }
   return genetic::detail::checksum(text.str());
+}
+
+std::uint64_t run_fingerprint(std::uint64_t study_fingerprint, const study::Study& study, const genetic::Options& o) {
+  return genetic::detail::checksum(fmt::format(
+      "{:x}\n{}\nseed {} population {} generations {} evaluations {} seconds {:a} stall {} islands {} {} {} {}",
+      study_fingerprint, model_text(study.baseline), o.seed, o.population_size, o.max_generations, o.max_evaluations,
+      o.max_seconds, o.stall_generations, o.islands.count, o.islands.migration_interval, o.islands.migrants,
+      genetic::name(o.islands.topology)));
 }
 
 // run.json's "overrides": the settings given beside the study, by their command-line names.
@@ -323,6 +353,11 @@ study::Overrides overrides_of(const json& j, const fs::path& file) {
   return o;
 }
 
+static json islands_json(const genetic::Islands& i) {
+  return {{"count", i.count}, {"migration_interval", i.migration_interval}, {"migrants", i.migrants},
+          {"topology", genetic::name(i.topology)}};
+}
+
 void write_record(const fs::path& dir, const RunRecord& r) {
   const genetic::Options& o = r.ga;
   const json j = {{"study_file", r.study_file},
@@ -334,6 +369,8 @@ void write_record(const fs::path& dir, const RunRecord& r) {
                   {"generations", o.max_generations},
                   {"evaluations", o.max_evaluations},
                   {"time_limit", o.max_seconds},
+                  {"ranks", r.ranks},
+                  {"islands", islands_json(o.islands)},
                   {"overrides", overrides_json(r.overrides)}};
   write_json(j, dir / "run.json");
 }
@@ -358,6 +395,7 @@ RunRecord read_record(const fs::path& dir) {
   r.ga.max_generations = field<std::size_t>(j, file, "generations", "a whole number");
   r.ga.max_evaluations = field<std::size_t>(j, file, "evaluations", "a whole number");
   r.ga.max_seconds = field<double>(j, file, "time_limit", "a number of seconds");
+  if (j.contains("ranks")) r.ranks = field<std::size_t>(j, file, "ranks", "a whole number");  // none before it was kept
   if (j.contains("overrides")) {  // none in a run written before they were kept
     const json& o = j.at("overrides");
     if (!o.is_object()) throw InputError(fmt::format("{}: \"overrides\": expected an object, got {}", file.string(), o.dump()));
@@ -368,7 +406,8 @@ RunRecord read_record(const fs::path& dir) {
 
 void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic::Result<3>& result,
                const RunRecord& record, const std::vector<study::FailureCounts>& failures,
-               const study::PolishResult<3>* polish, const study::RunResults& results) {
+               const study::PolishResult<3>* polish, const study::RunResults& results,
+               const genetic::IslandsResult<3>* islands) {
   const study::Study& s = p.study();
   const auto& pop = result.population;
   if (failures.size() != result.log.size())
@@ -379,7 +418,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
 
   const FailureColumns columns(s);
   std::string conv = fmt::format(
-      "generation,evaluations,failed_evaluations,best,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
+      "generation,evaluations,failed_evaluations,best,best_ever,mean,std,selection_pressure,ranks,rank1_size,elapsed_s,{}\n",
       fmt::join(columns.names, ","));
   std::vector<std::size_t> counts(columns.names.size());
   for (std::size_t g = 0; g < result.log.size(); ++g) {
@@ -387,17 +426,37 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     std::fill(counts.begin(), counts.end(), 0);
     for (const auto& [reason, n] : failures[g])
       for (std::size_t c : columns.of(s, reason)) counts[c] += n;
-    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation, r.evaluations,
-                        r.failed_evaluations, r.best_fitness, r.mean_fitness, r.fitness_std, r.selection_pressure,
-                        r.ranks, r.rank1_size, r.elapsed_seconds, fmt::join(counts, ","));
+    conv += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.4f},{}\n", r.generation,
+                        r.evaluations, r.failed_evaluations, r.best_fitness, r.best_ever_fitness, r.mean_fitness,
+                        r.fitness_std, r.selection_pressure, r.ranks, r.rank1_size, r.elapsed_seconds,
+                        fmt::join(counts, ","));
   }
   tables.write("convergence.csv", conv);
   tables.write("infeasible.csv", failures_csv(s, failures));
+  if (islands) {
+    std::string rows = "island,generation,evaluations,failed_evaluations,feasible,best,mean,std,rank1_size,elapsed_s\n";
+    for (std::size_t k = 0; k < islands->islands.size(); ++k)
+      for (const auto& r : islands->islands[k])
+        rows += fmt::format("{},{},{},{},{},{:.10g},{:.10g},{:.10g},{},{:.4f}\n", k, r.generation, r.evaluations,
+                            r.failed_evaluations, r.feasible, r.best_fitness, r.mean_fitness, r.fitness_std,
+                            r.rank1_size, r.elapsed_seconds);
+    tables.write("islands.csv", rows);
+    std::string moves = "generation,from,to,sent,accepted,best_sent\n";
+    for (const auto& m : islands->migrations)
+      moves += fmt::format("{},{},{},{},{},{:.10g}\n", m.generation, m.from, m.to, m.sent, m.accepted, m.best_fitness);
+    tables.write("migrations.csv", moves);
+  }
 
   std::vector<std::size_t> all(pop.size());
   std::iota(all.begin(), all.end(), 0);
   tables.write("population.csv", population_csv(s, pop, all));
   tables.write("pareto.csv", population_csv(s, pop, result.pareto_set));
+  // The archive: every member is non-dominated by the others (rank 1 among them).
+  genetic::Population<3> archive = result.archive;
+  std::fill(archive.rank.begin(), archive.rank.end(), 1);
+  std::vector<std::size_t> members(archive.size());
+  std::iota(members.begin(), members.end(), 0);
+  tables.write("archive.csv", population_csv(s, archive, members));
 
   const study::BestDesign& best = results.best;
   const bool feasible = best.feasible;
@@ -415,7 +474,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     for (const auto& st : polish->starts)
       starts.push_back({{"before", st.before}, {"after", st.after}, {"evaluations", st.evaluations},
                         {"failed_evaluations", st.failed}, {"stop_reason", st.stop_reason}});
-    polish_json = {{"algorithm", "BOBYQA (NLopt)"},
+    polish_json = {{"algorithm", p.constraint_count() > 0 ? "COBYLA (NLopt)" : "BOBYQA (NLopt)"},
                    {"ga_best_overall_fitness", ga_best},
                    {"best_overall_fitness", best.polished ? best.fitness : ga_best},
                    {"evaluations", polish->evaluations},
@@ -433,9 +492,11 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
   const auto& base_curves = results.baseline_curves;
   const auto& best_curves = results.best_curves;
   double base_sum = 0, best_sum = 0;
+  std::vector<double> base_fitness;
   for (std::size_t i = 0; i < s.objectives.size(); ++i) {
     base_sum += base_curves[i].fitness;
     best_sum += best_curves[i].fitness;
+    base_fitness.push_back(base_curves[i].fitness);
   }
   auto share = [](double f, double sum) { return sum > 0 ? 100 * f / sum : 0.0; };
   std::string objectives = "objective,motion,channel,input,unit,scaling,baseline_fitness,baseline_share,best_fitness,best_share\n";
@@ -480,6 +541,8 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"study", s.name},
       {"seed", record.ga.seed},
       {"threads", record.ga.threads},
+      {"ranks", record.ranks},
+      {"islands", islands_json(record.ga.islands)},
       {"population", record.ga.population_size},
       {"generations", sum.generations},
       {"evaluations", sum.evaluations},
@@ -489,11 +552,15 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
       {"convergence_generation", result.convergence_generation},
       {"convergence_seconds", result.convergence_seconds},
       {"best_overall_fitness", best.fitness},
+      {"best_generation", feasible ? json(result.best_generation) : json(nullptr)},
+      {"overall", overall_json(s)},
+      {"constraints", constraints_json(p, best_genome)},
+      {"archive", archive.size()},
       {"feasible", feasible},
       {"polish", polish_json},
       {"normalization", normalization},
       {"infeasible", failures_json(s, failures)},
-      {"baseline_overall_fitness", base_sum / double(s.objectives.size())},
+      {"baseline_overall_fitness", s.ga.overall(base_fitness)},
       {"complete", record.complete},
       {"stop_reason", genetic::name(sum.stop_reason)},
       {"hardpoint_version", record.hardpoint_version},

@@ -45,6 +45,7 @@ class CsvTable {
   const std::string& text(size_t row, size_t column) const { return cells_[row][column]; }
   double number(size_t row, size_t column) const;
   std::vector<double> numbers(std::string_view column) const;
+  const std::vector<std::string>& columns() const { return columns_; }
 
  private:
   std::string file_;
@@ -126,6 +127,7 @@ Summary read_summary(const std::filesystem::path& file) {
   s.study = get<std::string>(j, "study", w);
   s.seed = get<std::uint64_t>(j, "seed", w);
   s.threads = get<long long>(j, "threads", w);
+  if (j.contains("ranks")) s.ranks = get<long long>(j, "ranks", w);
   s.population = get<long long>(j, "population", w);
   s.generations = get<long long>(j, "generations", w);
   s.evaluations = get<long long>(j, "evaluations", w);
@@ -147,13 +149,47 @@ Summary read_summary(const std::filesystem::path& file) {
       s.normalization.emplace_back(name, get<double>(factors, name.c_str(), w + " normalization.factors"));
   }
   if (j.contains("rows")) s.rows = get<std::map<std::string, long long>>(j, "rows", w);
+  if (j.contains("overall")) s.overall = get<std::string>(member(j, "overall", w), "kind", w + " overall");
+  if (j.contains("best_generation") && !j["best_generation"].is_null())
+    s.best_generation = get<long long>(j, "best_generation", w);
   return s;
 }
 
 Convergence read_convergence(const std::filesystem::path& file) {
   const CsvTable t = CsvTable::read(file);
   return {t.numbers("generation"), t.numbers("failed_evaluations"), t.numbers("best"), t.numbers("mean"),
-          t.numbers("selection_pressure")};
+          t.numbers("selection_pressure"), t.numbers(t.has("best_ever") ? "best_ever" : "best")};
+}
+
+Islands read_islands(const std::filesystem::path& dir) {
+  Islands out;
+  if (!std::filesystem::exists(dir / "islands.csv")) return out;
+  const std::filesystem::path summary = dir / "summary.json";
+  const json j = read_json(summary);
+  const std::string w = summary.string() + " islands";
+  const json& i = member(j, "islands", summary.string());
+  out.present = true;
+  out.count = get<long long>(i, "count", w);
+  out.migration_interval = get<long long>(i, "migration_interval", w);
+  out.migrants = get<long long>(i, "migrants", w);
+  out.topology = get<std::string>(i, "topology", w);
+  if (out.count < 2 || out.count > 100000) throw error(w, fmt::format("\"count\": expected 2 to 100000, got {}", out.count));
+  out.generation.resize(std::size_t(out.count));
+  out.best.resize(std::size_t(out.count));
+  const CsvTable t = CsvTable::read(dir / "islands.csv");
+  const auto island = t.numbers("island"), generation = t.numbers("generation"), best = t.numbers("best");
+  for (std::size_t r = 0; r < island.size(); ++r) {
+    if (!(island[r] >= 0 && island[r] < double(out.count) && island[r] == std::floor(island[r])))
+      throw error((dir / "islands.csv").string(),
+                  fmt::format("data row {}: island {} is not one of the {} islands", r + 1, island[r], out.count));
+    out.generation[std::size_t(island[r])].push_back(generation[r]);
+    out.best[std::size_t(island[r])].push_back(best[r]);
+  }
+  const CsvTable m = CsvTable::read(dir / "migrations.csv");
+  const auto g = m.numbers("generation"), from = m.numbers("from"), to = m.numbers("to"), sent = m.numbers("sent"),
+             accepted = m.numbers("accepted"), best_sent = m.numbers("best_sent");
+  for (std::size_t r = 0; r < g.size(); ++r) out.migrations.push_back({g[r], from[r], to[r], sent[r], accepted[r], best_sent[r]});
+  return out;
 }
 
 Polish read_polish(const std::filesystem::path& dir) {
@@ -263,6 +299,14 @@ Individuals read_individuals(const std::filesystem::path& file, const std::vecto
   for (double r : t.numbers("rank")) out.rank.push_back(static_cast<long long>(r));
   for (double f : t.numbers("feasible")) out.feasible.push_back(f != 0);
   for (const auto& o : objectives) out.fitness[o.name] = t.numbers("f_" + o.name);
+  out.overall = t.numbers("overall_fitness");
+  // The coordinates lie between overall_fitness and the first f_ column.
+  const auto& columns = t.columns();
+  for (std::size_t c = t.column("overall_fitness") + 1; c < columns.size() && !columns[c].starts_with("f_"); ++c)
+    out.coordinate_names.push_back(columns[c]);
+  out.coordinates.resize(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    for (const auto& name : out.coordinate_names) out.coordinates[r].push_back(t.number(r, t.column(name)));
   return out;
 }
 
@@ -376,10 +420,17 @@ void check_rows(const std::filesystem::path& dir, const RunDir& run) {
                                           {"objectives.csv", run.objectives.size()},
                                           {"points.csv", run.points.size()}};
   if (run.polish.present) read["polish.csv"] = run.polish.best.size();
+  if (run.islands.present) {
+    std::size_t rows = 0;
+    for (const auto& g : run.islands.generation) rows += g.size();
+    read["islands.csv"] = rows;
+    read["migrations.csv"] = run.islands.migrations.size();
+  }
   for (const Objective& o : run.objectives) read["curves/" + curve_file_name(o.name)] = o.curve.x.size();
   // Counted only by the runs that write them (older run directories have no count).
   std::map<std::string, std::size_t> later;
   if (run.sensitivity.present) later["sensitivity.csv"] = run.sensitivity.coordinates.size();
+  if (std::filesystem::exists(dir / "archive.csv")) later["archive.csv"] = run.archive.rank.size();
   if (std::filesystem::exists(dir / "infeasible.csv"))
     later["infeasible.csv"] = CsvTable::read(dir / "infeasible.csv").rows();
   for (const auto& [name, rows] : later)
@@ -451,6 +502,7 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   RunDir run;
   run.summary = read_summary(dir / "summary.json");
   run.convergence = read_convergence(dir / "convergence.csv");
+  run.islands = read_islands(dir);
   run.polish = read_polish(dir);
   run.infeasible = read_infeasible(dir / "summary.json");
   run.objectives = read_objectives(dir);
@@ -458,6 +510,7 @@ RunDir read_run_dir(const std::filesystem::path& dir) {
   run.points = read_points(dir / "points.csv");
   run.population = read_individuals(dir / "population.csv", run.objectives);
   run.pareto = read_individuals(dir / "pareto.csv", run.objectives);
+  if (std::filesystem::exists(dir / "archive.csv")) run.archive = read_individuals(dir / "archive.csv", run.objectives);
   read_geometry(dir / "geometry.json", run);
   check_rows(dir, run);
   return run;

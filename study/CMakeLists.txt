@@ -1,4 +1,4 @@
-add_library(hp_study STATIC study.cpp infeasible.cpp sensitivity.cpp)
+add_library(hp_study STATIC study.cpp constraints.cpp infeasible.cpp sensitivity.cpp)
 target_include_directories(hp_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hp_study PUBLIC hp_kinematics hp_genetic fmt::fmt NLopt::nlopt)
 # hp_run: the run's life cycle (study/run.hpp) over the study library and the run directory's

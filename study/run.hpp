@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "kinematics/sweep.hpp"
+#include "genetic/islands.hpp"
 #include "study/infeasible.hpp"
 #include "study/polish.hpp"
 #include "study/sensitivity.hpp"
@@ -60,6 +61,10 @@ struct RunEvaluation {
   std::unique_ptr<genetic::Evaluator<StudyProblem>> evaluator;  // null: the genetic library's threads
   bool leader = true;  // false on an MPI worker rank: it evaluates but writes nothing
   std::string where;   // for people, e.g. "2 threads" or "4 ranks x 2 threads"
+  // The processes a study's islands spread over (ga.islands.count > 1): every one of them then
+  // evolves its islands and only the leader writes. Null: this process holds them all.
+  std::unique_ptr<genetic::IslandNetwork> network;
+  std::size_t ranks = 1;  // processes of the run, recorded in run.json and summary.json
 };
 
 struct RunCallbacks {
@@ -69,8 +74,10 @@ struct RunCallbacks {
   std::function<bool()> stop_requested;
   // Warnings ("warning: ...") and progress ("polish: ...") for people.
   std::function<void(const std::string&)> note;
-  // Called by every process once the problem is built; empty: `threads` threads here.
-  std::function<RunEvaluation(const StudyProblem&, std::size_t threads)> start_evaluation;
+  // Called by every process once the problem is built, with the run's fingerprint (its study,
+  // model and options: io::run_fingerprint) for the processes to check they run the same;
+  // empty: `threads` threads here.
+  std::function<RunEvaluation(const StudyProblem&, std::size_t threads, std::uint64_t fingerprint)> start_evaluation;
 };
 
 struct RunSummary {
@@ -82,6 +89,7 @@ struct RunSummary {
   std::size_t convergence_generation = 0;
   bool complete = false;  // false when stopped early: a resume continues it
   bool feasible = false;  // false when no design is feasible (no best.yaml)
+  std::string violated_most;  // then: what the least infeasible design breaks most (StudyProblem::violated_most)
   struct Resumed {
     std::size_t generation = 0, evaluations = 0;  // where the resumed run began; evaluations in it
   };
@@ -95,24 +103,23 @@ struct RunSummary {
 
 RunSummary run(const RunOptions& options, const RunCallbacks& callbacks = {});
 
-// The run's best design: the polish's best when it improved on the GA's, else the final
-// population's feasible individual of lowest overall fitness; the baseline when none is feasible.
+// The run's best design: the polish's best when it improved on the GA's, else the feasible design
+// of lowest overall fitness of all the GA evaluated (genetic::Result::best); the baseline when
+// none is feasible.
 struct BestDesign {
   std::vector<genetic::Gene<3>> genome;
-  std::optional<std::size_t> individual;  // index into the population, when it is the GA's
   bool feasible = false;
   bool polished = false;
   double fitness = 0;     // overall fitness of the design (the baseline's when none is feasible)
   double ga_fitness = 0;  // the GA's best overall fitness
 };
-// The index of the feasible individual with the lowest overall fitness (0 when none is).
-std::size_t best_individual(const genetic::Population<3>& pop);
 BestDesign best_design(const StudyProblem& problem, const genetic::Result<3>& result,
                        const PolishResult<3>* polish);
 
 // What the run directory holds beyond the GA's result, computed here and written by io/.
 struct RunResults {
   BestDesign best;
+  std::string violated_most;  // without a feasible design: what the least infeasible breaks most
   std::vector<genetic::Gene<3>> baseline;
   ModelSpec best_model;  // the best design's model, named "<baseline> — optimized by <study>"
   std::vector<ObjectiveCurve> baseline_curves, best_curves;
