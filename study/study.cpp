@@ -466,7 +466,8 @@ std::string StudyProblem::describe(std::size_t k, const ConstraintValue& v) cons
   if (c.max) bounds += fmt::format("{}max {:g}", c.min ? ", " : "", *c.max);
   if (c.objective) return fmt::format("objective {}'s fitness {:.6g} ({})", study_.bounded[*c.objective].name, v.value, bounds);
   const SweepSpec& sweep = study_.evaluations[c.evaluation].sweep;
-  const std::string unit(channel_unit(c.channel));
+  const std::optional<Column> column = find_column(c.channel);
+  const std::string unit(column ? column_unit(*column) : "");
   std::string what = c.channel;
   if (c.statistic == Constraint::Statistic::slope)
     what = fmt::format("d {} / d {}", c.channel, motion_name(sweep.swept));
