@@ -23,13 +23,12 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
   for (Corner c : kCorners) {
     if (!model.has(axle_of(c))) continue;
     const AxleLayout& layout = model.corner(c).layout;
-    std::vector<std::string> names;
-    for (const TypePoint& t : layout.points) names.emplace_back(point_name(t.point));
-    names.insert(names.end(), {"TIRE_WheelCentre", "TIRE_ContactPatch"});
-    for (const std::string& name : names) {
-      const std::string key = fmt::format("{}_{}", name, corner_name(c));
-      auto& p = g.points[key];
-      for (int k = 0; k < 3; ++k) p[k] = r.at(0, *r.layout.find(fmt::format("{}_{}", key, "xyz"[k])));
+    for (std::size_t i = 0; i < r.layout.ids.size(); ++i) {
+      const Column& col = r.layout.ids[i];
+      if (col.kind != Column::Kind::Position || col.corner != c) continue;
+      const std::string key = position_key(col);
+      g.points[key][std::size_t(col.xyz)] = r.at(0, i);
+      g.corners[key] = corner_name(c);
     }
     for (auto [a, b] : layout.links)
       g.links.emplace_back(fmt::format("{}_{}", point_name(a), corner_name(c)),
@@ -45,10 +44,13 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
       element(Element::Kind::damper, layout.damper);
     }
     const CornerModel& m = model.corner(c);
-    g.wheels[std::string(corner_name(c))] = {g.points.at(fmt::format("TIRE_WheelCentre_{}", corner_name(c))),
-                                             {m.spin_axis.x(), m.spin_axis.y(), m.spin_axis.z()},
-                                             2 * m.wheel_radius,
-                                             m.tire_width};
+    Wheel& w = g.wheels[std::string(corner_name(c))];
+    w = {g.points.at(fmt::format("TIRE_WheelCentre_{}", corner_name(c))),
+         {m.spin_axis.x(), m.spin_axis.y(), m.spin_axis.z()},
+         2 * m.wheel_radius,
+         m.tire_width};
+    for (const TypePoint& t : layout.points)
+      if (t.body == kUpright) w.carrier.push_back(fmt::format("{}_{}", point_name(t.point), corner_name(c)));
   }
   // A U-bar's tube runs across the car, from one side's bearing to the other's (a T-bar's
   // lever halves meet at its junction: the layout's links draw it).
@@ -63,7 +65,7 @@ nlohmann::json to_json(const Geometry& g) {
   nlohmann::json points = nlohmann::json::object(), wheels = nlohmann::json::object();
   for (const auto& [k, p] : g.points) points[k] = p;
   for (const auto& [k, w] : g.wheels)
-    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}};
+    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}, {"carrier", w.carrier}};
   return {{"label", g.label}, {"points", points}, {"wheels", wheels}};
 }
 
