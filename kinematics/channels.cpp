@@ -130,8 +130,14 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.bar_arm_angle = deg(g.bar_angle);
   // The spring's force k x on its own travel x = MR z acts at the wheel as MR k x (virtual
   // work), so the wheel rate is k MR^2 (at the current motion ratio, without its change).
-  const auto& spring = model.spec.axle(axle_of(m.corner)).spring_rate;
-  c.wheel_rate_heave = spring ? *spring * c.motion_ratio * c.motion_ratio : 0;
+  const AxleSpec& axle = model.spec.axle(axle_of(m.corner));
+  c.wheel_rate_heave = axle.spring_rate ? *axle.spring_rate * c.motion_ratio * c.motion_ratio : 0;
+  // A torsion bar twists by the rocker angle: its rate k_t (N m/deg) is 1000 k_t rad(1) N mm per
+  // deg^2 of twist, so by the same virtual work the wheel rate is that times (dtheta/dz)^2.
+  c.torsion_bar_twist = c.rocker_angle;
+  c.torsion_bar_twist_rate = c.rocker_angle_rate;
+  if (axle.torsion_bar_rate)
+    c.wheel_rate_heave = 1000 * *axle.torsion_bar_rate * rad(1) * c.rocker_angle_rate * c.rocker_angle_rate;
   c.wheel_rate_roll = c.wheel_rate_heave;  // plus the anti-roll bar's share (add_bar_roll_rates)
 
   // Side-view swing arm: the line from the point to the instant centre is normal to the
@@ -268,6 +274,8 @@ double CornerChannels::*corner_field(ChannelId id) {
     case I::damper_length: return &C::damper_length;
     case I::damper_motion_ratio: return &C::damper_motion_ratio;
     case I::bar_arm_angle: return &C::bar_arm_angle;
+    case I::torsion_bar_twist: return &C::torsion_bar_twist;
+    case I::torsion_bar_twist_rate: return &C::torsion_bar_twist_rate;
     default: throw std::logic_error("corner_field: not a corner channel");
   }
 }
@@ -316,6 +324,8 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::UBar: return layout.axle[int(a)].bar.type == BarSpec::Type::UBar;
     case Needs::TBar: return layout.axle[int(a)].bar.type == BarSpec::Type::TBar;
     case Needs::Rate: return layout.rates[int(a)];
+    case Needs::Coil: return layout.axle[int(a)].coil_spring();
+    case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
     default: return true;
   }
 }
@@ -439,7 +449,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     layout.present[int(a)] = model.has(a);
     layout.steering[int(a)] = model.has_rack(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
-    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).spring_rate.has_value();
+    layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
     if (forces && model.has(a)) {
       const CornerStatics s = corner_statics(model.corner(corner_of(a, Side::Left)));
       for (std::size_t k = 0; k < s.members.count; ++k) {

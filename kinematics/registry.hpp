@@ -23,6 +23,7 @@ enum class ChannelId : std::uint8_t {
   wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y,
   coilover_length, motion_ratio, wheel_rate_heave, wheel_rate_roll, anti_dive, anti_lift, anti_squat,
   rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio, bar_arm_angle,
+  torsion_bar_twist, torsion_bar_twist_rate,
   roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track,
   steer_angle, ackerman, steering_ratio, rack_travel, bar_twist, bar_motion_ratio, tbar_heave_angle,
   roll_stiffness,
@@ -36,9 +37,9 @@ inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_m
 // Which of a solved corner's rates (CornerGeometry, channels.hpp) a channel reads: none, the
 // wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
 enum class Rates { None, Carrier, All };
-// What an axle must have for a channel's columns to exist (Load: a sweep under a load, and for a
-// member's force that member).
-enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate, Load };
+// What an axle must have for a channel's columns to exist (Coil: a coil spring, not a torsion bar;
+// Load: a sweep under a load, and for a member's force that member).
+enum class Needs { Nothing, Rack, Rocker, Bar, UBar, TBar, Rate, Coil, TorsionBar, Load };
 
 struct ChannelInfo {
   ChannelId id;
@@ -56,7 +57,7 @@ struct ChannelInfo {
   // roll centre's construction, the side-view pitch centre.
   bool both_wheels = false, geometric_centre = false, pitch_centre = false;
   std::optional<Side> side = std::nullopt;  // a vehicle channel of one side
-  std::string_view member;  // a member force's: its name in CornerStatics (docs/forces.md)
+  std::string_view member = {};  // a member force's: its name in CornerStatics (docs/forces.md)
 };
 
 std::span<const ChannelInfo> channel_registry();  // indexed by ChannelId

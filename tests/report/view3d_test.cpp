@@ -24,9 +24,9 @@ hp::Geometry geometry() {
               {"CHAS_RocAx1_fl", {0, 300, 500}},    {"ROCK_RodPnt_fl", {0, 320, 540}}};
   g.links = {{"UPRI_LowPnt_fl", "UPRI_UppPnt_fl"}, {"CHAS_RocAx1_fl", "ROCK_RodPnt_fl"},
              {"ROCK_RodPnt_fl", "UPRI_LowPnt_fl"}, {"UPRI_LowPnt_fl", "NOT_APoint_fl"}};
-  g.wheels["fl"] = {{0, 800, 300}, {0, 1, 0}, 600, 250};
-  g.elements = {{hardpoint::io::Element::Kind::coilover, "ROCK_RodPnt_fl", "CHAS_RocAx1_fl"},
-                {hardpoint::io::Element::Kind::damper, "UPRI_LowPnt_fl", "NOT_APoint_fl"}};
+  g.wheels["fl"] = {{0, 800, 300}, {0, 1, 0}, 600, 250, {"UPRI_LowPnt_fl", "UPRI_UppPnt_fl", "UPRI_TiePnt_fl"}};
+  g.elements = {{hardpoint::Element::Kind::coilover, "ROCK_RodPnt_fl", "CHAS_RocAx1_fl"},
+                {hardpoint::Element::Kind::damper, "UPRI_LowPnt_fl", "NOT_APoint_fl"}};
   return g;
 }
 
