@@ -525,7 +525,8 @@ TEST(RoundTrip, ChronoMacPhersonStrutsAndAntirollBar) {
 }
 
 // What a format cannot carry is refused by name (Chrono: a rocker) or said (a table: the bar's
-// stiffness; Adams: the points without a name in its template).
+// stiffness; Adams: the points without a name in its template; every format: the vehicle data,
+// rates, bushings and tyre stiffness).
 TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
   const std::string fsae = (kExamples / "fsae/model.yaml").string();
   std::string out;
@@ -534,6 +535,11 @@ TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
                              "DoubleWishbone and MacPhersonStrut templates have no rocker"));
   EXPECT_FALSE(fs::exists(temp("fsae.json")));
   ASSERT_EQ(run("export " + fsae + " --format csv -o " + temp("fsae.csv").string(), out), 0) << out;
+  // examples/fsae/model.yaml's vehicle block, the front's spring rate, five bushings, tyre.
+  EXPECT_THAT(out, HasSubstr("not exported (no exchange format carries it): the vehicle data (mass 300 kg, "
+                             "front_mass_fraction 0.47, cg_height 290 mm, brake_front_fraction 0.65, drive_front_fraction 0)"));
+  EXPECT_THAT(out, HasSubstr("not exported (no exchange format carries it): front axle: spring_rate 35 N/mm, 5 bushings, "
+                             "the tyre's stiffness"));
   EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): front axle: the anti-roll bar's stiffness, 2 N m/deg"));
   EXPECT_THAT(out, HasSubstr("not exported (no place for it in csv): rear axle: the anti-roll bar's stiffness, 1.5 N m/deg"));
   ASSERT_EQ(run("export " + fsae + " --format adams -o " + temp("fsae.sub").string(), out), 0) << out;
@@ -541,6 +547,41 @@ TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
                              "lowa_rodpnt, rock_barpnt, rock_rodpnt, rock_sprpnt have no hardpoint in Adams/Car's "
                              "double-wishbone template"));
   EXPECT_THAT(slurp_text(temp("fsae_front.sub")), HasSubstr("'rock_rodpnt'  'left/right'  0  -250  460\n"));
+}
+
+// Points that make no layout are refused with the nearest layout's missing and extra points:
+// the GT3's front with a push rod's outer end too is a double A-arm with one point extra (a
+// push-rod layout would miss five: the rocker axis, ROCK_RodPnt, ROCK_SprPnt, CHAS_SprPnt);
+// without its coil-over's lower end, a double A-arm missing one.
+TEST(Import, PointsThatMakeNoLayoutNameTheNearest) {
+  const ModelSpec gt3 = read_model_spec(kExamples / "gt3/gt3.yaml");
+  Exchange extra = from_model_spec(gt3);
+  extra.axle(Axle::Front).layout.reset();
+  Exchange missing = extra;
+  extra.axle(Axle::Front).left["LOWA_RodPnt"] = Vec3(0, 500, 150);
+  missing.axle(Axle::Front).left.erase("NSMA_AttPnt");
+  EXPECT_THAT(error_of([&] { import(extra, wheels_of(gt3)); }),
+              HasSubstr("test: front axle, left side: not points of it: LOWA_RodPnt (a double_wishbone suspension has "
+                        "CHAS_AttPnt, CHAS_LowAft,"));
+  EXPECT_THAT(error_of([&] { import(missing, wheels_of(gt3)); }),
+              HasSubstr("test: front axle, left side: missing points NSMA_AttPnt (a double_wishbone suspension has "));
+}
+
+// A steering subsystem other than a RackPinion (Chrono's PitmanArm) is said, not taken
+// silently: the axle steers by a rack whose c-factor the file does not give.
+TEST(ChronoImport, APitmanArmIsSaid) {
+  fs::create_directories(temp("chrono"));
+  fs::copy_file(kData / "chrono/DoubleWishbone.json", temp("chrono/DoubleWishbone.json"),
+                fs::copy_options::overwrite_existing);
+  write("chrono/pitman.json", R"({"Name": "a Pitman arm", "Type": "Steering", "Template": "PitmanArm"})");
+  const fs::path vehicle = write("pitman_vehicle.json",
+                                 replaced(slurp_text(kData / "chrono/hardpoint_vehicle.json"), "chrono/hardpoint_rack.json",
+                                          "chrono/pitman.json"));
+  const Exchange ex = read_chrono(vehicle, std::nullopt);
+  EXPECT_THAT(ex.notes, ::testing::Contains(HasSubstr(
+                            "pitman.json: steering template \"PitmanArm\" has no counterpart: the front axle steers with a rack")));
+  EXPECT_TRUE(ex.axle(Axle::Front).rack.value_or(false));
+  EXPECT_FALSE(ex.axle(Axle::Front).c_factor);
 }
 
 }  // namespace
