@@ -134,7 +134,7 @@ json design_json(const Geometry& g) {
   json points = json::object(), wheels = json::object();
   for (const auto& [k, p] : g.points) points[k] = p;
   for (const auto& [k, w] : g.wheels)
-    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}};
+    wheels[k] = {{"centre", w.centre}, {"axis", w.axis}, {"diameter", w.diameter}, {"width", w.width}, {"carrier", w.carrier}};
   return {{"label", g.label}, {"points", points}, {"wheels", wheels}};
 }
 
@@ -144,7 +144,9 @@ json geometry(const study::StudyProblem& p, const study::RunResults& results) {
   json elements = json::array();
   for (const auto& e : base.elements)
     elements.push_back({{"kind", kElementKinds[std::size_t(e.kind)]}, {"from", e.from}, {"to", e.to}});
-  return {{"links", base.links}, {"elements", elements}, {"designs", {design_json(base), design_json(results.best_geometry)}}, {"regions", regions},
+  std::map<std::string, std::string> corners = base.corners;
+  corners.insert(results.best_geometry.corners.begin(), results.best_geometry.corners.end());
+  return {{"links", base.links}, {"corners", corners}, {"elements", elements}, {"designs", {design_json(base), design_json(results.best_geometry)}}, {"regions", regions},
           {"sweeps", sweep_positions(p, results)}};
 }
 
@@ -499,7 +501,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     const study::Objective& o = s.objectives[i];
     const SweepSpec& sweep = s.evaluations[o.evaluation].sweep;
     objectives += fmt::format("{},{},{},{},{},{},{},{:.6g},{},{:.6g}\n", o.name,
-                              motion_name(sweep.swept), o.channel, motion_column(sweep.swept), channel_unit(o.channel),
+                              motion_name(sweep.swept), o.channel, motion_column(sweep.swept), column_unit(*find_column(o.channel)),
                               o.scaling, base_curves[i].fitness, share(base_curves[i].fitness, base_sum),
                               best_curves[i].fitness, share(best_curves[i].fitness, best_sum));
     std::string curve = fmt::format("{},baseline,best,target,weight\n", motion_column(sweep.swept));

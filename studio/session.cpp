@@ -162,8 +162,8 @@ Evaluation Session::evaluate_design(const ModelSpec& spec) const {
     if (!r.complete())
       throw RequestError(422, fmt::format("the {} sweep cannot be completed: {}", motion_name(s.swept), failures(r)));
     json units = json::array();
-    for (const auto& c : r.layout.columns) units.push_back(channel_unit(c));
-    sweeps.push_back({{"motion", motion_name(s.swept)}, {"label", report::input_label(r.layout.columns[0])},
+    for (const Column& c : r.layout.ids) units.push_back(column_unit(c));
+    sweeps.push_back({{"motion", motion_name(s.swept)}, {"label", report::input_label(s.swept)},
                       {"rows", r.rows}, {"offset", e.values.size()}, {"columns", r.layout.columns}, {"units", units}});
     e.values.insert(e.values.end(), r.values.begin(), r.values.end());
   }
@@ -222,7 +222,7 @@ json Session::study_json(const ModelSpec& spec) const {
       objectives.push_back({{"name", o.name},
                             {"motion", motion_name(s.evaluations[o.evaluation].sweep.swept)},
                             {"channel", o.channel},
-                            {"unit", channel_unit(o.channel)},
+                            {"unit", column_unit(*find_column(o.channel))},
                             {"fitness", f[i]},
                             {"share", sum > 0 ? 100 * f[i] / sum : 0.0}});
     }
