@@ -30,10 +30,10 @@ struct CornerGeometry {
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
 
-// Which of CornerGeometry's rates to compute (the others are left 0): none, the carrier's bump
-// velocities (contact_rate, centre_rate, centre_rise_rate, from the report's bump rate), or
-// also the elements' (coil_rate, damper_rate, bar_rate, bar_point_rate: point velocities).
-enum class Rates { None, Carrier, All };
+// Which of CornerGeometry's rates to compute (Rates, registry.hpp; the others are left 0):
+// none, the carrier's bump velocities (contact_rate, centre_rate, centre_rise_rate, from the
+// report's bump rate), or also the elements' (coil_rate, damper_rate, bar_rate,
+// bar_point_rate: point velocities).
 // `solved` is the solve's report at `pose` (its Jacobian factors give the rates).
 CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, const Pose& pose,
                                const BodyPose& body, const SolveReport& solved, Rates rates = Rates::All);
@@ -53,8 +53,9 @@ struct CornerChannels {
   double rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio;
   double bar_arm_angle;  // an axle with a U-bar
   double torsion_bar_twist, torsion_bar_twist_rate;  // a torsion bar on the rocker axis
-  double anti_brake;  // anti-dive on a front corner, anti-lift on a rear one (eq. 9, 11)
-  double anti_drive;  // anti-lift on a front corner, anti-squat on a rear one (eq. 10, 12)
+  // Front: anti-dive (braking, eq. 9) and anti-lift (driving, eq. 10); rear: anti-lift
+  // (braking, eq. 11) and anti-squat (driving, eq. 12). The other is 0.
+  double anti_dive, anti_lift, anti_squat;
 };
 CornerChannels corner_channels(const Model& model, const CornerModel& m, const CornerGeometry& g,
                                double toe);
@@ -124,7 +125,8 @@ using ColumnValue = std::function<double(const StepChannels&, const StepGeometry
 // then (with positions) every point's coordinates. With a selection, only the selected
 // columns, and only the corners (and steering ratios' toe rates) they need are computed.
 struct ChannelLayout {
-  std::vector<std::string> columns;
+  std::vector<Column> ids;          // what each column holds (registry.hpp)
+  std::vector<std::string> columns; // their names, column_name(ids[i]): the CSV header
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
   std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
@@ -140,17 +142,22 @@ struct ChannelLayout {
   std::array<bool, 4> corner_channels{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
   std::array<Rates, 4> corner_rates{};  // the rates of each corner's geometry that are read
-  // With a load (SweepOptions::load): each axle's members by name in CornerStatics order (the
-  // force_<member> columns; a damper, quasi-static, has none), and the axles whose forces a
-  // kept column reads (both corners solved).
+  // With a load (SweepOptions::load): each axle's members with a force channel, in CornerStatics
+  // order (a damper, quasi-static, has none), and the axles whose forces a kept column reads
+  // (both corners solved).
+  struct MemberColumn {
+    ChannelId channel;
+    std::size_t index;  // into CornerStatics::members and StepChannels::member_force
+  };
   bool forces = false;
-  std::array<std::vector<std::string_view>, 2> members;
+  std::array<std::vector<MemberColumn>, 2> members;
   std::array<bool, 2> axle_forces{};
   std::vector<ColumnValue> values;      // per kept column after the input, in order (write_row)
   // Throws std::invalid_argument for a selected name that is not a column of this layout.
   static ChannelLayout make(const Model& model, Motion swept, bool positions,
                             const std::vector<std::string>& selection = {}, bool forces = false);
   std::optional<std::size_t> find(std::string_view column) const;
+  std::optional<std::size_t> find(const Column& column) const;
 };
 // Writes one row in the layout's order (values.size() == layout.columns.size()).
 void write_row(const ChannelLayout& layout, double input, const StepChannels& ch,

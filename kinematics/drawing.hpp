@@ -19,6 +19,7 @@ using Point3 = std::array<double, 3>;  // mm, ISO 8855 axes
 struct Wheel {
   Point3 centre, axis;  // axis: unit spin axis, pointing outward
   double diameter, width;
+  std::vector<std::string> carrier = {};  // the point keys on the wheel carrier (the upright), which turn it
 };
 
 // A spring, a damper, or both on one axis (a coil-over, a strut), drawn as its symbol between
@@ -34,6 +35,7 @@ struct Geometry {
   std::vector<std::pair<std::string, std::string>> links;    // pairs of point keys drawn as lines
   std::map<std::string, Wheel> wheels;                       // key: corner fl fr rl rr
   std::vector<Element> elements = {};
+  std::map<std::string, std::string> corners = {};           // each point key's corner (fl fr rl rr)
 };
 
 // The design at its static position; throws std::invalid_argument when it cannot be solved.
