@@ -70,8 +70,12 @@ std::string SweepFailure::message() const {
   if (!forces.empty()) return fmt::format("{}: corner {}: the members cannot carry the load: {}", step, corner_name(corner), forces);
   if (axis)
     return std::isfinite(residual)
-               ? fmt::format("{}: the instantaneous {} axis did not settle (its last iteration moved it {:.3g} mm)",
-                             step, motion_name(*axis), residual)
+               ? fmt::format("{}: the instantaneous {} axis did not settle (its last iteration moved it {:.3g} mm); "
+                             "it settled up to {}, with the {} centres at {} = {:.0f} mm ({}) and {:.0f} mm ({})",
+                             step, motion_name(*axis), residual, motion_step_name(*axis, settled),
+                             motion_name(*axis), *axis == Motion::Roll ? "y" : "x", centres[0],
+                             *axis == Motion::Roll ? "front" : "left", centres[1],
+                             *axis == Motion::Roll ? "rear" : "right")
                : fmt::format("{}: the instantaneous {} axis is undefined (a {} centre is at infinity)", step,
                              motion_name(*axis), *axis == Motion::Roll ? "roll" : "pitch");
   const std::string where = fmt::format("{}: corner {} could not be assembled", step, corner_name(corner));
@@ -294,10 +298,13 @@ Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptio
   auto moved = [](const std::array<Vec3, 2>& a, const std::array<Vec3, 2>& b) {
     return std::max((a[0] - b[0]).norm(), (a[1] - b[1]).norm());
   };
-  auto axis_failure = [](Motion m, double moved) {
+  auto axis_failure = [&](Motion m, double moved) {
     SweepFailure f;
     f.axis = m;
     f.residual = moved;
+    f.settled = start.state[m];
+    for (int i = 0; i < 2; ++i)
+      f.centres[i] = m == Motion::Roll ? start.instant.roll[i].y() : start.instant.pitch[i].x();
     return f;
   };
   // The moving axes' points as one vector (roll's, then pitch's) and back.

@@ -77,6 +77,11 @@ struct SweepFailure {
   // Roll or Pitch: the corners assembled, but that motion's instantaneous axis did not settle
   // (or a centre is at infinity); corner and status do not apply.
   std::optional<Motion> axis;
+  // An axis that did not settle, in halved steps too: the input of the last (sub-)step at which
+  // it settled, and that step's two centres' offsets (mm): the roll centres' y (front, rear),
+  // the pitch centres' x (left, right). Where a centre runs off, the axis ends there.
+  double settled = 0;
+  std::array<double, 2> centres{};
   // The corner assembled but its members cannot carry the load (CornerForces::problem).
   std::string_view forces;
   std::string message() const;

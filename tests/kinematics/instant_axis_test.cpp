@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 #include <functional>
 
 #include "kinematics/sweep.hpp"
@@ -162,6 +163,55 @@ TEST(InstantAxes, SettleOnEveryShippedExample) {
     ASSERT_TRUE(pitch.complete()) << pitch.failures[0].message();
     expect_turns_about_own_centres(pitch, 0.25, [&](std::size_t k) { return pitch_centres(pitch, k); });
   }
+}
+
+// The FSAE car's rear roll centre runs off sideways along the instantaneous-roll path: 1/y
+// falls towards 0, faster than linearly (1/y is concave in the angle: its differences over
+// 0.05 deg grow), so the straight line through its last two solved values bounds from above
+// where it reaches 0, where the axis ends. A step that does not settle is halved, and the
+// sweep says how far the axis settled, with its centres there: past the last solved step,
+// below that bound, the rear centre far off (beyond three half tracks, 600 mm), the front one
+// near the middle. The path depends on the steps (docs/conventions.md): in 0.5 deg steps the
+// rear centre runs off sooner, and there too the failure is that centre running off.
+TEST(InstantRollAxis, WhereTheAxisEndsTheSweepSaysHowFarItSettledAndWhereItsCentresWere) {
+  const Model m = test::fsae();
+  const SweepResult fine = sweep(m, Motion::Roll, 0, 1.2, 0.05, true);
+  ASSERT_EQ(fine.failures.size(), 1u);
+  const std::size_t n = fine.rows - 1;
+  const double last = fine.at(n, 0);
+  ASSERT_GT(last, 0.9);
+  const double a = 1 / value(fine, n - 1, "roll_centre_y_rear"), b = 1 / value(fine, n, "roll_centre_y_rear");
+  ASSERT_GT(a - b, 1 / value(fine, n - 2, "roll_centre_y_rear") - a);  // concave
+  const double bound = last + 0.05 * b / (a - b);
+  const SweepFailure& f = fine.failures[0];
+  ASSERT_EQ(f.axis, Motion::Roll);
+  EXPECT_EQ(f.value, last + 0.05);
+  EXPECT_GT(f.settled, last) << f.message();
+  EXPECT_LT(f.settled, bound) << f.message();
+  EXPECT_GT(f.centres[1], 1800) << f.message();
+  EXPECT_LT(std::abs(f.centres[0]), 200) << f.message();
+  const SweepResult coarse = sweep(m, Motion::Roll, -2, 2, 0.5, true);
+  ASSERT_EQ(coarse.rows, 3u);  // -0.5, 0, +0.5
+  ASSERT_EQ(coarse.failures.size(), 2u);
+  for (const SweepFailure& c : coarse.failures) {
+    const double side = c.value > 0 ? 1 : -1;
+    EXPECT_EQ(c.value, side);
+    EXPECT_GT(side * c.settled, 0.5) << c.message();
+    EXPECT_GT(side * c.centres[1], 1800) << c.message();
+    EXPECT_NE(c.message().find(fmt::format("roll {:+g} deg: the instantaneous roll axis did not settle", side)),
+              std::string::npos) << c.message();
+    EXPECT_NE(c.message().find(fmt::format("it settled up to roll {:+g} deg", c.settled)), std::string::npos)
+        << c.message();
+  }
+  // Where an engineer goes on (docs/conventions.md): the fixed axis through the static roll
+  // centres, the instantaneous axis of the static position, solves every step to 2 deg.
+  const std::array<Vec3, 2> rc = roll_centres(coarse, 1);
+  ASSERT_EQ(coarse.at(1, 0), 0);
+  SweepSpec spec{Motion::Roll, -2, 2, 0.5, {}, {}, {}};
+  spec.roll_axis = Axis{rc[0], rc[0] - rc[1]};
+  const SweepResult fixed = run_sweep(m, spec, {});
+  EXPECT_TRUE(fixed.complete()) << fixed.failures[0].message();
+  EXPECT_EQ(fixed.rows, 9u);
 }
 
 // Turning about the kinematic roll centre leaves each contact patch, to first order, without
