@@ -1,8 +1,10 @@
 // Constraints of a study (study/constraints.hpp, docs/study.md "Constraints"): the statistics and
-// violations by hand, and on the parametric study's baseline against its own sweep.
+// violations by hand, and on the parametric study's baseline against its own sweep; the shipped
+// constrained case study's search.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -108,6 +110,30 @@ TEST(Constraints, AnObjectiveBecomesAConstraintAsWritten) {
   const auto v = p.constraint_values(p.baseline_genome());
   EXPECT_DOUBLE_EQ(v[0].value, f[0]);  // its fitness as the objective it was
   EXPECT_DOUBLE_EQ(v[0].violation, std::max(f[0] - 0.05, 0.0));
+}
+
+// The shipped constrained GT3 case study finds a feasible design soon on seeds 2 and 4, which
+// with ranked selection (rank 1: the least infeasible design alone while none is feasible)
+// found none in 30,000 evaluations (docs/study.md, "The constrained case study"). Each run
+// stops at its first feasible design, which keeps every hard constraint evaluated again.
+TEST(Constraints, TheConstrainedCaseStudyFindsAFeasibleDesignOnHardSeeds) {
+  const StudyProblem p(io::read_study(fs::path(HARDPOINT_SOURCE_DIR) / "examples" / "gt3" / "case-study-constrained.yaml"));
+  for (std::uint64_t seed : {2u, 4u}) {
+    genetic::Options o = p.study().ga;
+    o.seed = seed;
+    o.max_evaluations = 6000;  // seed 4's first feasible design came at 4,200
+    genetic::Start<3> start;
+    start.initial_genomes.push_back(p.baseline_genome());
+    const auto first = [](const genetic::GenerationLog& row) {
+      return row.feasible > 0 ? genetic::Action::stop : genetic::Action::proceed;
+    };
+    const auto result = genetic::optimize(p, o, first, start);
+    ASSERT_GT(result.best.size(), 0u) << "seed " << seed << ": no feasible design in 6,000 evaluations";
+    const auto values = p.constraint_values(result.best.genome(0));
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (p.hard(k)) EXPECT_EQ(values[k].violation, 0.0) << "seed " << seed << ": " << p.constraint_names()[k];
+    }
+  }
 }
 
 }  // namespace
