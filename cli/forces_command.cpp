@@ -3,22 +3,18 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <map>
 
 #include "cli/commands.hpp"
 #include "cli/load_cases.hpp"
 #include "cli/options.hpp"
 #include "cli/output.hpp"
-#include "cli/tire_commands.hpp"
 #include "io/forces_table.hpp"
 #include "io/kc_table.hpp"
 #include "kinematics/drawing.hpp"
-#include "io/load_case_file.hpp"
 #include "io/table.hpp"
 #include "report/forces_page.hpp"
 #include "report/kc_page.hpp"
-#include "tire/load_transfer.hpp"
 
 namespace hardpoint::cli {
 namespace {
@@ -45,58 +41,6 @@ MotionState pose_from(const std::vector<std::string>& motions) {
     s[*motion] = parse_number(m.substr(eq + 1), "--motion " + m);
   }
   return s;
-}
-
-// The named cases' accelerations (G): lateral (positive: a left-hand turn), longitudinal
-// (negative: braking), vertical.
-struct Named {
-  std::string_view name;
-  double lateral, longitudinal, vertical;
-};
-constexpr Named kNamed[] = {{"cornering", 1.5, 0, 1}, {"braking", 0, -1.5, 1}, {"combined", 1.0, -1.0, 1}, {"bump", 0, 0, 3}};
-
-std::string named_list() {
-  std::vector<std::string_view> names;
-  for (const Named& n : kNamed) names.push_back(n.name);
-  return fmt::format("{}", fmt::join(names, ", "));
-}
-
-// A named case from the steady-state loads (tire/load_transfer.hpp): braking at the contact
-// patches (at the wheel centres with inboard brakes), traction at the wheel centres.
-LoadCase named_case(const Model& model, const std::string& model_file, const Named& n, const CaseArgs& a) {
-  for (Axle ax : kAxles)
-    if (!model.has(ax))
-      throw InputError(fmt::format("{}: --case {}: a named case needs both axles (their tracks); give a load-case file",
-                                   model_file, n.name));
-  tire::Manoeuvre m = a.manoeuvre;
-  m.lateral_g = a.lateral_g.value_or(n.lateral);
-  m.longitudinal_g = a.longitudinal_g.value_or(n.longitudinal);
-  m.vertical_g = a.vertical_g.value_or(n.vertical);
-  if (a.lltd_front) m.lltd_front = *a.lltd_front;
-  else if (m.lateral_g != 0) lltd_from_model(model, model_file, m.lltd_front);
-  else m.lltd_front = 0.5;  // no lateral transfer to share
-  const VehicleSpec& v = model.vehicle();
-  const tire::Vehicle vehicle{v.mass, v.front_mass_fraction, v.cg_height, model.track(Axle::Front),
-                              model.track(Axle::Rear), model.wheelbase()};
-  const tire::Loads loads = [&] {
-    try {
-      return tire::steady_state_loads(vehicle, m);
-    } catch (const std::domain_error& e) {
-      throw InputError(fmt::format("--case {}: {}", n.name, e.what()));
-    }
-  }();
-  const bool braking = m.longitudinal_g < 0;
-  const tire::TireForces f =
-      tire::steady_state_forces(vehicle, m, loads, braking ? v.brake_front_fraction : v.drive_front_fraction);
-  const bool at_centre = !braking || a.inboard_brakes;
-  LoadCase lc;
-  lc.name = std::string(n.name);
-  for (std::size_t i = 0; i < 4; ++i) {
-    WheelLoad& w = lc.wheel[i];
-    w.force = {at_centre ? 0.0 : f.fx[i], f.fy[i], f.fz[i]};
-    if (at_centre) w.centre_force = {f.fx[i], 0, 0};
-  }
-  return lc;
 }
 
 std::string pose_text(const MotionState& s) {
@@ -143,7 +87,7 @@ void run_forces(const ForcesArgs& a) {
   const Model model = io::load_model(a.model);
   refuse_unsupported(model, a.model);
   const MotionState state = pose_from(a.motions);
-  const std::vector<LoadCase> cases = load_cases(model, a.model, a.load);
+  const std::vector<LoadCase> cases = study::load_cases(model, a.model, a.load);
   const SolvedCar car = solve_car(model, state);
   if (car.failure)
     throw InputError(fmt::format("{}: the pose ({}) cannot be solved: corner {} could not be assembled: {}", a.model,
@@ -231,17 +175,8 @@ void run_kc(const KcArgs& a) {
 
 }  // namespace
 
-std::vector<LoadCase> load_cases(const Model& model, const std::string& model_file, const CaseArgs& a) {
-  for (const Named& n : kNamed)
-    if (a.cases == n.name) return {named_case(model, model_file, n, a)};
-  std::error_code ec;
-  if (!std::filesystem::exists(a.cases, ec))
-    throw InputError(fmt::format("--case {}: no such file, and not a named case ({})", a.cases, named_list()));
-  return io::read_load_cases(a.cases, model.spec);
-}
-
 CLI::Option* add_case_options(CLI::App* f, CaseArgs& a, const std::string& what) {
-  CLI::Option* option = f->add_option("--case", a.cases, fmt::format("{}: {}", what, named_list()));
+  CLI::Option* option = f->add_option("--case", a.cases, fmt::format("{}: {}", what, study::named_load_cases()));
   f->add_option("--lateral-g", a.lateral_g, "Named case: lateral acceleration [G], positive a left-hand turn")->check(kAny);
   f->add_option("--longitudinal-g", a.longitudinal_g, "Named case: longitudinal acceleration [G], negative braking")
       ->check(kAny);

@@ -33,7 +33,7 @@ struct SimulateArgs {
 
 // The load of --case at every step, one case (--case-name among a file's several).
 std::array<WheelLoad, 4> sweep_load(const Model& model, const SimulateArgs& a) {
-  const std::vector<LoadCase> cases = load_cases(model, a.model, a.load);
+  const std::vector<LoadCase> cases = study::load_cases(model, a.model, a.load);
   std::vector<std::string> names;
   for (const LoadCase& c : cases) {
     if (c.name == a.case_name || (a.case_name.empty() && cases.size() == 1)) return c.wheel;

@@ -21,6 +21,7 @@
 #include "report/html.hpp"
 #include "report/svg.hpp"
 #include "tire/load_transfer.hpp"
+#include "study/load_cases.hpp"
 #include "tire/peaks.hpp"
 
 namespace hardpoint::cli {
@@ -191,7 +192,7 @@ void run_loads(LoadsArgs a) {
   for (Axle ax : {Axle::Front, Axle::Rear})
     if (!model.has(ax))
       throw io::InputError(fmt::format("{}: no {} axle: loads need both axles' tracks", a.model, axle_name(ax)));
-  const std::string lltd_from = a.lltd->count() ? "--lltd-front" : lltd_from_model(model, a.model, a.m.lltd_front);
+  const std::string lltd_from = a.lltd->count() ? "--lltd-front" : study::lltd_from_model(model, a.model, a.m.lltd_front);
   const VehicleSpec& v = model.vehicle();
   const tire::Loads l =
       tire::steady_state_loads({v.mass, v.front_mass_fraction, v.cg_height, model.track(Axle::Front),
@@ -228,22 +229,6 @@ void run_loads(LoadsArgs a) {
 
 
 }  // namespace
-
-std::string lltd_from_model(const Model& model, const std::string& file, double& lltd) {
-  for (Axle ax : kAxles)
-    if (!model.spec.axle(ax).has_rates())
-      throw io::InputError(fmt::format("{}: no {}.spring_rate: give --lltd-front, or spring rates on both axles for "
-                                       "the LLTD from the roll stiffnesses",
-                                       file, axle_name(ax)));
-  SweepOptions opt;
-  opt.columns = {"roll_stiffness_front", "roll_stiffness_rear"};
-  const SweepResult r = static_position(model, opt);
-  if (!r.complete() || r.rows == 0)
-    throw io::InputError(fmt::format("{}: the static position cannot be solved: {}", file, r.failures[0].message()));
-  const double front = r.at(0, *r.layout.find(opt.columns[0])), rear = r.at(0, *r.layout.find(opt.columns[1]));
-  lltd = front / (front + rear);
-  return fmt::format("the roll stiffnesses, front {:.1f} and rear {:.1f} N*m/deg", front, rear);
-}
 
 void add_tire_commands(CLI::App& app) {
   auto ta = std::make_shared<TireArgs>();

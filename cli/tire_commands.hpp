@@ -9,8 +9,4 @@ namespace hardpoint::cli {
 
 void add_tire_commands(CLI::App& app);
 
-// The LLTD as the front share of the model's static roll stiffness (docs/tire.md): InputError
-// naming `file` without spring rates on both axles. Returns where it came from, for the output.
-std::string lltd_from_model(const Model& model, const std::string& file, double& lltd);
-
 }  // namespace hardpoint::cli

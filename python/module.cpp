@@ -17,12 +17,12 @@
 #include <thread>
 #include <vector>
 
-#include "cli/load_cases.hpp"
 #include "io/model_file.hpp"
 #include "io/run_dir.hpp"
 #include "io/study_file.hpp"
 #include "kinematics/forces.hpp"
 #include "kinematics/sweep.hpp"
+#include "study/load_cases.hpp"
 #include "study/run.hpp"
 #include "study/study.hpp"
 
@@ -74,7 +74,7 @@ py::dict as_dict(const py::handle& value, const std::string& what, const std::st
 std::array<WheelLoad, 4> wheel_loads(const Model& model, const py::object& load, const py::object& name,
                                      const py::dict& conditions) {
   if (py::isinstance<py::str>(load) || py::isinstance(load, py::module_::import("os").attr("PathLike"))) {
-    cli::CaseArgs a;
+    study::LoadCaseRequest a;
     a.cases = load.cast<std::filesystem::path>().string();
     for (const auto& [key, value] : conditions) {
       const std::string k = py::str(key), what = "conditions['" + k + "']";
@@ -105,7 +105,7 @@ std::array<WheelLoad, 4> wheel_loads(const Model& model, const py::object& load,
     std::vector<LoadCase> cases;
     {
       py::gil_scoped_release unlocked;
-      cases = cli::load_cases(model, model.spec.name, a);
+      cases = study::load_cases(model, model.spec.name, a);
     }
     if (conditions.size() && cases.size() != 1) throw py::type_error("conditions: only with a named case");
     const std::string wanted = name.is_none() ? "" : cast<std::string>(name, "case", "a case name (str)");

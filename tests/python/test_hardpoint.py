@@ -133,6 +133,15 @@ class Points(Scratch):
             m.points = {"CHAS_TiePnt_front": (0, 0)}
 
 
+class Layers(unittest.TestCase):
+    def test_the_module_builds_on_the_libraries_not_on_the_cli(self):
+        # The CLI and Python are thin layers over the libraries, not over each other: no
+        # symbol of cli/ may be in the module.
+        symbols = subprocess.run(["nm", "-C", hardpoint.__file__], check=True, capture_output=True, text=True).stdout
+        cli = [line for line in symbols.splitlines() if "hardpoint::cli::" in line]
+        self.assertEqual(cli[:5], [])
+
+
 class Errors(Scratch):
     def test_missing_model_file_raises_the_cli_message(self):
         missing = os.path.join(self.dir, "missing.yaml")
