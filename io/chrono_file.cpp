@@ -6,6 +6,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <span>
 
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
@@ -41,6 +42,25 @@ constexpr Mapped kDoubleWishbone[] = {
     {"Tierod", "Location Upright", "UPRI_TiePnt"},
     {"Spring", "Location Chassis", "CHAS_AttPnt"},
     {"Spring", "Location Arm", "NSMA_AttPnt"},
+    {"Spindle", "COM", kWheelCentre},
+};
+
+// Chrono's MultiLink: an upper A-arm (two links meeting at the upright), a lateral and a
+// trailing link, a tie rod, as a five-link. Its lateral and trailing links end in universal
+// joints at the chassis and the spring's lower end sits on the trailing link (docs/import.md).
+constexpr Mapped kMultiLink[] = {
+    {"Upper Arm", "Location Chassis Front", "CHAS_UppFor"},
+    {"Upper Arm", "Location Chassis Back", "CHAS_UppAft"},
+    {"Upper Arm", "Location Upright", "UPRI_UppFor"},
+    {"Upper Arm", "Location Upright", "UPRI_UppAft"},
+    {"Trailing Link", "Location Chassis", "CHAS_LowFor"},
+    {"Trailing Link", "Location Upright", "UPRI_LowFor"},
+    {"Lateral", "Location Chassis", "CHAS_LowAft"},
+    {"Lateral", "Location Upright", "UPRI_LowAft"},
+    {"Tierod", "Location Chassis", "CHAS_TiePnt"},
+    {"Tierod", "Location Upright", "UPRI_TiePnt"},
+    {"Spring", "Location Chassis", "CHAS_AttPnt"},
+    {"Spring", "Location Link", "NSMA_AttPnt"},
     {"Spindle", "COM", kWheelCentre},
 };
 
@@ -84,13 +104,26 @@ fs::path resolve(const fs::path& from, const std::string& name, const Doc& doc) 
   doc.fail(fmt::format("\"{}\" not found in the vehicle file's folder or any folder above it", name));
 }
 
-void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
+void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown,
+                     std::vector<std::string>& notes) {
   const std::string tmpl = d.text(d.root, "Template");
   if (tmpl == "MacPhersonStrut")
-    d.fail("Template \"MacPhersonStrut\": only \"DoubleWishbone\" is imported (a MacPherson axle is written as a "
-           "model file: docs/model.md)");
-  if (tmpl != "DoubleWishbone") d.fail(fmt::format("Template \"{}\": only \"DoubleWishbone\" is imported", tmpl));
-  for (const Mapped& m : kDoubleWishbone)
+    d.fail("Template \"MacPhersonStrut\": only \"DoubleWishbone\" and \"MultiLink\" are imported (a MacPherson axle "
+           "is written as a model file: docs/model.md)");
+  if (tmpl != "DoubleWishbone" && tmpl != "MultiLink")
+    d.fail(fmt::format("Template \"{}\": only \"DoubleWishbone\" and \"MultiLink\" are imported", tmpl));
+  const bool multilink = tmpl == "MultiLink";
+  const std::span<const Mapped> mapped = multilink ? std::span<const Mapped>(kMultiLink) : kDoubleWishbone;
+  if (multilink) {
+    axle.type = SuspensionType::FiveLink;
+    const std::string note = fmt::format(
+        "{}: MultiLink as a five_link: the upper arm is two links meeting at UPRI_UppFor = UPRI_UppAft, the trailing "
+        "link CHAS_LowFor-UPRI_LowFor, the lateral link CHAS_LowAft-UPRI_LowAft, each a two-force link (their "
+        "universal joints' axes are not used); the spring's lower end (on Chrono's trailing link) moves with the upright",
+        d.file.string());
+    if (std::ranges::find(notes, note) == notes.end()) notes.push_back(note);
+  }
+  for (const Mapped& m : mapped)
     axle.left[std::string(m.point)] =
         kMm * (d.vec3(d.at(d.at(d.root, m.block, ""), m.key, m.block), fmt::format("{}.{}", m.block, m.key)) + location);
   // Every other location in the file has no counterpart: listed, not dropped silently.
@@ -100,9 +133,9 @@ void read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std
     if (!entry.value().is_object()) continue;
     for (const auto& item : entry.value().items()) {
       const std::string& key = item.key();
-      const bool mapped = std::ranges::any_of(kDoubleWishbone, [&](const Mapped& m) { return block == m.block && key == m.key; });
+      const bool known = std::ranges::any_of(mapped, [&](const Mapped& m) { return block == m.block && key == m.key; });
       const std::string u = fmt::format("{}: {}.{}", d.file.string(), block, key);
-      if (!mapped && key.starts_with("Location") && std::ranges::find(unknown, u) == unknown.end()) unknown.push_back(u);
+      if (!known && key.starts_with("Location") && std::ranges::find(unknown, u) == unknown.end()) unknown.push_back(u);
     }
   }
   for (auto [key, field] : {std::pair{"Camber Angle (deg)", &ExchangeAxle::static_camber},
@@ -119,8 +152,8 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
   const std::string type = d.text(d.root, "Type");
   if (type == "Suspension") {
     if (!wheelbase) d.fail("a suspension template describes one axle: give --wheelbase MM to use it for both, or import the vehicle file");
-    read_suspension(d, Vec3::Zero(), ex.axle(Axle::Front), ex.unknown);
-    read_suspension(d, Vec3(-*wheelbase / kMm, 0, 0), ex.axle(Axle::Rear), ex.unknown);
+    read_suspension(d, Vec3::Zero(), ex.axle(Axle::Front), ex.unknown, ex.notes);
+    read_suspension(d, Vec3(-*wheelbase / kMm, 0, 0), ex.axle(Axle::Rear), ex.unknown, ex.notes);
     return ex;
   }
   if (type != "Vehicle") d.fail(fmt::format("\"Type\": expected \"Vehicle\" or \"Suspension\", got \"{}\"", type));
@@ -132,7 +165,8 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
     const std::string path = fmt::format("Axles[{}]", int(a));
     const Doc s = load(resolve(file, d.text(entry, "Suspension Input File"), d));
     ExchangeAxle& axle = ex.axle(a);
-    read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown);
+    read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown,
+                    ex.notes);
     axle.rack = entry.contains("Steering Index");
     if (!*axle.rack) continue;
     // Rack travel per pinion revolution: the circumference of the pinion.

@@ -18,10 +18,11 @@ std::string where(Axle a, Side s) {
   return fmt::format("{} axle, {} side", axle_name(a), s == Side::Left ? "left" : "right");
 }
 
-Hardpoints points_of(const std::map<std::string, Vec3>& given, const std::string& source, Axle a, Side s) {
+Hardpoints points_of(const std::map<std::string, Vec3>& given, SuspensionType type, const std::string& source, Axle a,
+                     Side s) {
   Hardpoints h{};
   std::vector<std::string> missing;
-  for (const TypePoint& t : suspension_type(SuspensionType::DoubleWishbone).points) {
+  for (const TypePoint& t : suspension_type(type).points) {
     const auto it = given.find(std::string(point_name(t.point)));
     if (it == given.end()) missing.emplace_back(point_name(t.point));
     else at(h, t.point) = it->second;
@@ -29,7 +30,7 @@ Hardpoints points_of(const std::map<std::string, Vec3>& given, const std::string
   if (!given.count(std::string(kWheelCentre))) missing.emplace_back(kWheelCentre);
   if (!missing.empty())
     throw InputError(fmt::format("{}: {}: missing points {} (the model needs {})", source, where(a, s),
-                                 fmt::join(missing, ", "), fmt::join(exchange_point_names(), ", ")));
+                                 fmt::join(missing, ", "), fmt::join(exchange_point_names(type), ", ")));
   return h;
 }
 
@@ -58,9 +59,9 @@ void plausible(double v, double lo, double hi, const std::string& source, const 
 
 }  // namespace
 
-std::vector<std::string> exchange_point_names() {
+std::vector<std::string> exchange_point_names(SuspensionType type) {
   std::vector<std::string> names;
-  for (const TypePoint& t : suspension_type(SuspensionType::DoubleWishbone).points)
+  for (const TypePoint& t : suspension_type(type).points)
     names.emplace_back(point_name(t.point));
   names.emplace_back(kWheelCentre);
   return names;
@@ -114,10 +115,11 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
     const AxleSpec* b = opt.base ? &opt.base->axle(a) : nullptr;
     const std::string name(axle_name(a));
     AxleSpec& ax = spec.axle(a);
-    ax.left = points_of(x.left, source, a, Side::Left);
+    ax.type = x.type;
+    ax.left = points_of(x.left, x.type, source, a, Side::Left);
     centre[int(a)][0] = x.left.at(std::string(kWheelCentre));
     const bool asymmetric = !x.right.empty() && !mirrors(x.left, x.right);
-    if (asymmetric) ax.right = points_of(x.right, source, a, Side::Right);
+    if (asymmetric) ax.right = points_of(x.right, x.type, source, a, Side::Right);
     centre[int(a)][1] = asymmetric ? x.right.at(std::string(kWheelCentre)) : mirror(centre[int(a)][0]);
     if (centre[int(a)][0].y() <= 0)
       throw InputError(fmt::format("{}: {} axle: the left wheel centre is at y = {:.6g} mm: does the file's Y axis point "

@@ -16,6 +16,7 @@ namespace hardpoint::io {
 inline constexpr std::string_view kWheelCentre = "TIRE_WheelCentre";
 
 struct ExchangeAxle {
+  SuspensionType type = SuspensionType::DoubleWishbone;  // whose points `left` and `right` give
   // Thesis point names and kWheelCentre -> mm, ISO 8855, in the file's own origin. The right
   // side is empty when it mirrors the left.
   std::map<std::string, Vec3> left, right;
@@ -53,7 +54,7 @@ Exchange from_model_spec(const ModelSpec& spec);
 // real cars; the message says which unit or axis mistake would give the value found.
 void check_plausible(const ModelSpec& spec, const std::string& source);
 
-// Point names of the model (thesis) plus kWheelCentre, in the model's order.
-std::vector<std::string> exchange_point_names();
+// Point names of a type (thesis) plus kWheelCentre, in the model's order.
+std::vector<std::string> exchange_point_names(SuspensionType type = SuspensionType::DoubleWishbone);
 
 }  // namespace hardpoint::io

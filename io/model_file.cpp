@@ -302,7 +302,7 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
     if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
     for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
     if (const YAML::Node r = kv.second["rotational"]) {
-      if (!arm_pivot(*p))
+      if (!arm_pivot(a.layout(), *p))
         ctx.fail(r, fmt::format("{}.rotational: only an A-arm's pivot (CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, "
                                 "CHAS_UppAft) turns in its bushing; a link's end carries no moment",
                                 where));

@@ -97,8 +97,7 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.camber_body = -deg(std::asin(a.dot(g.body_up)));
   c.toe = toe;
 
-  const Vec3 low = g[m.type->kingpin_low];
-  const Vec3 k = (g[m.type->kingpin_high] - low).normalized();
+  const auto [low, k] = steering_axis(*m.type, g.point);
   c.caster = deg(std::atan2(-k.x(), k.z()));
   c.kpi = deg(std::atan2(-m.side * k.y(), k.z()));
 
@@ -186,9 +185,22 @@ Vec3h plane_line(const InstantPlane& plane, const CornerGeometry& g) {
   return {n.y(), n.z(), n.x() * g.wheel_centre.x() - n.dot(a)};
 }
 
+// Where the front-view plane through the wheel centre meets the axis of the rotation the links
+// allow besides the steering one (link_rotations): the point whose velocity has no y or z part,
+// at infinity for a translation.
+Vec3h link_instant_centre(const CornerGeometry& g, const SuspensionTypeInfo& type) {
+  const Twist t = link_rotations(type, g.point).twist[1];
+  const Vec3 &w = t.omega, &v = t.velocity;
+  const double rx = g.wheel_centre.x() - t.origin.x();
+  // v + w x r = 0 in y and z, r = (rx, y - origin.y, z - origin.z).
+  return {w.y() * rx - v.z() + t.origin.y() * w.x(), v.y() + w.z() * rx + t.origin.z() * w.x(), w.x()};
+}
+
 Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
   // contact patch to instant centre
-  return point_h(g.contact).cross(plane_line(type.instant[0], g).cross(plane_line(type.instant[1], g)));
+  const Vec3h centre = type.link_axes ? link_instant_centre(g, type)
+                                      : Vec3h(plane_line(type.instant[0], g).cross(plane_line(type.instant[1], g)));
+  return point_h(g.contact).cross(centre);
 }
 
 }  // namespace

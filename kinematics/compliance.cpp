@@ -74,11 +74,18 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
 
 }  // namespace
 
-bool arm_pivot(Point p) {
-  return p == P::CHAS_LowFor || p == P::CHAS_LowAft || p == P::CHAS_UppFor || p == P::CHAS_UppAft;
+bool arm_pivot(const AxleLayout& layout, Point p) {
+  return !layout.type->link_axes &&
+         (p == P::CHAS_LowFor || p == P::CHAS_LowAft || p == P::CHAS_UppFor || p == P::CHAS_UppAft);
 }
 
 std::vector<Point> bushing_points(const AxleLayout& layout) {
+  if (layout.type->link_axes) {
+    std::vector<Point> out;
+    for (const TypeLink& l : layout.type->upright_links) out.insert(out.end(), {l.chassis, l.upright});
+    out.insert(out.end(), {P::CHAS_TiePnt, P::UPRI_TiePnt});
+    return out;
+  }
   std::vector<Point> out{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt, P::CHAS_TiePnt, P::UPRI_TiePnt};
   if (layout.type->type == SuspensionType::DoubleWishbone)
     out.insert(out.end(), {P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt});

@@ -23,8 +23,9 @@ namespace hardpoint {
 // The points a bushing may sit at: the ends of the links holding the upright and a strut's
 // top mount (the rows of the upright's linkage).
 std::vector<Point> bushing_points(const AxleLayout& layout);
-// An A-arm's chassis pivot, whose bushing's rotational stiffness resists the arm's turn.
-bool arm_pivot(Point p);
+// An A-arm's chassis pivot, whose bushing's rotational stiffness resists the arm's turn (a
+// five-link's links end in ball joints: none).
+bool arm_pivot(const AxleLayout& layout, Point p);
 
 // A corner's compliance, derived once from its model.
 struct CornerCompliance {

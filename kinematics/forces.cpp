@@ -9,23 +9,6 @@ namespace {
 
 using P = Point;
 
-// The upright's two-force members by their ends (upright, chassis).
-struct MemberName {
-  Point a, b;
-  std::string_view name;
-};
-constexpr MemberName kLegs[] = {{P::UPRI_LowPnt, P::CHAS_LowFor, "lower_front_leg"},
-                                {P::UPRI_LowPnt, P::CHAS_LowAft, "lower_rear_leg"},
-                                {P::UPRI_UppPnt, P::CHAS_UppFor, "upper_front_leg"},
-                                {P::UPRI_UppPnt, P::CHAS_UppAft, "upper_rear_leg"}};
-
-// The layout's point that is `p` (its body and static position), which the linkage was built from.
-Point point_of(const CornerModel& m, const BodyPoint& p) {
-  for (const TypePoint& t : m.layout.points)
-    if (t.body == p.body && m[t.point] == p.p) return t.point;
-  throw std::logic_error("corner_statics: a constraint's end is not a point of its layout");
-}
-
 // A force on a body at a point, in the corner's body frame.
 struct PointForce {
   int body = kChassis;
@@ -108,19 +91,18 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 
 CornerStatics corner_statics(const CornerModel& m) {
   CornerStatics s;
-  using Member = CornerStatics::Member;
   const Linkage& l = m.linkage;
   int row = 0;
+  std::size_t link = 0;  // the linkage's Distance rows: the type's upright links, then the tie rod
+  const std::span<const TypeLink> links = m.type->upright_links;
   for (int k = 0; k < l.constraints; ++k) {
     const Constraint& c = l.constraint[std::size_t(k)];
     if (c.kind == Constraint::Kind::PointOnLine) s.top_mount_row = row;
     if (c.kind == Constraint::Kind::Distance) {
-      Member mb{{}, point_of(m, c.a), point_of(m, c.b), c.a, c.b, row};
-      mb.name = mb.a == P::UPRI_TiePnt ? (m.rack_direction == Vec3::Zero() ? "toe_link" : "tie_rod") : "";
-      for (const MemberName& leg : kLegs)
-        if (leg.a == mb.a && leg.b == mb.b) mb.name = leg.name;
-      if (mb.name.empty()) throw std::logic_error("corner_statics: a link of the upright without a name");
-      s.members.push(mb);
+      const TypeLink t = link < links.size() ? links[link++]
+                                             : TypeLink{P::UPRI_TiePnt, P::CHAS_TiePnt,
+                                                        m.rack_direction == Vec3::Zero() ? "toe_link" : "tie_rod"};
+      s.members.push({t.name, t.upright, t.chassis, c.a, c.b, row});
     }
     row += c.rows();
   }

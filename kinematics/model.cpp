@@ -50,6 +50,22 @@ void require(bool ok, Corner c, std::string_view what) {
   if (!ok) throw ModelError(fmt::format("{}: {}", where(c), what));
 }
 
+// A type whose steering axis is the rotation its four links allow (a five-link) must allow two
+// and its tie rod must hold the steering one.
+void check_link_axes(const SuspensionTypeInfo& type, const Hardpoints& h, Corner c) {
+  const LinkRotations r = link_rotations(type, h);
+  require(r.real, c,
+          "the four links (CHAS_LowFor-UPRI_LowFor, CHAS_LowAft-UPRI_LowAft, CHAS_UppFor-UPRI_UppFor, "
+          "CHAS_UppAft-UPRI_UppAft) allow no pure rotation of the upright (no two lines meet all four): it has no "
+          "steering axis");
+  const Twist& steer = r.twist[0];
+  const Vec3 tie = at(h, Point::UPRI_TiePnt) - at(h, Point::CHAS_TiePnt);
+  const Vec3 moved = steer.velocity + steer.omega.cross(at(h, Point::UPRI_TiePnt) - steer.origin);
+  require(std::abs(tie.normalized().dot(moved)) > kDegenerate * steer.omega.norm() * tie.norm(), c,
+          "the tie rod's line (CHAS_TiePnt-UPRI_TiePnt) meets the steering axis the four links allow: it cannot hold "
+          "the upright's steering rotation");
+}
+
 // The bodies turned about a chassis axis that the axle's points need, in solving order: the
 // A-arms (each follows its ball joint), the rocker (its rod's length), the bar arm (its drop
 // link's length; the bar axis runs through both sides' CHAS_BarPnt, `other_bar` the other's).
@@ -101,13 +117,17 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   }
   // Caster, KPI, scrub radius, trail and spindle length are measured against the vertical,
   // where the steering axis meets the ground and the wheel centre's height.
-  const Vec3 kingpin = at(h, type.kingpin_high) - at(h, type.kingpin_low);
-  require(kingpin.z() > kDegenerate * kingpin.norm(), c,
-          fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
-                      "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
-                      "spindle length undefined)",
-                      point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
-                      point_name(type.kingpin_high)));
+  if (type.link_axes) check_link_axes(type, h, c);
+  const Vec3 kingpin = steering_axis(type, h).direction;
+  require(kingpin.z() > kDegenerate, c,
+          type.link_axes
+              ? std::string("the steering axis (the rotation the four links allow nearer vertical) is horizontal: its caster "
+                            "and KPI would be 90 deg and its scrub radius, trail and spindle length undefined")
+              : fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
+                            "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
+                            "spindle length undefined)",
+                            point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
+                            point_name(type.kingpin_high)));
   require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
   require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
           "wheel.rim_diameter must be positive and smaller than tire_diameter");
@@ -197,30 +217,18 @@ void add_tie_rod_and_ground(const CornerModel& m, Linkage& l) {
   l.add(ground);
 }
 
-// Body 0, the upright, is turned about the wheel centre.
+// Body 0, the upright, is turned about the wheel centre, held by the type's links (a
+// MacPherson's strut too) and the tie rod.
 Linkage type_linkage(const CornerModel& m) {
   Linkage l;
   l.bodies = 1;
   l.reference[0] = m.wheel_centre;
-  auto link = [&](Point a, Point b) { l.add(distance(m.body_point(a), m.body_point(b))); };
-  switch (m.type->type) {
-    case SuspensionType::DoubleWishbone:
-      // The upright held by the arms' four links.
-      for (auto [upright, chassis] : {std::pair{Point::UPRI_LowPnt, Point::CHAS_LowFor},
-                                      {Point::UPRI_LowPnt, Point::CHAS_LowAft},
-                                      {Point::UPRI_UppPnt, Point::CHAS_UppFor},
-                                      {Point::UPRI_UppPnt, Point::CHAS_UppAft}})
-        link(upright, chassis);
-      break;
-    case SuspensionType::MacPherson:
-      // The lower arm's two links, and the top mount on the strut's axis, which the upright
-      // carries (the strut tube is rigid with it).
-      link(Point::UPRI_LowPnt, Point::CHAS_LowFor);
-      link(Point::UPRI_LowPnt, Point::CHAS_LowAft);
-      l.add(point_on_line(m.body_point(Point::CHAS_StrPnt), m.body_point(Point::UPRI_StrPnt),
-                          m[Point::CHAS_StrPnt] - m[Point::UPRI_StrPnt]));
-      break;
-  }
+  for (const TypeLink& link : m.type->upright_links)
+    l.add(distance(m.body_point(link.upright), m.body_point(link.chassis)));
+  // The top mount on the strut's axis, which the upright carries (the strut tube is rigid with it).
+  if (m.type->type == SuspensionType::MacPherson)
+    l.add(point_on_line(m.body_point(Point::CHAS_StrPnt), m.body_point(Point::UPRI_StrPnt),
+                        m[Point::CHAS_StrPnt] - m[Point::UPRI_StrPnt]));
   add_tie_rod_and_ground(m, l);
   return l;
 }
@@ -277,8 +285,8 @@ Model build_model(const ModelSpec& spec) {
     // forward or rearward: a yaw rotation about the kingpin by +d moves UPRI_TiePnt by
     // d * k x arm, and the tie rod (length kept) then needs rack travel of the same sign as
     // (t.(k x arm)) / (t.dir), t the tie-rod vector.
-    const Vec3 k = (l[l.type->kingpin_high] - l[l.type->kingpin_low]).normalized();
-    const Vec3 arm = l[Point::UPRI_TiePnt] - l[l.type->kingpin_low];
+    const auto [low, k] = steering_axis(*l.type, l.point);
+    const Vec3 arm = l[Point::UPRI_TiePnt] - low;
     const Vec3 t = l[Point::UPRI_TiePnt] - l[Point::CHAS_TiePnt];
     const double sign = (t.dot(k.cross(arm)) / t.dot(dir)) > 0 ? 1.0 : -1.0;
     for (CornerModel* cm : {&l, &r}) {

@@ -26,11 +26,6 @@ struct MotionState {
   double operator[](Motion m) const { return value[int(m)]; }
 };
 
-struct Axis {
-  Vec3 point;
-  Vec3 direction;
-};
-
 // Body frame -> ground frame: x_ground = rotation * x_body + translation.
 struct BodyPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();

@@ -140,7 +140,7 @@ SolveReport newton(const CornerModel& m, const CornerInput& in, Pose& pose, cons
       rep.residual = std::numeric_limits<double>::quiet_NaN();
       return rep;
     }
-    rep.residual = f.cwiseAbs().maxCoeff();
+    rep.residual = f.cwiseAbs().maxCoeff(&rep.worst_row);
     if (rep.residual < opt.tolerance) {
       if (predictor) linkage_residual(l, in, pose, f, &J);
       // The last step's factors serve here, refined against J (one LU fewer per solve), when

@@ -78,6 +78,7 @@ struct SolveReport {
   SolveStatus status = SolveStatus::NotConverged;
   int iterations = 0;
   double residual = 0;  // max |residual| at the returned pose, mm
+  int worst_row = -1;   // NotConverged: the row of that largest residual (the link furthest off)
   // Unreachable: the stage body (suspension.hpp's kRocker, kBarArm, ...) whose rod or drop link
   // cannot reach, and by how much it misses (mm, rocker.hpp's link_misfit).
   int unreachable_body = -1;

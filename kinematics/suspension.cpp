@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
+
 namespace hardpoint {
 
 namespace {
@@ -31,6 +33,10 @@ constexpr std::pair<P, P> kWishboneLinks[] = {
     {P::CHAS_LowFor, P::UPRI_LowPnt}, {P::CHAS_LowAft, P::UPRI_LowPnt}, {P::CHAS_UppFor, P::UPRI_UppPnt},
     {P::CHAS_UppAft, P::UPRI_UppPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt}, {P::UPRI_LowPnt, P::UPRI_UppPnt},
     {P::UPRI_LowPnt, P::UPRI_TiePnt}, {P::UPRI_UppPnt, P::UPRI_TiePnt}, {P::NSMA_AttPnt, P::CHAS_AttPnt}};
+constexpr TypeLink kWishboneLegs[] = {{P::UPRI_LowPnt, P::CHAS_LowFor, "lower_front_leg"},
+                                      {P::UPRI_LowPnt, P::CHAS_LowAft, "lower_rear_leg"},
+                                      {P::UPRI_UppPnt, P::CHAS_UppFor, "upper_front_leg"},
+                                      {P::UPRI_UppPnt, P::CHAS_UppAft, "upper_rear_leg"}};
 
 // MacPherson strut: lower A-arm, the strut rigid with the upright from UPRI_StrPnt up through
 // the top mount CHAS_StrPnt (which slides along it), tie rod.
@@ -51,19 +57,24 @@ constexpr std::pair<P, P> kStrutLinks[] = {
     {P::CHAS_LowFor, P::UPRI_LowPnt}, {P::CHAS_LowAft, P::UPRI_LowPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt},
     {P::UPRI_LowPnt, P::UPRI_StrPnt}, {P::UPRI_LowPnt, P::UPRI_TiePnt}, {P::UPRI_StrPnt, P::UPRI_TiePnt},
     {P::UPRI_StrPnt, P::CHAS_StrPnt}};
+constexpr TypeLink kStrutLegs[] = {{P::UPRI_LowPnt, P::CHAS_LowFor, "lower_front_leg"},
+                                   {P::UPRI_LowPnt, P::CHAS_LowAft, "lower_rear_leg"}};
 
-const SuspensionTypeInfo kTypes[] = {
-    {SuspensionType::DoubleWishbone, "double_wishbone", kWishbonePoints, kWishboneDistinct,
-     kWishboneOffAxis, P::UPRI_LowPnt, P::UPRI_UppPnt, P::NSMA_AttPnt, P::CHAS_AttPnt,
-     {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
-      InstantPlane{P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt}},
-     kWishboneLinks, true},
-    {SuspensionType::MacPherson, "macpherson", kStrutPoints, kStrutDistinct, kStrutOffAxis,
-     P::UPRI_LowPnt, P::CHAS_StrPnt, P::UPRI_StrPnt, P::CHAS_StrPnt,
-     {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
-      InstantPlane{P::CHAS_StrPnt, P::UPRI_StrPnt, P::CHAS_StrPnt, true}},
-     kStrutLinks},
-};
+constexpr SuspensionTypeInfo kWishboneType{
+    SuspensionType::DoubleWishbone, "double_wishbone", kWishbonePoints, kWishboneDistinct,
+    kWishboneOffAxis, P::UPRI_LowPnt, P::UPRI_UppPnt, P::NSMA_AttPnt, P::CHAS_AttPnt,
+    {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
+     InstantPlane{P::CHAS_UppFor, P::CHAS_UppAft, P::UPRI_UppPnt}},
+    kWishboneLinks, true, kWishboneLegs};
+constexpr SuspensionTypeInfo kStrutType{
+    SuspensionType::MacPherson, "macpherson", kStrutPoints, kStrutDistinct, kStrutOffAxis,
+    P::UPRI_LowPnt, P::CHAS_StrPnt, P::UPRI_StrPnt, P::CHAS_StrPnt,
+    {InstantPlane{P::CHAS_LowFor, P::CHAS_LowAft, P::UPRI_LowPnt},
+     InstantPlane{P::CHAS_StrPnt, P::UPRI_StrPnt, P::CHAS_StrPnt, true}},
+    kStrutLinks, false, kStrutLegs};
+
+// By SuspensionType.
+constexpr const SuspensionTypeInfo* kTypes[] = {&kWishboneType, &kStrutType, &kFiveLinkType};
 
 constexpr std::array<std::string_view, 3> kActuationNames{"direct", "push_rod", "pull_rod"};
 constexpr std::array<std::string_view, 4> kMountNames{"rocker", "lower_arm", "upper_arm", "upright"};
@@ -79,8 +90,9 @@ Point anchor(Mount m) {
 bool has_mount(const SuspensionTypeInfo& type, const ActuationSpec& a, Mount m) {
   switch (m) {
     case Mount::Rocker: return a.rocker();
-    case Mount::LowerArm: return type.has(P::CHAS_LowFor);
-    case Mount::UpperArm: return type.has(P::CHAS_UppFor);
+    // An A-arm: its pivots and its ball joint (a five-link's links have no ball joint in common).
+    case Mount::LowerArm: return type.has(P::CHAS_LowFor) && type.has(P::UPRI_LowPnt);
+    case Mount::UpperArm: return type.has(P::CHAS_UppFor) && type.has(P::UPRI_UppPnt);
     case Mount::Upright: return true;
   }
   return false;
@@ -241,18 +253,33 @@ std::string AxleLayout::what() const {
 
 bool SuspensionTypeInfo::has(Point p) const { return find_point(points, p); }
 
-const SuspensionTypeInfo& suspension_type(SuspensionType t) { return kTypes[int(t)]; }
-std::span<const SuspensionTypeInfo> suspension_types() { return kTypes; }
+Axis Twist::axis() const {
+  // A rotation about the line through c moves `origin` by v = omega x (origin - c).
+  const double w2 = omega.squaredNorm();
+  return {origin + omega.cross(velocity) / w2, omega / std::sqrt(w2)};
+}
+
+Axis steering_axis(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p) {
+  if (!type.link_axes) {
+    const Vec3& low = p[std::size_t(type.kingpin_low)];
+    return {low, (p[std::size_t(type.kingpin_high)] - low).normalized()};
+  }
+  Axis a = link_rotations(type, p).twist[0].axis();
+  if (a.direction.z() < 0) a.direction = -a.direction;
+  return a;
+}
+
+const SuspensionTypeInfo& suspension_type(SuspensionType t) { return *kTypes[int(t)]; }
 
 const SuspensionTypeInfo* find_suspension_type(std::string_view name) {
-  for (const SuspensionTypeInfo& t : kTypes)
-    if (t.name == name) return &t;
+  for (const SuspensionTypeInfo* t : kTypes)
+    if (t->name == name) return t;
   return nullptr;
 }
 
 std::string suspension_type_names() {
   std::vector<std::string_view> names;
-  for (const SuspensionTypeInfo& t : kTypes) names.push_back(t.name);
+  for (const SuspensionTypeInfo* t : kTypes) names.push_back(t->name);
   return fmt::format("{}", fmt::join(names, ", "));
 }
 

@@ -11,7 +11,7 @@
 
 namespace hardpoint {
 
-enum class SuspensionType { DoubleWishbone, MacPherson };
+enum class SuspensionType { DoubleWishbone, MacPherson, FiveLink };
 
 // Body numbers: the upright is Newton's body 0; the A-arms, the rocker and the anti-roll-bar
 // arm are stage bodies (rocker.hpp), solved after it where a rod, spring or drop link needs them.
@@ -41,6 +41,13 @@ struct OffAxis {
   std::string_view what;
 };
 
+// A two-force link holding the upright, upright end first (a Distance row of its linkage), with
+// its member name (forces.hpp: force_<name>).
+struct TypeLink {
+  Point upright, chassis;
+  std::string_view name;
+};
+
 struct SuspensionTypeInfo {
   SuspensionType type;
   std::string_view name;  // as in the model file's `type:`
@@ -53,8 +60,33 @@ struct SuspensionTypeInfo {
   std::span<const std::pair<Point, Point>> links;  // what the drawings draw
   // The element's points carry nothing else (a coil-over, not a strut): a rocker replaces them.
   bool element_only_spring = false;
+  // The links holding the upright besides the tie rod, in linkage order (model.cpp).
+  std::span<const TypeLink> upright_links;
+  // The steering axis and the front-view instant centre are not named points and planes but
+  // the two rotations the four upright_links allow (link_rotations(): a five-link).
+  bool link_axes = false;
   bool has(Point p) const;
 };
+
+// The upright's motion as a screw: its angular velocity and the velocity of the point `origin`.
+struct Twist {
+  Vec3 omega, velocity, origin;
+  Axis axis() const;  // the rotation axis of a twist of zero pitch (omega not zero)
+};
+// The rotations of the upright that keep the lengths of its four links to first order: of the
+// two-dimensional set of twists the links allow, those of zero pitch, whose axes are the lines
+// meeting all four links' lines (for an A-arm's two legs meeting at a ball joint: the lines
+// through the joint, or in the arm's plane). `real` false when there are none (the pitches of
+// the set are all of one sign): then both are the twist of least pitch. The one whose axis is
+// nearer vertical first. `p` indexed by Point (a corner's hardpoints or solved points).
+struct LinkRotations {
+  std::array<Twist, 2> twist;
+  bool real = true;
+};
+LinkRotations link_rotations(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p);
+// The steering axis, pointing up: from kingpin_low to kingpin_high, or with link_axes the
+// rotation nearer vertical.
+Axis steering_axis(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p);
 
 // How the spring is driven: directly (the type's own element: a coil-over on the upright, a
 // strut), or by a rod to a rocker turning about a chassis axis, the spring on the rocker.
@@ -112,8 +144,9 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarS
 // The point on `m` that a rod (rod = true) or drop link ends at: LOWA_RodPnt, ROCK_BarPnt, ...
 Point mount_point(Mount m, bool rod);
 
+// Each type's table; a type with its own file defines it there (five_link.cpp).
+extern const SuspensionTypeInfo kFiveLinkType;
 const SuspensionTypeInfo& suspension_type(SuspensionType t);
-std::span<const SuspensionTypeInfo> suspension_types();
 // nullptr for an unknown name.
 const SuspensionTypeInfo* find_suspension_type(std::string_view name);
 std::string suspension_type_names();  // "double_wishbone, macpherson"

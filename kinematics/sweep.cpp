@@ -76,7 +76,8 @@ std::string SweepFailure::message() const {
                              motion_name(*axis), *axis == Motion::Roll ? "roll" : "pitch");
   const std::string where = fmt::format("{}: corner {} could not be assembled", step, corner_name(corner));
   if (status != SolveStatus::Unreachable || body < 0)
-    return fmt::format("{}: {} (residual {:.3g} mm)", where, describe(status), residual);
+    return fmt::format("{}: {} (residual {:.3g} mm{})", where, describe(status), residual,
+                       worst.empty() ? "" : fmt::format(", worst at {}", worst));
   const std::string by = fmt::format("{:.3g} mm too {}", std::abs(misfit), misfit > 0 ? "long" : "short");
   if (body == kRocker) return fmt::format("{}: the rocker's rod cannot reach: it is {} at every rocker angle", where, by);
   if (body == kBarArm)
@@ -119,9 +120,18 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
 // A step that could not be made (run_sweep fills in the motion and the value).
 using Failure = std::optional<SweepFailure>;
 
-Failure corner_failure(Corner c, const SolveReport& r) {
+// The constraint of the linkage's row `row`: a member of the upright by name and ends, the
+// strut's top mount or the tyre.
+std::string row_name(const CornerModel& m, int row) {
+  for (const CornerStatics::Member& mb : corner_statics(m).members)
+    if (mb.row == row) return fmt::format("the {} {}-{}", mb.name, point_name(mb.a), point_name(mb.b));
+  return row == m.linkage.ground_row ? "the tyre on the ground" : "the strut's top mount CHAS_StrPnt on its axis";
+}
+
+Failure corner_failure(const CornerModel& m, const SolveReport& r) {
   SweepFailure f;
-  f.corner = c;
+  f.corner = m.corner;
+  if (r.status == SolveStatus::NotConverged && r.worst_row >= 0) f.worst = row_name(m, r.worst_row);
   f.status = r.status;
   f.residual = r.residual;
   f.body = r.unreachable_body;
@@ -336,7 +346,7 @@ Failure instant_step(const Model& model, const SweepSpec& spec, const SweepOptio
     for (Corner c : kCorners) {
       const int i = int(c);
       car.report[i] = advance(model.corner(c), car.axes, start.state, s1, car.pose[i], start.report[i], opt, 0);
-      if (!car.report[i].ok()) return corner_failure(c, car.report[i]);
+      if (!car.report[i].ok()) return corner_failure(model.corner(c), car.report[i]);
     }
     car.state = s1;
     car.instant = instant_axes(model, car);
@@ -387,7 +397,7 @@ void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt,
         SolveReport& r = car.report[int(c)];
         r = advance(model.corner(c), car.axes, from, to, car.pose[int(c)], r, opt, 0);
         if (!r.ok()) {
-          car.failed = corner_failure(c, r);
+          car.failed = corner_failure(model.corner(c), r);
           break;
         }
         from = to;

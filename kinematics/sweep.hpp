@@ -77,6 +77,9 @@ struct SweepFailure {
   // Roll or Pitch: the corners assembled, but that motion's instantaneous axis did not settle
   // (or a centre is at infinity); corner and status do not apply.
   std::optional<Motion> axis;
+  // NotConverged: what holds the upright at the row furthest off at the last iterate (a link
+  // "lower_front_link UPRI_LowFor-CHAS_LowFor", "the strut's top mount", "the tyre on the ground").
+  std::string worst;
   // The corner assembled but its members cannot carry the load (CornerForces::problem).
   std::string_view forces;
   std::string message() const;

@@ -43,8 +43,11 @@ enum class Point {
   // T-bar: its chassis pivot axis, the junction of shaft and lever, the lever's end (its drop
   // link then ends at ROCK_BarPnt ... like the U-bar's).
   CHAS_TbrPiv, CHAS_TbrAxs, TBAR_Junc, TBAR_LnkPnt,
+  // Five-link: the upright ends of its four locating links (their chassis ends are CHAS_LowFor
+  // ... CHAS_UppAft; the fifth link is the tie rod or toe link, CHAS_TiePnt-UPRI_TiePnt).
+  UPRI_LowFor, UPRI_LowAft, UPRI_UppFor, UPRI_UppAft,
 };
-inline constexpr std::size_t kPointCount = 32;
+inline constexpr std::size_t kPointCount = 36;
 constexpr std::string_view point_name(Point p) {
   constexpr std::array<std::string_view, kPointCount> names{
       "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
@@ -52,7 +55,8 @@ constexpr std::string_view point_name(Point p) {
       "CHAS_StrPnt", "UPRI_StrPnt", "CHAS_RocAx1", "CHAS_RocAx2", "ROCK_RodPnt", "LOWA_RodPnt",
       "UPPA_RodPnt", "UPRI_RodPnt", "ROCK_SprPnt", "CHAS_SprPnt", "ROCK_DmpPnt", "CHAS_DmpPnt",
       "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt",
-      "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt"};
+      "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt",
+      "UPRI_LowFor", "UPRI_LowAft", "UPRI_UppFor", "UPRI_UppAft"};
   return names[std::size_t(p)];
 }
 std::optional<Point> point_from_name(std::string_view name);
@@ -63,6 +67,12 @@ struct Hardpoints : std::array<Vec3, kPointCount> {
 };
 inline Vec3& at(Hardpoints& h, Point p) { return h[std::size_t(p)]; }
 inline const Vec3& at(const Hardpoints& h, Point p) { return h[std::size_t(p)]; }
+
+// A line: a point on it and its unit direction.
+struct Axis {
+  Vec3 point;
+  Vec3 direction;
+};
 
 // Mirror image in the vehicle's x-z plane (y -> -y): left-side data to the right side.
 inline Vec3 mirror(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }

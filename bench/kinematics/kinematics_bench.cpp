@@ -1,6 +1,8 @@
 // corner_step_ns: one corner, one sweep step (solve from the previous step plus every
 // channel); corner_step_macpherson_ns the same for a MacPherson strut corner;
-// corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
+// corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker);
+// corner_step_fivelink_ns for the five-link rear corner of examples/five-link (its steering axis
+// from the links' rotations at every step). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
 // study, every channel (steering ratios included). tbar_step_ns: one axle's T-bar solve.
 // member_forces_step_ns: the member forces of the GT3 front-left corner at a solved pose
 // (kinematics/forces.hpp), for a contact-patch load. compliant_step_us: one compliant
@@ -24,8 +26,8 @@ const Model& gt3() {
   return m;
 }
 
-void step_corner(benchmark::State& state, const Model& model) {
-  const CornerModel& m = model.corner(Corner::FL);
+void step_corner(benchmark::State& state, const Model& model, Corner corner = Corner::FL) {
+  const CornerModel& m = model.corner(corner);
   Pose pose;
   const BodyPose body;
   SolveReport rep;
@@ -51,8 +53,13 @@ void corner_step_pushrod(benchmark::State& state) {
   static const Model m = io::load_model(HARDPOINT_SOURCE_DIR "/examples/fsae/model.yaml");
   step_corner(state, m);
 }
+void corner_step_fivelink(benchmark::State& state) {
+  static const Model m = io::load_model(HARDPOINT_SOURCE_DIR "/examples/five-link/model.yaml");
+  step_corner(state, m, Corner::RL);
+}
 BENCHMARK(corner_step_macpherson);
 BENCHMARK(corner_step_pushrod);
+BENCHMARK(corner_step_fivelink);
 BENCHMARK(corner_step);
 
 // One T-bar solve (the FSAE T-bar car's front axle, kinematics/tbar.hpp), its rates and

@@ -116,6 +116,38 @@ TEST(ChronoImport, TyreFileAndShockListed) {
   EXPECT_THAT(ex.unknown, ::testing::Contains(HasSubstr("Shock.Location Arm")));
 }
 
+// MultiLink.json by hand. The vehicle file puts the DoubleWishbone in front as above (origin at
+// x = 1210 mm, z = -546 mm) and the MultiLink at (-1.25, 0, -0.236) m, its spindle at (0, 0.950,
+// 0) m: a rear template point (x, y, z) m lands at (1000x - 1250 - 1210, 1000y, 1000z - 236 +
+// 546) mm. The upper arm's upright end is both upper links' upright end.
+TEST(ChronoImport, AMultiLinkIsAFiveLinkWithTheFilesNumbersConverted) {
+  const Exchange ex = read_chrono(kData / "chrono/hardpoint_multilink_vehicle.json", std::nullopt);
+  EXPECT_EQ(ex.axle(Axle::Rear).type, SuspensionType::FiveLink);
+  EXPECT_THAT(ex.notes, ::testing::Contains(HasSubstr("MultiLink as a five_link")));
+  EXPECT_THAT(ex.unknown, ::testing::Contains(HasSubstr("MultiLink.json: Shock.Location Link")));
+  const ModelSpec m = import(ex, tyre(620));
+  EXPECT_EQ(m.axle(Axle::Rear).type, SuspensionType::FiveLink);
+  const Hardpoints& r = m.axle(Axle::Rear).left;
+  auto expect = [](const Vec3& got, Vec3 want) { EXPECT_LT((got - want).norm(), 1e-9) << got.transpose(); };
+  expect(at(r, Point::CHAS_UppFor), {60 - 2460, 547, 82 + 310});     // Upper Arm Location Chassis Front
+  expect(at(r, Point::CHAS_UppAft), {-157 - 2460, 508, 62 + 310});   // Upper Arm Location Chassis Back
+  expect(at(r, Point::UPRI_UppFor), {56 - 2460, 864, 151 + 310});    // Upper Arm Location Upright
+  expect(at(r, Point::UPRI_UppAft), {56 - 2460, 864, 151 + 310});
+  expect(at(r, Point::CHAS_LowFor), {723 - 2460, 599, -72 + 310});   // Trailing Link Location Chassis
+  expect(at(r, Point::UPRI_LowFor), {0 - 2460, 864, -156 + 310});    // Trailing Link Location Upright
+  expect(at(r, Point::CHAS_LowAft), {36 - 2460, 338, -133 + 310});   // Lateral Location Chassis
+  expect(at(r, Point::UPRI_LowAft), {29 - 2460, 842, -93 + 310});    // Lateral Location Upright
+  expect(at(r, Point::CHAS_TiePnt), {-257 - 2460, 320, -116 + 310}); // Tierod Location Chassis
+  expect(at(r, Point::UPRI_TiePnt), {-144 - 2460, 862, -56 + 310});  // Tierod Location Upright
+  expect(at(r, Point::CHAS_AttPnt), {181 - 2460, 641, 110 + 310});   // Spring Location Chassis
+  expect(at(r, Point::NSMA_AttPnt), {181 - 2460, 669, -164 + 310});  // Spring Location Link
+  EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.half_track, 950, 1e-9);
+  EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.longitudinal_offset, -2460, 1e-9);
+  EXPECT_EQ(m.axle(Axle::Rear).steering.type, SteeringSpec::Type::Fixed);
+  // The shipped example is this import (its numbers rounded to 6 decimals).
+  expect_same(m, read_model_spec(fs::path(HARDPOINT_SOURCE_DIR) / "examples/five-link/model.yaml"), 1e-6);
+}
+
 TEST(ChronoImport, TemplateAloneNeedsAWheelbase) {
   try {
     read_chrono(kData / "chrono/DoubleWishbone.json", std::nullopt);

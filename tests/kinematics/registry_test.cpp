@@ -18,8 +18,9 @@ TEST(ChannelRegistry, EveryColumnHasARegistryUnitAndEveryChannelIsWritten) {
   const Model gt3 = build_model(spec);
   std::set<std::string_view> written;
   // FSAE: rockers and anti-roll bars (U-bars, T-bars).
-  // Heave again under a load: the force channels.
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar()})
+  // Heave again under a load: the force channels. The five-link car: its links' forces.
+  const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), five_link})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
