@@ -80,6 +80,11 @@ struct SweepFailure {
   // NotConverged: what holds the upright at the row furthest off at the last iterate (a link
   // "lower_front_link UPRI_LowFor-CHAS_LowFor", "the strut's top mount", "the tyre on the ground").
   std::string worst;
+  // An axis that did not settle, in halved steps too: the input of the last (sub-)step at which
+  // it settled, and that step's two centres' offsets (mm): the roll centres' y (front, rear),
+  // the pitch centres' x (left, right). Where a centre runs off, the axis ends there.
+  double settled = 0;
+  std::array<double, 2> centres{};
   // The corner assembled but its members cannot carry the load (CornerForces::problem).
   std::string_view forces;
   std::string message() const;
