@@ -370,6 +370,10 @@ Exchange from_model_spec(const ModelSpec& spec) {
     if (!spec.has(a))
       throw ModelError(fmt::format("no {} axle: exchange files carry both axles", axle_name(a)));
     const AxleSpec& ax = spec.axle(a);
+    if (ax.third_spring.present || ax.actuation.spring_on)
+      throw ModelError(fmt::format("{} axle: a {}; exchange files do not carry a third spring or a direct spring "
+                                   "apart from its damper yet",
+                                   axle_name(a), ax.layout().what()));
     ExchangeAxle& x = ex.axle(a);
     x.layout = ExchangeLayout{ax.type, ax.actuation, ax.bar};
     const bool asymmetric = ax.right || ax.wheel_right;

@@ -68,6 +68,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     const Point lower = mount_point(m.layout.bar.on, false);
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
+  if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
   return g;
 }
 
@@ -226,6 +227,20 @@ void add_bar_roll_rates(double stiffness, const CornerGeometry& left, const Corn
   r.wheel_rate_roll += k * b_r * (b_l + b_r);
 }
 
+ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeometry& right) {
+  const Vec3 d = left[Point::ROCK_3rdPnt] - right[Point::ROCK_3rdPnt];
+  const Vec3 e = d.normalized();  // from the right end to the left one
+  return {d.norm(), e.dot(left.third_point_rate) / left.centre_rise_rate,
+          -e.dot(right.third_point_rate) / right.centre_rise_rate};
+}
+
+void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r) {
+  l.wheel_rate_heave += rate * s.left * (s.left + s.right);
+  r.wheel_rate_heave += rate * s.right * (s.left + s.right);
+  l.wheel_rate_roll += rate * s.left * (s.left - s.right);
+  r.wheel_rate_roll += rate * s.right * (s.right - s.left);
+}
+
 double roll_stiffness(double rate_left, double rate_right, double track) {
   return (rate_left + rate_right) * 0.25 * track * track * rad(1) / 1000;  // N*mm/rad -> N*m/deg
 }
@@ -309,6 +324,9 @@ double AxleChannels::*axle_field(ChannelId id) {
     case I::bar_motion_ratio: return &A::bar_motion_ratio;
     case I::tbar_heave_angle: return &A::tbar_heave_angle;
     case I::roll_stiffness: return &A::roll_stiffness;
+    case I::third_spring_length: return &A::third_spring_length;
+    case I::third_spring_travel: return &A::third_spring_travel;
+    case I::third_spring_motion_ratio: return &A::third_spring_motion_ratio;
     default: throw std::logic_error("axle_field: not an axle channel");
   }
 }
@@ -332,12 +350,14 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
     case Needs::Rack: return layout.steering[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
+    case Needs::Damper: return layout.axle[int(a)].actuation.separate_damper();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
     case Needs::UBar: return layout.axle[int(a)].bar.type == BarSpec::Type::UBar;
     case Needs::TBar: return layout.axle[int(a)].bar.type == BarSpec::Type::TBar;
     case Needs::Rate: return layout.rates[int(a)];
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
+    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
     default: return true;
   }
 }
@@ -432,8 +452,10 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
     const bool own = info.scope == Scope::Corner && col.corner == c;
     const bool axle = info.scope == Scope::Axle && col.axle == axle_of(c);
     const bool side = info.side == side_of(c);
-    // Both wheels of the corner's axle (a wheel's rate in roll has the anti-roll bar's share).
-    const bool both = info.both_wheels && info.scope == Scope::Corner && axle_of(col.corner) == axle_of(c);
+    // Both wheels of the corner's axle (a wheel's rate in roll has the anti-roll bar's share, in
+    // heave too a third spring's).
+    const bool third = col.channel == ChannelId::wheel_rate_heave && layout.axle[int(axle_of(c))].third_spring;
+    const bool both = (info.both_wheels || third) && info.scope == Scope::Corner && axle_of(col.corner) == axle_of(c);
     // A corner's forces are solved with its axle's (both corners, and the bar between them).
     const bool force = info.needs == Needs::Load && axle_of(col.corner) == axle_of(c);
     r.geometry[int(c)] = own || axle || side || both || force;

@@ -17,11 +17,11 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   for (Axle a : kAxles) spec.axle(a).spring_rate = 100;
   const Model gt3 = build_model(spec);
   std::set<ChannelId> written;
-  // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars on the rocker axes.
+  // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars and third springs.
   // Heave again under a load: the force channels (refused with a torsion bar). The five-link
   // car: its links' forces.
   const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(3, 4), five_link})
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
