@@ -56,17 +56,43 @@ constexpr Mapped kMacPhersonStrut[] = {
     {"Spindle", "COM", kWheelCentre},
 };
 
-// The templates imported, their type and the body Chrono hangs an anti-roll bar's drop link
-// on (ChSuspension::GetAntirollBody: the lower control arm of both).
+// Chrono's MultiLink: an upper A-arm (two links meeting at the upright), a lateral and a
+// trailing link, a tie rod, as a five-link (kMultiLinkNote says what differs).
+constexpr Mapped kMultiLink[] = {
+    {"Upper Arm", "Location Chassis Front", "CHAS_UppFor"},
+    {"Upper Arm", "Location Chassis Back", "CHAS_UppAft"},
+    {"Upper Arm", "Location Upright", "UPRI_UppFor"},
+    {"Upper Arm", "Location Upright", "UPRI_UppAft"},
+    {"Trailing Link", "Location Chassis", "CHAS_LowFor"},
+    {"Trailing Link", "Location Upright", "UPRI_LowFor"},
+    {"Lateral", "Location Chassis", "CHAS_LowAft"},
+    {"Lateral", "Location Upright", "UPRI_LowAft"},
+    {"Tierod", "Location Chassis", "CHAS_TiePnt"},
+    {"Tierod", "Location Upright", "UPRI_TiePnt"},
+    {"Spring", "Location Chassis", "CHAS_AttPnt"},
+    {"Spring", "Location Link", "NSMA_AttPnt"},
+    {"Spindle", "COM", kWheelCentre},
+};
+constexpr std::string_view kMultiLinkNote =
+    "MultiLink as a five_link: the upper arm is two links meeting at UPRI_UppFor = UPRI_UppAft, the trailing link "
+    "CHAS_LowFor-UPRI_LowFor, the lateral link CHAS_LowAft-UPRI_LowAft, each a two-force link (their universal "
+    "joints' axes are not used); the spring's lower end (on Chrono's trailing link) moves with the upright, as would "
+    "an anti-roll bar's drop link";
+
+// The templates imported, their type, the body Chrono hangs an anti-roll bar's drop link on
+// (ChSuspension::GetAntirollBody: the lower control arm of the first two; a five-link has the
+// upright only) and what the import changes, said in a note.
 struct Template {
   std::string_view name;
   std::span<const Mapped> points;
   SuspensionType type;
   Mount antiroll_body;
+  std::string_view note = {};
 };
 constexpr Template kTemplates[] = {
     {"DoubleWishbone", kDoubleWishbone, SuspensionType::DoubleWishbone, Mount::LowerArm},
     {"MacPhersonStrut", kMacPhersonStrut, SuspensionType::MacPherson, Mount::LowerArm},
+    {"MultiLink", kMultiLink, SuspensionType::FiveLink, Mount::Upright, kMultiLinkNote},
 };
 
 struct Doc {
@@ -109,12 +135,16 @@ fs::path resolve(const fs::path& from, const std::string& name, const Doc& doc) 
   doc.fail(fmt::format("\"{}\" not found in the vehicle file's folder or any folder above it", name));
 }
 
-const Template& read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown) {
+const Template& read_suspension(const Doc& d, const Vec3& location, ExchangeAxle& axle, std::vector<std::string>& unknown,
+                                std::vector<std::string>& notes) {
   const std::string name = d.text(d.root, "Template");
   const auto tmpl = std::ranges::find(kTemplates, name, &Template::name);
   if (tmpl == std::end(kTemplates))
-    d.fail(fmt::format("Template \"{}\": the templates imported are DoubleWishbone and MacPhersonStrut", name));
+    d.fail(fmt::format("Template \"{}\": the templates imported are DoubleWishbone, MacPhersonStrut and MultiLink", name));
   axle.layout = ExchangeLayout{tmpl->type, {}, {}};
+  if (const std::string note = fmt::format("{}: {}", d.file.string(), tmpl->note);
+      !tmpl->note.empty() && std::ranges::find(notes, note) == notes.end())
+    notes.push_back(note);
   for (const Mapped& m : tmpl->points)
     axle.left[std::string(m.point)] =
         kMm * (d.vec3(d.at(d.at(d.root, m.block, ""), m.key, m.block), fmt::format("{}.{}", m.block, m.key)) + location);
@@ -191,8 +221,8 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
   const std::string type = d.text(d.root, "Type");
   if (type == "Suspension") {
     if (!wheelbase) d.fail("a suspension template describes one axle: give --wheelbase MM to use it for both, or import the vehicle file");
-    read_suspension(d, Vec3::Zero(), ex.axle(Axle::Front), ex.unknown);
-    read_suspension(d, Vec3(-*wheelbase / kMm, 0, 0), ex.axle(Axle::Rear), ex.unknown);
+    read_suspension(d, Vec3::Zero(), ex.axle(Axle::Front), ex.unknown, ex.notes);
+    read_suspension(d, Vec3(-*wheelbase / kMm, 0, 0), ex.axle(Axle::Rear), ex.unknown, ex.notes);
     return ex;
   }
   if (type != "Vehicle") d.fail(fmt::format("\"Type\": expected \"Vehicle\" or \"Suspension\", got \"{}\"", type));
@@ -205,7 +235,8 @@ Exchange read_chrono(const fs::path& file, std::optional<double> wheelbase) {
     const Doc s = load(resolve(file, d.text(entry, "Suspension Input File"), d));
     ExchangeAxle& axle = ex.axle(a);
     const Template& tmpl =
-        read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown);
+        read_suspension(s, d.vec3(d.at(entry, "Suspension Location", path), path + ".Suspension Location"), axle, ex.unknown,
+                        ex.notes);
     if (entry.contains("Antirollbar Input File"))
       read_antiroll_bar(load(resolve(file, d.text(entry, "Antirollbar Input File"), d)),
                         d.vec3(d.at(entry, "Antirollbar Location", path), path + ".Antirollbar Location"), tmpl, axle,

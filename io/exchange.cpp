@@ -49,10 +49,10 @@ std::vector<ExchangeLayout> all_layouts() {
   for (BarSpec::Type t : {BarSpec::Type::UBar, BarSpec::Type::TBar})
     for (Mount m : {Mount::Rocker, Mount::LowerArm, Mount::UpperArm, Mount::Upright}) bars.push_back({t, m, 0});
   std::vector<ExchangeLayout> out;
-  for (const SuspensionTypeInfo& t : suspension_types())
+  for (const SuspensionTypeInfo* t : suspension_types())
     for (const ActuationSpec& a : actuations)
       for (const BarSpec& b : bars)
-        if (layout_problem(t.type, a, b).empty()) out.push_back({t.type, a, b});
+        if (layout_problem(t->type, a, b).empty()) out.push_back({t->type, a, b});
   return out;
 }
 

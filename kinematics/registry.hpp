@@ -29,7 +29,8 @@ enum class ChannelId : std::uint8_t {
   roll_stiffness, third_spring_length, third_spring_travel, third_spring_motion_ratio,
   wheelbase_left, wheelbase_right, pitch_centre_x_left, pitch_centre_z_left, pitch_centre_x_right,
   pitch_centre_z_right,
-  force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg, force_tie_rod,
+  force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg,
+  force_lower_front_link, force_lower_rear_link, force_upper_front_link, force_upper_rear_link, force_tie_rod,
   force_toe_link, force_push_rod, force_pull_rod, force_drop_link, force_spring, link_force_max,
 };
 inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_max) + 1;

@@ -47,8 +47,11 @@ enum class Point {
   ROCK_3rdPnt,
   // A direct actuation's spring apart from the type's element (then the damper): its moving end.
   LOWA_SprPnt, UPPA_SprPnt, UPRI_SprPnt,
+  // Five-link: the upright ends of its four locating links (their chassis ends are CHAS_LowFor
+  // ... CHAS_UppAft; the fifth link is the tie rod or toe link, CHAS_TiePnt-UPRI_TiePnt).
+  UPRI_LowFor, UPRI_LowAft, UPRI_UppFor, UPRI_UppAft,
 };
-inline constexpr std::size_t kPointCount = 36;
+inline constexpr std::size_t kPointCount = 40;
 constexpr std::string_view point_name(Point p) {
   constexpr std::array<std::string_view, kPointCount> names{
       "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
@@ -57,7 +60,8 @@ constexpr std::string_view point_name(Point p) {
       "UPPA_RodPnt", "UPRI_RodPnt", "ROCK_SprPnt", "CHAS_SprPnt", "ROCK_DmpPnt", "CHAS_DmpPnt",
       "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt",
       "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt", "ROCK_3rdPnt", "LOWA_SprPnt",
-      "UPPA_SprPnt", "UPRI_SprPnt"};
+      "UPPA_SprPnt", "UPRI_SprPnt",
+      "UPRI_LowFor", "UPRI_LowAft", "UPRI_UppFor", "UPRI_UppAft"};
   return names[std::size_t(p)];
 }
 std::optional<Point> point_from_name(std::string_view name);
@@ -68,6 +72,12 @@ struct Hardpoints : std::array<Vec3, kPointCount> {
 };
 inline Vec3& at(Hardpoints& h, Point p) { return h[std::size_t(p)]; }
 inline const Vec3& at(const Hardpoints& h, Point p) { return h[std::size_t(p)]; }
+
+// A line: a point on it and its unit direction.
+struct Axis {
+  Vec3 point;
+  Vec3 direction;
+};
 
 // Mirror image in the vehicle's x-z plane (y -> -y): left-side data to the right side.
 inline Vec3 mirror(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
