@@ -79,9 +79,20 @@ constexpr std::string_view kMultiLinkNote =
     "joints' axes are not used); the spring's lower end (on Chrono's trailing link) moves with the upright, as would "
     "an anti-roll bar's drop link";
 
+// Chrono's SemiTrailingArm: the arm turns about the line through its two chassis pivots, the
+// outer one ahead of the inner one (in Chrono's generic arm and in the usual car); the arm's
+// point at the spindle is not a hardpoint (the wheel centre is the spindle's).
+constexpr Mapped kSemiTrailingArm[] = {
+    {"Trailing Arm", "Location Chassis Outer", "CHAS_ArmFor"},
+    {"Trailing Arm", "Location Chassis Inner", "CHAS_ArmAft"},
+    {"Spring", "Location Chassis", "CHAS_AttPnt"},
+    {"Spring", "Location Arm", "NSMA_AttPnt"},
+    {"Spindle", "COM", kWheelCentre},
+};
+
 // The templates imported, their type, the body Chrono hangs an anti-roll bar's drop link on
 // (ChSuspension::GetAntirollBody: the lower control arm of the first two; a five-link has the
-// upright only) and what the import changes, said in a note.
+// upright only, a semi-trailing arm its arm) and what the import changes, said in a note.
 struct Template {
   std::string_view name;
   std::span<const Mapped> points;
@@ -93,6 +104,7 @@ constexpr Template kTemplates[] = {
     {"DoubleWishbone", kDoubleWishbone, SuspensionType::DoubleWishbone, Mount::LowerArm},
     {"MacPhersonStrut", kMacPhersonStrut, SuspensionType::MacPherson, Mount::LowerArm},
     {"MultiLink", kMultiLink, SuspensionType::FiveLink, Mount::Upright, kMultiLinkNote},
+    {"SemiTrailingArm", kSemiTrailingArm, SuspensionType::SemiTrailingArm, Mount::Upright},
 };
 
 struct Doc {
@@ -140,7 +152,7 @@ const Template& read_suspension(const Doc& d, const Vec3& location, ExchangeAxle
   const std::string name = d.text(d.root, "Template");
   const auto tmpl = std::ranges::find(kTemplates, name, &Template::name);
   if (tmpl == std::end(kTemplates))
-    d.fail(fmt::format("Template \"{}\": the templates imported are DoubleWishbone, MacPhersonStrut and MultiLink", name));
+    d.fail(fmt::format("Template \"{}\": the templates imported are DoubleWishbone, MacPhersonStrut, MultiLink and SemiTrailingArm", name));
   axle.layout = ExchangeLayout{tmpl->type, {}, {}};
   if (const std::string note = fmt::format("{}: {}", d.file.string(), tmpl->note);
       !tmpl->note.empty() && std::ranges::find(notes, note) == notes.end())

@@ -98,18 +98,19 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   c.camber_body = -deg(std::asin(a.dot(g.body_up)));
   c.toe = toe;
 
-  const auto [low, k] = steering_axis(*m.type, g.point);
-  c.caster = deg(std::atan2(-k.x(), k.z()));
-  c.kpi = deg(std::atan2(-m.side * k.y(), k.z()));
-
-  // Wheel-heading axes in the ground plane: l outward, h forward.
-  const Vec3 l = Vec3(a.x(), a.y(), 0).normalized();
-  const Vec3 h = m.side * l.cross(Vec3::UnitZ());
-  auto kingpin_at_height = [&](double z) -> Vec3 { return low + k * ((z - low.z()) / k.z()); };
-  const Vec3 ground_point = kingpin_at_height(0);
-  c.scrub_radius = (g.contact - ground_point).dot(l);
-  c.mechanical_trail = (ground_point - g.contact).dot(h);
-  c.spindle_length = (g.wheel_centre - kingpin_at_height(g.wheel_centre.z())).dot(l);
+  if (m.type->has_steering_axis()) {  // else its channels are absent (Needs::SteeringAxis)
+    const auto [low, k] = steering_axis(*m.type, g.point);
+    c.caster = deg(std::atan2(-k.x(), k.z()));
+    c.kpi = deg(std::atan2(-m.side * k.y(), k.z()));
+    // Wheel-heading axes in the ground plane: l outward, h forward.
+    const Vec3 l = Vec3(a.x(), a.y(), 0).normalized();
+    const Vec3 h = m.side * l.cross(Vec3::UnitZ());
+    auto kingpin_at_height = [&](double z) -> Vec3 { return low + k * ((z - low.z()) / k.z()); };
+    const Vec3 ground_point = kingpin_at_height(0);
+    c.scrub_radius = (g.contact - ground_point).dot(l);
+    c.mechanical_trail = (ground_point - g.contact).dot(h);
+    c.spindle_length = (g.wheel_centre - kingpin_at_height(g.wheel_centre.z())).dot(l);
+  }
 
   c.wheel_centre_x = g.wheel_centre.x();
   c.wheel_centre_y = g.wheel_centre.y();
@@ -195,11 +196,10 @@ Vec3h plane_line(const InstantPlane& plane, const CornerGeometry& g) {
   return {n.y(), n.z(), n.x() * g.wheel_centre.x() - n.dot(a)};
 }
 
-// Where the front-view plane through the wheel centre meets the axis of the rotation the links
-// allow besides the steering one (link_rotations): the point whose velocity has no y or z part,
-// at infinity for a translation.
-Vec3h link_instant_centre(const CornerGeometry& g, const SuspensionTypeInfo& type) {
-  const Twist t = link_rotations(type, g.point).twist[1];
+// Where the front-view plane through the wheel centre meets the axis of a twist of zero pitch
+// (the rotation a five-link's links allow besides the steering one, a semi-trailing arm's pivot
+// axis): the point whose velocity has no y or z part, at infinity for a translation.
+Vec3h instant_centre(const CornerGeometry& g, const Twist& t) {
   const Vec3 &w = t.omega, &v = t.velocity;
   const double rx = g.wheel_centre.x() - t.origin.x();
   // v + w x r = 0 in y and z, r = (rx, y - origin.y, z - origin.z).
@@ -208,8 +208,13 @@ Vec3h link_instant_centre(const CornerGeometry& g, const SuspensionTypeInfo& typ
 
 Vec3h geometric_line(const CornerGeometry& g, const SuspensionTypeInfo& type) {
   // contact patch to instant centre
-  const Vec3h centre = type.link_axes ? link_instant_centre(g, type)
-                                      : Vec3h(plane_line(type.instant[0], g).cross(plane_line(type.instant[1], g)));
+  Vec3h centre;
+  if (type.link_axes)
+    centre = instant_centre(g, link_rotations(type, g.point).twist[1]);
+  else if (const auto& pivot = type.pivot)
+    centre = instant_centre(g, {g[pivot->second] - g[pivot->first], Vec3::Zero(), g[pivot->first]});
+  else
+    centre = plane_line(type.instant[0], g).cross(plane_line(type.instant[1], g));
   return point_h(g.contact).cross(centre);
 }
 
@@ -358,6 +363,7 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
     case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
+    case Needs::SteeringAxis: return layout.axle[int(a)].type->has_steering_axis();
     default: return true;
   }
 }

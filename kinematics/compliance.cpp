@@ -111,6 +111,7 @@ bool arm_pivot(const AxleLayout& layout, Point p) {
 }
 
 std::vector<Point> bushing_points(const AxleLayout& layout) {
+  if (layout.type->pivot) return {};  // its pivots carry moments (forces_refusal)
   if (layout.type->link_axes) {
     std::vector<Point> out;
     for (const TypeLink& l : layout.type->upright_links) out.insert(out.end(), {l.chassis, l.upright});

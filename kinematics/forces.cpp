@@ -91,6 +91,9 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 std::string forces_refusal(const AxleLayout& layout, Axle a) {
+  if (layout.type->pivot)
+    return fmt::format("{} axle: its {} turns in pivot bearings that carry moments, which the member forces and the "
+                       "K&C rig do not carry yet", axle_name(a), layout.type->name);
   if (!layout.actuation.torsion_bar && !layout.third_spring) return {};
   return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
                      layout.third_spring ? "third spring couples the two rockers" : "spring is a torsion bar on the rocker axis");

@@ -118,7 +118,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   // Caster, KPI, scrub radius, trail and spindle length are measured against the vertical,
   // where the steering axis meets the ground and the wheel centre's height.
   if (type.link_axes) check_link_axes(type, h, c);
-  const Vec3 kingpin = steering_axis(type, h).direction;
+  const Vec3 kingpin = type.has_steering_axis() ? steering_axis(type, h).direction : Vec3::UnitZ();
   require(kingpin.z() > kDegenerate, c,
           type.link_axes
               ? std::string("the steering axis (the rotation the four links allow nearer vertical) is horizontal: its caster "
@@ -153,6 +153,14 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.wheel_radius = w.tire_diameter / 2;
   const Vec3 contact(w.longitudinal_offset, s * (w.half_track + w.lateral_offset), 0);
   m.wheel_centre = contact + m.wheel_radius * up;
+  if (const auto& pivot = type.pivot) {
+    // Turning about the pivot axis must move the contact patch up or down.
+    const Vec3 a = (at(h, pivot->second) - at(h, pivot->first)).normalized(), r = contact - at(h, pivot->first);
+    require(std::abs(a.cross(r).z()) > kDegenerate * r.norm(), c,
+            fmt::format("the arm's pivot axis {}-{} cannot lift the wheel: turning about it moves the contact patch "
+                        "only sideways (the axis is vertical, or points at the contact patch)",
+                        point_name(pivot->first), point_name(pivot->second)));
+  }
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
   // No car has a suspension point farther from its wheel (a file in mm read as metres puts them
@@ -205,12 +213,14 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
   return t;
 }
 
-// The tie rod (its chassis end on the rack, if any) and the tyre on the ground, which every
-// type has.
+// The tie rod (its chassis end on the rack, if any), which every type but one turning about a
+// pivot axis has, and the tyre on the ground, which every type has.
 void add_tie_rod_and_ground(const CornerModel& m, Linkage& l) {
-  Constraint tie = distance(m.body_point(Point::UPRI_TiePnt), m.body_point(Point::CHAS_TiePnt));
-  tie.direction = m.rack_direction;
-  l.add(tie);
+  if (!m.type->pivot) {
+    Constraint tie = distance(m.body_point(Point::UPRI_TiePnt), m.body_point(Point::CHAS_TiePnt));
+    tie.direction = m.rack_direction;
+    l.add(tie);
+  }
   Constraint ground{Constraint::Kind::Ground, {0, m.wheel_centre}, {}};
   ground.length = m.wheel_radius;
   ground.direction = m.spin_axis;
@@ -218,7 +228,7 @@ void add_tie_rod_and_ground(const CornerModel& m, Linkage& l) {
 }
 
 // Body 0, the upright, is turned about the wheel centre, held by the type's links (a
-// MacPherson's strut too) and the tie rod.
+// MacPherson's strut too) and the tie rod, or by its pivot axis (a semi-trailing arm).
 Linkage type_linkage(const CornerModel& m) {
   Linkage l;
   l.bodies = 1;
@@ -229,6 +239,8 @@ Linkage type_linkage(const CornerModel& m) {
   if (m.type->type == SuspensionType::MacPherson)
     l.add(point_on_line(m.body_point(Point::CHAS_StrPnt), m.body_point(Point::UPRI_StrPnt),
                         m[Point::CHAS_StrPnt] - m[Point::UPRI_StrPnt]));
+  if (const auto& pivot = m.type->pivot)
+    for (const Constraint& c : rotation_about_axis(kUpright, m[pivot->first], m[pivot->second])) l.add(c);
   add_tie_rod_and_ground(m, l);
   return l;
 }
@@ -274,6 +286,9 @@ Model build_model(const ModelSpec& spec) {
     if (!model.has_rack(a)) continue;
     CornerModel& l = model.corners[int(corner_of(a, Side::Left))];
     CornerModel& r = model.corners[int(corner_of(a, Side::Right))];
+    if (!l.type->has_steering_axis())
+      throw ModelError(fmt::format("{} axle: steering.type: rack: a {} has no tie rod and does not steer (expected fixed)",
+                                   axle_name(a), l.type->name));
     const Vec3 rack = l[Point::CHAS_TiePnt] - r[Point::CHAS_TiePnt];
     if (rack.norm() < kDegenerate)
       throw ModelError(fmt::format(

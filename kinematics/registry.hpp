@@ -39,9 +39,9 @@ inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_m
 // wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
 enum class Rates { None, Carrier, All };
 // What an axle must have for a channel's columns to exist (Coil: a coil spring, not a torsion bar;
-// Damper: a damper apart from the spring; Load: a sweep under a load, and for a member's force
-// that member).
-enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
+// Damper: a damper apart from the spring; SteeringAxis: a type with one, not a semi-trailing arm;
+// Load: a sweep under a load, and for a member's force that member).
+enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, SteeringAxis, Load };
 
 struct ChannelInfo {
   ChannelId id;

@@ -74,7 +74,7 @@ constexpr SuspensionTypeInfo kStrutType{
     kStrutLinks, false, kStrutLegs};
 
 // By SuspensionType.
-constexpr const SuspensionTypeInfo* kTypes[] = {&kWishboneType, &kStrutType, &kFiveLinkType};
+constexpr const SuspensionTypeInfo* kTypes[] = {&kWishboneType, &kStrutType, &kFiveLinkType, &kSemiTrailingArmType};
 
 constexpr std::array<std::string_view, 3> kActuationNames{"direct", "push_rod", "pull_rod"};
 constexpr std::array<std::string_view, 4> kMountNames{"rocker", "lower_arm", "upper_arm", "upright"};
@@ -297,6 +297,7 @@ Axis Twist::axis() const {
 }
 
 Axis steering_axis(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p) {
+  if (!type.has_steering_axis()) throw std::logic_error(fmt::format("a {} has no steering axis", type.name));
   if (!type.link_axes) {
     const Vec3& low = p[std::size_t(type.kingpin_low)];
     return {low, (p[std::size_t(type.kingpin_high)] - low).normalized()};

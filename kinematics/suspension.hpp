@@ -11,7 +11,7 @@
 
 namespace hardpoint {
 
-enum class SuspensionType { DoubleWishbone, MacPherson, FiveLink };
+enum class SuspensionType { DoubleWishbone, MacPherson, FiveLink, SemiTrailingArm };
 
 // Body numbers: the upright is Newton's body 0; the A-arms, the rocker and the anti-roll-bar
 // arm are stage bodies (rocker.hpp), solved after it where a rod, spring or drop link needs them.
@@ -65,6 +65,10 @@ struct SuspensionTypeInfo {
   // The steering axis and the front-view instant centre are not named points and planes but
   // the two rotations the four upright_links allow (link_rotations(): a five-link).
   bool link_axes = false;
+  // A type turning about one chassis axis through these two pivots (a semi-trailing arm): it
+  // has no steering axis (nor tie rod), and that axis is its instant axis.
+  std::optional<std::pair<Point, Point>> pivot;
+  bool has_steering_axis() const { return !pivot; }
   bool has(Point p) const;
 };
 
@@ -85,7 +89,7 @@ struct LinkRotations {
 };
 LinkRotations link_rotations(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p);
 // The steering axis, pointing up: from kingpin_low to kingpin_high, or with link_axes the
-// rotation nearer vertical.
+// rotation nearer vertical (a type with has_steering_axis() only).
 Axis steering_axis(const SuspensionTypeInfo& type, const std::array<Vec3, kPointCount>& p);
 
 // How the spring is driven: directly (the type's own element: a coil-over on the upright, a
@@ -161,8 +165,8 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarS
 Point mount_point(Mount m, bool rod);
 Point spring_point(Mount m);  // a spring's moving end on `m`: ROCK_SprPnt, LOWA_SprPnt, ...
 
-// Each type's table; a type with its own file defines it there (five_link.cpp).
-extern const SuspensionTypeInfo kFiveLinkType;
+// Each type's table; a type with its own file defines it there (five_link.cpp, ...).
+extern const SuspensionTypeInfo kFiveLinkType, kSemiTrailingArmType;
 const SuspensionTypeInfo& suspension_type(SuspensionType t);
 std::span<const SuspensionTypeInfo* const> suspension_types();  // by SuspensionType
 // nullptr for an unknown name.

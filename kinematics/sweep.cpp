@@ -125,8 +125,11 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
 using Failure = std::optional<SweepFailure>;
 
 // The constraint of the linkage's row `row`: a member of the upright by name and ends, the
-// strut's top mount or the tyre.
+// strut's top mount, an arm's pivots (their 5 rows come first) or the tyre.
 std::string row_name(const CornerModel& m, int row) {
+  if (const auto& pivot = m.type->pivot)
+    return row == m.linkage.ground_row ? "the tyre on the ground"
+                                       : fmt::format("the arm's pivots {}-{}", point_name(pivot->first), point_name(pivot->second));
   for (const CornerStatics::Member& mb : corner_statics(m).members)
     if (mb.row == row) return fmt::format("the {} {}-{}", mb.name, point_name(mb.a), point_name(mb.b));
   return row == m.linkage.ground_row ? "the tyre on the ground" : "the strut's top mount CHAS_StrPnt on its axis";

@@ -50,8 +50,11 @@ enum class Point {
   // Five-link: the upright ends of its four locating links (their chassis ends are CHAS_LowFor
   // ... CHAS_UppAft; the fifth link is the tie rod or toe link, CHAS_TiePnt-UPRI_TiePnt).
   UPRI_LowFor, UPRI_LowAft, UPRI_UppFor, UPRI_UppAft,
+  // Semi-trailing arm: the front and rear chassis pivots of its axis (the arm carries the wheel
+  // and the coil-over's NSMA_AttPnt).
+  CHAS_ArmFor, CHAS_ArmAft,
 };
-inline constexpr std::size_t kPointCount = 40;
+inline constexpr std::size_t kPointCount = 42;
 constexpr std::string_view point_name(Point p) {
   constexpr std::array<std::string_view, kPointCount> names{
       "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
@@ -61,7 +64,7 @@ constexpr std::string_view point_name(Point p) {
       "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt",
       "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt", "ROCK_3rdPnt", "LOWA_SprPnt",
       "UPPA_SprPnt", "UPRI_SprPnt",
-      "UPRI_LowFor", "UPRI_LowAft", "UPRI_UppFor", "UPRI_UppAft"};
+      "UPRI_LowFor", "UPRI_LowAft", "UPRI_UppFor", "UPRI_UppAft", "CHAS_ArmFor", "CHAS_ArmAft"};
   return names[std::size_t(p)];
 }
 std::optional<Point> point_from_name(std::string_view name);

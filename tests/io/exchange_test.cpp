@@ -14,6 +14,7 @@
 #include "io/chrono_file.hpp"
 #include "io/model_file.hpp"
 #include "io/point_table.hpp"
+#include "kinematics/sweep.hpp"
 
 namespace hardpoint::io {
 namespace {
@@ -148,6 +149,29 @@ TEST(ChronoImport, AMultiLinkIsAFiveLinkWithTheFilesNumbersConverted) {
   EXPECT_EQ(m.axle(Axle::Rear).steering.type, SteeringSpec::Type::Fixed);
   // The shipped example is this import (its numbers rounded to 6 decimals).
   expect_same(m, read_model_spec(fs::path(HARDPOINT_SOURCE_DIR) / "examples/five-link/model.yaml"), 1e-6);
+}
+
+// SemiTrailingArm.json by hand, placed as the MultiLink above (its spindle at (0, 1.1, 0) m):
+// a rear point (x, y, z) m lands at (1000x - 2460, 1000y, 1000z + 310) mm.
+TEST(ChronoImport, ASemiTrailingArmIsTheSemiTrailingArmType) {
+  const Exchange ex = read_chrono(kData / "chrono/hardpoint_semitrailing_vehicle.json", std::nullopt);
+  ASSERT_TRUE(ex.axle(Axle::Rear).layout);
+  EXPECT_EQ(ex.axle(Axle::Rear).layout->type, SuspensionType::SemiTrailingArm);
+  for (const char* u : {"SemiTrailingArm.json: Trailing Arm.Location Spindle", "SemiTrailingArm.json: Shock.Location Chassis",
+                        "SemiTrailingArm.json: Shock.Location Arm"})
+    EXPECT_THAT(ex.unknown, ::testing::Contains(HasSubstr(u)));
+  const ModelSpec m = import(ex, tyre(620));
+  const Hardpoints& r = m.axle(Axle::Rear).left;
+  auto expect = [](const Vec3& got, Vec3 want) { EXPECT_LT((got - want).norm(), 1e-9) << got.transpose(); };
+  expect(at(r, Point::CHAS_ArmFor), {500 - 2460, 900, 0 + 310});    // Trailing Arm Location Chassis Outer
+  expect(at(r, Point::CHAS_ArmAft), {420 - 2460, 600, -50 + 310});  // Trailing Arm Location Chassis Inner
+  expect(at(r, Point::CHAS_AttPnt), {300 - 2460, 800, 400 + 310});  // Spring Location Chassis
+  expect(at(r, Point::NSMA_AttPnt), {300 - 2460, 800, 0 + 310});    // Spring Location Arm
+  EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.half_track, 1100, 1e-9);
+  EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.longitudinal_offset, -2460, 1e-9);
+  EXPECT_EQ(m.axle(Axle::Rear).steering.type, SteeringSpec::Type::Fixed);
+  const Model model = build_model(m);  // a car that sweeps
+  EXPECT_TRUE(run_sweep(model, {Motion::Heave, -50, 50, 10, {}, {}, {}}).complete());
 }
 
 TEST(ChronoImport, TemplateAloneNeedsAWheelbase) {
@@ -437,7 +461,8 @@ ExchangeLayout layout_of_axle(const AxleSpec& a) { return {a.type, a.actuation, 
 TEST(ChronoImport, AMacPhersonStrutIsTheMacPhersonType) {
   const Exchange ex = read_chrono(kData / "chrono/hardpoint_macpherson.json", 2600.0);
   const ModelSpec m = import(ex, tyre_and_rack(632));
-  const AxleSpec& want = read_model_spec(kExamples / "macpherson/model.yaml").axle(Axle::Front);
+  const ModelSpec example = read_model_spec(kExamples / "macpherson/model.yaml");
+  const AxleSpec& want = example.axle(Axle::Front);
   for (Axle a : kAxles) {
     EXPECT_EQ(m.axle(a).type, SuspensionType::MacPherson) << axle_name(a);
     for (const TypePoint& t : want.layout().points) {

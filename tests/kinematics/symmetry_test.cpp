@@ -44,7 +44,8 @@ TEST(MirrorShortcut, EveryChannelEqualsTheSolvedOneOnSymmetricCars) {
   for (const auto& [name, model] :
        {std::pair{"gt3", test::gt3()},
         {"macpherson", io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/macpherson/model.yaml")},
-        {"five-link", io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml")}})
+        {"five-link", io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml")},
+        {"semi-trailing", io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/semi-trailing/model.yaml")}})
     for (const SweepSpec& spec : kMotionCases) {
       const std::string what = fmt::format("{} {}", name, motion_name(spec.swept));
       const SweepResult with = solved(model, spec, true), without = solved(model, spec, false);
