@@ -52,17 +52,33 @@ struct Tournament {
   }
 };
 
-// Every individual of the first `ranks` Pareto ranks.
+// Every individual of the first `ranks` Pareto ranks. Deb's rules give each distinct violation
+// a rank of its own, so while few designs are feasible those ranks hold one or two designs and
+// every child would descend from them: for a problem with constraints, while fewer than `fill`
+// individuals are feasible, the group is filled up to `fill` by the constrained order (least
+// violation first; a failed evaluation never joins). 0 turns the fill off; an unconstrained
+// problem is unaffected.
 struct RankedSelection {
   static constexpr std::string_view name = "ranked";
   std::size_t ranks = 1;
-  static constexpr auto parameters() { return std::tuple{Parameter{"ranks", &RankedSelection::ranks}}; }
+  std::size_t fill = 10;
+  static constexpr auto parameters() {
+    return std::tuple{Parameter{"ranks", &RankedSelection::ranks}, Parameter{"fill", &RankedSelection::fill}};
+  }
   void validate(std::size_t) const { require(ranks >= 1, "selection.ranks", "at least 1", ranks); }
   template <std::size_t D>
-  void select(const Population<D>& pop, Ordering, std::span<const std::size_t>, Random&,
+  void select(const Population<D>& pop, Ordering, std::span<const std::size_t> order, Random&,
               std::vector<std::size_t>& group) const {
-    for (std::size_t i = 0; i < pop.size(); ++i)
+    std::size_t feasible = 0;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
       if (pop.rank[i] <= ranks) group.push_back(i);  // never empty: rank 1 always exists
+      feasible += pop.feasible[i];
+    }
+    if (pop.constraints == 0 || feasible >= fill) return;
+    for (std::size_t i : order) {  // best first: the feasible, then by violation, the failed last
+      if (group.size() >= fill || !pop.evaluated[i]) break;
+      if (pop.rank[i] > ranks) group.push_back(i);
+    }
   }
 };
 

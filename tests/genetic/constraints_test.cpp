@@ -54,6 +54,42 @@ TEST(Feasibility, RanksFeasibleFirstThenInfeasibleByViolation) {
   }
 }
 
+// Rank 1 of the hand-made population is design 3 alone (2 of 6 are feasible): the fill adds the
+// rest in Deb's order (order {3, 1, 2, 5, 0, 4}) until the group holds `fill`, never the design
+// that was not evaluated (4), and nothing once `fill` designs are feasible or when the problem
+// has no constraints.
+TEST(Feasibility, RankedSelectionFillsItsGroupByTheConstrainedOrderWhileFewAreFeasible) {
+  const auto pop = constrained();
+  std::vector<std::size_t> order, group;
+  genetic::sort_best_first(pop, genetic::Ordering::overall, order);
+  genetic::Random random(1, 1, 0, genetic::Stream::selection);
+  const auto select = [&](std::size_t ranks, std::size_t fill) {
+    genetic::select_parents(pop, genetic::RankedSelection{.ranks = ranks, .fill = fill}, genetic::Ordering::overall,
+                            order, random, group);
+    return group;
+  };
+  EXPECT_EQ(select(1, 3), (std::vector<std::size_t>{3, 1, 2}));           // the feasible 1, then violation 0.5
+  EXPECT_EQ(select(1, 4), (std::vector<std::size_t>{3, 1, 2, 5}));        // 5 ties 2 (0.5) and is worse (2, 2)
+  EXPECT_EQ(select(1, 10), (std::vector<std::size_t>{3, 1, 2, 5, 0}));    // every evaluated one, 4 never
+  EXPECT_EQ(select(3, 4), (std::vector<std::size_t>{1, 2, 3, 5}));        // ranks 1-3 already hold 4
+  EXPECT_EQ(select(1, 2), (std::vector<std::size_t>{3}));                 // 2 feasible: no fill
+  EXPECT_EQ(select(1, 0), (std::vector<std::size_t>{3}));
+  // Unconstrained, (1, 1) dominates (2, 2) dominates (3, 3): rank 1 alone, whatever the fill.
+  Population<1> plain;
+  plain.loci = 1, plain.objectives = 2;
+  plain.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    plain.objective_values[2 * i] = plain.objective_values[2 * i + 1] = 1.0 + i;
+    plain.evaluated[i] = 1;
+  }
+  genetic::Ranker rank;
+  rank(plain);
+  genetic::sort_best_first(plain, genetic::Ordering::overall, order);
+  genetic::select_parents(plain, genetic::RankedSelection{.ranks = 1, .fill = 10}, genetic::Ordering::overall, order,
+                          random, group);
+  EXPECT_EQ(group, (std::vector<std::size_t>{0}));
+}
+
 TEST(Feasibility, EverySelectionPrefersTheFeasible) {
   const auto pop = constrained();
   std::vector<std::size_t> order, group;
@@ -61,7 +97,8 @@ TEST(Feasibility, EverySelectionPrefersTheFeasible) {
   genetic::Random random(1, 1, 0, genetic::Stream::selection);
   genetic::select_parents(pop, genetic::Truncation{.size = 3}, genetic::Ordering::overall, order, random, group);
   EXPECT_EQ(group, (std::vector<std::size_t>{3, 1, 2}));
-  genetic::select_parents(pop, genetic::RankedSelection{.ranks = 1}, genetic::Ordering::overall, order, random, group);
+  genetic::select_parents(pop, genetic::RankedSelection{.ranks = 1, .fill = 0}, genetic::Ordering::overall, order,
+                          random, group);
   EXPECT_EQ(group, (std::vector<std::size_t>{3}));
   // Binary tournaments between the feasible (9, 9) and the infeasible (0, 0) alone: two
   // contestants drawn with replacement differ half the time, and then the feasible one wins;
