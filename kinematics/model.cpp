@@ -96,6 +96,35 @@ void add_stages(CornerModel& m, const Vec3& other_bar) {
   }
 }
 
+}  // namespace
+
+WheelPlacement place_wheel(const WheelSpec& w, Side side, std::string_view where) {
+  const auto require = [&](bool ok, std::string_view what) {
+    if (!ok) throw ModelError(fmt::format("{}: {}", where, what));
+  };
+  require(w.tire_diameter > 0, "wheel.tire_diameter must be positive");
+  require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter,
+          "wheel.rim_diameter must be positive and smaller than tire_diameter");
+  require(w.tire_width > 0, "wheel.tire_width must be positive");
+  require(w.half_track + w.lateral_offset > 0, "wheel.half_track must be positive");
+  require(std::abs(w.static_camber) < 45 && std::abs(w.static_toe) < 45,
+          "wheel.static_camber and static_toe must be within +-45 deg");
+  // Spin axis from static camber (top out, +) and toe (toe-in, +), mirrored by the side sign;
+  // the wheel centre sits one tyre radius above the contact patch inside the wheel plane.
+  const double s = side_sign(side);
+  const double cam = rad(w.static_camber), toe = rad(w.static_toe);
+  WheelPlacement p;
+  p.spin_axis = Vec3(std::sin(toe) * std::cos(cam), s * std::cos(toe) * std::cos(cam), -std::sin(cam));
+  const Vec3 heading(std::cos(toe), -s * std::sin(toe), 0);
+  const Vec3 up = s * heading.cross(p.spin_axis);
+  p.radius = w.tire_diameter / 2;
+  const Vec3 contact(w.longitudinal_offset, s * (w.half_track + w.lateral_offset), 0);
+  p.centre = contact + p.radius * up;
+  return p;
+}
+
+namespace {
+
 CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const AxleSpec& axle = spec.axle(axle_of(c));
   const Side side = side_of(c);
@@ -128,13 +157,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
                             "spindle length undefined)",
                             point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
                             point_name(type.kingpin_high)));
-  require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
-  require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
-          "wheel.rim_diameter must be positive and smaller than tire_diameter");
-  require(w.tire_width > 0, c, "wheel.tire_width must be positive");
-  require(w.half_track + w.lateral_offset > 0, c, "wheel.half_track must be positive");
-  require(std::abs(w.static_camber) < 45 && std::abs(w.static_toe) < 45, c,
-          "wheel.static_camber and static_toe must be within +-45 deg");
+  const WheelPlacement wheel = place_wheel(w, side, where(c));
 
   CornerModel m;
   m.corner = c;
@@ -143,16 +166,9 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   m.layout = layout;
   m.point = h;
 
-  // Spin axis from static camber (top out, +) and toe (toe-in, +), mirrored by the side sign;
-  // the wheel centre sits one tyre radius above the contact patch inside the wheel plane.
-  const double cam = rad(w.static_camber), toe = rad(w.static_toe);
-  m.spin_axis = Vec3(std::sin(toe) * std::cos(cam), s * std::cos(toe) * std::cos(cam),
-                     -std::sin(cam));
-  const Vec3 heading(std::cos(toe), -s * std::sin(toe), 0);
-  const Vec3 up = s * heading.cross(m.spin_axis);
-  m.wheel_radius = w.tire_diameter / 2;
-  const Vec3 contact(w.longitudinal_offset, s * (w.half_track + w.lateral_offset), 0);
-  m.wheel_centre = contact + m.wheel_radius * up;
+  m.spin_axis = wheel.spin_axis;
+  m.wheel_radius = wheel.radius;
+  m.wheel_centre = wheel.centre;
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
   // No car has a suspension point farther from its wheel (a file in mm read as metres puts them

@@ -154,6 +154,14 @@ struct Model {
   double third_spring_length(Axle a) const;  // static, between both sides' ROCK_3rdPnt, mm
 };
 
+// A wheel from its spec on one side, the ground at z = 0 (thesis 3.5): its centre, its spin axis
+// (unit, outward) and its radius; a spec no wheel has throws ModelError prefixed with `where`.
+struct WheelPlacement {
+  Vec3 centre, spin_axis;
+  double radius = 0;
+};
+WheelPlacement place_wheel(const WheelSpec& w, Side side, std::string_view where);
+
 // Derives the solver model; throws ModelError for an inconsistent or degenerate description.
 Model build_model(const ModelSpec& spec);
 

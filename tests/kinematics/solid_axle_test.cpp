@@ -1,0 +1,369 @@
+// The solid axle (kinematics/solid_axle.cpp): a parallel four-link translates in heave and its
+// Panhard rod shifts it by r(1 - cos theta); a Watt's linkage's pivot keeps to its near-straight
+// line; links keep their lengths; mirror symmetry; the Jacobian against central differences; the
+// rates against solved poses; geometry that binds, that is not located or that cannot assemble.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kinematics/solid_axle.hpp"
+
+namespace hardpoint {
+namespace {
+
+using A = AxlePoint;
+
+// A truck-like rear axle (mm): wheels 800 mm from the centreline, radius 400; four trailing links
+// of length 500 along x (chassis ends ahead), lower at z 300, y 500; upper at z 550, y 400.
+constexpr double kL = 500, kPanZ = 450, kPanR = 1200;
+SolidAxleSpec parallel_four_link(LateralLocator lateral = LateralLocator::Panhard, double incline_deg = 0) {
+  SolidAxleSpec s;
+  s.lateral = lateral;
+  s.wheel.half_track = 800;
+  s.wheel.tire_diameter = 800;
+  s.wheel.rim_diameter = 500;
+  s.wheel.tire_width = 250;
+  s.wheel.longitudinal_offset = -3000;
+  const Vec3 link = kL * Vec3(std::cos(rad(incline_deg)), 0, std::sin(rad(incline_deg)));
+  const Vec3 x0(-3000, 0, 0);
+  s.set(A::AXLE_LowLnk, x0 + Vec3(0, 500, 300));
+  s.set(A::CHAS_LowLnk, x0 + Vec3(0, 500, 300) + link);
+  s.set(A::AXLE_UppLnk, x0 + Vec3(0, 400, 550));
+  s.set(A::CHAS_UppLnk, x0 + Vec3(0, 400, 550) + link);
+  s.set(A::AXLE_SprPnt, x0 + Vec3(0, 600, 450));
+  s.set(A::CHAS_SprPnt, x0 + Vec3(20, 580, 750));
+  if (lateral == LateralLocator::Panhard) {
+    // Horizontal, across the car: its chassis end on the left.
+    s.set(A::AXLE_PanPnt, x0 + Vec3(100, -kPanR / 2, kPanZ));
+    s.set(A::CHAS_PanPnt, x0 + Vec3(100, kPanR / 2, kPanZ));
+  }
+  if (lateral == LateralLocator::Watt) {
+    // A vertical centre bar of half-length b on the axle, links of length a to either side.
+    s.set(A::AXLE_WatPiv, x0 + Vec3(100, 0, 450));
+    s.set(A::WATT_UppPnt, x0 + Vec3(100, 0, 550));
+    s.set(A::WATT_LowPnt, x0 + Vec3(100, 0, 350));
+    s.set(A::CHAS_WatUpp, x0 + Vec3(100, -500, 550));
+    s.set(A::CHAS_WatLow, x0 + Vec3(100, 500, 350));
+  }
+  return s;
+}
+
+// Angled in plan view (Chrono's SolidAxle in mm, shifted): the links locate the axle across too.
+SolidAxleSpec angled_four_link() {
+  SolidAxleSpec s = parallel_four_link(LateralLocator::None);
+  const Vec3 x0(-3000, 0, 0);
+  s.set(A::AXLE_LowLnk, x0 + Vec3(10, 600, 325));
+  s.set(A::CHAS_LowLnk, x0 + Vec3(450, 350, 355));
+  s.set(A::AXLE_UppLnk, x0 + Vec3(-55, 475, 550));
+  s.set(A::CHAS_UppLnk, x0 + Vec3(355, 500, 550));
+  return s;
+}
+
+// Two lower links, one upper link off the centreline, a Panhard rod.
+SolidAxleSpec three_link() {
+  SolidAxleSpec s = parallel_four_link(LateralLocator::Panhard);
+  s.links = AxleLinks::ThreeLink;
+  const Vec3 x0(-3000, 0, 0);
+  s.set(A::AXLE_UppLnk, x0 + Vec3(0, 150, 600));
+  s.set(A::CHAS_UppLnk, x0 + Vec3(450, 100, 650));
+  return s;
+}
+
+// The ground as the body sees it after heave (mm, body up) and roll (deg, ISO: right side down)
+// about the x axis on the ground (motion.hpp's default roll axis).
+struct Step {
+  BodyPose body;
+  CornerInput in;
+};
+Step at(double heave, double roll_deg) {
+  MotionAxes axes;
+  MotionState s;
+  s[Motion::Heave] = heave;
+  s[Motion::Roll] = roll_deg;
+  Step st{body_pose(s, axes), {}};
+  st.in.ground_normal = st.body.rotation.row(2).transpose();
+  st.in.ground_offset = -st.body.translation.z();
+  return st;
+}
+
+// Solves outward from static in steps of `step` to `to` (heave or roll), calling check at each.
+template <class Check>
+void sweep(const SolidAxleModel& m, bool roll, double to, double step, const Check& check, const SolidAxleOptions& opt = {}) {
+  Pose pose = solid_axle_static_pose(m);
+  const int n = int(std::round(std::abs(to) / step));
+  for (int k = 0; k <= n; ++k) {
+    const double v = std::copysign(k * step, to);
+    const Step st = roll ? at(0, v) : at(v, 0);
+    const SolidAxleReport r = solve_solid_axle(m, st.in, pose, opt);
+    ASSERT_TRUE(r.ok()) << v << ": " << solid_axle_problem(m, r, opt);
+    check(v, st, pose, r);
+  }
+}
+
+double length(const SolidAxleModel& m, const Pose& pose, const AxleLink& l) {
+  const Side s = l.side.value_or(Side::Left);
+  const bool bar = l.axle_end == A::WATT_UppPnt || l.axle_end == A::WATT_LowPnt;
+  return (pose.body[bar ? 1 : 0].apply(m(l.axle_end, s)) - m(l.chassis_end, s)).norm();
+}
+
+// By hand: the four equal links along x keep the axle from turning, so it translates by
+// (dx, dy, -h) against the body for the body up h; each link's axle end stays at kL from its
+// chassis end, (kL - dx)^2 + dy^2 + h^2 = kL^2, and the Panhard rod's, across the car, at kPanR:
+// (kPanR - dy)^2 + dx^2 + h^2 = kPanR^2, so dy = r (1 - cos theta), theta the rod's angle from
+// its static direction. Two scalar equations, solved by fixed-point iteration.
+std::pair<double, double> panhard_by_hand(double h) {
+  double dx = 0, dy = 0;
+  for (int i = 0; i < 100; ++i) {
+    dx = kL - std::sqrt(kL * kL - h * h - dy * dy);
+    const double cos_theta = std::sqrt(1 - (dx * dx + h * h) / (kPanR * kPanR));
+    dy = kPanR * (1 - cos_theta);
+  }
+  return {dx, dy};
+}
+
+TEST(SolidAxle, ParallelFourLinkTranslatesInHeaveAndThePanhardRodShiftsItByR1MinusCosTheta) {
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(), Axle::Rear);
+  EXPECT_EQ(m.redundant, 1);  // four parallel links hold three freedoms
+  for (double to : {-80.0, 80.0})
+    sweep(m, false, to, 10, [&](double h, const Step& st, const Pose& pose, const SolidAxleReport& r) {
+      const RigidPose& axle = pose.body[0];
+      EXPECT_LT(Eigen::AngleAxisd(axle.rotation).angle(), 1e-12) << h;
+      const auto [dx, dy] = panhard_by_hand(h);
+      EXPECT_NEAR(axle.translation.x(), dx, 1e-9) << h;
+      EXPECT_NEAR(axle.translation.y(), dy, 1e-9) << h;
+      EXPECT_NEAR(axle.translation.z(), -h, 1e-9) << h;
+      EXPECT_EQ(r.bind, 0) << h;  // compatible in heave: the least squares leave no error
+      const SolidAxleChannels c = solid_axle_channels(m, st.in, pose, st.body, r, 3000, {.cg_height = 600});
+      EXPECT_NEAR(c.axle_lateral_shift, dy, 1e-9) << h;
+      EXPECT_NEAR(c.pinion_angle, 0, 1e-9) << h;
+      EXPECT_NEAR(c.wheel[0].wheel_travel, -h, 1e-9) << h;
+    });
+}
+
+TEST(SolidAxle, RollAxisOfAPanhardAxleRunsThroughTheRodAndParallelLinksGiveNoRollSteer) {
+  // By hand: links along x forbid every velocity along x at four points not on a line, so the
+  // axle turns about an axis along x; the Panhard rod along y forbids its end's y velocity,
+  // -omega_x (z_rod - z_axis), so the axis is at the rod's height. Both wheels on the ground:
+  // no pinion change in heave, and anti-squat from a contact-patch path normal to links inclined
+  // at beta: drive * wheelbase / cg height * tan(beta) * 100.
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(), Axle::Rear);
+  const Step st = at(0, 0);
+  Pose pose = solid_axle_static_pose(m);
+  const SolidAxleReport r = solve_solid_axle(m, st.in, pose);
+  ASSERT_TRUE(r.ok());
+  const VehicleSpec vehicle{.cg_height = 600, .drive_front_fraction = 0};
+  const SolidAxleChannels c = solid_axle_channels(m, st.in, pose, st.body, r, 3000, vehicle);
+  EXPECT_NEAR(c.roll_axis_z, kPanZ, 1e-6);
+  EXPECT_NEAR(c.axle_roll_steer, 0, 1e-12);
+  EXPECT_NEAR(c.anti_squat, 0, 1e-9);
+  EXPECT_NEAR(c.track, 1600, 1e-9);
+  const double beta = 10;
+  const SolidAxleModel inclined = build_solid_axle(parallel_four_link(LateralLocator::Panhard, beta), Axle::Rear);
+  Pose p2 = solid_axle_static_pose(inclined);
+  const SolidAxleReport r2 = solve_solid_axle(inclined, st.in, p2);
+  ASSERT_TRUE(r2.ok());
+  EXPECT_NEAR(solid_axle_channels(inclined, st.in, p2, st.body, r2, 3000, vehicle).anti_squat,
+              3000.0 / 600 * std::tan(rad(beta)) * 100, 1e-6);
+}
+
+TEST(SolidAxle, WattsLinkagePivotKeepsToItsNearStraightLine) {
+  // By hand (Watt's linkage: centre bar of half-length b turning theta on the axle, links of
+  // length a to either side): with the axle translated by (dx, u, dz) the upper link's length
+  // gives (u - b sin + a)^2 + (dz + c)^2 + dx^2 = a^2 and the lower's (u + b sin - a)^2 +
+  // (dz - c)^2 + dx^2 = a^2, c = b (cos - 1). Their difference gives u = -dz c / (a - b sin),
+  // their sum u^2 + (a - b sin)^2 + dz^2 + c^2 + dx^2 = a^2, a scalar equation in theta solved by
+  // bisection; the trailing links' dx = kL - sqrt(kL^2 - dz^2 - u^2) as with the Panhard rod.
+  const double a = 500, b = 100;
+  auto by_hand = [&](double dz) {
+    double dx = 0, u = 0, theta = 0;
+    for (int outer = 0; outer < 50; ++outer) {
+      auto lateral = [&](double t) { return -dz * b * (std::cos(t) - 1) / (a - b * std::sin(t)); };
+      auto g = [&](double t) {
+        const double c = b * (std::cos(t) - 1), s = a - b * std::sin(t), w = lateral(t);
+        return w * w + s * s + dz * dz + c * c + dx * dx - a * a;
+      };
+      double lo = 0, hi = 0.5;  // g(0) > 0, g falls with theta
+      for (int i = 0; i < 200; ++i) (g(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+      theta = 0.5 * (lo + hi);
+      u = lateral(theta);
+      dx = kL - std::sqrt(kL * kL - dz * dz - u * u);
+    }
+    return std::tuple{dx, u, theta};
+  };
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(LateralLocator::Watt), Axle::Rear);
+  double largest = 0;
+  for (double to : {-80.0, 80.0})
+    sweep(m, false, to, 10, [&](double h, const Step&, const Pose& pose, const SolidAxleReport&) {
+      const auto [dx, u, theta] = by_hand(-h);
+      const RigidPose& axle = pose.body[0];
+      EXPECT_LT(Eigen::AngleAxisd(axle.rotation).angle(), 1e-12) << h;
+      EXPECT_NEAR(axle.translation.x(), dx, 1e-9) << h;
+      EXPECT_NEAR(axle.translation.y(), u, 1e-9) << h;
+      EXPECT_NEAR(axle.translation.z(), -h, 1e-9) << h;
+      // The bar turns on the axle by theta about x, one way or the other.
+      EXPECT_NEAR(Eigen::AngleAxisd(axle.rotation.inverse() * pose.body[1].rotation).angle(), theta, 1e-9) << h;
+      largest = std::max(largest, std::abs(u));
+    });
+  EXPECT_LT(largest, 0.5);  // near-straight: well under a millimetre over 160 mm of travel
+}
+
+TEST(SolidAxle, LinksKeepTheirLengthsAndTheWheelsTouchTheGroundOverEveryMotion) {
+  for (const auto& [name, spec] : {std::pair{"angled four-link", angled_four_link()}, {"three-link", three_link()},
+                                   {"Watt's", parallel_four_link(LateralLocator::Watt)}}) {
+    const SolidAxleModel m = build_solid_axle(spec, Axle::Rear);
+    const Pose rest = solid_axle_static_pose(m);
+    for (const auto& [roll, to, step] : {std::tuple{false, 90.0, 10.0}, {false, -90.0, 10.0}, {true, 3.0, 0.5}, {true, -3.0, 0.5}})
+      sweep(m, roll, to, step, [&](double v, const Step& st, const Pose& pose, const SolidAxleReport& r) {
+        // Exactly where the links are not redundant; redundant ones (the Watt's linkage with
+        // parallel links) bind in roll by at most what the solve reports.
+        if (m.redundant == 0) EXPECT_EQ(r.bind, 0) << name;
+        for (const AxleLink& l : m.links)
+          EXPECT_NEAR(length(m, pose, l), length(m, rest, l), r.bind + 1e-9) << name << " " << v << " " << l.label();
+        const SolidAxleChannels c = solid_axle_channels(m, st.in, pose, st.body, r, 3000, {.cg_height = 600});
+        for (const SolidAxleWheel& w : c.wheel) EXPECT_TRUE(std::isfinite(w.motion_ratio)) << name;
+        EXPECT_TRUE(std::isfinite(c.roll_axis_z) && std::isfinite(c.axle_roll_steer)) << name;
+      });
+  }
+}
+
+TEST(SolidAxle, MirrorSymmetricAxleGivesMirroredWheels) {
+  // The angled four-link without a lateral locator is its own mirror image: in heave both wheels
+  // read alike, and rolled by phi the left reads as the right rolled by -phi.
+  const SolidAxleModel m = build_solid_axle(angled_four_link(), Axle::Rear);
+  auto solve = [&](double heave, double roll) {
+    Pose pose = solid_axle_static_pose(m);
+    SolidAxleChannels out{};
+    const int n = 8;
+    for (int k = 1; k <= n; ++k) {
+      const Step st = at(heave * k / n, roll * k / n);
+      const SolidAxleReport r = solve_solid_axle(m, st.in, pose);
+      EXPECT_TRUE(r.ok());
+      out = solid_axle_channels(m, st.in, pose, st.body, r, 3000, {.cg_height = 600});
+    }
+    return out;
+  };
+  auto same = [](const SolidAxleWheel& l, const SolidAxleWheel& r, const std::string& what) {
+    EXPECT_NEAR(l.camber, r.camber, 1e-9) << what;
+    EXPECT_NEAR(l.toe, r.toe, 1e-9) << what;
+    EXPECT_NEAR(l.wheel_centre_x, r.wheel_centre_x, 1e-9) << what;
+    EXPECT_NEAR(l.wheel_centre_y, -r.wheel_centre_y, 1e-9) << what;
+    EXPECT_NEAR(l.wheel_centre_z, r.wheel_centre_z, 1e-9) << what;
+    EXPECT_NEAR(l.coilover_length, r.coilover_length, 1e-9) << what;
+    EXPECT_NEAR(l.motion_ratio, r.motion_ratio, 1e-9) << what;
+  };
+  const SolidAxleChannels h = solve(-60, 0);
+  same(h.wheel[0], h.wheel[1], "heave");
+  EXPECT_NEAR(h.axle_lateral_shift, 0, 1e-9);
+  const SolidAxleChannels plus = solve(0, 2), minus = solve(0, -2);
+  same(plus.wheel[0], minus.wheel[1], "roll");
+  EXPECT_NEAR(plus.axle_roll_steer, minus.axle_roll_steer, 1e-9);
+  EXPECT_NEAR(plus.axle_roll, -minus.axle_roll, 1e-9);
+  EXPECT_GT(std::abs(plus.axle_roll), 1);  // the body rolled 2 deg over the axle on the ground
+}
+
+TEST(SolidAxle, JacobianMatchesCentralDifferences) {
+  // Every row kind the axle has (links, a link to the Watt's bar, the bar's pivot, both wheels on
+  // the ground), at a pose off the assembled one.
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(LateralLocator::Watt), Axle::Rear);
+  Pose pose = solid_axle_static_pose(m);
+  VecN kick = VecN::Zero(m.linkage.unknowns());
+  for (int i = 0; i < kick.size(); ++i) kick[i] = (i % 6 < 3 ? 0.01 : 3.0) * std::sin(1.0 + i);
+  pose = perturbed(m.linkage, pose, kick);
+  const Step st = at(20, 1);
+  VecN f;
+  MatN j;
+  solid_axle_residual(m, st.in, pose, f, &j);
+  const double h = 1e-6;
+  for (int k = 0; k < m.linkage.unknowns(); ++k) {
+    VecN d = VecN::Zero(m.linkage.unknowns());
+    d[k] = h;
+    VecN fp, fm;
+    solid_axle_residual(m, st.in, perturbed(m.linkage, pose, d), fp, nullptr);
+    solid_axle_residual(m, st.in, perturbed(m.linkage, pose, VecN(-d)), fm, nullptr);
+    const VecN numeric = (fp - fm) / (2 * h);
+    for (int row = 0; row < m.linkage.rows; ++row)
+      EXPECT_NEAR(j(row, k), numeric[row], 1e-6 * std::max(1.0, std::abs(numeric[row]))) << "row " << row << " col " << k;
+  }
+}
+
+TEST(SolidAxle, RatesMatchSolvedPosesApart) {
+  // Both wheels' rates together are the pose's derivative by the ground's rise under both: the
+  // central difference of two solved poses 0.01 mm apart.
+  const SolidAxleModel m = build_solid_axle(three_link(), Axle::Rear);
+  const Step st = at(-30, 0);
+  Pose pose = solid_axle_static_pose(m);
+  ASSERT_TRUE(solve_solid_axle(m, st.in, pose).ok());
+  const std::array<VecN, 2> rate = solid_axle_rates(m, st.in, pose);
+  const VecN both = rate[0] + rate[1];
+  const double d = 0.01;
+  Vec3 moved[2];
+  for (int sign : {1, -1}) {
+    CornerInput in = st.in;
+    in.ground_offset += sign * d;
+    Pose p = pose;
+    ASSERT_TRUE(solve_solid_axle(m, in, p).ok());
+    moved[sign > 0 ? 0 : 1] = p.body[0].apply(m.wheel_centre[1]);
+  }
+  const Vec3 numeric = (moved[0] - moved[1]) / (2 * d);
+  const Vec3 wc = pose.body[0].apply(m.wheel_centre[1]), centre = pose.body[0].apply(m.centre);
+  const Vec3 analytic = both.head<3>().cross(wc - centre) + both.segment<3>(3);
+  EXPECT_LT((analytic - numeric).norm(), 1e-7) << analytic.transpose() << " vs " << numeric.transpose();
+}
+
+TEST(SolidAxle, RedundantLinksThatBindAreReportedWithTheLinkAndHowMuch) {
+  // The parallel four-link with a Panhard rod binds slightly in roll (the Panhard's lateral
+  // shift differs at the upper and lower links); allowed no bind at all, the step fails naming
+  // the link; with the default allowance it is solved and the bind reported.
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(), Axle::Rear);
+  const Step st = at(0, 3);
+  Pose loose = solid_axle_static_pose(m);
+  for (int k = 1; k <= 6; ++k) ASSERT_TRUE(solve_solid_axle(m, at(0, 0.5 * k).in, loose).ok()) << k;
+  const SolidAxleReport ok = solve_solid_axle(m, st.in, loose);
+  EXPECT_GT(ok.bind, 1e-6);
+  EXPECT_LT(ok.bind, SolidAxleOptions{}.max_bind);
+  SolidAxleOptions strict;
+  strict.max_bind = 0;
+  Pose pose = loose;
+  const SolidAxleReport r = solve_solid_axle(m, st.in, pose, strict);
+  EXPECT_FALSE(r.ok());
+  const std::string message = solid_axle_problem(m, r, strict);
+  EXPECT_NE(message.find("the links bind by"), std::string::npos) << message;
+  EXPECT_NE(message.find("link AXLE_"), std::string::npos) << message;
+}
+
+TEST(SolidAxle, BadGeometryIsRefusedSayingWhy) {
+  auto error = [](const SolidAxleSpec& s) {
+    try {
+      build_solid_axle(s, Axle::Rear);
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SolidAxleSpec missing = parallel_four_link();
+  missing.point[std::size_t(A::CHAS_PanPnt)].reset();
+  EXPECT_EQ(error(missing).rfind("rear axle (four_link solid axle with a Panhard rod): CHAS_PanPnt is missing", 0), 0u)
+      << error(missing);
+  SolidAxleSpec extra = parallel_four_link();
+  extra.set(A::AXLE_WatPiv, Vec3(-3000, 0, 450));
+  EXPECT_NE(error(extra).find("AXLE_WatPiv is not a point of this axle"), std::string::npos) << error(extra);
+  // Upper links inclined against the lower ones with a Panhard rod: one freedom left.
+  SolidAxleSpec binds = parallel_four_link();
+  binds.set(A::CHAS_UppLnk, *binds.point[std::size_t(A::AXLE_UppLnk)] + Vec3(480, 0, 140));
+  EXPECT_NE(error(binds).find("leave the axle 1 degree of freedom"), std::string::npos) << error(binds);
+  EXPECT_NE(error(parallel_four_link(LateralLocator::None)).find("not located"), std::string::npos);
+  SolidAxleSpec coincide = parallel_four_link();
+  coincide.set(A::CHAS_PanPnt, *coincide.point[std::size_t(A::AXLE_PanPnt)]);
+  EXPECT_NE(error(coincide).find("panhard_rod AXLE_PanPnt-CHAS_PanPnt's ends coincide"), std::string::npos) << error(coincide);
+  // Links that cannot follow: 450 mm of rebound on 500 mm links rotated further than the solver's
+  // branch allows in one step is asked in one go: it fails, naming the link furthest off.
+  const SolidAxleModel m = build_solid_axle(three_link(), Axle::Rear);
+  Pose pose = solid_axle_static_pose(m);
+  const SolidAxleReport r = solve_solid_axle(m, at(700, 0).in, pose);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(solid_axle_problem(m, r, {}).find("could not be assembled"), std::string::npos) << solid_axle_problem(m, r, {});
+}
+
+}  // namespace
+}  // namespace hardpoint
