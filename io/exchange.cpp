@@ -374,6 +374,8 @@ Exchange from_model_spec(const ModelSpec& spec) {
       throw ModelError(fmt::format("{} axle: a {}; exchange files do not carry a third spring or a direct spring "
                                    "apart from its damper yet",
                                    axle_name(a), ax.layout().what()));
+    if (ax.steering.type == SteeringSpec::Type::PitmanArm)
+      throw ModelError(fmt::format("{} axle: a Pitman-arm steering; exchange files do not carry it yet", axle_name(a)));
     ExchangeAxle& x = ex.axle(a);
     x.layout = ExchangeLayout{ax.type, ax.actuation, ax.bar};
     const bool asymmetric = ax.right || ax.wheel_right;

@@ -1,6 +1,7 @@
 #include "io/model_file.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -263,18 +264,43 @@ PackagingSpec read_packaging(const YamlContext& ctx, const YAML::Node& n, const 
   return p;
 }
 
+// `steering: {type: rack, c_factor}`, `{type: fixed}` or `{type: pitman_arm, box_ratio, hardpoints}`
+// (docs/model.md, "Pitman-arm steering": the linkage's points, each exactly once).
 SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
-  ctx.check_keys(n, path, {"type", "c_factor"});
   SteeringSpec s;
   const YAML::Node type = ctx.child(n, "type", path);
   const std::string t = ctx.text(n, "type", path);
   if (t == "rack") {
+    ctx.check_keys(n, path, {"type", "c_factor"});
     s.type = SteeringSpec::Type::Rack;
     s.c_factor = ctx.number(n, "c_factor", path);
   } else if (t == "fixed") {
+    ctx.check_keys(n, path, {"type"});
     s.type = SteeringSpec::Type::Fixed;
+  } else if (t == "pitman_arm") {
+    ctx.check_keys(n, path, {"type", "box_ratio", "hardpoints"});
+    s.type = SteeringSpec::Type::PitmanArm;
+    s.box_ratio = ctx.number_or(n, "box_ratio", path, 1);
+    const std::string where = path + ".hardpoints";
+    const YAML::Node points = ctx.child(n, "hardpoints", path);
+    if (!points.IsMap()) ctx.fail(points, fmt::format("{} must map point names to [x, y, z]", where));
+    const std::string names = fmt::format("{}", fmt::join(kPitmanPointNames, ", "));
+    std::array<bool, kPitmanPointCount> given{};
+    for (const auto& kv : points) {
+      const std::string name = ctx.key(kv.first, where);
+      const auto* p = std::find(kPitmanPointNames.begin(), kPitmanPointNames.end(), name);
+      if (p == kPitmanPointNames.end())
+        ctx.fail(kv.first, fmt::format("{}: unknown point {} for a pitman_arm steering (expected one of: {})", where, name, names));
+      const std::size_t i = std::size_t(p - kPitmanPointNames.begin());
+      if (given[i]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", where, name));
+      given[i] = true;
+      s.points[i] = ctx.vec3(kv.second, where + "." + name);
+    }
+    for (std::size_t i = 0; i < kPitmanPointCount; ++i)
+      if (!given[i])
+        ctx.fail(points, fmt::format("{}: missing point {} (a pitman_arm steering has {})", where, kPitmanPointNames[i], names));
   } else {
-    ctx.fail(type, fmt::format("{}.type: expected 'rack' or 'fixed', got '{}'", path, t));
+    ctx.fail(type, fmt::format("{}.type: expected 'rack', 'pitman_arm' or 'fixed', got '{}'", path, t));
   }
   return s;
 }
@@ -551,10 +577,19 @@ std::string model_text(const ModelSpec& spec) {
       out << YAML::Key << "wheel_right" << YAML::Value;
       emit_wheel(out, *ax.wheel_right);
     }
-    out << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "type"
-        << YAML::Value << (ax.steering.type == SteeringSpec::Type::Rack ? "rack" : "fixed");
-    if (ax.steering.type == SteeringSpec::Type::Rack)
-      out << YAML::Key << "c_factor" << YAML::Value << shortest(ax.steering.c_factor);
+    const SteeringSpec& st = ax.steering;
+    out << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+        << (st.type == SteeringSpec::Type::Rack ? "rack" : st.type == SteeringSpec::Type::PitmanArm ? "pitman_arm" : "fixed");
+    if (st.type == SteeringSpec::Type::Rack) out << YAML::Key << "c_factor" << YAML::Value << shortest(st.c_factor);
+    if (st.type == SteeringSpec::Type::PitmanArm) {
+      out << YAML::Key << "box_ratio" << YAML::Value << shortest(st.box_ratio) << YAML::Key << "hardpoints" << YAML::Value
+          << YAML::BeginMap;
+      for (std::size_t i = 0; i < kPitmanPointCount; ++i) {
+        out << YAML::Key << std::string(kPitmanPointNames[i]) << YAML::Value;
+        emit_vec(out, st.points[i]);
+      }
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
     if (ax.torsion_bar_rate) out << YAML::Key << "torsion_bar_rate" << YAML::Value << shortest(*ax.torsion_bar_rate);

@@ -28,7 +28,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     body_of[std::size_t(t.point)] = t.body;
     if (t.body == kTBar) continue;  // the axle's T-bar solve places them
     Vec3 p = t.body == 0 ? carrier(m[t.point]) : pose.apply({t.body, m[t.point]});
-    if (t.point == Point::CHAS_TiePnt) p += in.rack * m.rack_direction;
+    if (t.point == Point::CHAS_TiePnt) p += in.tie;
     g.point[std::size_t(t.point)] = body.to_ground(p);
   }
   g.wheel_centre = body.to_ground(centre);
@@ -320,6 +320,7 @@ double AxleChannels::*axle_field(ChannelId id) {
     case I::ackerman: return &A::ackerman;
     case I::steering_ratio: return &A::steering_ratio;
     case I::rack_travel: return &A::rack_travel;
+    case I::pitman_arm_angle: return &A::pitman_arm_angle;
     case I::bar_twist: return &A::bar_twist;
     case I::bar_motion_ratio: return &A::bar_motion_ratio;
     case I::tbar_heave_angle: return &A::tbar_heave_angle;
@@ -348,7 +349,9 @@ ColumnValue vehicle_value(ChannelId id) {
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
-    case Needs::Rack: return layout.steering[int(a)];
+    case Needs::Steering: return layout.steering[int(a)];
+    case Needs::Rack: return layout.steering[int(a)] && !layout.pitman_arm[int(a)];
+    case Needs::PitmanArm: return layout.pitman_arm[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
     case Needs::Damper: return layout.axle[int(a)].actuation.separate_damper();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
@@ -481,7 +484,8 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
   layout.forces = forces;
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
-    layout.steering[int(a)] = model.has_rack(a);
+    layout.steering[int(a)] = model.has_steering(a);
+    layout.pitman_arm[int(a)] = model.has_pitman_arm(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
     if (forces && model.has(a)) {

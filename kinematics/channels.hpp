@@ -62,8 +62,8 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
 
 struct AxleChannels {
   double roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track;
-  // Steering, for an axle with a rack.
-  double steer_angle, ackerman, steering_ratio, rack_travel;
+  // Steering, for an axle with a rack or a Pitman arm.
+  double steer_angle, ackerman, steering_ratio, rack_travel, pitman_arm_angle;
   double roll_stiffness;  // N*m/deg, with the axle's spring_rate (roll_stiffness())
   // An axle with an anti-roll bar.
   double bar_twist, bar_motion_ratio;
@@ -129,7 +129,8 @@ struct ChannelLayout {
   std::vector<std::string> columns; // their names, column_name(ids[i]): the CSV header
   bool positions = false;
   std::array<bool, 2> present{};   // axles the model has
-  std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack)
+  std::array<bool, 2> steering{};  // axles whose steering columns exist (a rack or a Pitman arm)
+  std::array<bool, 2> pitman_arm{};  // axles steered by a Pitman arm
   std::array<bool, 2> rates{};     // axles whose rate columns exist (a spring_rate or torsion_bar_rate)
   std::array<AxleLayout, 2> axle{};  // per axle: whose points the positions list, rocker, bar
   std::vector<std::string> selection;  // as given to make(); empty: every column

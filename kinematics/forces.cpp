@@ -109,7 +109,7 @@ CornerStatics corner_statics(const CornerModel& m) {
     if (c.kind == Constraint::Kind::Distance) {
       const TypeLink t = link < links.size() ? links[link++]
                                              : TypeLink{P::UPRI_TiePnt, P::CHAS_TiePnt,
-                                                        m.rack_direction == Vec3::Zero() ? "toe_link" : "tie_rod"};
+                                                        c.steered ? "tie_rod" : "toe_link"};
       s.members.push({t.name, t.upright, t.chassis, c.a, c.b, row});
     }
     row += c.rows();
@@ -162,7 +162,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     const CornerStatics::Member& mb = s.members.item[i];
     end_a[i] = place(mb.pa);
     end_b[i] = mb.pb.body == kTBar        ? bar.link_end
-               : mb.b == P::CHAS_TiePnt ? Vec3(mb.pb.p + in.rack * m.rack_direction)
+               : mb.b == P::CHAS_TiePnt ? Vec3(mb.pb.p + in.tie)
                                         : place(mb.pb);
     along[i] = (end_a[i] - end_b[i]).normalized();
   }

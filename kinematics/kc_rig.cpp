@@ -47,7 +47,7 @@ std::pair<CornerInput, WheelLoad> step_of(const Model& model, KcEvent e, double 
     case KcEvent::Braking: load.force.x() = v; break;
     case KcEvent::Traction: load.centre_force.x() = v; break;
     case KcEvent::Aligning: load.moment.z() = v; break;
-    case KcEvent::Steering: in.rack = m.rack_per_steer_deg * v; break;
+    case KcEvent::Steering: steer(m, v, in); break;
   }
   return {in, load};
 }
@@ -217,7 +217,7 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
     auto road = [&](std::size_t i) {
       return average_steer_deg(k.corner[std::size_t(l)][i].toe, k.corner[std::size_t(r)][i].toe);
     };
-    ratio.value[std::size_t(a)] = model.has_rack(a) ? (k.input[mid + 1] - k.input[mid - 1]) / (road(mid + 1) - road(mid - 1))
+    ratio.value[std::size_t(a)] = model.has_steering(a) ? (k.input[mid + 1] - k.input[mid - 1]) / (road(mid + 1) - road(mid - 1))
                                                     : std::numeric_limits<double>::quiet_NaN();
   }
   out.summary.push_back(roll);

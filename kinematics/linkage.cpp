@@ -106,7 +106,7 @@ void linkage_residual(const Linkage& l, const CornerInput& in, const Pose& pose,
     const Vec3 wa = world(c.a);
     switch (c.kind) {
       case Constraint::Kind::Distance: {
-        const Vec3 wb = world(c.b) + in.rack * c.direction;
+        const Vec3 wb = c.steered ? Vec3(world(c.b) + in.tie) : world(c.b);
         const Vec3 d = wa - wb;
         const double len = d.norm();
         f[row] = len - c.length;
@@ -179,10 +179,10 @@ VecN rack_derivative(const Linkage& l, const CornerInput& in, const Pose& pose) 
   int row = 0;
   for (int k = 0; k < l.constraints; ++k) {
     const Constraint& c = l.constraint[std::size_t(k)];
-    if (c.kind == Constraint::Kind::Distance && c.direction != Vec3::Zero()) {
-      // f = |a - b - rack u| - length: df/drack = -e.u, e the unit vector from b to a.
-      const Vec3 e = (pose.apply(c.a) - pose.apply(c.b) - in.rack * c.direction).normalized();
-      d[row] = -e.dot(c.direction);
+    if (c.kind == Constraint::Kind::Distance && c.steered) {
+      // f = |a - b - tie| - length: df/drack = -e.tie_rate, e the unit vector from b to a.
+      const Vec3 e = (pose.apply(c.a) - pose.apply(c.b) - in.tie).normalized();
+      d[row] = -e.dot(in.tie_rate);
     }
     row += c.rows();
   }

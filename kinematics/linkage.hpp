@@ -34,16 +34,23 @@ struct BodyPoint {
 };
 
 // What the vehicle body imposes on a corner, in the body frame: the ground plane n.x = offset
-// and the rack travel (mm along the rack axis).
+// and the steering: its gear's output `rack` (the rack's travel, mm, or the Pitman arm's angle,
+// deg) and where that puts the steered tie rod's chassis end (model.hpp's steer()).
 struct CornerInput {
   Vec3 ground_normal = Vec3::UnitZ();
   double ground_offset = 0;
   double rack = 0;
+  Vec3 tie = Vec3::Zero();       // the steered tie rod's chassis end moved by this, mm
+  Vec3 tie_rate = Vec3::Zero();  // d(tie)/d(rack)
+  // Not finite where the steering linkage cannot be assembled at `rack`: then by how much its
+  // link misses (mm, positive: too long; pitman_arm.hpp).
+  double steering_misfit = 0;
+  bool steered() const { return tie.allFinite(); }
 };
 
 struct Constraint {
   enum class Kind {
-    Distance,     // |a - b| = length; b moves by rack * direction (a rack-driven tie rod)
+    Distance,     // |a - b| = length; b moves by the input's tie when `steered` (a steered tie rod)
     Coincident,   // a = b (a spherical joint; 3 rows)
     PointOnLine,  // a on the line through b along `direction`, carried by b's body (2 rows)
     Ground,       // the wheel on body a.body (centre a.p, spin axis direction, radius length)
@@ -52,7 +59,8 @@ struct Constraint {
   Kind kind = Kind::Distance;
   BodyPoint a, b;
   double length = 0;
-  Vec3 direction = Vec3::Zero();  // unit; zero for a Distance not driven by the rack
+  Vec3 direction = Vec3::Zero();  // unit: PointOnLine's line, Ground's spin axis
+  bool steered = false;           // Distance: b is the steering's (CornerInput::tie)
   Vec3 normal1 = Vec3::Zero(), normal2 = Vec3::Zero();  // PointOnLine: unit, normal to the line
   int rows() const;
 };
@@ -100,8 +108,8 @@ void linkage_residual(const Linkage& l, const CornerInput& in, const Pose& pose,
 // The Ground constraint's row of linkage_residual alone: after a move of the ground only, the
 // only row that changed.
 double ground_residual(const Linkage& l, const CornerInput& in, const Pose& pose);
-// d(residual)/d(in.rack): the rows of the rack-driven tie rods (the rate of a pose with the
-// rack is -J^-1 of it, as the bump rate is J^-1 e_ground).
+// d(residual)/d(in.rack): the rows of the steered tie rods (the rate of a pose with the
+// steering is -J^-1 of it, as the bump rate is J^-1 e_ground).
 VecN rack_derivative(const Linkage& l, const CornerInput& in, const Pose& pose);
 template <class Vec>  // VecN or VecB
 void perturb(const Linkage& l, Pose& pose, const Vec& delta);  // in place

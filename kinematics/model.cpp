@@ -209,7 +209,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
 // type has.
 void add_tie_rod_and_ground(const CornerModel& m, Linkage& l) {
   Constraint tie = distance(m.body_point(Point::UPRI_TiePnt), m.body_point(Point::CHAS_TiePnt));
-  tie.direction = m.rack_direction;
+  tie.steered = m.rack_direction != Vec3::Zero() || m.pitman;
   l.add(tie);
   Constraint ground{Constraint::Kind::Ground, {0, m.wheel_centre}, {}};
   ground.length = m.wheel_radius;
@@ -233,7 +233,68 @@ Linkage type_linkage(const CornerModel& m) {
   return l;
 }
 
+// The sign of the steering gear's output that turns the left wheel left, its tie rod's chassis end
+// moving at `rate` per unit of it (0: the end moves across the tie rod). Which way that is depends
+// on whether the steering arm points forward or rearward: a yaw rotation about the kingpin by +d
+// moves UPRI_TiePnt by d * k x arm, and the tie rod (length kept) then needs the gear's output of
+// the same sign as (t.(k x arm)) / (t.rate), t the tie-rod vector.
+double left_turn_sign(const CornerModel& l, const Vec3& rate) {
+  const auto [low, k] = steering_axis(*l.type, l.point);
+  const Vec3 arm = l[Point::UPRI_TiePnt] - low;
+  const Vec3 t = l[Point::UPRI_TiePnt] - l[Point::CHAS_TiePnt];
+  if (!(std::abs(t.dot(rate)) > kDegenerate * t.norm() * rate.norm())) return 0;
+  return (t.dot(k.cross(arm)) / t.dot(rate)) > 0 ? 1.0 : -1.0;
+}
+
+// The axle's Pitman arm and idler arm, checked (each failure names the axle and the points).
+PitmanArm pitman_arm(const PitmanPoints& given, double ground_z, Axle a) {
+  using P = PitmanPoint;
+  PitmanArm p;
+  p.point = given;
+  for (Vec3& x : p.point) x.z() -= ground_z;
+  auto fail = [&](const std::string& what) {
+    throw ModelError(fmt::format("{} axle: steering (pitman_arm): {}", axle_name(a), what));
+  };
+  auto name = [](P x) { return pitman_point_name(x); };
+  for (auto [x, y] : {std::pair{P::CHAS_PitAx1, P::CHAS_PitAx2}, {P::CHAS_IdlAx1, P::CHAS_IdlAx2}, {P::PITM_LnkPnt, P::IDLR_LnkPnt}})
+    if (!((p[x] - p[y]).norm() > kDegenerate)) fail(fmt::format("{} and {} coincide; they must be distinct points", name(x), name(y)));
+  p.pitman_axis = (p[P::CHAS_PitAx2] - p[P::CHAS_PitAx1]).normalized();
+  p.idler_axis = (p[P::CHAS_IdlAx2] - p[P::CHAS_IdlAx1]).normalized();
+  for (auto [end, pivot, axis, arm] : {std::tuple{P::PITM_LnkPnt, P::CHAS_PitAx1, p.pitman_axis, "Pitman arm"},
+                                       {P::IDLR_LnkPnt, P::CHAS_IdlAx1, p.idler_axis, "idler arm"}})
+    if (!(axis.cross(p[end] - p[pivot]).norm() > kDegenerate))
+      fail(fmt::format("{} lies on the {}'s axis ({}-{}): the arm has no lever", name(end), arm, name(pivot),
+                       name(P(int(pivot) + 1))));
+  const Vec3 link = p[P::IDLR_LnkPnt] - p[P::PITM_LnkPnt];
+  p.link_length = link.norm();
+  const Vec3 pin = p.pitman_axis.cross(link.normalized());
+  if (!(pin.norm() > kDegenerate))
+    fail("the steering link PITM_LnkPnt-IDLR_LnkPnt runs along the Pitman arm's axis: its universal joint cannot hold it");
+  p.link_pin = pin.normalized();
+  const Vec3 swing = p.idler_axis.cross(p[P::IDLR_LnkPnt] - p[P::CHAS_IdlAx1]);
+  if (!(std::abs(link.normalized().dot(swing.normalized())) > kDegenerate))
+    fail("the idler arm (CHAS_IdlAx1-IDLR_LnkPnt) swings across the steering link PITM_LnkPnt-IDLR_LnkPnt, not along it: "
+         "the linkage is at a dead point");
+  return p;
+}
+
 }  // namespace
+
+void steer(const CornerModel& m, double steer, CornerInput& in) {
+  in.rack = m.rack_per_steer_deg * steer;
+  if (!m.pitman) {
+    in.tie = in.rack * m.rack_direction;
+    in.tie_rate = m.rack_direction;
+    return;
+  }
+  const std::optional<SteeringLink> link = solve_pitman_arm(*m.pitman, rad(in.rack), &in.steering_misfit);
+  if (!link) {
+    in.tie = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  in.tie = link->moved(m[Point::CHAS_TiePnt]);
+  in.tie_rate = rad(1) * link->rate(m[Point::CHAS_TiePnt]);
+}
 
 Model build_model(const ModelSpec& spec) {
   const VehicleSpec& v = spec.vehicle;
@@ -271,9 +332,24 @@ Model build_model(const ModelSpec& spec) {
 
   for (Axle a : kAxles) {
     const SteeringSpec& st = spec.axle(a).steering;
-    if (!model.has_rack(a)) continue;
+    if (!model.has_steering(a)) continue;
     CornerModel& l = model.corners[int(corner_of(a, Side::Left))];
     CornerModel& r = model.corners[int(corner_of(a, Side::Right))];
+    if (model.has_pitman_arm(a)) {
+      physical(st.box_ratio, kBoxRatioRange, fmt::format("{} axle: steering.box_ratio", axle_name(a)));
+      const PitmanArm arm = pitman_arm(st.points, ground_z, a);
+      const Vec3 v = solve_pitman_arm(arm, 0)->rate(l[Point::CHAS_TiePnt]);
+      const double sign = left_turn_sign(l, v);
+      if (sign == 0)
+        throw ModelError(fmt::format("{} axle: steering: the Pitman arm's turn moves the left CHAS_TiePnt across its tie "
+                                     "rod (CHAS_TiePnt-UPRI_TiePnt), not along it: the linkage cannot steer the wheel",
+                                     axle_name(a)));
+      for (CornerModel* cm : {&l, &r}) {
+        cm->pitman = arm;
+        cm->rack_per_steer_deg = sign / st.box_ratio;
+      }
+      continue;
+    }
     const Vec3 rack = l[Point::CHAS_TiePnt] - r[Point::CHAS_TiePnt];
     if (rack.norm() < kDegenerate)
       throw ModelError(fmt::format(
@@ -281,14 +357,7 @@ Model build_model(const ModelSpec& spec) {
           axle_name(a)));
     physical(st.c_factor, kCFactorRange, fmt::format("{} axle: steering.c_factor", axle_name(a)));
     const Vec3 dir = rack.normalized();
-    // Which way the rack moves for a left turn depends on whether the steering arm points
-    // forward or rearward: a yaw rotation about the kingpin by +d moves UPRI_TiePnt by
-    // d * k x arm, and the tie rod (length kept) then needs rack travel of the same sign as
-    // (t.(k x arm)) / (t.dir), t the tie-rod vector.
-    const auto [low, k] = steering_axis(*l.type, l.point);
-    const Vec3 arm = l[Point::UPRI_TiePnt] - low;
-    const Vec3 t = l[Point::UPRI_TiePnt] - l[Point::CHAS_TiePnt];
-    const double sign = (t.dot(k.cross(arm)) / t.dot(dir)) > 0 ? 1.0 : -1.0;
+    const double sign = left_turn_sign(l, dir) > 0 ? 1.0 : -1.0;
     for (CornerModel* cm : {&l, &r}) {
       cm->rack_direction = dir;
       cm->rack_per_steer_deg = sign * st.c_factor / 360.0;

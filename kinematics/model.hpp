@@ -9,6 +9,7 @@
 
 #include "base/errors.hpp"
 #include "kinematics/packaging.hpp"
+#include "kinematics/pitman_arm.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/suspension.hpp"
 #include "kinematics/tbar.hpp"
@@ -31,9 +32,13 @@ struct WheelSpec {
 };
 
 struct SteeringSpec {
-  enum class Type { Fixed, Rack };
+  enum class Type { Fixed, Rack, PitmanArm };
   Type type = Type::Fixed;  // Fixed: the tie rod is a toe link to a fixed chassis point
   double c_factor = 0;      // Rack: mm of rack travel per pinion (steering-wheel) revolution
+  // PitmanArm: steering-wheel deg per Pitman-arm deg (the box's ratio; 1: the steering input is
+  // the arm's angle), and the linkage's points (pitman_arm.hpp), hardpoint coordinates.
+  double box_ratio = 1;
+  PitmanPoints points{};
 };
 
 // Compliance of an axle (docs/model.md, "Compliance"; kinematics/compliance.hpp). Without it
@@ -102,6 +107,7 @@ struct PhysicalRange {
 };
 inline constexpr PhysicalRange kMassRange{50, 50000, "kg"}, kCgHeightRange{50, 3000, "mm"},
     kCFactorRange{10, 500, "mm per steering-wheel revolution"},
+    kBoxRatioRange{1, 50, "steering-wheel deg per Pitman-arm deg"},
     kPointReach{0, 5000, "mm from the corner's wheel centre"};  // every hardpoint of a corner
 
 // A model that cannot be built; the message names the axle, side and field.
@@ -121,9 +127,14 @@ struct CornerModel {
   Hardpoints point{};
   Vec3 wheel_centre, spin_axis;  // at static; spin_axis: unit, outward
   double wheel_radius = 0;
-  // Rack travel (mm) moves CHAS_TiePnt along rack_direction; zero for a fixed toe link.
+  // Rack travel (mm) moves CHAS_TiePnt along rack_direction; zero for a fixed toe link and a
+  // Pitman arm, whose steering link carries CHAS_TiePnt instead (the axle's one linkage: both
+  // corners hold it).
   Vec3 rack_direction = Vec3::Zero();
-  double rack_per_steer_deg = 0;  // signed so that positive steering turns the wheels left
+  std::optional<PitmanArm> pitman;
+  // The steering gear's output (rack mm, Pitman-arm deg) per steering-wheel deg, signed so that
+  // positive steering turns the wheels left.
+  double rack_per_steer_deg = 0;
   double tire_width = 0, rim_diameter = 0;
   // The solver's bodies and constraints: body 0 is the upright, turned about the wheel centre.
   Linkage linkage;
@@ -146,6 +157,8 @@ struct Model {
   const VehicleSpec& vehicle() const { return spec.vehicle; }
   bool has(Axle a) const { return spec.has(a); }
   bool has_rack(Axle a) const { return has(a) && spec.axle(a).steering.type == SteeringSpec::Type::Rack; }
+  bool has_pitman_arm(Axle a) const { return has(a) && spec.axle(a).steering.type == SteeringSpec::Type::PitmanArm; }
+  bool has_steering(Axle a) const { return has_rack(a) || has_pitman_arm(a); }
   double track(Axle a) const;   // static, between contact patches, mm
   // Static, front to rear contact patches (mean of the sides), mm; vehicle.wheelbase for a
   // single-axle model.
@@ -156,5 +169,10 @@ struct Model {
 
 // Derives the solver model; throws ModelError for an inconsistent or degenerate description.
 Model build_model(const ModelSpec& spec);
+
+// Sets the input's steering at `steer` (steering-wheel deg): the gear's output, where it puts the
+// tie rod's chassis end and that end's rate; where a Pitman arm's linkage cannot be assembled
+// the tie is not finite (CornerInput::steered()).
+void steer(const CornerModel& m, double steer, CornerInput& in);
 
 }  // namespace hardpoint

@@ -25,7 +25,7 @@ enum class ChannelId : std::uint8_t {
   rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio, bar_arm_angle,
   torsion_bar_twist, torsion_bar_twist_rate,
   roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track,
-  steer_angle, ackerman, steering_ratio, rack_travel, bar_twist, bar_motion_ratio, tbar_heave_angle,
+  steer_angle, ackerman, steering_ratio, rack_travel, pitman_arm_angle, bar_twist, bar_motion_ratio, tbar_heave_angle,
   roll_stiffness, third_spring_length, third_spring_travel, third_spring_motion_ratio,
   wheelbase_left, wheelbase_right, pitch_centre_x_left, pitch_centre_z_left, pitch_centre_x_right,
   pitch_centre_z_right,
@@ -38,10 +38,10 @@ inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_m
 // Which of a solved corner's rates (CornerGeometry, channels.hpp) a channel reads: none, the
 // wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
 enum class Rates { None, Carrier, All };
-// What an axle must have for a channel's columns to exist (Coil: a coil spring, not a torsion bar;
+// What an axle must have for a channel's columns to exist (Steering: a rack or a Pitman arm; Coil: a coil spring, not a torsion bar;
 // Damper: a damper apart from the spring; Load: a sweep under a load, and for a member's force
 // that member).
-enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
+enum class Needs { Nothing, Steering, Rack, PitmanArm, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
 
 struct ChannelInfo {
   ChannelId id;

@@ -229,6 +229,13 @@ SolveReport solve_newton(const CornerModel& m, const CornerInput& in, Pose& pose
 
 SolveReport solve_corner(const CornerModel& m, const CornerInput& in, Pose& pose,
                          const SolverOptions& opt, const SolveReport* previous) {
+  if (!in.steered()) {  // the steering linkage cannot be assembled at this input
+    SolveReport r;
+    r.status = SolveStatus::Unreachable;
+    r.unreachable_body = kSteeringLink;
+    r.misfit = in.steering_misfit;
+    return r;
+  }
   SolveReport r = solve_newton(m, in, pose, opt, previous);
   // The bodies turned about chassis axes follow the upright in closed form (rocker.hpp).
   if (!r.ok()) return r;

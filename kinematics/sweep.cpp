@@ -83,6 +83,9 @@ std::string SweepFailure::message() const {
     return fmt::format("{}: {} (residual {:.3g} mm{})", where, describe(status), residual,
                        worst.empty() ? "" : fmt::format(", worst at {}", worst));
   const std::string by = fmt::format("{:.3g} mm too {}", std::abs(misfit), misfit > 0 ? "long" : "short");
+  if (body == kSteeringLink)
+    return fmt::format("{}: the steering linkage cannot be assembled: its link PITM_LnkPnt-IDLR_LnkPnt is {} to reach "
+                       "the idler arm at any idler-arm angle", where, by);
   if (body == kRocker) return fmt::format("{}: the rocker's rod cannot reach: it is {} at every rocker angle", where, by);
   if (body == kBarArm)
     return fmt::format("{}: the anti-roll bar arm's drop link cannot reach: it is {} at every bar angle", where, by);
@@ -95,8 +98,9 @@ namespace {
 
 CornerInput corner_input(const CornerModel& m, const BodyPose& body, const MotionState& s) {
   // The ground z = 0 seen from the body: n.x = -t_z with n = R^T e_z.
-  return {body.rotation.row(2).transpose(), -body.translation.z(),
-          m.rack_per_steer_deg * s[Motion::Steer]};
+  CornerInput in{body.rotation.row(2).transpose(), -body.translation.z()};
+  steer(m, s[Motion::Steer], in);
+  return in;
 }
 
 MotionState lerp(const MotionState& a, const MotionState& b, double t) {
@@ -179,7 +183,10 @@ Plan plan(const Model& model, const SweepSpec& spec, const MotionAxes& axes, con
   for (Axle a : kAxles) {
     const int l = int(corner_of(a, Side::Left)), r = int(corner_of(a, Side::Right));
     const bool both = layout.corner_needed[l] && layout.corner_needed[r];
-    if (both && mirrors(model.corner(Corner(l)), model.corner(Corner(r)))) {
+    // A Pitman arm's linkage is one for both sides and seldom symmetric: steered, its corners
+    // are each their own.
+    const bool steered = spec.swept == Motion::Steer && model.has_pitman_arm(a);
+    if (both && !steered && mirrors(model.corner(Corner(l)), model.corner(Corner(r)))) {
       mirrored.mirror[int(a)] = true;
       mirrored.solve[r] = false;
     } else if (opposite && (layout.corner_needed[l] || layout.corner_needed[r])) {
@@ -496,6 +503,7 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
     }
     // Signed like the steering input: positive is the travel that turns the wheels left.
     ax.rack_travel = spec.steering.c_factor * car.state[Motion::Steer] / 360;
+    ax.pitman_arm_angle = model.corner(Corner(l)).rack_per_steer_deg * car.state[Motion::Steer];
     ax.steering_ratio = 0;
     if (wheels) ax.roll_stiffness = roll_stiffness(ch.corner[l].wheel_rate_roll, ch.corner[r].wheel_rate_roll, ax.track);
     if (!layout.steering_ratio[int(a)]) continue;

@@ -18,7 +18,7 @@ bool mirrors(const BodyPoint& left, const BodyPoint& right) {
 bool mirrors(const Constraint& left, const Constraint& right) {
   // The normals of a PointOnLine are any two normals of its line: they need not mirror.
   return left.kind == right.kind && mirrors(left.a, right.a) && mirrors(left.b, right.b) &&
-         left.length == right.length && is_mirror_line(left.direction, right.direction);
+         left.length == right.length && is_mirror_line(left.direction, right.direction) && left.steered == right.steered;
 }
 
 // A stage body's axis direction may be flipped (a bar axis runs the same way for both sides).

@@ -340,6 +340,36 @@ TEST(BadInput, SeparateSpringOnARockerAxleOrABodyTheAxleDoesNotHave) {
                                                     "has no upper_arm \\(it has: lower_arm, upright\\)");
 }
 
+const std::string kPitman = "pitman/model.yaml";
+
+TEST(BadInput, PitmanArmMissingAPointOrWithAnArmOnItsAxis) {
+  const std::string missing = variant_of(kPitman, "pitman_missing", "      IDLR_LnkPnt:", "      # IDLR_LnkPnt:");
+  expect_error(hardpoint("check " + missing), missing + ":[0-9]+: front.steering.hardpoints: missing point IDLR_LnkPnt "
+                                                        "\\(a pitman_arm steering has CHAS_PitAx1, CHAS_PitAx2, PITM_LnkPnt, "
+                                                        "CHAS_IdlAx1, CHAS_IdlAx2, IDLR_LnkPnt\\)");
+  const std::string on_axis = variant_of(kPitman, "pitman_on_axis", "PITM_LnkPnt: [-316, 249, 19]", "PITM_LnkPnt: [-445, 249, 60]");
+  expect_error(hardpoint("check " + on_axis), on_axis + ": front axle: steering \\(pitman_arm\\): PITM_LnkPnt lies on the "
+                                                        "Pitman arm's axis \\(CHAS_PitAx1-CHAS_PitAx2\\): the arm has no lever");
+}
+
+TEST(BadInput, PitmanArmWhoseIdlerCannotFollowStopsTheSweepAndSaysWhere) {
+  // A 20 mm idler arm: once the Pitman arm (129 mm) has turned some 20 deg its end is farther
+  // from the idler's axis than the link's length and the idler arm together.
+  const std::string f = variant_of(kPitman, "pitman_reach", "      CHAS_IdlAx1: [-445, -325, 19]   # the idler arm's axis\n      CHAS_IdlAx2: [-445, -325, 119]",
+                                   "      CHAS_IdlAx1: [-336, -325, 19]\n      CHAS_IdlAx2: [-336, -325, 119]");
+  const Outcome r = hardpoint("simulate " + f + " --motion steer --range -480:480:40");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("steer [-+][0-9.]+ deg: corner fl could not be assembled: the steering "
+                                                  "linkage cannot be assembled: its link PITM_LnkPnt-IDLR_LnkPnt is "
+                                                  "[0-9.e-]+ mm too (long|short) to reach the idler arm at any idler-arm angle")))
+      << r.err;
+}
+
+TEST(Examples, PitmanArmTruckFrontSimulatesEveryMotion) {
+  expect_every_motion_simulates(kPitman, {"heave --range -80:80:10", "roll --range -3:3:0.5", "pitch --range -2:2:0.5",
+                                          "steer --range -480:480:40"});
+}
+
 TEST(Examples, FsaeCarSimulatesEveryMotion) {
   for (const std::string& example : {kFsae, kFsaeTBar, std::string("fsae/model-third-spring.yaml")})
     expect_every_motion_simulates(example, {"heave --range -40:40:5", "roll --range -3:3:0.5", "pitch --range -2:2:0.5",

@@ -85,7 +85,9 @@ void expect_jacobian_matches_finite_differences(const CornerModel& m, unsigned s
     VecN d(6);
     for (int k = 0; k < 6; ++k) d[k] = k < 3 ? 0.05 * u(rng) : 20 * u(rng);
     const Pose pose = perturbed(m, Pose{}, d);
-    const CornerInput in{Vec3(0.02 * u(rng), 0.03 * u(rng), 1).normalized(), 10 * u(rng), 15 * u(rng)};
+    const Vec3 normal = Vec3(0.02 * u(rng), 0.03 * u(rng), 1).normalized();
+    const double offset = 10 * u(rng);
+    const CornerInput in = test::at_rack(m, normal, offset, 15 * u(rng));
     MatN J;
     residual(m, in, pose, &J);
     for (int k = 0; k < 6; ++k) {
@@ -108,9 +110,9 @@ TEST(Gt3Invariants, SolverConvergesBelowTheRequiredResidual) {
   const Model model = test::gt3();
   const CornerModel& m = model.corner(Corner::FL);
   Pose pose;
-  const SolveReport rep = solve_corner(m, CornerInput{Vec3::UnitZ(), 30, 10}, pose);
+  const SolveReport rep = solve_corner(m, test::at_rack(m, Vec3::UnitZ(), 30, 10), pose);
   ASSERT_TRUE(rep.ok());
-  EXPECT_LT(residual(m, CornerInput{Vec3::UnitZ(), 30, 10}, pose).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(residual(m, test::at_rack(m, Vec3::UnitZ(), 30, 10), pose).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace
@@ -148,7 +150,7 @@ TEST_F(Solver, TangentPredictorLeavesASecondOrderResidual) {
   predictor_only.max_iterations = 1;
   auto left_by_predictor = [&](double offset, double rack) {
     Pose p = start;
-    const SolveReport rep = solve_corner(m, CornerInput{Vec3::UnitZ(), offset, rack}, p, predictor_only, &at_rest);
+    const SolveReport rep = solve_corner(m, test::at_rack(m, Vec3::UnitZ(), offset, rack), p, predictor_only, &at_rest);
     EXPECT_EQ(rep.status, SolveStatus::NotConverged);
     return rep.residual;
   };
@@ -397,8 +399,8 @@ TEST(SolveReport, SolvesWithTheJacobianAtTheReturnedPose) {
     int step = 0;
     for (const CornerInput& in : {CornerInput{Vec3::UnitZ(), 0, 0}, CornerInput{Vec3::UnitZ(), 5, 0},
                                   CornerInput{Vec3::UnitZ(), 10, 0}, CornerInput{Vec3::UnitZ(), 30, 0},
-                                  CornerInput{Vec3::UnitZ(), 30, 8}, CornerInput{tilted, 25, 8},
-                                  CornerInput{tilted, -20, -5}}) {
+                                  test::at_rack(m, Vec3::UnitZ(), 30, 8), test::at_rack(m, tilted, 25, 8),
+                                  test::at_rack(m, tilted, -20, -5)}) {
       SCOPED_TRACE(fmt::format("{}, step {}", model->spec.name, step));
       const SolveReport rep = solve_corner(m, in, pose, {}, step++ == 0 ? nullptr : &previous);
       ASSERT_TRUE(rep.ok());

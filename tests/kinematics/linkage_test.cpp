@@ -9,13 +9,15 @@
 namespace hardpoint {
 namespace {
 
+const Vec3 kRackAxis = Vec3(0, 1, 0.1).normalized();
+
 Linkage two_bodies() {
   Linkage l;
   l.bodies = 2;
   l.reference = {Vec3(0, 700, 300), Vec3(0, 300, 500)};
   l.add(distance({0, {50, 650, 150}}, {kChassis, {100, 300, 150}}));
   Constraint rack = distance({0, {120, 650, 200}}, {kChassis, {120, 250, 200}});
-  rack.direction = Vec3(0, 1, 0.1).normalized();
+  rack.steered = true;
   l.add(rack);
   l.add(distance({0, {0, 680, 400}}, {1, {20, 320, 480}}));  // a rod between the bodies
   for (const Constraint& c : rotation_about_axis(1, {-40, 300, 500}, {60, 310, 505})) l.add(c);
@@ -37,6 +39,8 @@ TEST(ConstraintKinds, JacobianEqualsCentralFiniteDifferences) {
     for (int k = 0; k < l.unknowns(); ++k) d[k] = k % 6 < 3 ? 0.05 * u(rng) : 20 * u(rng);
     const Pose pose = perturbed(l, Pose{}, d);
     CornerInput in{Vec3(0.02 * u(rng), 0.03 * u(rng), 1).normalized(), 10 * u(rng), 15 * u(rng)};
+    in.tie_rate = kRackAxis;  // the steered tie rod's inner end moves along it with the rack
+    in.tie = in.rack * in.tie_rate;
     VecN f;
     MatN J;
     linkage_residual(l, in, pose, f, &J);
@@ -59,9 +63,9 @@ TEST(ConstraintKinds, JacobianEqualsCentralFiniteDifferences) {
     ASSERT_EQ(rack.size(), l.rows);
     const double h = 1e-4;
     VecN plus, minus;
-    in.rack += h;
+    in.tie += h * in.tie_rate;
     linkage_residual(l, in, pose, plus, static_cast<MatN*>(nullptr));
-    in.rack -= 2 * h;
+    in.tie -= 2 * h * in.tie_rate;
     linkage_residual(l, in, pose, minus, static_cast<MatN*>(nullptr));
     const VecN fd = (plus - minus) / (2 * h);
     EXPECT_GT(std::abs(fd[1]), 0.5);  // the rack-driven row, the only one that moves

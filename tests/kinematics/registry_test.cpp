@@ -19,9 +19,10 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   std::set<ChannelId> written;
   // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars and third springs.
   // Heave again under a load: the force channels (refused with a torsion bar). The five-link
-  // car: its links' forces.
+  // car: its links' forces. The truck front: its Pitman arm.
   const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link})
+  const Model pitman = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/pitman/model.yaml");
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;

@@ -18,6 +18,14 @@ inline double value(const SweepResult& r, std::size_t row, const std::string& co
   return c ? r.at(row, *c) : 0.0;
 }
 
+// A corner's input at ground offset `offset` along `normal` and rack travel `rack` (mm), its tie
+// rod's inner end moved as a sweep moves it (steer()); a toe link's does not move.
+inline CornerInput at_rack(const CornerModel& m, const Vec3& normal, double offset, double rack) {
+  CornerInput in{normal, offset};
+  if (m.rack_per_steer_deg != 0) steer(m, rack / m.rack_per_steer_deg, in);
+  return in;
+}
+
 inline Model gt3() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml"); }
 inline Model fsae() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model.yaml"); }
 inline Model fsae_third_spring() {
