@@ -66,7 +66,7 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
   for (Corner k : kCorners)
     if (model.has(axle_of(k)))
       for (const PickupForce& p : c.corner[std::size_t(k)].pickups)
-        cell(fmt::format("|{}| [N]", point_name(p.point)), k, fmt::format("{:.1f}", p.force.norm()));
+        cell(fmt::format("|{}| [N]", p.name), k, fmt::format("{:.1f}", p.force.norm()));
   say("\ncase {}\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", c.load.name, "member [N, tension +]", "fl", "fr", "rl", "rr");
   for (const std::string& r : rows) {
     const auto& v = cells[r];

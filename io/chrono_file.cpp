@@ -185,7 +185,7 @@ void read_antiroll_bar(const Doc& d, const Vec3& location, const Template& suspe
   axle.layout->bar = bar;
   axle.left["CHAS_BarPnt"] = kMm * (location + Vec3(0, length, 0));
   axle.left["BARA_LnkPnt"] = kMm * (location + Vec3(width, length, 0));
-  axle.left[std::string(point_name(mount_point(bar.on, false)))] = kMm * (location + Vec3(width, length, height));
+  axle.left[std::string(mount_point(bar.on, false).name)] = kMm * (location + Vec3(width, length, height));
 }
 
 // The U-bar as an AntirollBarRSD (read_antiroll_bar's shape) and its location in `entry`:
@@ -193,7 +193,7 @@ void read_antiroll_bar(const Doc& d, const Vec3& location, const Template& suspe
 json antiroll_bar_json(const std::string& title, const ExchangeAxle& x, const BarSpec& bar, const std::string& axle,
                        json& entry) {
   const Vec3 bearing = x.left.at("CHAS_BarPnt") / kMm, end = x.left.at("BARA_LnkPnt") / kMm,
-             drop = x.left.at(std::string(point_name(mount_point(bar.on, false)))) / kMm;
+             drop = x.left.at(std::string(mount_point(bar.on, false).name)) / kMm;
   const Vec3 arm = end - bearing, link = drop - end;
   constexpr double kTolerance = 1e-9;  // m: the shape is exact or it is not Chrono's
   if (std::abs(arm.y()) > kTolerance || std::abs(arm.z()) > kTolerance || std::abs(link.x()) > kTolerance ||
@@ -201,7 +201,7 @@ json antiroll_bar_json(const std::string& title, const ExchangeAxle& x, const Ba
     throw InputError(fmt::format("{} axle: the U-bar is not an AntirollBarRSD: Chrono's arm runs along X from the "
                                  "bearing (BARA_LnkPnt - CHAS_BarPnt = [{:.6g}, {:.6g}, {:.6g}] mm) and its drop link "
                                  "is vertical ({} - BARA_LnkPnt = [{:.6g}, {:.6g}, {:.6g}] mm); export it with --format csv or adams",
-                                 axle, kMm * arm.x(), kMm * arm.y(), kMm * arm.z(), point_name(mount_point(bar.on, false)),
+                                 axle, kMm * arm.x(), kMm * arm.y(), kMm * arm.z(), mount_point(bar.on, false).name,
                                  kMm * link.x(), kMm * link.y(), kMm * link.z()));
   entry["Antirollbar Location"] = {bearing.x(), 0.0, bearing.z()};
   return {{"Name", title + " anti-roll bar"},

@@ -27,7 +27,7 @@ AxleLayout layout(const ExchangeLayout& l) { return axle_layout(l.type, l.actuat
 // The layout's point names and kWheelCentre, sorted.
 std::vector<std::string> names_of(const ExchangeLayout& l) {
   std::vector<std::string> names{std::string(kWheelCentre)};
-  for (const TypePoint& t : layout(l).points) names.emplace_back(point_name(t.point));
+  for (const TypePoint& t : layout(l).points) names.emplace_back(t.name);
   std::ranges::sort(names);
   return names;
 }
@@ -100,7 +100,7 @@ Hardpoints points_of(const std::map<std::string, Vec3>& given, const ExchangeLay
                                  extra.empty() ? "" : fmt::format("not points of it: {}", fmt::join(extra, ", ")),
                                  layout(l).what(), fmt::join(want, ", ")));
   Hardpoints h{};
-  for (const TypePoint& t : layout(l).points) at(h, t.point) = given.at(std::string(point_name(t.point)));
+  for (const TypePoint& t : layout(l).points) at(h, t.point) = given.at(std::string(t.name));
   return h;
 }
 
@@ -157,13 +157,13 @@ std::optional<ExchangeLayout> layout_of(const std::vector<std::string>& names) {
 }
 
 std::vector<std::string> exchange_point_names() {
-  std::vector<Point> points;
+  std::vector<TypePoint> points;
   for (const ExchangeLayout& l : exchange_layouts())
     for (const TypePoint& t : layout(l).points)
-      if (std::ranges::find(points, t.point) == points.end()) points.push_back(t.point);
-  std::ranges::sort(points);
+      if (std::ranges::find(points, t.name, &TypePoint::name) == points.end()) points.push_back(t);
+  std::ranges::sort(points, {}, &TypePoint::point);
   std::vector<std::string> names;
-  for (Point p : points) names.emplace_back(point_name(p));
+  for (const TypePoint& p : points) names.emplace_back(p.name);
   names.emplace_back(kWheelCentre);
   return names;
 }
@@ -381,7 +381,7 @@ Exchange from_model_spec(const ModelSpec& spec) {
       if (s == Side::Right && !asymmetric) continue;
       auto& points = s == Side::Left ? x.left : x.right;
       const Hardpoints h = ax.hardpoints(s);
-      for (const TypePoint& t : ax.layout().points) points[std::string(point_name(t.point))] = at(h, t.point);
+      for (const TypePoint& t : ax.layout().points) points[std::string(t.name)] = at(h, t.point);
       points[std::string(kWheelCentre)] = model.corner(corner_of(a, s)).wheel_centre + Vec3(0, 0, ground);
     }
     const WheelSpec& w = ax.wheel_left;

@@ -22,10 +22,10 @@ void write_forces_csv(const Model& model, const std::vector<CaseForces>& cases, 
       const CornerForces& f = c.corner[std::size_t(k)];
       const std::string_view corner = corner_name(k);
       for (const MemberForce& m : f.members)
-        out += fmt::format("{},{},member,{},{}-{},{:.6g},N,{},,,\n", c.load.name, corner, m.name, point_name(m.a),
-                           point_name(m.b), m.force, sense(m.force));
+        out += fmt::format("{},{},member,{},{}-{},{:.6g},N,{},,,\n", c.load.name, corner, m.name, m.ends[0],
+                           m.ends[1], m.force, sense(m.force));
       for (const PickupForce& p : f.pickups)
-        out += fmt::format("{},{},pickup,{},,{:.6g},N,,{:.6g},{:.6g},{:.6g}\n", c.load.name, corner, point_name(p.point),
+        out += fmt::format("{},{},pickup,{},,{:.6g},N,,{:.6g},{:.6g},{:.6g}\n", c.load.name, corner, p.name,
                            p.force.norm(), p.force.x(), p.force.y(), p.force.z());
       if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar)
         out += fmt::format("{},{},bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.bar_torque);
@@ -45,8 +45,8 @@ nlohmann::json forces_json(const Model& model, const MotionState& state, const s
       const WheelLoad& w = c.load.wheel[std::size_t(k)];
       nlohmann::json members = nlohmann::json::array(), pickups = nlohmann::json::array();
       for (const MemberForce& m : f.members)
-        members.push_back({{"name", m.name}, {"ends", {point_name(m.a), point_name(m.b)}}, {"force_N", m.force}, {"sense", sense(m.force)}});
-      for (const PickupForce& p : f.pickups) pickups.push_back({{"point", point_name(p.point)}, {"force_N", xyz(p.force)}});
+        members.push_back({{"name", m.name}, {"ends", {m.ends[0], m.ends[1]}}, {"force_N", m.force}, {"sense", sense(m.force)}});
+      for (const PickupForce& p : f.pickups) pickups.push_back({{"point", p.name}, {"force_N", xyz(p.force)}});
       nlohmann::json corner{{"load", {{"contact_patch_force_N", xyz(w.force)}, {"contact_patch_moment_Nm", xyz(w.moment)},
                                       {"wheel_centre_force_N", xyz(w.centre_force)}}},
                             {"members", members},

@@ -132,8 +132,8 @@ Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const
   Hardpoints h{};
   for (const auto& kv : node) {
     const std::string name = ctx.key(kv.first, path);
-    const auto p = point_from_name(name);
-    if (!p || !layout.has(*p))
+    const auto p = layout.find(name);
+    if (!p)
       ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} (expected one of: {})", path, name,
                                      layout.what(), layout.point_names()));
     if (given[std::size_t(*p)]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", path, name));
@@ -142,7 +142,7 @@ Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const
   }
   for (const TypePoint& t : layout.points)
     if (!given[std::size_t(t.point)])
-      ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, point_name(t.point),
+      ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, t.name,
                                  layout.what(), layout.point_names()));
   return h;
 }
@@ -318,11 +318,12 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
   if (!b.IsMap()) ctx.fail(b, fmt::format("{}.bushings must map point names to {{stiffness: [kx, ky, kz]}}", path));
   const std::vector<Point> allowed = bushing_points(a.layout());
   std::vector<std::string_view> names;
-  for (Point p : allowed) names.push_back(point_name(p));
+  const AxleLayout layout = a.layout();
+  for (Point p : allowed) names.push_back(layout.name(p));
   std::set<std::string> seen;
   for (const auto& kv : b) {
     const std::string name = ctx.key(kv.first, path + ".bushings"), where = path + ".bushings." + name;
-    const auto p = point_from_name(name);
+    const auto p = layout.find(name);
     if (!p || std::find(allowed.begin(), allowed.end(), *p) == allowed.end())
       ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
                                      where, a.layout().what(), fmt::join(names, ", ")));
@@ -448,7 +449,7 @@ void emit_vec(YAML::Emitter& out, const Vec3& v) {
 void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layout) {
   out << YAML::BeginMap;
   for (const TypePoint& t : layout.points) {
-    out << YAML::Key << std::string(point_name(t.point)) << YAML::Value;
+    out << YAML::Key << std::string(t.name) << YAML::Value;
     emit_vec(out, at(h, t.point));
   }
   out << YAML::EndMap;
@@ -487,7 +488,7 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
   if (ax.bushings.empty()) return;
   out << YAML::Key << "bushings" << YAML::Value << YAML::BeginMap;
   for (const BushingSpec& b : ax.bushings) {
-    out << YAML::Key << std::string(point_name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
+    out << YAML::Key << std::string(ax.layout().name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
         << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
     out << YAML::EndSeq;

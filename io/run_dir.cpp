@@ -100,7 +100,7 @@ json region_json(const study::StudyProblem& p) {
   json regions = json::array();
   for (const auto& v : p.study().design) {
     const Corner corner = corner_of(v.axle, v.symmetric ? Side::Left : v.side);
-    const json where = {{"point", point_name(v.point)}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
+    const json where = {{"point", v.name}, {"axle", axle_name(v.axle)}, {"corner", corner_name(corner)}};
     // The region's shape, then each exclusion as its own entry marked "exclude".
     const auto add = [&](const genetic::Shape<3>& s, bool exclusion) {
       json r = where;
@@ -521,7 +521,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     const Vec3 d(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
     const auto& v = s.design[i];
     points += fmt::format("{},{}{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f}\n",
-                          point_name(v.point), axle_name(v.axle), v.symmetric ? "" : v.side == Side::Left ? " left" : " right",
+                          v.name, axle_name(v.axle), v.symmetric ? "" : v.side == Side::Left ? " left" : " right",
                           a[0], a[1], a[2], b[0], b[1], b[2], d.x(), d.y(), d.z(), d.norm());
   }
   tables.write("points.csv", points);

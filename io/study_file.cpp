@@ -92,17 +92,21 @@ genetic::Shape<3> shape(const YamlContext& ctx, const YAML::Node& n, const std::
   }
 }
 
-study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& n, std::size_t i) {
+study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& n, std::size_t i, const ModelSpec& baseline) {
   const std::string path = fmt::format("design[{}]", i);
   ctx.check_keys(n, path, {"point", "axle", "side", "box", "sphere", "cylinder", "ellipsoid", "exclude", "boundary"});
   study::DesignVariable v;
   const YAML::Node pn = ctx.child(n, "point", path);
-  const auto point = point_from_name(pn.IsScalar() ? pn.Scalar() : "");
-  if (!point) ctx.fail(pn, fmt::format("{}.point: unknown point '{}'", path, pn.Scalar()));
-  v.point = *point;
+  if (!pn.IsScalar()) ctx.fail(pn, fmt::format("{}.point: expected a point's name", path));
+  v.name = pn.Scalar();
   const std::string axle = ctx.text(n, "axle", path);
   if (axle != "front" && axle != "rear") ctx.fail(n["axle"], fmt::format("{}.axle: expected front or rear, got '{}'", path, axle));
   v.axle = axle == "front" ? Axle::Front : Axle::Rear;
+  // The axle's layout names its points (an axle the model lacks is the study's error).
+  if (baseline.has(v.axle))
+    if (const AxleLayout layout = baseline.axle(v.axle).layout(); !layout.find(v.name))
+      ctx.fail(pn, fmt::format("{}.point: unknown point '{}' (the {} axle's {} has: {})", path, v.name, axle,
+                               layout.what(), layout.point_names()));
   const std::string side = n["side"] ? ctx.text(n, "side", path) : "symmetric";
   if (side != "symmetric" && side != "left" && side != "right")
     ctx.fail(n["side"], fmt::format("{}.side: expected symmetric, left or right, got '{}'", path, side));
@@ -579,7 +583,7 @@ study::Study read_study(const std::filesystem::path& file) {
     ctx.fail(b, "include_baseline: expected true or false");
   const YAML::Node design = ctx.child(root, "design", "study");
   if (!design.IsSequence()) ctx.fail(design, "design: expected a list of design variables");
-  for (std::size_t i = 0; i < design.size(); ++i) s.design.push_back(design_variable(ctx, design[i], i));
+  for (std::size_t i = 0; i < design.size(); ++i) s.design.push_back(design_variable(ctx, design[i], i, s.baseline));
   const YAML::Node evals = ctx.child(root, "evaluations", "study");
   if (!evals.IsMap()) ctx.fail(evals, "evaluations: expected a mapping of names to motions");
   std::set<std::string> names;

@@ -65,7 +65,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   if (m.layout.bar.type == BarSpec::Type::UBar) {
     g.bar_rate = point_rate.angle_rate(kBarArm);
   } else if (m.layout.bar.type == BarSpec::Type::TBar) {
-    const Point lower = mount_point(m.layout.bar.on, false);
+    const Point lower = mount_point(m.layout.bar.on, false).point;
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
   if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
@@ -122,7 +122,7 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   // Mirror-image motions give equal angles: the right rocker's axis is the mirrored left's.
   c.rocker_angle = m.side * deg(g.rocker_angle);
   c.rocker_angle_rate = m.side * deg(g.rocker_rate / g.centre_rise_rate);
-  const Point rod = mount_point(layout.actuation.rod_on, true);
+  const Point rod = mount_point(layout.actuation.rod_on, true).point;
   c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
   c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
   c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
@@ -419,7 +419,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         emit(col, [get, i = int(c), k = col.xyz](const StepChannels&, const StepGeometry& geo) { return get(*geo[i])[k]; });
     };
     for (const TypePoint& t : layout.axle[int(axle_of(c))].points) {
-      col.point = t.point;
+      col.point = t;
       point([p = t.point](const CornerGeometry& g) -> const Vec3& { return g[p]; });
     }
     col.locus = Column::Locus::WheelCentre;
@@ -443,7 +443,7 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
   if (col.kind == Column::Kind::Position) {
     // A T-bar's points are solved from both corners of its axle.
     const Axle a = axle_of(col.corner);
-    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point) == kTBar;
+    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point.point) == kTBar;
     for (Corner c : kCorners) r.geometry[int(c)] = c == col.corner || (tbar && axle_of(c) == a);
     return r;
   }

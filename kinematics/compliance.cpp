@@ -176,7 +176,7 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
         }
     if (!used)
       throw ModelError(fmt::format("{} axle: a bushing at {}: no link holding the upright ends there",
-                                   axle_name(axle_of(c)), point_name(b.point)));
+                                   axle_name(axle_of(c)), m.layout.name(b.point)));
     if (b.point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
     if (b.rotational != Vec3::Zero()) {
       // About the arm's pivot axis, N mm per rad from N m per deg.

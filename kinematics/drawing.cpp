@@ -31,11 +31,11 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
       g.corners[key] = corner_name(c);
     }
     for (auto [a, b] : layout.links)
-      g.links.emplace_back(fmt::format("{}_{}", point_name(a), corner_name(c)),
-                           fmt::format("{}_{}", point_name(b), corner_name(c)));
+      g.links.emplace_back(fmt::format("{}_{}", layout.name(a), corner_name(c)),
+                           fmt::format("{}_{}", layout.name(b), corner_name(c)));
     const auto element = [&](Element::Kind kind, std::pair<Point, Point> ends) {
-      g.elements.push_back({kind, fmt::format("{}_{}", point_name(ends.first), corner_name(c)),
-                            fmt::format("{}_{}", point_name(ends.second), corner_name(c))});
+      g.elements.push_back({kind, fmt::format("{}_{}", layout.name(ends.first), corner_name(c)),
+                            fmt::format("{}_{}", layout.name(ends.second), corner_name(c))});
     };
     if (!layout.coil_spring()) {  // a torsion bar on the rocker axis: the damper alone has ends
       element(Element::Kind::damper, layout.damper);
@@ -52,7 +52,7 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
          2 * m.wheel_radius,
          m.tire_width};
     for (const TypePoint& t : layout.points)
-      if (t.body == kUpright) w.carrier.push_back(fmt::format("{}_{}", point_name(t.point), corner_name(c)));
+      if (t.body == kUpright) w.carrier.push_back(fmt::format("{}_{}", t.name, corner_name(c)));
   }
   // A U-bar's tube runs across the car, from one side's bearing to the other's (a T-bar's
   // lever halves meet at its junction: the layout's links draw it).

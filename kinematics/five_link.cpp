@@ -15,9 +15,12 @@ namespace {
 using P = Point;
 
 constexpr TypePoint kPoints[] = {
-    {P::CHAS_LowFor, kChassis}, {P::UPRI_LowFor, kUpright}, {P::CHAS_LowAft, kChassis}, {P::UPRI_LowAft, kUpright},
-    {P::CHAS_UppFor, kChassis}, {P::UPRI_UppFor, kUpright}, {P::CHAS_UppAft, kChassis}, {P::UPRI_UppAft, kUpright},
-    {P::CHAS_TiePnt, kChassis}, {P::UPRI_TiePnt, kUpright}, {P::NSMA_AttPnt, kUpright}, {P::CHAS_AttPnt, kChassis}};
+    {P::CHAS_LowFor, kChassis, "CHAS_LowFor"}, {P::UPRI_LowFor, kUpright, "UPRI_LowFor"},
+    {P::CHAS_LowAft, kChassis, "CHAS_LowAft"}, {P::UPRI_LowAft, kUpright, "UPRI_LowAft"},
+    {P::CHAS_UppFor, kChassis, "CHAS_UppFor"}, {P::UPRI_UppFor, kUpright, "UPRI_UppFor"},
+    {P::CHAS_UppAft, kChassis, "CHAS_UppAft"}, {P::UPRI_UppAft, kUpright, "UPRI_UppAft"},
+    {P::CHAS_TiePnt, kChassis, "CHAS_TiePnt"}, {P::UPRI_TiePnt, kUpright, "UPRI_TiePnt"},
+    {P::NSMA_AttPnt, kUpright, "NSMA_AttPnt"}, {P::CHAS_AttPnt, kChassis, "CHAS_AttPnt"}};
 // Each link's ends; the links' upright ends may coincide (two links meeting at a ball joint
 // are an A-arm).
 constexpr std::pair<P, P> kDistinct[] = {{P::CHAS_LowFor, P::UPRI_LowFor}, {P::CHAS_LowAft, P::UPRI_LowAft},

@@ -46,14 +46,14 @@ std::pair<Vec3, Vec3> bearings(const Loads& loads, int body, const Vec3& p1, con
 }
 
 // Adds a force (body frame) on the chassis at p to the pickups, in the ground frame.
-void add_pickup(CornerForces& out, const BodyPose& body, Point p, const Vec3& force_body) {
+void add_pickup(CornerForces& out, const AxleLayout& layout, const BodyPose& body, Point p, const Vec3& force_body) {
   const Vec3 f = body.rotation * force_body;
   for (std::size_t i = 0; i < out.pickups.count; ++i)
     if (out.pickups.item[i].point == p) {
       out.pickups.item[i].force += f;
       return;
     }
-  out.pickups.push({p, f});
+  out.pickups.push({p, f, layout.name(p)});
 }
 
 // Of a lever's rotation about `axis`: a link's force along e at q has moment arm
@@ -119,9 +119,9 @@ CornerStatics corner_statics(const CornerModel& m) {
     index = int(s.members.count);
     s.members.push({name, a, b, m.body_point(a), m.body_point(b), -1});
   };
-  if (layout.actuation.rocker()) element(s.rod, actuation_name(layout.actuation.type), mount_point(layout.actuation.rod_on, true), P::ROCK_RodPnt);
+  if (layout.actuation.rocker()) element(s.rod, actuation_name(layout.actuation.type), mount_point(layout.actuation.rod_on, true).point, P::ROCK_RodPnt);
   if (layout.bar.type != BarSpec::Type::None) {
-    const Point lower = mount_point(layout.bar.on, false);
+    const Point lower = mount_point(layout.bar.on, false).point;
     const Point upper = layout.bar.type == BarSpec::Type::UBar ? P::BARA_LnkPnt : P::TBAR_LnkPnt;
     element(s.drop_link, "drop_link", lower, upper);
   }
@@ -248,11 +248,11 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   out.unbalanced = out.row[l.ground_row];
 
   // Members, and the chassis' side of every joint.
-  auto on_chassis = [&](Point p, const Vec3& force_body) { add_pickup(out, body, p, force_body); };
+  auto on_chassis = [&](Point p, const Vec3& force_body) { add_pickup(out, m.layout, body, p, force_body); };
   for (std::size_t i = 0; i < s.members.count; ++i) {
     const CornerStatics::Member& mb = s.members.item[i];
     const double t = mb.row >= 0 ? out.row[mb.row] : tension[i];
-    out.members.push({mb.name, mb.a, mb.b, t});
+    out.members.push({mb.name, mb.a, mb.b, t, {m.layout.name(mb.a), m.layout.name(mb.b)}});
     // A tension pulls the chassis end towards the other.
     if (mb.pb.body == kChassis) on_chassis(mb.b, t * along[i]);
   }
@@ -335,8 +335,8 @@ void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::ar
   if (tube.count == 2) {
     const auto [left, right] = bearings(tube, kBarArm, model.corner(Corner(l))[P::CHAS_BarPnt],
                                         model.corner(Corner(r))[P::CHAS_BarPnt]);
-    add_pickup(out[l], body, P::CHAS_BarPnt, -left);
-    add_pickup(out[r], body, P::CHAS_BarPnt, -right);
+    add_pickup(out[l], model.corner(Corner(l)).layout, body, P::CHAS_BarPnt, -left);
+    add_pickup(out[r], model.corner(Corner(r)).layout, body, P::CHAS_BarPnt, -right);
   }
 }
 

@@ -66,10 +66,12 @@ struct MemberForce {
   std::string_view name;  // docs/forces.md lists them
   Point a = Point::CHAS_LowFor, b = Point::CHAS_LowFor;
   double force = 0;  // N, tension positive
+  std::array<std::string_view, 2> ends{};  // a's and b's names, as the layout gives them
 };
 struct PickupForce {
   Point point = Point::CHAS_LowFor;
   Vec3 force = Vec3::Zero();  // N on the chassis, ground frame
+  std::string_view name;      // the point's, as the layout gives it
 };
 
 struct CornerForces {

@@ -15,12 +15,6 @@ constexpr double kDegenerate = 1e-6;
 constexpr double kSameHeight = 1e-9;
 }  // namespace
 
-std::optional<Point> point_from_name(std::string_view name) {
-  for (std::size_t i = 0; i < kPointCount; ++i)
-    if (point_name(Point(i)) == name) return Point(i);
-  return std::nullopt;
-}
-
 Hardpoints mirror(const Hardpoints& h) {
   Hardpoints m;
   for (std::size_t i = 0; i < kPointCount; ++i) m[i] = mirror(h[i]);
@@ -85,14 +79,14 @@ void add_stages(CornerModel& m, const Vec3& other_bar) {
       m.stage[m.stages++] = {Stage::Kind::Follow, body, m[a], (m[b] - m[a]).normalized(), m[ball], m.body_point(ball), 0};
   if (uses(kRocker))
     link(kRocker, m[P::CHAS_RocAx1], (m[P::CHAS_RocAx2] - m[P::CHAS_RocAx1]).normalized(), P::ROCK_RodPnt,
-         mount_point(m.layout.actuation.rod_on, true));
+         mount_point(m.layout.actuation.rod_on, true).point);
   if (uses(kBarArm)) {
     const Vec3 axis = m.side * (m[P::CHAS_BarPnt] - other_bar);
     require(axis.norm() > kDegenerate, m.corner,
             "the left and right CHAS_BarPnt coincide; the anti-roll bar's axis runs through them");
     require(axis.normalized().cross(m[P::BARA_LnkPnt] - m[P::CHAS_BarPnt]).norm() > kDegenerate, m.corner,
             "BARA_LnkPnt lies on the anti-roll bar's axis (through both CHAS_BarPnt): the bar arm has no lever");
-    link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false));
+    link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false).point);
   }
 }
 
@@ -110,7 +104,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
 
   for (auto [a, b] : layout.distinct)
     require((at(h, a) - at(h, b)).norm() > kDegenerate, c,
-            fmt::format("{} and {} coincide; they must be distinct points", point_name(a), point_name(b)));
+            fmt::format("{} and {} coincide; they must be distinct points", layout.name(a), layout.name(b)));
   for (const OffAxis& o : layout.off_axis) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
     require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > kDegenerate * axis.squaredNorm(), c, o.what);
@@ -126,8 +120,8 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
               : fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
                             "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
                             "spindle length undefined)",
-                            point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
-                            point_name(type.kingpin_high)));
+                            layout.name(type.kingpin_high), layout.name(type.kingpin_low), layout.name(type.kingpin_low),
+                            layout.name(type.kingpin_high)));
   require(w.tire_diameter > 0, c, "wheel.tire_diameter must be positive");
   require(w.rim_diameter > 0 && w.rim_diameter < w.tire_diameter, c,
           "wheel.rim_diameter must be positive and smaller than tire_diameter");
@@ -159,17 +153,17 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   // 1000 times out), nor a corner whose points all lie within a few mm (a file in metres read
   // as mm: the whole linkage in 2 mm).
   double span = 0;
-  std::pair<Point, Point> widest{};
+  std::pair<const TypePoint*, const TypePoint*> widest{layout.points.begin(), layout.points.begin()};
   for (auto t = layout.points.begin(); t != layout.points.end(); ++t) {
     if (const double d = (at(h, t->point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
-      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t->point), kPointReach.lo,
+      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", t->name, kPointReach.lo,
                                     kPointReach.hi, kPointReach.unit, d));
     for (auto u = std::next(t); u != layout.points.end(); ++u)  // each pair once
-      if (const double d = (at(h, t->point) - at(h, u->point)).norm(); d > span) span = d, widest = {t->point, u->point};
+      if (const double d = (at(h, t->point) - at(h, u->point)).norm(); d > span) span = d, widest = {t, u};
   }
   require(span >= kLeastCornerSpan, c,
           fmt::format("the hardpoints span {:.6g} mm ({} to {}), expected at least {:g} mm: a file in metres read as mm?",
-                      span, point_name(widest.first), point_name(widest.second), kLeastCornerSpan));
+                      span, widest.first->name, widest.second->name, kLeastCornerSpan));
   Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
   other_bar.z() -= ground_z;
   add_stages(m, other_bar);
@@ -185,7 +179,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
       throw ModelError(fmt::format(
           "{} axle: the T-bar is one body for both sides, so the left and right {} must be one point "
           "(left y {}, right y {}); with mirrored hardpoints put it on the centre plane y = 0",
-          axle_name(a), point_name(p), l[p].y(), r[p].y()));
+          axle_name(a), l.layout.name(p), l[p].y(), r[p].y()));
   TBar t;
   t.pivot = l[P::CHAS_TbrPiv];
   t.axis = (l[P::CHAS_TbrAxs] - t.pivot).normalized();
@@ -196,7 +190,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
         axle_name(a)));
   t.junction = l[P::TBAR_Junc];
   t.shaft = (t.junction - t.pivot).normalized();
-  t.lower = mount_point(on, false);
+  t.lower = mount_point(on, false).point;
   for (const CornerModel* m : {&l, &r}) {
     const std::size_t i = std::size_t(side_of(m->corner));
     t.end[i] = (*m)[P::TBAR_LnkPnt];

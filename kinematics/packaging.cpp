@@ -55,7 +55,9 @@ namespace {
 
 constexpr std::array<char, 3> kXyz{'x', 'y', 'z'};
 
-std::string column(Point p, Corner c, int k) { return fmt::format("{}_{}_{}", point_name(p), corner_name(c), kXyz[k]); }
+std::string column(const AxleLayout& l, Point p, Corner c, int k) {
+  return fmt::format("{}_{}_{}", l.name(p), corner_name(c), kXyz[k]);
+}
 
 // The orthonormal frame of three points (columns: along a-b, then b-c's part normal to it, then
 // their cross product).
@@ -67,7 +69,7 @@ Eigen::Matrix3d frame(const Vec3& a, const Vec3& b, const Vec3& c) {
   return f;
 }
 
-std::string link_name(Point a, Point b) { return fmt::format("{}-{}", point_name(a), point_name(b)); }
+std::string link_name(const AxleLayout& l, Point a, Point b) { return fmt::format("{}-{}", l.name(a), l.name(b)); }
 
 }  // namespace
 
@@ -99,7 +101,7 @@ Packaging::Packaging(const Model& model) : spec_(model.spec.packaging) {
       for (Point p : {l.a, l.b})
         if (std::find(k.read.begin(), k.read.end(), p) == k.read.end()) k.read.push_back(p);
     for (Point p : k.read)
-      for (int x = 0; x < 3; ++x) columns_.push_back(column(p, c, x));
+      for (int x = 0; x < 3; ++x) columns_.push_back(column(m.layout, p, c, x));
     corners_.push_back(std::move(k));
   }
 }
@@ -170,14 +172,15 @@ std::vector<PackagingViolation> Packaging::violations(const Model& model, const 
       return;
     }
     keys.push_back(key);
+    const AxleLayout& l = model.corner(k.corner).layout;
     std::string parts;
     if (kind == 0) {
-      parts = fmt::format("{} and the rim", point_name(k.upright[i]));
+      parts = fmt::format("{} and the rim", l.name(k.upright[i]));
     } else if (kind == 1) {
-      parts = fmt::format("{} and the rim", link_name(k.links[i].a, k.links[i].b));
+      parts = fmt::format("{} and the rim", link_name(l, k.links[i].a, k.links[i].b));
     } else {
       const Link &a = k.links[k.pairs[i].first], &b = k.links[k.pairs[i].second];
-      parts = fmt::format("{} and {}", link_name(a.a, a.b), link_name(b.a, b.b));
+      parts = fmt::format("{} and {}", link_name(l, a.a, a.b), link_name(l, b.a, b.b));
     }
     out.push_back({k.corner, parts, step, excess});
   });

@@ -195,14 +195,14 @@ bool Column::operator==(const Column& o) const {
       return channel == o.channel && (info().scope != Scope::Corner || corner == o.corner) &&
              (info().scope != Scope::Axle || axle == o.axle);
     case Kind::Position:
-      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point == o.point) && xyz == o.xyz;
+      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point.name == o.point.name) && xyz == o.xyz;
   }
   return false;
 }
 
 std::string position_key(const Column& c) {
   constexpr std::array<std::string_view, 3> loci{"", "TIRE_WheelCentre", "TIRE_ContactPatch"};
-  const std::string_view point = c.locus == Column::Locus::Point ? point_name(c.point) : loci[std::size_t(c.locus)];
+  const std::string_view point = c.locus == Column::Locus::Point ? c.point.name : loci[std::size_t(c.locus)];
   return fmt::format("{}_{}", point, corner_name(c.corner));
 }
 
@@ -240,8 +240,8 @@ std::optional<Column> find_column(std::string_view name) {
   for (p.corner = Corner::FL; !found && int(p.corner) < 4; p.corner = Corner(int(p.corner) + 1))
     for (p.xyz = 0; p.xyz < 3; ++p.xyz) {
       p.locus = Column::Locus::Point;
-      for (std::size_t i = 0; i < kPointCount; ++i) {
-        p.point = Point(i);
+      for (const TypePoint& t : template_points()) {
+        p.point = t;
         match(p);
       }
       p.point = {};

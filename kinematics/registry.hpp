@@ -78,7 +78,7 @@ struct Column {
   Corner corner{};                // a corner channel's, a position's
   Axle axle{};                    // an axle channel's
   Locus locus = Locus::Point;     // Position
-  Point point{};                  // Position at a Locus::Point
+  TypePoint point{};              // Position at a Locus::Point: the layout's entry
   int xyz = 0;                    // Position: 0 x, 1 y, 2 z
   bool operator==(const Column& o) const;  // the fields of its kind (and scope) only
   const ChannelInfo& info() const { return channel_info(channel); }  // Kind::Channel

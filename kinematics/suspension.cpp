@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hardpoint {
 
@@ -13,10 +15,11 @@ using P = Point;
 
 // Double A-arm, direct-acting coil-over (the thesis's suspension).
 constexpr TypePoint kWishbonePoints[] = {
-    {P::CHAS_LowFor, kChassis}, {P::CHAS_LowAft, kChassis}, {P::CHAS_UppFor, kChassis},
-    {P::CHAS_UppAft, kChassis}, {P::UPRI_LowPnt, kUpright}, {P::UPRI_UppPnt, kUpright},
-    {P::CHAS_TiePnt, kChassis}, {P::UPRI_TiePnt, kUpright}, {P::NSMA_AttPnt, kUpright},
-    {P::CHAS_AttPnt, kChassis}};
+    {P::CHAS_LowFor, kChassis, "CHAS_LowFor"}, {P::CHAS_LowAft, kChassis, "CHAS_LowAft"},
+    {P::CHAS_UppFor, kChassis, "CHAS_UppFor"}, {P::CHAS_UppAft, kChassis, "CHAS_UppAft"},
+    {P::UPRI_LowPnt, kUpright, "UPRI_LowPnt"}, {P::UPRI_UppPnt, kUpright, "UPRI_UppPnt"},
+    {P::CHAS_TiePnt, kChassis, "CHAS_TiePnt"}, {P::UPRI_TiePnt, kUpright, "UPRI_TiePnt"},
+    {P::NSMA_AttPnt, kUpright, "NSMA_AttPnt"}, {P::CHAS_AttPnt, kChassis, "CHAS_AttPnt"}};
 constexpr std::pair<P, P> kWishboneDistinct[] = {
     {P::CHAS_LowFor, P::CHAS_LowAft}, {P::CHAS_UppFor, P::CHAS_UppAft},
     {P::UPRI_LowPnt, P::UPRI_UppPnt}, {P::UPRI_LowPnt, P::UPRI_TiePnt},
@@ -41,9 +44,10 @@ constexpr TypeLink kWishboneLegs[] = {{P::UPRI_LowPnt, P::CHAS_LowFor, "lower_fr
 // MacPherson strut: lower A-arm, the strut rigid with the upright from UPRI_StrPnt up through
 // the top mount CHAS_StrPnt (which slides along it), tie rod.
 constexpr TypePoint kStrutPoints[] = {
-    {P::CHAS_LowFor, kChassis}, {P::CHAS_LowAft, kChassis}, {P::UPRI_LowPnt, kUpright},
-    {P::CHAS_TiePnt, kChassis}, {P::UPRI_TiePnt, kUpright}, {P::CHAS_StrPnt, kChassis},
-    {P::UPRI_StrPnt, kUpright}};
+    {P::CHAS_LowFor, kChassis, "CHAS_LowFor"}, {P::CHAS_LowAft, kChassis, "CHAS_LowAft"},
+    {P::UPRI_LowPnt, kUpright, "UPRI_LowPnt"}, {P::CHAS_TiePnt, kChassis, "CHAS_TiePnt"},
+    {P::UPRI_TiePnt, kUpright, "UPRI_TiePnt"}, {P::CHAS_StrPnt, kChassis, "CHAS_StrPnt"},
+    {P::UPRI_StrPnt, kUpright, "UPRI_StrPnt"}};
 constexpr std::pair<P, P> kStrutDistinct[] = {
     {P::CHAS_LowFor, P::CHAS_LowAft}, {P::UPRI_LowPnt, P::UPRI_TiePnt},
     {P::UPRI_LowPnt, P::CHAS_StrPnt}, {P::CHAS_TiePnt, P::UPRI_TiePnt},
@@ -78,8 +82,42 @@ constexpr const SuspensionTypeInfo* kTypes[] = {&kWishboneType, &kStrutType, &kF
 
 constexpr std::array<std::string_view, 3> kActuationNames{"direct", "push_rod", "pull_rod"};
 constexpr std::array<std::string_view, 4> kMountNames{"rocker", "lower_arm", "upper_arm", "upright"};
-constexpr std::array<int, 4> kMountBody{kRocker, kLowerArm, kUpperArm, kUpright};
 constexpr std::array<std::string_view, 3> kBarNames{"none", "u_bar", "t_bar"};
+
+// The points each actuation, spring, bar and third spring adds to its type's, by the Mount
+// they sit on where they have one.
+// Push/pull rod and rocker: the rocker axis and the rod's end on the rocker.
+constexpr TypePoint kRockerPoints[] = {
+    {P::CHAS_RocAx1, kChassis, "CHAS_RocAx1"}, {P::CHAS_RocAx2, kChassis, "CHAS_RocAx2"},
+    {P::ROCK_RodPnt, kRocker, "ROCK_RodPnt"}};
+// The rod's other end.
+constexpr TypePoint kRodEnds[] = {{P::ROCK_RodPnt, kRocker, "ROCK_RodPnt"},
+                                  {P::LOWA_RodPnt, kLowerArm, "LOWA_RodPnt"},
+                                  {P::UPPA_RodPnt, kUpperArm, "UPPA_RodPnt"},
+                                  {P::UPRI_RodPnt, kUpright, "UPRI_RodPnt"}};
+// A spring's moving end (a rocker's coil-over, or a direct actuation's spring apart from the
+// type's element, then the damper) and its chassis end.
+constexpr TypePoint kSpringEnds[] = {{P::ROCK_SprPnt, kRocker, "ROCK_SprPnt"},
+                                     {P::LOWA_SprPnt, kLowerArm, "LOWA_SprPnt"},
+                                     {P::UPPA_SprPnt, kUpperArm, "UPPA_SprPnt"},
+                                     {P::UPRI_SprPnt, kUpright, "UPRI_SprPnt"}};
+constexpr TypePoint kSpringChassis{P::CHAS_SprPnt, kChassis, "CHAS_SprPnt"};
+// A rocker's separate damper.
+constexpr TypePoint kDamperPoints[] = {{P::ROCK_DmpPnt, kRocker, "ROCK_DmpPnt"}, {P::CHAS_DmpPnt, kChassis, "CHAS_DmpPnt"}};
+// The third (heave) spring's end on this side's rocker (its other end is the other side's).
+constexpr TypePoint kThirdSpringEnd{P::ROCK_3rdPnt, kRocker, "ROCK_3rdPnt"};
+// U-bar: the tube's bearing and the bar arm's end.
+constexpr TypePoint kUBarPoints[] = {{P::CHAS_BarPnt, kChassis, "CHAS_BarPnt"}, {P::BARA_LnkPnt, kBarArm, "BARA_LnkPnt"}};
+// T-bar: its chassis pivot axis, the junction of shaft and lever, the lever's end.
+constexpr TypePoint kTBarPoints[] = {{P::CHAS_TbrPiv, kChassis, "CHAS_TbrPiv"},
+                                     {P::CHAS_TbrAxs, kChassis, "CHAS_TbrAxs"},
+                                     {P::TBAR_Junc, kTBar, "TBAR_Junc"},
+                                     {P::TBAR_LnkPnt, kTBar, "TBAR_LnkPnt"}};
+// The drop link's lower end, on the bar's mount.
+constexpr TypePoint kDropEnds[] = {{P::ROCK_BarPnt, kRocker, "ROCK_BarPnt"},
+                                   {P::LOWA_BarPnt, kLowerArm, "LOWA_BarPnt"},
+                                   {P::UPPA_BarPnt, kUpperArm, "UPPA_BarPnt"},
+                                   {P::UPRI_BarPnt, kUpright, "UPRI_BarPnt"}};
 
 // Where a drawing attaches a rod's or drop link's end to the body it is on.
 Point anchor(Mount m) {
@@ -130,16 +168,8 @@ std::optional<BarSpec::Type> find_bar(std::string_view name) {
   return std::nullopt;
 }
 
-Point mount_point(Mount m, bool rod) {
-  constexpr std::array<Point, 4> rods{P::ROCK_RodPnt, P::LOWA_RodPnt, P::UPPA_RodPnt, P::UPRI_RodPnt};
-  constexpr std::array<Point, 4> bars{P::ROCK_BarPnt, P::LOWA_BarPnt, P::UPPA_BarPnt, P::UPRI_BarPnt};
-  return (rod ? rods : bars)[std::size_t(m)];
-}
-
-Point spring_point(Mount m) {
-  constexpr std::array<Point, 4> springs{P::ROCK_SprPnt, P::LOWA_SprPnt, P::UPPA_SprPnt, P::UPRI_SprPnt};
-  return springs[std::size_t(m)];
-}
+const TypePoint& mount_point(Mount m, bool rod) { return (rod ? kRodEnds : kDropEnds)[std::size_t(m)]; }
+const TypePoint& spring_point(Mount m) { return kSpringEnds[std::size_t(m)]; }
 
 std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring) {
   const SuspensionTypeInfo& type = suspension_type(t);
@@ -184,21 +214,19 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
   for (auto pair : l.type->links)
     if (!coilover(pair.first) && !coilover(pair.second)) l.links.push(pair);
   l.spring = l.damper = {l.type->element_moving, l.type->element_chassis};
-  auto add = [&](Point p, int body) { l.points.push({p, body}); };
+  auto add = [&](const TypePoint& p) { l.points.push(p); };
   auto pair = [&](Point p, Point q) {
     l.distinct.push({p, q});
     l.links.push({p, q});
   };
   if (rocker) {
-    const Point rod = mount_point(a.rod_on, true);
-    add(P::CHAS_RocAx1, kChassis);
-    add(P::CHAS_RocAx2, kChassis);
-    add(P::ROCK_RodPnt, kRocker);
-    add(rod, kMountBody[std::size_t(a.rod_on)]);
+    const Point rod = mount_point(a.rod_on, true).point;
+    for (const TypePoint& p : kRockerPoints) add(p);
+    add(mount_point(a.rod_on, true));
     const bool coil = !a.torsion_bar;  // a torsion bar is the rocker's axis: no spring points
     if (coil) {
-      add(P::ROCK_SprPnt, kRocker);
-      add(P::CHAS_SprPnt, kChassis);
+      add(spring_point(Mount::Rocker));
+      add(kSpringChassis);
     }
     pair(P::CHAS_RocAx1, P::CHAS_RocAx2);
     pair(rod, P::ROCK_RodPnt);
@@ -212,8 +240,7 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
       l.spring = l.damper = {P::ROCK_SprPnt, P::CHAS_SprPnt};
     }
     if (a.damper) {
-      add(P::ROCK_DmpPnt, kRocker);
-      add(P::CHAS_DmpPnt, kChassis);
+      for (const TypePoint& p : kDamperPoints) add(p);
       pair(P::ROCK_DmpPnt, P::CHAS_DmpPnt);
       l.links.push({P::ROCK_DmpPnt, P::CHAS_RocAx1});
       l.damper = {P::ROCK_DmpPnt, P::CHAS_DmpPnt};
@@ -221,28 +248,24 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
     }
   }
   if (a.spring_on) {  // the spring apart; the type's element stays, as the damper
-    const Point end = spring_point(*a.spring_on);
-    add(end, kMountBody[std::size_t(*a.spring_on)]);
-    add(P::CHAS_SprPnt, kChassis);
+    const Point end = spring_point(*a.spring_on).point;
+    add(spring_point(*a.spring_on));
+    add(kSpringChassis);
     pair(end, P::CHAS_SprPnt);
     l.links.push({end, anchor(*a.spring_on)});
     l.spring = {end, P::CHAS_SprPnt};
   }
   if (third_spring) {  // its other end is the other side's: drawn across the car (drawing.cpp)
-    add(P::ROCK_3rdPnt, kRocker);
+    add(kThirdSpringEnd);
     l.links.push({P::ROCK_3rdPnt, P::CHAS_RocAx1});
   }
   if (b.type == BarSpec::Type::UBar) {
-    add(P::CHAS_BarPnt, kChassis);
-    add(P::BARA_LnkPnt, kBarArm);
+    for (const TypePoint& p : kUBarPoints) add(p);
     pair(P::CHAS_BarPnt, P::BARA_LnkPnt);
   } else if (b.type == BarSpec::Type::TBar) {
     // The T turns about the pivot axis CHAS_TbrPiv-CHAS_TbrAxs; its lever twists about the
     // shaft CHAS_TbrPiv-TBAR_Junc.
-    add(P::CHAS_TbrPiv, kChassis);
-    add(P::CHAS_TbrAxs, kChassis);
-    add(P::TBAR_Junc, kTBar);
-    add(P::TBAR_LnkPnt, kTBar);
+    for (const TypePoint& p : kTBarPoints) add(p);
     pair(P::CHAS_TbrPiv, P::CHAS_TbrAxs);
     pair(P::CHAS_TbrPiv, P::TBAR_Junc);
     pair(P::TBAR_Junc, P::TBAR_LnkPnt);
@@ -250,8 +273,8 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
     l.off_axis.push(kTBarLeverOffAxis);
   }
   if (b.type != BarSpec::Type::None) {
-    const Point drop = mount_point(b.on, false), end = b.type == BarSpec::Type::UBar ? P::BARA_LnkPnt : P::TBAR_LnkPnt;
-    add(drop, kMountBody[std::size_t(b.on)]);
+    const Point drop = mount_point(b.on, false).point, end = b.type == BarSpec::Type::UBar ? P::BARA_LnkPnt : P::TBAR_LnkPnt;
+    add(mount_point(b.on, false));
     pair(end, drop);
     l.links.push({drop, anchor(b.on)});
   }
@@ -269,14 +292,22 @@ const TypePoint* find_point(const Points& points, Point p) {
 
 bool AxleLayout::has(Point p) const { return find_point(points, p); }
 
-int AxleLayout::body(Point p) const {
-  if (const TypePoint* t = find_point(points, p)) return t->body;
-  throw std::logic_error(fmt::format("{} is not a point of a {}", point_name(p), what()));
+const TypePoint& AxleLayout::point(Point p) const {
+  if (const TypePoint* t = find_point(points, p)) return *t;
+  throw std::logic_error(fmt::format("point {} is not one of a {}'s ({})", int(p), what(), point_names()));
+}
+int AxleLayout::body(Point p) const { return point(p).body; }
+std::string_view AxleLayout::name(Point p) const { return point(p).name; }
+
+std::optional<Point> AxleLayout::find(std::string_view name) const {
+  for (const TypePoint& t : points)
+    if (t.name == name) return t.point;
+  return std::nullopt;
 }
 
 std::string AxleLayout::point_names() const {
   std::vector<std::string_view> names;
-  for (const TypePoint& t : points) names.push_back(point_name(t.point));
+  for (const TypePoint& t : points) names.push_back(t.name);
   return fmt::format("{}", fmt::join(names, ", "));
 }
 
@@ -304,6 +335,23 @@ Axis steering_axis(const SuspensionTypeInfo& type, const std::array<Vec3, kPoint
   Axis a = link_rotations(type, p).twist[0].axis();
   if (a.direction.z() < 0) a.direction = -a.direction;
   return a;
+}
+
+std::span<const TypePoint> template_points() {
+  static const std::vector<TypePoint> all = [] {
+    std::vector<TypePoint> v;
+    const auto add = [&](std::span<const TypePoint> points) {
+      for (const TypePoint& p : points)
+        if (std::none_of(v.begin(), v.end(), [&](const TypePoint& q) { return q.name == p.name; })) v.push_back(p);
+    };
+    for (const SuspensionTypeInfo* t : kTypes) add(t->points);
+    for (std::span<const TypePoint> part : {std::span<const TypePoint>(kRockerPoints), {kRodEnds}, {kSpringEnds},
+                                            {&kSpringChassis, 1}, {kDamperPoints}, {&kThirdSpringEnd, 1}, {kUBarPoints},
+                                            {kTBarPoints}, {kDropEnds}})
+      add(part);
+    return v;
+  }();
+  return all;
 }
 
 const SuspensionTypeInfo& suspension_type(SuspensionType t) { return *kTypes[int(t)]; }

@@ -20,9 +20,12 @@ inline constexpr int kUpright = 0;
 inline constexpr int kLowerArm = kMaxBodies, kUpperArm = kMaxBodies + 1, kRocker = kMaxBodies + 2,
                      kBarArm = kMaxBodies + 3, kTBar = kMaxBodies + kMaxStages;
 
+// A point a template declares: its index, its body and its name (as in the model file, the
+// exchange formats and the position columns).
 struct TypePoint {
   Point point;
   int body;  // kChassis or a moving body (0: the upright)
+  std::string_view name;
 };
 
 // A plane through `a` that cuts the front-view plane in a line through the instant centre:
@@ -149,7 +152,10 @@ struct AxleLayout {
   std::pair<Point, Point> spring, damper;
   bool coil_spring() const { return !actuation.torsion_bar; }  // the spring has ends (coilover_length)
   bool has(Point p) const;
-  int body(Point p) const;  // the body carrying p (p must be one of the axle's points)
+  const TypePoint& point(Point p) const;  // its entry (p must be one of the axle's points)
+  int body(Point p) const;  // the body carrying p
+  std::string_view name(Point p) const;  // as its template names it (p must be one of the axle's points)
+  std::optional<Point> find(std::string_view name) const;  // nullopt: no point of this axle
   std::string point_names() const;  // "CHAS_LowFor, ..."
   std::string what() const;  // "double_wishbone suspension with a push_rod", for messages
 };
@@ -158,8 +164,12 @@ struct AxleLayout {
 std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring = false);
 AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {}, bool third_spring = false);
 // The point on `m` that a rod (rod = true) or drop link ends at: LOWA_RodPnt, ROCK_BarPnt, ...
-Point mount_point(Mount m, bool rod);
-Point spring_point(Mount m);  // a spring's moving end on `m`: ROCK_SprPnt, LOWA_SprPnt, ...
+const TypePoint& mount_point(Mount m, bool rod);
+const TypePoint& spring_point(Mount m);  // a spring's moving end on `m`: ROCK_SprPnt, LOWA_SprPnt, ...
+
+// Every point some template declares, each name once: a column's name read without its model
+// (find_column) finds its point here.
+std::span<const TypePoint> template_points();
 
 // Each type's table; a type with its own file defines it there (five_link.cpp).
 extern const SuspensionTypeInfo kFiveLinkType;

@@ -128,7 +128,7 @@ using Failure = std::optional<SweepFailure>;
 // strut's top mount or the tyre.
 std::string row_name(const CornerModel& m, int row) {
   for (const CornerStatics::Member& mb : corner_statics(m).members)
-    if (mb.row == row) return fmt::format("the {} {}-{}", mb.name, point_name(mb.a), point_name(mb.b));
+    if (mb.row == row) return fmt::format("the {} {}-{}", mb.name, m.layout.name(mb.a), m.layout.name(mb.b));
   return row == m.linkage.ground_row ? "the tyre on the ground" : "the strut's top mount CHAS_StrPnt on its axis";
 }
 

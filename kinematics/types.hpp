@@ -26,45 +26,26 @@ constexpr std::string_view corner_name(Corner c) {
 }
 constexpr std::string_view axle_name(Axle a) { return a == Axle::Front ? "front" : "rear"; }
 
-// Every hardpoint name any suspension type uses, named as in the thesis (Figure 37 /
-// Appendix C) with the body prefix: CHAS_ chassis, UPRI_ upright, NSMA_ non-suspended mass,
-// LOWA_/UPPA_ lower/upper A-arm, ROCK_ rocker, BARA_ anti-roll-bar arm, TBAR_ T-bar.
-// Which of them a corner has, and which body carries each, is its type's (suspension.hpp).
+// The index of a hardpoint in a corner's arrays. It names nothing: each template declares its
+// points (name, body) in its own table (suspension.hpp, five_link.cpp), and a name becomes a
+// Point only through an axle's layout (AxleLayout::find; its name() the other way).
+// The identifiers follow the thesis (Figure 37 / Appendix C) with the body prefix: CHAS_
+// chassis, UPRI_ upright, NSMA_ non-suspended mass, LOWA_/UPPA_ lower/upper A-arm, ROCK_
+// rocker, BARA_ anti-roll-bar arm, TBAR_ T-bar.
 enum class Point {
   CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, CHAS_UppAft,
   UPRI_LowPnt, UPRI_UppPnt, CHAS_TiePnt, UPRI_TiePnt,
   NSMA_AttPnt, CHAS_AttPnt,
-  CHAS_StrPnt, UPRI_StrPnt,  // MacPherson strut: top mount, and the strut's lower mount
-  // Push/pull rod and rocker: rocker axis, rod ends, spring (and damper) ends.
+  CHAS_StrPnt, UPRI_StrPnt,
   CHAS_RocAx1, CHAS_RocAx2, ROCK_RodPnt, LOWA_RodPnt, UPPA_RodPnt, UPRI_RodPnt,
   ROCK_SprPnt, CHAS_SprPnt, ROCK_DmpPnt, CHAS_DmpPnt,
-  // U-bar: the tube's bearing, the bar arm's end, the drop link's lower end on its body.
   CHAS_BarPnt, BARA_LnkPnt, ROCK_BarPnt, LOWA_BarPnt, UPPA_BarPnt, UPRI_BarPnt,
-  // T-bar: its chassis pivot axis, the junction of shaft and lever, the lever's end (its drop
-  // link then ends at ROCK_BarPnt ... like the U-bar's).
   CHAS_TbrPiv, CHAS_TbrAxs, TBAR_Junc, TBAR_LnkPnt,
-  // Third (heave) spring between the two rockers: this side's end, on its rocker.
   ROCK_3rdPnt,
-  // A direct actuation's spring apart from the type's element (then the damper): its moving end.
   LOWA_SprPnt, UPPA_SprPnt, UPRI_SprPnt,
-  // Five-link: the upright ends of its four locating links (their chassis ends are CHAS_LowFor
-  // ... CHAS_UppAft; the fifth link is the tie rod or toe link, CHAS_TiePnt-UPRI_TiePnt).
   UPRI_LowFor, UPRI_LowAft, UPRI_UppFor, UPRI_UppAft,
 };
 inline constexpr std::size_t kPointCount = 40;
-constexpr std::string_view point_name(Point p) {
-  constexpr std::array<std::string_view, kPointCount> names{
-      "CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "UPRI_LowPnt",
-      "UPRI_UppPnt", "CHAS_TiePnt", "UPRI_TiePnt", "NSMA_AttPnt", "CHAS_AttPnt",
-      "CHAS_StrPnt", "UPRI_StrPnt", "CHAS_RocAx1", "CHAS_RocAx2", "ROCK_RodPnt", "LOWA_RodPnt",
-      "UPPA_RodPnt", "UPRI_RodPnt", "ROCK_SprPnt", "CHAS_SprPnt", "ROCK_DmpPnt", "CHAS_DmpPnt",
-      "CHAS_BarPnt", "BARA_LnkPnt", "ROCK_BarPnt", "LOWA_BarPnt", "UPPA_BarPnt", "UPRI_BarPnt",
-      "CHAS_TbrPiv", "CHAS_TbrAxs", "TBAR_Junc", "TBAR_LnkPnt", "ROCK_3rdPnt", "LOWA_SprPnt",
-      "UPPA_SprPnt", "UPRI_SprPnt",
-      "UPRI_LowFor", "UPRI_LowAft", "UPRI_UppFor", "UPRI_UppAft"};
-  return names[std::size_t(p)];
-}
-std::optional<Point> point_from_name(std::string_view name);
 
 // Indexed by Point; a type's corner uses only its own points (the others stay zero).
 struct Hardpoints : std::array<Vec3, kPointCount> {

@@ -290,7 +290,7 @@ class PyModel {
       py::dict members, pickups, corner;
       for (const MemberForce& m : k.members) members[py::str(std::string(m.name))] = m.force;
       for (const PickupForce& p : k.pickups)
-        pickups[py::str(std::string(point_name(p.point)))] = py::make_tuple(p.force.x(), p.force.y(), p.force.z());
+        pickups[py::str(std::string(p.name))] = py::make_tuple(p.force.x(), p.force.y(), p.force.z());
       const WheelLoad& w = loads[std::size_t(c)];
       corner["load"] = py::dict(py::arg("Fx") = w.force.x(), py::arg("Fy") = w.force.y(), py::arg("Fz") = w.force.z(),
                                 py::arg("Mx") = w.moment.x(), py::arg("My") = w.moment.y(), py::arg("Mz") = w.moment.z(),
@@ -395,7 +395,7 @@ class PyModel {
       if (!spec.has(a)) continue;
       const AxleSpec& axle = spec.axle(a);
       for (const TypePoint& t : axle.layout().points) {
-        const std::string key = std::string(point_name(t.point)) + "_" + std::string(axle_name(a));
+        const std::string key = std::string(t.name) + "_" + std::string(axle_name(a));
         if (!axle.right) {
           out.push_back({key, {a, false, t.point}});
         } else {

@@ -33,8 +33,8 @@ std::vector<Overlay> force_lines(const ForcesPage& page, const CaseForces& c) {
     if (!page.corners[std::size_t(k)]) continue;
     const std::string corner(corner_name(k));
     for (const MemberForce& m : c.corner[std::size_t(k)].members) {
-      const auto a = page.geometry.points.find(fmt::format("{}_{}", point_name(m.a), corner));
-      const auto b = page.geometry.points.find(fmt::format("{}_{}", point_name(m.b), corner));
+      const auto a = page.geometry.points.find(fmt::format("{}_{}", m.ends[0], corner));
+      const auto b = page.geometry.points.find(fmt::format("{}_{}", m.ends[1], corner));
       if (m.force == 0 || a == page.geometry.points.end() || b == page.geometry.points.end()) continue;
       const std::size_t w = std::min<std::size_t>(2, std::size_t(3 * std::abs(m.force) / largest));
       out[(m.force < 0 ? 3 : 0) + w].lines.push_back({corner, a->second, b->second});
@@ -49,10 +49,10 @@ std::string corner_tables(const CaseForces& c, Corner k) {
   const WheelLoad& w = c.load.wheel[std::size_t(k)];
   std::vector<std::vector<std::string>> members, pickups;
   for (const MemberForce& m : f.members)
-    members.push_back({std::string(m.name), fmt::format("{}–{}", point_name(m.a), point_name(m.b)), number(m.force),
+    members.push_back({std::string(m.name), fmt::format("{}–{}", m.ends[0], m.ends[1]), number(m.force),
                        m.force >= 0 ? "tension" : "compression"});
   for (const PickupForce& p : f.pickups)
-    pickups.push_back({std::string(point_name(p.point)), number(p.force.x()), number(p.force.y()), number(p.force.z()),
+    pickups.push_back({std::string(p.name), number(p.force.x()), number(p.force.y()), number(p.force.z()),
                        number(p.force.norm())});
   std::string out = fmt::format("<h3>{}</h3>", corner_name(k));
   out += html::facts({{"contact patch force [N]", fmt::format("{} {} {}", number(w.force.x()), number(w.force.y()), number(w.force.z()))},

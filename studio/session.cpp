@@ -38,14 +38,14 @@ struct PointRef {
 std::optional<PointRef> find_point(const ModelSpec& spec, std::string_view key) {
   const auto cut = key.rfind('_');
   if (cut == std::string_view::npos) return std::nullopt;
-  const auto point = point_from_name(key.substr(0, cut));
   for (Corner c : kCorners)
-    if (point && key.substr(cut + 1) == corner_name(c) && spec.has(axle_of(c)) && spec.axle(axle_of(c)).layout().has(*point))
-      return PointRef{axle_of(c), side_of(c), *point};
+    if (key.substr(cut + 1) == corner_name(c) && spec.has(axle_of(c)))
+      if (const auto point = spec.axle(axle_of(c)).layout().find(key.substr(0, cut)))
+        return PointRef{axle_of(c), side_of(c), *point};
   return std::nullopt;
 }
 
-std::string key_of(Point p, Corner c) { return fmt::format("{}_{}", point_name(p), corner_name(c)); }
+std::string key_of(const TypePoint& p, Corner c) { return fmt::format("{}_{}", p.name, corner_name(c)); }
 
 double ground_z(const ModelSpec& spec) {
   return spec.axle(spec.has(Axle::Front) ? Axle::Front : Axle::Rear).wheel(Side::Left).vertical_offset;
@@ -173,9 +173,9 @@ Evaluation Session::evaluate_design(const ModelSpec& spec) const {
     const AxleSpec& ax = spec.axle(a);
     for (const TypePoint& t : ax.layout().points) {
       for (Side side : {Side::Left, Side::Right}) {
-        const std::string key = key_of(t.point, corner_of(a, side));
+        const std::string key = key_of(t, corner_of(a, side));
         if (side == Side::Right && !ax.right) {
-          mirrors[key] = key_of(t.point, corner_of(a, Side::Left));
+          mirrors[key] = key_of(t, corner_of(a, Side::Left));
           continue;
         }
         const Vec3 p = at(ax.hardpoints(side), t.point);   // hardpoints() returns a copy
@@ -203,7 +203,7 @@ json Session::study_json(const ModelSpec& spec) const {
     for (std::size_t i = 0; i < s.design.size(); ++i) {
       const study::DesignVariable& v = s.design[i];
       const Corner c = corner_of(v.axle, v.symmetric ? Side::Left : v.side);
-      if (r["point"] == point_name(v.point) && r["axle"] == axle_name(v.axle) && r["corner"] == corner_name(c)) {
+      if (r["point"] == v.name && r["axle"] == axle_name(v.axle) && r["corner"] == corner_name(c)) {
         r["hard"] = problem_->loci()[i].region.hard();
         r["violated"] = !problem_->loci()[i].region.allowed(genome[i]);
       }

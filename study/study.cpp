@@ -13,7 +13,7 @@
 namespace hardpoint::study {
 
 std::string DesignVariable::key() const {
-  return fmt::format("{}_{}{}", point_name(point), axle_name(axle),
+  return fmt::format("{}_{}{}", name, axle_name(axle),
                      symmetric ? "" : side == Side::Left ? "_left" : "_right");
 }
 
@@ -92,18 +92,20 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
                                  "for its evaluation)",
                                  s.evaluations.size(), max_evaluations));
   std::map<std::pair<Point, Axle>, int> sides;  // bit 1: left varied, bit 2: right varied
-  for (const DesignVariable& v : s.design) {
+  for (DesignVariable& v : study_.design) {
     if (!s.baseline.has(v.axle))
-      throw StudyError(fmt::format("design: {} on the {} axle, which the model does not have", point_name(v.point),
+      throw StudyError(fmt::format("design: {} on the {} axle, which the model does not have", v.name,
                                    axle_name(v.axle)));
     const AxleLayout layout = s.baseline.axle(v.axle).layout();
-    if (!layout.has(v.point))
-      throw StudyError(fmt::format("design: {} is not a point of the {} axle's {}", point_name(v.point),
-                                   axle_name(v.axle), layout.what()));
+    const std::optional<Point> point = layout.find(v.name);
+    if (!point)
+      throw StudyError(fmt::format("design: {} is not a point of the {} axle's {} (it has: {})", v.name,
+                                   axle_name(v.axle), layout.what(), layout.point_names()));
+    v.point = *point;
     int& used = sides[{v.point, v.axle}];
     const int mine = v.symmetric ? 3 : v.side == Side::Left ? 1 : 2;
     if (used & mine)
-      throw StudyError(fmt::format("design: {} on the {} axle is varied twice", point_name(v.point),
+      throw StudyError(fmt::format("design: {} on the {} axle is varied twice", v.name,
                                    axle_name(v.axle)));
     used |= mine;
     if (!v.symmetric && !study_.baseline.axle(v.axle).right)

@@ -25,13 +25,14 @@
 namespace hardpoint::study {
 
 struct DesignVariable {
-  Point point{};
+  std::string name;  // the point's, as its axle's layout names it
   Axle axle{};
   // Symmetric: the left point varies and the right one mirrors it. Otherwise only `side` varies.
   bool symmetric = true;
   Side side = Side::Left;
   genetic::Region<3> region = genetic::Region<3>::box({}, {});
   std::string key() const;  // e.g. CHAS_TiePnt_front; one-sided: CHAS_TiePnt_front_left / _right
+  Point point{};  // the layout's point of that name (StudyProblem finds it)
 };
 
 struct Evaluation {

@@ -63,7 +63,7 @@ void expect_same(const ModelSpec& a, const ModelSpec& b, double tol = 1e-9) {
       const Hardpoints pa = a.axle(ax).hardpoints(s), pb = b.axle(ax).hardpoints(s);
       for (const TypePoint& t : a.axle(ax).layout().points)
         EXPECT_LT((at(pa, t.point) - at(pb, t.point)).norm(), tol)
-            << axle_name(ax) << " " << int(s) << " " << point_name(t.point);
+            << axle_name(ax) << " " << int(s) << " " << t.name;
       const WheelSpec &wa = a.axle(ax).wheel(s), &wb = b.axle(ax).wheel(s);
       EXPECT_NEAR(wa.half_track, wb.half_track, tol);
       EXPECT_NEAR(wa.longitudinal_offset, wb.longitudinal_offset, tol);
@@ -442,7 +442,7 @@ TEST(ChronoImport, AMacPhersonStrutIsTheMacPhersonType) {
     EXPECT_EQ(m.axle(a).type, SuspensionType::MacPherson) << axle_name(a);
     for (const TypePoint& t : want.layout().points) {
       const Vec3 p = at(want.left, t.point) - Vec3(a == Axle::Rear ? 2600 : 0, 0, 0);
-      EXPECT_LT((at(m.axle(a).left, t.point) - p).norm(), 1e-9) << axle_name(a) << " " << point_name(t.point);
+      EXPECT_LT((at(m.axle(a).left, t.point) - p).norm(), 1e-9) << axle_name(a) << " " << t.name;
     }
     EXPECT_NEAR(m.axle(a).wheel_left.half_track, 760, 1e-9);
   }
@@ -485,7 +485,7 @@ TEST(Exchange, EveryLayoutIsToldByItsPoints) {
   ASSERT_FALSE(exchange_layouts().empty());
   for (const ExchangeLayout& l : exchange_layouts()) {
     std::vector<std::string> names;
-    for (const TypePoint& t : axle_layout(l.type, l.actuation, l.bar).points) names.emplace_back(point_name(t.point));
+    for (const TypePoint& t : axle_layout(l.type, l.actuation, l.bar).points) names.emplace_back(t.name);
     const std::optional<ExchangeLayout> back = layout_of(names);
     ASSERT_TRUE(back) << axle_layout(l.type, l.actuation, l.bar).what();
     EXPECT_TRUE(*back == l) << axle_layout(l.type, l.actuation, l.bar).what() << " read back as "

@@ -22,7 +22,7 @@ void add_bushings(ModelSpec& spec, double scale) {
     AxleSpec& ax = spec.axle(a);
     ax.bushings.clear();
     for (Point p : bushing_points(ax.layout()))
-      if (point_name(p).starts_with("CHAS_")) ax.bushings.push_back({p, scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+      if (ax.layout().body(p) == kChassis) ax.bushings.push_back({p, scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
     ax.tire = {scale * 300, scale * 200};
     if (ax.spring_rate) *ax.spring_rate *= scale;
     ax.bar.stiffness *= scale;

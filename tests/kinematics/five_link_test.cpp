@@ -107,7 +107,7 @@ TEST(FiveLink, TheExampleKeepsEveryLinkAndItsTyresOnTheGroundThroughEveryMotion)
         for (auto [a, b] : links)
           ASSERT_NEAR((test::position(r, i, a, c) - test::position(r, i, b, c)).norm(),
                       (test::position(statics, 0, a, c) - test::position(statics, 0, b, c)).norm(), 1e-9)
-              << motion_name(spec.swept) << " row " << i << " " << point_name(a) << "-" << point_name(b);
+              << motion_name(spec.swept) << " row " << i << " " << test::name(r, a, c) << "-" << test::name(r, b, c);
         ASSERT_NEAR(r.at(i, *r.layout.find(fmt::format("TIRE_ContactPatch_{}_z", corner_name(c)))), 0.0, 1e-9);
       }
   }

@@ -347,7 +347,7 @@ TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
       for (std::size_t k = 0; k < l.members.count; ++k)
         EXPECT_NEAR(l.members.item[k].force, r.members.item[k].force, 1e-9 * 3900) << l.members.item[k].name;
       for (const PickupForce& p : l.pickups)
-        EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << point_name(p.point);
+        EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << p.name;
     }
   }
 }

@@ -49,8 +49,8 @@ void expect_distances_kept(const SweepResult& r, std::size_t i, const SweepResul
   for (auto [a, b] : pairs) {
     const double now = (position(r, i, a, c) - position(r, i, b, c)).norm();
     const double then = (position(statics, 0, a, c) - position(statics, 0, b, c)).norm();
-    ASSERT_NEAR(now, then, 1e-9) << what << " row " << i << " " << corner_name(c) << " " << point_name(a) << "-"
-                                 << point_name(b);
+    ASSERT_NEAR(now, then, 1e-9) << what << " row " << i << " " << corner_name(c) << " " << test::name(r, a, c) << "-"
+                                 << test::name(r, b, c);
   }
 }
 
@@ -327,7 +327,7 @@ TEST(RockerInvariants, RodsRockersArmsAndBarArmsKeepTheirShapeAtEveryStep) {
         const Corner left = corner_of(a, Side::Left), right = corner_of(a, Side::Right);
         for (const TypePoint& t : model.corner(left).layout.points)
           ASSERT_LT((position(r, i, t.point, right) - mirror(position(r, i, t.point, left))).norm(), 1e-9)
-              << what << " row " << i << " " << point_name(t.point);
+              << what << " row " << i << " " << t.name;
         for (const char* ch : {"rocker_angle", "rocker_angle_rate", "rod_length", "coilover_length", "motion_ratio",
                                "damper_length", "damper_motion_ratio", "bar_arm_angle"})
           ASSERT_NEAR(test::value(r, i, fmt::format("{}_{}", ch, corner_name(left))),

@@ -43,9 +43,12 @@ inline Model fsae_torsion_bars(double front, double rear) {
   return build_model(s);
 }
 
+// A point's name as the sweep's layout of corner c's axle gives it.
+inline std::string_view name(const SweepResult& r, Point p, Corner c) { return r.layout.axle[int(axle_of(c))].name(p); }
+
 // A point's position column (with SweepOptions::positions) at a row.
 inline Vec3 position(const SweepResult& r, std::size_t row, Point p, Corner c) {
-  const std::string base = fmt::format("{}_{}_", point_name(p), corner_name(c));
+  const std::string base = fmt::format("{}_{}_", name(r, p, c), corner_name(c));
   return {r.at(row, *r.layout.find(base + "x")), r.at(row, *r.layout.find(base + "y")),
           r.at(row, *r.layout.find(base + "z"))};
 }

@@ -18,7 +18,7 @@ Study planar_study(Objective o) {
   s.name = "planar";
   s.baseline = test::Planar{}.spec();
   DesignVariable v;
-  v.point = Point::UPRI_TiePnt;
+  v.name = "UPRI_TiePnt";
   v.axle = Axle::Front;
   const Vec3 p = at(s.baseline.axle(Axle::Front).left, Point::UPRI_TiePnt);
   v.region = genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5);

@@ -19,10 +19,10 @@ inline study::Study infeasible_study() {
   s.name = "planar";
   s.baseline = Planar{}.spec();
   const auto box = [](genetic::Gene<3> lo, genetic::Gene<3> hi) { return genetic::Region<3>::box(lo, hi); };
-  s.design = {DesignVariable{Point::UPRI_UppPnt, Axle::Front, false, Side::Left, box({-50, 250, 400}, {50, 700, 500})},
-              DesignVariable{Point::CHAS_TiePnt, Axle::Front, true, Side::Left, box({100, -10, 100}, {200, 250, 200})},
-              DesignVariable{Point::UPRI_LowPnt, Axle::Front, false, Side::Left, box({-50, 200, 100}, {50, 750, 200})},
-              DesignVariable{Point::UPRI_TiePnt, Axle::Front, false, Side::Left, box({100, 200, 100}, {200, 750, 200})}};
+  s.design = {DesignVariable{"UPRI_UppPnt", Axle::Front, false, Side::Left, box({-50, 250, 400}, {50, 700, 500})},
+              DesignVariable{"CHAS_TiePnt", Axle::Front, true, Side::Left, box({100, -10, 100}, {200, 250, 200})},
+              DesignVariable{"UPRI_LowPnt", Axle::Front, false, Side::Left, box({-50, 200, 100}, {50, 750, 200})},
+              DesignVariable{"UPRI_TiePnt", Axle::Front, false, Side::Left, box({100, 200, 100}, {200, 750, 200})}};
   s.evaluations = {{"small", SweepSpec{Motion::Heave, -1, 1, 1, {}, {}, {}}},
                    {"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}}};
   study::Objective o;

@@ -19,7 +19,7 @@ Study kpi_study() {
   s.name = "planar kpi";
   s.baseline = test::Planar{}.spec();
   const Vec3 p = at(s.baseline.axle(Axle::Front).left, Point::UPRI_UppPnt);
-  DesignVariable v{Point::UPRI_UppPnt, Axle::Front, true, Side::Left,
+  DesignVariable v{"UPRI_UppPnt", Axle::Front, true, Side::Left,
                    genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5)};
   s.design = {v};
   s.evaluations = {{"static", SweepSpec{Motion::Heave, 0, 0, 1, {}, {}, {}}}};
