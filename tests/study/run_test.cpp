@@ -245,6 +245,11 @@ TEST(StudyFileErrors, NameTheFileLineAndKey) {
     }
   };
   expect(write_with("point: CHAS_TiePnt", "point: CHAS_TiePoint"), "study.yaml:8: design[0].point: unknown point 'CHAS_TiePoint'");
+  // A point of another template: its axle's layout has no such point, and the message says whose points these are.
+  expect(write_with("point: CHAS_TiePnt", "point: CHAS_StrPnt"),
+         "study.yaml:8: design[0].point: unknown point 'CHAS_StrPnt' (the front axle's double_wishbone suspension has: "
+         "CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, CHAS_UppAft, UPRI_LowPnt, UPRI_UppPnt, CHAS_TiePnt, UPRI_TiePnt, "
+         "NSMA_AttPnt, CHAS_AttPnt)");
   expect(write_with("type: truncation", "type: truncate"), "unknown ga.selection.type 'truncate'; valid: truncation, tournament, ranked");
   // Each operator reads its own parameters: truncation has a size, not a tournament.
   expect(write_with("type: truncation, size: 10", "type: truncation, tournament: 10"),
