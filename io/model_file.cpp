@@ -1,6 +1,7 @@
 #include "io/model_file.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -132,8 +133,8 @@ Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const
   Hardpoints h{};
   for (const auto& kv : node) {
     const std::string name = ctx.key(kv.first, path);
-    const auto p = point_from_name(name);
-    if (!p || !layout.has(*p))
+    const auto p = layout.find(name);
+    if (!p)
       ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} (expected one of: {})", path, name,
                                      layout.what(), layout.point_names()));
     if (given[std::size_t(*p)]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", path, name));
@@ -142,7 +143,7 @@ Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const
   }
   for (const TypePoint& t : layout.points)
     if (!given[std::size_t(t.point)])
-      ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, point_name(t.point),
+      ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, t.name,
                                  layout.what(), layout.point_names()));
   return h;
 }
@@ -263,18 +264,43 @@ PackagingSpec read_packaging(const YamlContext& ctx, const YAML::Node& n, const 
   return p;
 }
 
+// `steering: {type: rack, c_factor}`, `{type: fixed}` or `{type: pitman_arm, box_ratio, hardpoints}`
+// (docs/model.md, "Pitman-arm steering": the linkage's points, each exactly once).
 SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
-  ctx.check_keys(n, path, {"type", "c_factor"});
   SteeringSpec s;
   const YAML::Node type = ctx.child(n, "type", path);
   const std::string t = ctx.text(n, "type", path);
   if (t == "rack") {
+    ctx.check_keys(n, path, {"type", "c_factor"});
     s.type = SteeringSpec::Type::Rack;
     s.c_factor = ctx.number(n, "c_factor", path);
   } else if (t == "fixed") {
+    ctx.check_keys(n, path, {"type"});
     s.type = SteeringSpec::Type::Fixed;
+  } else if (t == "pitman_arm") {
+    ctx.check_keys(n, path, {"type", "box_ratio", "hardpoints"});
+    s.type = SteeringSpec::Type::PitmanArm;
+    s.box_ratio = ctx.number_or(n, "box_ratio", path, 1);
+    const std::string where = path + ".hardpoints";
+    const YAML::Node points = ctx.child(n, "hardpoints", path);
+    if (!points.IsMap()) ctx.fail(points, fmt::format("{} must map point names to [x, y, z]", where));
+    const std::string names = fmt::format("{}", fmt::join(kPitmanPointNames, ", "));
+    std::array<bool, kPitmanPointCount> given{};
+    for (const auto& kv : points) {
+      const std::string name = ctx.key(kv.first, where);
+      const auto* p = std::find(kPitmanPointNames.begin(), kPitmanPointNames.end(), name);
+      if (p == kPitmanPointNames.end())
+        ctx.fail(kv.first, fmt::format("{}: unknown point {} for a pitman_arm steering (expected one of: {})", where, name, names));
+      const std::size_t i = std::size_t(p - kPitmanPointNames.begin());
+      if (given[i]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", where, name));
+      given[i] = true;
+      s.points[i] = ctx.vec3(kv.second, where + "." + name);
+    }
+    for (std::size_t i = 0; i < kPitmanPointCount; ++i)
+      if (!given[i])
+        ctx.fail(points, fmt::format("{}: missing point {} (a pitman_arm steering has {})", where, kPitmanPointNames[i], names));
   } else {
-    ctx.fail(type, fmt::format("{}.type: expected 'rack' or 'fixed', got '{}'", path, t));
+    ctx.fail(type, fmt::format("{}.type: expected 'rack', 'pitman_arm' or 'fixed', got '{}'", path, t));
   }
   return s;
 }
@@ -318,11 +344,12 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
   if (!b.IsMap()) ctx.fail(b, fmt::format("{}.bushings must map point names to {{stiffness: [kx, ky, kz]}}", path));
   const std::vector<Point> allowed = bushing_points(a.layout());
   std::vector<std::string_view> names;
-  for (Point p : allowed) names.push_back(point_name(p));
+  const AxleLayout layout = a.layout();
+  for (Point p : allowed) names.push_back(layout.name(p));
   std::set<std::string> seen;
   for (const auto& kv : b) {
     const std::string name = ctx.key(kv.first, path + ".bushings"), where = path + ".bushings." + name;
-    const auto p = point_from_name(name);
+    const auto p = layout.find(name);
     if (!p || std::find(allowed.begin(), allowed.end(), *p) == allowed.end())
       ctx.fail(kv.first, fmt::format("{}: a bushing must sit at an end of a link holding the upright of this {} (one of: {})",
                                      where, a.layout().what(), fmt::join(names, ", ")));
@@ -448,7 +475,7 @@ void emit_vec(YAML::Emitter& out, const Vec3& v) {
 void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layout) {
   out << YAML::BeginMap;
   for (const TypePoint& t : layout.points) {
-    out << YAML::Key << std::string(point_name(t.point)) << YAML::Value;
+    out << YAML::Key << std::string(t.name) << YAML::Value;
     emit_vec(out, at(h, t.point));
   }
   out << YAML::EndMap;
@@ -487,7 +514,7 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
   if (ax.bushings.empty()) return;
   out << YAML::Key << "bushings" << YAML::Value << YAML::BeginMap;
   for (const BushingSpec& b : ax.bushings) {
-    out << YAML::Key << std::string(point_name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
+    out << YAML::Key << std::string(ax.layout().name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
         << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
     out << YAML::EndSeq;
@@ -551,10 +578,19 @@ std::string model_text(const ModelSpec& spec) {
       out << YAML::Key << "wheel_right" << YAML::Value;
       emit_wheel(out, *ax.wheel_right);
     }
-    out << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "type"
-        << YAML::Value << (ax.steering.type == SteeringSpec::Type::Rack ? "rack" : "fixed");
-    if (ax.steering.type == SteeringSpec::Type::Rack)
-      out << YAML::Key << "c_factor" << YAML::Value << shortest(ax.steering.c_factor);
+    const SteeringSpec& st = ax.steering;
+    out << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+        << (st.type == SteeringSpec::Type::Rack ? "rack" : st.type == SteeringSpec::Type::PitmanArm ? "pitman_arm" : "fixed");
+    if (st.type == SteeringSpec::Type::Rack) out << YAML::Key << "c_factor" << YAML::Value << shortest(st.c_factor);
+    if (st.type == SteeringSpec::Type::PitmanArm) {
+      out << YAML::Key << "box_ratio" << YAML::Value << shortest(st.box_ratio) << YAML::Key << "hardpoints" << YAML::Value
+          << YAML::BeginMap;
+      for (std::size_t i = 0; i < kPitmanPointCount; ++i) {
+        out << YAML::Key << std::string(kPitmanPointNames[i]) << YAML::Value;
+        emit_vec(out, st.points[i]);
+      }
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
     if (ax.torsion_bar_rate) out << YAML::Key << "torsion_bar_rate" << YAML::Value << shortest(*ax.torsion_bar_rate);

@@ -28,7 +28,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     body_of[std::size_t(t.point)] = t.body;
     if (t.body == kTBar) continue;  // the axle's T-bar solve places them
     Vec3 p = t.body == 0 ? carrier(m[t.point]) : pose.apply({t.body, m[t.point]});
-    if (t.point == Point::CHAS_TiePnt) p += in.rack * m.rack_direction;
+    if (t.point == Point::CHAS_TiePnt) p += in.tie;
     g.point[std::size_t(t.point)] = body.to_ground(p);
   }
   g.wheel_centre = body.to_ground(centre);
@@ -65,7 +65,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   if (m.layout.bar.type == BarSpec::Type::UBar) {
     g.bar_rate = point_rate.angle_rate(kBarArm);
   } else if (m.layout.bar.type == BarSpec::Type::TBar) {
-    const Point lower = mount_point(m.layout.bar.on, false);
+    const Point lower = mount_point(m.layout.bar.on, false).point;
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
   if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
@@ -123,7 +123,7 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   // Mirror-image motions give equal angles: the right rocker's axis is the mirrored left's.
   c.rocker_angle = m.side * deg(g.rocker_angle);
   c.rocker_angle_rate = m.side * deg(g.rocker_rate / g.centre_rise_rate);
-  const Point rod = mount_point(layout.actuation.rod_on, true);
+  const Point rod = mount_point(layout.actuation.rod_on, true).point;
   c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
   c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
   c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
@@ -325,6 +325,7 @@ double AxleChannels::*axle_field(ChannelId id) {
     case I::ackerman: return &A::ackerman;
     case I::steering_ratio: return &A::steering_ratio;
     case I::rack_travel: return &A::rack_travel;
+    case I::pitman_arm_angle: return &A::pitman_arm_angle;
     case I::bar_twist: return &A::bar_twist;
     case I::bar_motion_ratio: return &A::bar_motion_ratio;
     case I::tbar_heave_angle: return &A::tbar_heave_angle;
@@ -353,7 +354,9 @@ ColumnValue vehicle_value(ChannelId id) {
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
-    case Needs::Rack: return layout.steering[int(a)];
+    case Needs::Steering: return layout.steering[int(a)];
+    case Needs::Rack: return layout.steering[int(a)] && !layout.pitman_arm[int(a)];
+    case Needs::PitmanArm: return layout.pitman_arm[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
     case Needs::Damper: return layout.axle[int(a)].actuation.separate_damper();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
@@ -425,7 +428,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         emit(col, [get, i = int(c), k = col.xyz](const StepChannels&, const StepGeometry& geo) { return get(*geo[i])[k]; });
     };
     for (const TypePoint& t : layout.axle[int(axle_of(c))].points) {
-      col.point = t.point;
+      col.point = t;
       point([p = t.point](const CornerGeometry& g) -> const Vec3& { return g[p]; });
     }
     col.locus = Column::Locus::WheelCentre;
@@ -449,7 +452,7 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
   if (col.kind == Column::Kind::Position) {
     // A T-bar's points are solved from both corners of its axle.
     const Axle a = axle_of(col.corner);
-    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point) == kTBar;
+    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point.point) == kTBar;
     for (Corner c : kCorners) r.geometry[int(c)] = c == col.corner || (tbar && axle_of(c) == a);
     return r;
   }
@@ -487,7 +490,8 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
   layout.forces = forces;
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
-    layout.steering[int(a)] = model.has_rack(a);
+    layout.steering[int(a)] = model.has_steering(a);
+    layout.pitman_arm[int(a)] = model.has_pitman_arm(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
     if (forces && model.has(a)) {

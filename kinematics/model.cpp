@@ -15,12 +15,6 @@ constexpr double kDegenerate = 1e-6;
 constexpr double kSameHeight = 1e-9;
 }  // namespace
 
-std::optional<Point> point_from_name(std::string_view name) {
-  for (std::size_t i = 0; i < kPointCount; ++i)
-    if (point_name(Point(i)) == name) return Point(i);
-  return std::nullopt;
-}
-
 Hardpoints mirror(const Hardpoints& h) {
   Hardpoints m;
   for (std::size_t i = 0; i < kPointCount; ++i) m[i] = mirror(h[i]);
@@ -85,14 +79,14 @@ void add_stages(CornerModel& m, const Vec3& other_bar) {
       m.stage[m.stages++] = {Stage::Kind::Follow, body, m[a], (m[b] - m[a]).normalized(), m[ball], m.body_point(ball), 0};
   if (uses(kRocker))
     link(kRocker, m[P::CHAS_RocAx1], (m[P::CHAS_RocAx2] - m[P::CHAS_RocAx1]).normalized(), P::ROCK_RodPnt,
-         mount_point(m.layout.actuation.rod_on, true));
+         mount_point(m.layout.actuation.rod_on, true).point);
   if (uses(kBarArm)) {
     const Vec3 axis = m.side * (m[P::CHAS_BarPnt] - other_bar);
     require(axis.norm() > kDegenerate, m.corner,
             "the left and right CHAS_BarPnt coincide; the anti-roll bar's axis runs through them");
     require(axis.normalized().cross(m[P::BARA_LnkPnt] - m[P::CHAS_BarPnt]).norm() > kDegenerate, m.corner,
             "BARA_LnkPnt lies on the anti-roll bar's axis (through both CHAS_BarPnt): the bar arm has no lever");
-    link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false));
+    link(kBarArm, m[P::CHAS_BarPnt], axis.normalized(), P::BARA_LnkPnt, mount_point(m.layout.bar.on, false).point);
   }
 }
 
@@ -139,7 +133,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
 
   for (auto [a, b] : layout.distinct)
     require((at(h, a) - at(h, b)).norm() > kDegenerate, c,
-            fmt::format("{} and {} coincide; they must be distinct points", point_name(a), point_name(b)));
+            fmt::format("{} and {} coincide; they must be distinct points", layout.name(a), layout.name(b)));
   for (const OffAxis& o : layout.off_axis) {
     const Vec3 axis = at(h, o.b) - at(h, o.a);
     require(axis.cross(at(h, o.point) - at(h, o.a)).norm() > kDegenerate * axis.squaredNorm(), c, o.what);
@@ -155,8 +149,8 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
               : fmt::format("{} is not above {}: the steering axis {}-{} must rise from its lower to its upper "
                             "point (horizontal, its caster and KPI would be 90 deg and its scrub radius, trail and "
                             "spindle length undefined)",
-                            point_name(type.kingpin_high), point_name(type.kingpin_low), point_name(type.kingpin_low),
-                            point_name(type.kingpin_high)));
+                            layout.name(type.kingpin_high), layout.name(type.kingpin_low), layout.name(type.kingpin_low),
+                            layout.name(type.kingpin_high)));
   const WheelPlacement wheel = place_wheel(w, side, where(c));
 
   CornerModel m;
@@ -176,7 +170,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
     require(std::abs(a.cross(r).z()) > kDegenerate * r.norm(), c,
             fmt::format("the arm's pivot axis {}-{} cannot lift the wheel: turning about it moves the contact patch "
                         "only sideways (the axis is vertical, or points at the contact patch)",
-                        point_name(pivot->first), point_name(pivot->second)));
+                        layout.name(pivot->first), layout.name(pivot->second)));
   }
   m.tire_width = w.tire_width;
   m.rim_diameter = w.rim_diameter;
@@ -184,17 +178,17 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   // 1000 times out), nor a corner whose points all lie within a few mm (a file in metres read
   // as mm: the whole linkage in 2 mm).
   double span = 0;
-  std::pair<Point, Point> widest{};
+  std::pair<const TypePoint*, const TypePoint*> widest{layout.points.begin(), layout.points.begin()};
   for (auto t = layout.points.begin(); t != layout.points.end(); ++t) {
     if (const double d = (at(h, t->point) - m.wheel_centre).norm(); !(d <= kPointReach.hi))
-      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", point_name(t->point), kPointReach.lo,
+      require(false, c, fmt::format("{}: expected {:g} to {:g} {}, got {:.6g}", t->name, kPointReach.lo,
                                     kPointReach.hi, kPointReach.unit, d));
     for (auto u = std::next(t); u != layout.points.end(); ++u)  // each pair once
-      if (const double d = (at(h, t->point) - at(h, u->point)).norm(); d > span) span = d, widest = {t->point, u->point};
+      if (const double d = (at(h, t->point) - at(h, u->point)).norm(); d > span) span = d, widest = {t, u};
   }
   require(span >= kLeastCornerSpan, c,
           fmt::format("the hardpoints span {:.6g} mm ({} to {}), expected at least {:g} mm: a file in metres read as mm?",
-                      span, point_name(widest.first), point_name(widest.second), kLeastCornerSpan));
+                      span, widest.first->name, widest.second->name, kLeastCornerSpan));
   Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
   other_bar.z() -= ground_z;
   add_stages(m, other_bar);
@@ -210,7 +204,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
       throw ModelError(fmt::format(
           "{} axle: the T-bar is one body for both sides, so the left and right {} must be one point "
           "(left y {}, right y {}); with mirrored hardpoints put it on the centre plane y = 0",
-          axle_name(a), point_name(p), l[p].y(), r[p].y()));
+          axle_name(a), l.layout.name(p), l[p].y(), r[p].y()));
   TBar t;
   t.pivot = l[P::CHAS_TbrPiv];
   t.axis = (l[P::CHAS_TbrAxs] - t.pivot).normalized();
@@ -221,7 +215,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
         axle_name(a)));
   t.junction = l[P::TBAR_Junc];
   t.shaft = (t.junction - t.pivot).normalized();
-  t.lower = mount_point(on, false);
+  t.lower = mount_point(on, false).point;
   for (const CornerModel* m : {&l, &r}) {
     const std::size_t i = std::size_t(side_of(m->corner));
     t.end[i] = (*m)[P::TBAR_LnkPnt];
@@ -235,7 +229,7 @@ TBar make_tbar(const CornerModel& l, const CornerModel& r, Mount on) {
 void add_tie_rod_and_ground(const CornerModel& m, Linkage& l) {
   if (!m.type->pivot) {
     Constraint tie = distance(m.body_point(Point::UPRI_TiePnt), m.body_point(Point::CHAS_TiePnt));
-    tie.direction = m.rack_direction;
+    tie.steered = m.rack_direction != Vec3::Zero() || m.pitman;
     l.add(tie);
   }
   Constraint ground{Constraint::Kind::Ground, {0, m.wheel_centre}, {}};
@@ -262,7 +256,68 @@ Linkage type_linkage(const CornerModel& m) {
   return l;
 }
 
+// The sign of the steering gear's output that turns the left wheel left, its tie rod's chassis end
+// moving at `rate` per unit of it (0: the end moves across the tie rod). Which way that is depends
+// on whether the steering arm points forward or rearward: a yaw rotation about the kingpin by +d
+// moves UPRI_TiePnt by d * k x arm, and the tie rod (length kept) then needs the gear's output of
+// the same sign as (t.(k x arm)) / (t.rate), t the tie-rod vector.
+double left_turn_sign(const CornerModel& l, const Vec3& rate) {
+  const auto [low, k] = steering_axis(*l.type, l.point);
+  const Vec3 arm = l[Point::UPRI_TiePnt] - low;
+  const Vec3 t = l[Point::UPRI_TiePnt] - l[Point::CHAS_TiePnt];
+  if (!(std::abs(t.dot(rate)) > kDegenerate * t.norm() * rate.norm())) return 0;
+  return (t.dot(k.cross(arm)) / t.dot(rate)) > 0 ? 1.0 : -1.0;
+}
+
+// The axle's Pitman arm and idler arm, checked (each failure names the axle and the points).
+PitmanArm pitman_arm(const PitmanPoints& given, double ground_z, Axle a) {
+  using P = PitmanPoint;
+  PitmanArm p;
+  p.point = given;
+  for (Vec3& x : p.point) x.z() -= ground_z;
+  auto fail = [&](const std::string& what) {
+    throw ModelError(fmt::format("{} axle: steering (pitman_arm): {}", axle_name(a), what));
+  };
+  auto name = [](P x) { return pitman_point_name(x); };
+  for (auto [x, y] : {std::pair{P::CHAS_PitAx1, P::CHAS_PitAx2}, {P::CHAS_IdlAx1, P::CHAS_IdlAx2}, {P::PITM_LnkPnt, P::IDLR_LnkPnt}})
+    if (!((p[x] - p[y]).norm() > kDegenerate)) fail(fmt::format("{} and {} coincide; they must be distinct points", name(x), name(y)));
+  p.pitman_axis = (p[P::CHAS_PitAx2] - p[P::CHAS_PitAx1]).normalized();
+  p.idler_axis = (p[P::CHAS_IdlAx2] - p[P::CHAS_IdlAx1]).normalized();
+  for (auto [end, pivot, axis, arm] : {std::tuple{P::PITM_LnkPnt, P::CHAS_PitAx1, p.pitman_axis, "Pitman arm"},
+                                       {P::IDLR_LnkPnt, P::CHAS_IdlAx1, p.idler_axis, "idler arm"}})
+    if (!(axis.cross(p[end] - p[pivot]).norm() > kDegenerate))
+      fail(fmt::format("{} lies on the {}'s axis ({}-{}): the arm has no lever", name(end), arm, name(pivot),
+                       name(P(int(pivot) + 1))));
+  const Vec3 link = p[P::IDLR_LnkPnt] - p[P::PITM_LnkPnt];
+  p.link_length = link.norm();
+  const Vec3 pin = p.pitman_axis.cross(link.normalized());
+  if (!(pin.norm() > kDegenerate))
+    fail("the steering link PITM_LnkPnt-IDLR_LnkPnt runs along the Pitman arm's axis: its universal joint cannot hold it");
+  p.link_pin = pin.normalized();
+  const Vec3 swing = p.idler_axis.cross(p[P::IDLR_LnkPnt] - p[P::CHAS_IdlAx1]);
+  if (!(std::abs(link.normalized().dot(swing.normalized())) > kDegenerate))
+    fail("the idler arm (CHAS_IdlAx1-IDLR_LnkPnt) swings across the steering link PITM_LnkPnt-IDLR_LnkPnt, not along it: "
+         "the linkage is at a dead point");
+  return p;
+}
+
 }  // namespace
+
+void steer(const CornerModel& m, double steer, CornerInput& in) {
+  in.rack = m.rack_per_steer_deg * steer;
+  if (!m.pitman) {
+    in.tie = in.rack * m.rack_direction;
+    in.tie_rate = m.rack_direction;
+    return;
+  }
+  const std::optional<SteeringLink> link = solve_pitman_arm(*m.pitman, rad(in.rack), &in.steering_misfit);
+  if (!link) {
+    in.tie = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  in.tie = link->moved(m[Point::CHAS_TiePnt]);
+  in.tie_rate = rad(1) * link->rate(m[Point::CHAS_TiePnt]);
+}
 
 Model build_model(const ModelSpec& spec) {
   const VehicleSpec& v = spec.vehicle;
@@ -300,12 +355,27 @@ Model build_model(const ModelSpec& spec) {
 
   for (Axle a : kAxles) {
     const SteeringSpec& st = spec.axle(a).steering;
-    if (!model.has_rack(a)) continue;
+    if (!model.has_steering(a)) continue;
     CornerModel& l = model.corners[int(corner_of(a, Side::Left))];
     CornerModel& r = model.corners[int(corner_of(a, Side::Right))];
     if (!l.type->has_steering_axis())
-      throw ModelError(fmt::format("{} axle: steering.type: rack: a {} has no tie rod and does not steer (expected fixed)",
-                                   axle_name(a), l.type->name));
+      throw ModelError(fmt::format("{} axle: steering.type: {}: a {} has no tie rod and does not steer (expected fixed)",
+                                   axle_name(a), model.has_pitman_arm(a) ? "pitman_arm" : "rack", l.type->name));
+    if (model.has_pitman_arm(a)) {
+      physical(st.box_ratio, kBoxRatioRange, fmt::format("{} axle: steering.box_ratio", axle_name(a)));
+      const PitmanArm arm = pitman_arm(st.points, ground_z, a);
+      const Vec3 v = solve_pitman_arm(arm, 0)->rate(l[Point::CHAS_TiePnt]);
+      const double sign = left_turn_sign(l, v);
+      if (sign == 0)
+        throw ModelError(fmt::format("{} axle: steering: the Pitman arm's turn moves the left CHAS_TiePnt across its tie "
+                                     "rod (CHAS_TiePnt-UPRI_TiePnt), not along it: the linkage cannot steer the wheel",
+                                     axle_name(a)));
+      for (CornerModel* cm : {&l, &r}) {
+        cm->pitman = arm;
+        cm->rack_per_steer_deg = sign / st.box_ratio;
+      }
+      continue;
+    }
     const Vec3 rack = l[Point::CHAS_TiePnt] - r[Point::CHAS_TiePnt];
     if (rack.norm() < kDegenerate)
       throw ModelError(fmt::format(
@@ -313,14 +383,7 @@ Model build_model(const ModelSpec& spec) {
           axle_name(a)));
     physical(st.c_factor, kCFactorRange, fmt::format("{} axle: steering.c_factor", axle_name(a)));
     const Vec3 dir = rack.normalized();
-    // Which way the rack moves for a left turn depends on whether the steering arm points
-    // forward or rearward: a yaw rotation about the kingpin by +d moves UPRI_TiePnt by
-    // d * k x arm, and the tie rod (length kept) then needs rack travel of the same sign as
-    // (t.(k x arm)) / (t.dir), t the tie-rod vector.
-    const auto [low, k] = steering_axis(*l.type, l.point);
-    const Vec3 arm = l[Point::UPRI_TiePnt] - low;
-    const Vec3 t = l[Point::UPRI_TiePnt] - l[Point::CHAS_TiePnt];
-    const double sign = (t.dot(k.cross(arm)) / t.dot(dir)) > 0 ? 1.0 : -1.0;
+    const double sign = left_turn_sign(l, dir) > 0 ? 1.0 : -1.0;
     for (CornerModel* cm : {&l, &r}) {
       cm->rack_direction = dir;
       cm->rack_per_steer_deg = sign * st.c_factor / 360.0;

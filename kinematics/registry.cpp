@@ -76,13 +76,15 @@ constexpr ChannelInfo kRegistry[] = {
     {.id = ChannelId::track, .name = "track", .unit = "mm", .scope = Scope::Axle,
      .definition = "CP_left.y - CP_right.y"},
     {.id = ChannelId::steer_angle, .name = "steer_angle", .unit = "deg", .scope = Scope::Axle,
-     .definition = "racked axles: average road-wheel angle; + left", .needs = Needs::Rack},
+     .definition = "steered axles: average road-wheel angle; + left", .needs = Needs::Steering},
     {.id = ChannelId::ackerman, .name = "ackerman", .unit = "deg", .scope = Scope::Axle,
-     .definition = "racked axles: inner minus outer road-wheel angle; + pro-Ackerman", .needs = Needs::Rack},
+     .definition = "steered axles: inner minus outer road-wheel angle; + pro-Ackerman", .needs = Needs::Steering},
     {.id = ChannelId::steering_ratio, .name = "steering_ratio", .unit = "-", .scope = Scope::Axle,
-     .definition = "racked axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative", .needs = Needs::Rack},
+     .definition = "steered axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative", .needs = Needs::Steering},
     {.id = ChannelId::rack_travel, .name = "rack_travel", .unit = "mm", .scope = Scope::Axle,
      .definition = "racked axles: c-factor x steer / 360, signed like the steering input", .needs = Needs::Rack},
+    {.id = ChannelId::pitman_arm_angle, .name = "pitman_arm_angle", .unit = "deg", .scope = Scope::Axle,
+     .definition = "Pitman-arm axles: the arm's turn, steer / box_ratio, right-handed about CHAS_PitAx1 -> CHAS_PitAx2", .needs = Needs::PitmanArm},
     {.id = ChannelId::bar_twist, .name = "bar_twist", .unit = "deg", .scope = Scope::Axle,
      .definition = "anti-roll-bar axles: U-bar, left minus right arm angle about the bar axis (towards the left bearing); T-bar, the lever's twist about CHAS_TbrPiv->TBAR_Junc; 0 in heave", .needs = Needs::Bar},
     {.id = ChannelId::bar_motion_ratio, .name = "bar_motion_ratio", .unit = "deg/mm", .scope = Scope::Axle,
@@ -195,14 +197,14 @@ bool Column::operator==(const Column& o) const {
       return channel == o.channel && (info().scope != Scope::Corner || corner == o.corner) &&
              (info().scope != Scope::Axle || axle == o.axle);
     case Kind::Position:
-      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point == o.point) && xyz == o.xyz;
+      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point.name == o.point.name) && xyz == o.xyz;
   }
   return false;
 }
 
 std::string position_key(const Column& c) {
   constexpr std::array<std::string_view, 3> loci{"", "TIRE_WheelCentre", "TIRE_ContactPatch"};
-  const std::string_view point = c.locus == Column::Locus::Point ? point_name(c.point) : loci[std::size_t(c.locus)];
+  const std::string_view point = c.locus == Column::Locus::Point ? c.point.name : loci[std::size_t(c.locus)];
   return fmt::format("{}_{}", point, corner_name(c.corner));
 }
 
@@ -240,8 +242,8 @@ std::optional<Column> find_column(std::string_view name) {
   for (p.corner = Corner::FL; !found && int(p.corner) < 4; p.corner = Corner(int(p.corner) + 1))
     for (p.xyz = 0; p.xyz < 3; ++p.xyz) {
       p.locus = Column::Locus::Point;
-      for (std::size_t i = 0; i < kPointCount; ++i) {
-        p.point = Point(i);
+      for (const TypePoint& t : template_points()) {
+        p.point = t;
         match(p);
       }
       p.point = {};

@@ -11,8 +11,10 @@ namespace {
 
 using P = Point;
 
-constexpr TypePoint kPoints[] = {
-    {P::CHAS_ArmFor, kChassis}, {P::CHAS_ArmAft, kChassis}, {P::NSMA_AttPnt, kUpright}, {P::CHAS_AttPnt, kChassis}};
+constexpr TypePoint kPoints[] = {{P::CHAS_ArmFor, kChassis, "CHAS_ArmFor"},
+                                 {P::CHAS_ArmAft, kChassis, "CHAS_ArmAft"},
+                                 {P::NSMA_AttPnt, kUpright, "NSMA_AttPnt"},
+                                 {P::CHAS_AttPnt, kChassis, "CHAS_AttPnt"}};
 constexpr std::pair<P, P> kDistinct[] = {{P::CHAS_ArmFor, P::CHAS_ArmAft}, {P::NSMA_AttPnt, P::CHAS_AttPnt}};
 // The arm as the triangle of its pivots and its spring seat, and the coil-over.
 constexpr std::pair<P, P> kDrawn[] = {{P::CHAS_ArmFor, P::CHAS_ArmAft},
