@@ -88,7 +88,7 @@ void evaluate(const DesignArgs& a) {
   say("{:<28} {:<9} {:<24} {:>14} {:>8}\n", "objective", "motion", "channel", "fitness", "share %");
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const study::Objective& o = s.objectives[i];
-    const std::string motion(motion_name(s.evaluations[o.evaluation].sweep.swept));
+    const std::string motion(s.evaluations[o.evaluation].motion());
     const double share = sum > 0 ? 100 * curves[i].fitness / sum : 0.0;
     say("{:<28} {:<9} {:<24} {:>14.6g} {:>8.2f}\n", o.name, motion, o.channel, curves[i].fitness, share);
     table += fmt::format("{},{},{},{},{},{},{:.6g}\n", o.name, motion, o.channel, column_unit(*find_column(o.channel)),

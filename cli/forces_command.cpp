@@ -141,19 +141,19 @@ void set_range(KcOptions& o, KcEvent e, const std::string& text, const std::stri
 }
 
 void print_summary(const Model& model, const KcResult& r, const People& say) {
-  say("{}: K&C rig, gradients at the design position (docs/forces.md)\n\n{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n",
+  say("{}: K&C rig, gradients at the design position (docs/forces.md)\n\n{:<31}{:<15}{:>11}{:>11}{:>11}{:>11}\n",
              model.spec.name, "gradient", "unit", "fl", "fr", "rl", "rr");
   auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v + 0.0) : std::isinf(v) ? "rigid" : "-"; };
   for (const KcGradient& g : r.summary) {
     if (g.axle) continue;
     std::array<std::string, 4> v;
     for (Corner c : kCorners) v[std::size_t(c)] = model.has(axle_of(c)) ? cell(g.value[std::size_t(c)]) : "-";
-    say("{:<28}{:<15}{:>11}{:>11}{:>11}{:>11}\n", g.name, g.unit, v[0], v[1], v[2], v[3]);
+    say("{:<31}{:<15}{:>11}{:>11}{:>11}{:>11}\n", g.name, g.unit, v[0], v[1], v[2], v[3]);
   }
-  say("\n{:<28}{:<15}{:>11}{:>11}\n", "axle", "unit", "front", "rear");
+  say("\n{:<31}{:<15}{:>11}{:>11}\n", "axle", "unit", "front", "rear");
   for (const KcGradient& g : r.summary)
     if (g.axle)
-      say("{:<28}{:<15}{:>11}{:>11}\n", g.name, g.unit, model.has(Axle::Front) ? cell(g.value[0]) : "-",
+      say("{:<31}{:<15}{:>11}{:>11}\n", g.name, g.unit, model.has(Axle::Front) ? cell(g.value[0]) : "-",
                  model.has(Axle::Rear) ? cell(g.value[1]) : "-");
 }
 

@@ -501,7 +501,7 @@ void write_run(const fs::path& dir, const study::StudyProblem& p, const genetic:
     const study::Objective& o = s.objectives[i];
     const SweepSpec& sweep = s.evaluations[o.evaluation].sweep;
     objectives += fmt::format("{},{},{},{},{},{},{},{:.6g},{},{:.6g}\n", o.name,
-                              motion_name(sweep.swept), o.channel, motion_column(sweep.swept), column_unit(*find_column(o.channel)),
+                              s.evaluations[o.evaluation].motion(), o.channel, motion_column(sweep.swept), column_unit(*find_column(o.channel)),
                               o.scaling, base_curves[i].fitness, share(base_curves[i].fitness, base_sum),
                               best_curves[i].fitness, share(best_curves[i].fitness, best_sum));
     std::string curve = fmt::format("{},baseline,best,target,weight\n", motion_column(sweep.swept));

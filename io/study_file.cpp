@@ -151,12 +151,39 @@ void motion_axis(const YamlContext& ctx, const YAML::Node& n, const std::string&
                ctx.vec3(ctx.child(n, "direction", path), path + ".direction")};
 }
 
+// {kc: {bump: 5, roll: 0.5, lateral: 1000, longitudinal: 1000, aligning: 50, steer: 15}}: the
+// K&C rig's summary, each event's step (the central difference's) given or the kc command's.
+study::Evaluation kc_evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n) {
+  const std::string path = "evaluations." + name;
+  ctx.check_keys(n, path, {"kc"});
+  const YAML::Node kc = n["kc"];
+  const std::string where = path + ".kc";
+  if (!kc.IsNull() && !kc.IsMap())
+    ctx.fail(kc, fmt::format("{}: expected a mapping of the events' steps (or {{}}), got {}", where, YamlContext::found(kc)));
+  KcOptions o;
+  if (kc.IsMap()) {
+    ctx.check_keys(kc, where, {"bump", "roll", "lateral", "longitudinal", "aligning", "steer"});
+    for (auto [key, step] : {std::pair{"bump", &o.bump_step}, {"roll", &o.roll_step}, {"lateral", &o.lateral_step},
+                             {"longitudinal", &o.longitudinal_step}, {"aligning", &o.aligning_step}, {"steer", &o.steer_step}}) {
+      *step = ctx.number_or(kc, key, where, *step);
+      if (!(*step > 0) || (step == &o.roll_step && !(*step < 45)))
+        ctx.fail(kc[key], fmt::format("{}.{}: expected a positive step{}, got {:g}", where, key,
+                                      step == &o.roll_step ? " below 45 deg" : "", *step));
+    }
+  }
+  study::Evaluation e;
+  e.name = name;
+  e.kc = o;
+  return e;
+}
+
 study::Evaluation evaluation(const YamlContext& ctx, const std::string& name, const YAML::Node& n,
                              const ModelSpec& model) {
   const std::string path = "evaluations." + name;
-  ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis", "load"});
   study::Evaluation e;
   e.name = name;
+  if (n.IsMap() && n["kc"]) return kc_evaluation(ctx, name, n);
+  ctx.check_keys(n, path, {"motion", "range", "hold", "roll_axis", "pitch_axis", "load"});
   const std::string motion = ctx.text(n, "motion", path);
   const auto m = motion_from_name(motion);
   if (!m) ctx.fail(n["motion"], fmt::format("{}.motion: expected heave, roll, pitch or steer, got '{}'", path, motion));
@@ -235,11 +262,21 @@ study::TireTarget tire_target(const YamlContext& ctx, const YAML::Node& n, const
 
 // A channel column as a study names it, checked against the channel registry where it is read
 // (file:line); whether the model has that corner or axle is checked when the study is prepared.
-std::string channel(const YamlContext& ctx, const YAML::Node& map, const std::string& path) {
+// With `of`, the evaluation it is read from: a K&C rig channel (kc_...) only of a K&C evaluation.
+std::string channel(const YamlContext& ctx, const YAML::Node& map, const std::string& path,
+                    const study::Evaluation* of = nullptr) {
   const std::string name = ctx.text(map, "channel", path);
-  if (const std::optional<Column> c = find_column(name); c && c->kind == Column::Kind::Channel) return name;
-  ctx.fail(map["channel"], fmt::format("{}.channel: '{}' is not a channel (the channels: {})", path, name,
-                                       channel_column_patterns()));
+  const std::optional<Column> c = find_column(name);
+  if (!c || c->kind != Column::Kind::Channel)
+    ctx.fail(map["channel"], fmt::format("{}.channel: '{}' is not a channel (the channels: {})", path, name,
+                                         channel_column_patterns()));
+  if (of && c->info().kc != of->kc.has_value())
+    ctx.fail(map["channel"],
+             c->info().kc ? fmt::format("{}.channel: '{}' is a K&C rig channel, but evaluation {} is a sweep (a K&C "
+                                        "channel is read from an evaluation {{kc: {{...}}}})", path, name, of->name)
+                          : fmt::format("{}.channel: '{}' is a sweep's channel, but evaluation {} is the K&C rig (its "
+                                        "channels are the kc_ ones)", path, name, of->name));
+  return name;
 }
 
 // target: 0 | {table: [[x, y], ...]} | {baseline: offset} | {baseline_static: offset}
@@ -306,7 +343,7 @@ Objective objective(const YamlContext& ctx, const YAML::Node& n, std::size_t i,
   const auto it = std::find_if(evaluations.begin(), evaluations.end(), [&](const auto& e) { return e.name == ev; });
   if (it == evaluations.end()) ctx.fail(n["evaluation"], fmt::format("{}.evaluation: no evaluation named '{}'", path, ev));
   o.evaluation = std::size_t(it - evaluations.begin());
-  o.channel = channel(ctx, n, path);
+  o.channel = channel(ctx, n, path, &*it);
   o.target = target(ctx, ctx.child(n, "target", path), path + ".target");
   if (n["weight"]) o.weight = weight(ctx, n["weight"], path + ".weight");
   o.scaling = ctx.number_or(n, "scaling", path, 1);
@@ -359,7 +396,7 @@ void read_constraints(const YamlContext& ctx, const YAML::Node& list, study::Stu
       const auto it = std::find_if(s.evaluations.begin(), s.evaluations.end(), [&](const auto& e) { return e.name == ev; });
       if (it == s.evaluations.end()) ctx.fail(n["evaluation"], fmt::format("{}.evaluation: no evaluation named '{}'", path, ev));
       c.evaluation = std::size_t(it - s.evaluations.begin());
-      c.channel = channel(ctx, n, path);
+      c.channel = channel(ctx, n, path, &*it);
       if (n["statistic"]) {
         try {
           c.statistic = genetic::parse<Constraint::Statistic>(ctx.text(n, "statistic", path), path + ".statistic");

@@ -369,7 +369,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
   // A single-axle model has no columns for the missing axle nor the vehicle's.
   const auto& present = layout.present;
   for (const ChannelInfo& info : channel_registry()) {
-    if (info.needs == Needs::Load) continue;  // the forces' own block below
+    if (info.needs == Needs::Load || info.kc != layout.kc) continue;  // the forces' own block below
     Column col{Column::Kind::Channel};
     col.channel = info.id;
     switch (info.scope) {
@@ -378,7 +378,9 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
           const Axle a = axle_of(c);
           if (!present[int(a)] || !(a == Axle::Front ? info.front : info.rear) || !has(layout, a, info.needs)) continue;
           col.corner = c;
-          emit(col, [i = int(c), field = corner_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+          // The rig's gradients are no step's: the K&C rig fills them (kc_rig.hpp).
+          if (info.kc) emit(col, ColumnValue{});
+          else emit(col, [i = int(c), field = corner_field(info.id)](const StepChannels& ch, const StepGeometry&) {
             return ch.corner[i].*field;
           });
         }
@@ -387,7 +389,8 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         for (Axle a : kAxles) {
           if (!present[int(a)] || !has(layout, a, info.needs)) continue;
           col.axle = a;
-          emit(col, [i = int(a), field = axle_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+          if (info.kc) emit(col, ColumnValue{});
+          else emit(col, [i = int(a), field = axle_field(info.id)](const StepChannels& ch, const StepGeometry&) {
             return ch.axle[i].*field;
           });
         }
@@ -397,6 +400,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         break;
     }
   }
+  if (layout.kc) return;
   if (layout.forces)
     for (Corner c : kCorners) {
       if (!present[int(axle_of(c))]) continue;
@@ -475,7 +479,17 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
 
 ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions,
                                   const std::vector<std::string>& selection, bool forces) {
+  return build(model, swept, positions, selection, forces, false);
+}
+
+ChannelLayout ChannelLayout::make_kc(const Model& model, const std::vector<std::string>& selection) {
+  return build(model, Motion::Heave, false, selection, false, true);
+}
+
+ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positions,
+                                   const std::vector<std::string>& selection, bool forces, bool kc) {
   ChannelLayout layout;
+  layout.kc = kc;
   layout.positions = positions;
   layout.selection = selection;
   layout.forces = forces;

@@ -153,11 +153,19 @@ struct ChannelLayout {
   std::array<std::vector<MemberColumn>, 2> members;
   std::array<bool, 2> axle_forces{};
   std::vector<ColumnValue> values;      // per kept column after the input, in order (write_row)
+  // The K&C rig's summary (make_kc): the columns are the rig's gradients the model has (their
+  // values empty: KcResult::value fills them), after an input column that holds 0.
+  bool kc = false;
   // Throws std::invalid_argument for a selected name that is not a column of this layout.
   static ChannelLayout make(const Model& model, Motion swept, bool positions,
                             const std::vector<std::string>& selection = {}, bool forces = false);
+  static ChannelLayout make_kc(const Model& model, const std::vector<std::string>& selection = {});
   std::optional<std::size_t> find(std::string_view column) const;
   std::optional<std::size_t> find(const Column& column) const;
+
+ private:
+  static ChannelLayout build(const Model& model, Motion swept, bool positions,
+                             const std::vector<std::string>& selection, bool forces, bool kc);
 };
 // Writes one row in the layout's order (values.size() == layout.columns.size()).
 void write_row(const ChannelLayout& layout, double input, const StepChannels& ch,

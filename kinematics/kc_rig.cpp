@@ -1,5 +1,6 @@
 #include "kinematics/kc_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <fmt/format.h>
@@ -61,6 +62,35 @@ struct AxleWalk {
 }  // namespace
 
 std::string_view kc_event_name(KcEvent e) { return kNames[std::size_t(e)]; }
+
+KcEvent kc_event_of(ChannelId g) {
+  using I = ChannelId;
+  switch (g) {
+    case I::kc_bump_steer: case I::kc_bump_camber: case I::kc_wheel_rate: case I::kc_ride_rate: return KcEvent::Bump;
+    case I::kc_roll_steer: case I::kc_roll_camber: case I::kc_roll_stiffness: return KcEvent::Roll;
+    case I::kc_lateral_steer: case I::kc_lateral_camber: case I::kc_lateral_stiffness: return KcEvent::LateralInPhase;
+    case I::kc_opposed_lateral_steer: case I::kc_opposed_lateral_camber: case I::kc_opposed_lateral_stiffness:
+      return KcEvent::LateralOpposed;
+    case I::kc_braking_steer: case I::kc_braking_recession: return KcEvent::Braking;
+    case I::kc_traction_steer: case I::kc_traction_recession: return KcEvent::Traction;
+    case I::kc_aligning_steer: return KcEvent::Aligning;
+    case I::kc_steering_ratio: return KcEvent::Steering;
+    default: throw std::logic_error(fmt::format("kc_event_of: {} is not a K&C gradient", channel_info(g).name));
+  }
+}
+
+KcOptions KcOptions::summary_only() const {
+  KcOptions o = *this;
+  o.bump = bump_step, o.roll = roll_step, o.lateral = lateral_step, o.longitudinal = longitudinal_step;
+  o.aligning = aligning_step, o.steer = steer_step;
+  return o;
+}
+
+double KcResult::value(const Column& c) const {
+  for (const KcGradient& g : summary)
+    if (g.channel == c.channel) return g.value[c.info().scope == Scope::Axle ? std::size_t(c.axle) : std::size_t(c.corner)];
+  throw std::logic_error(fmt::format("KcResult::value: {} was not computed", c.info().name));
+}
 std::string_view kc_event_input(KcEvent e) { return kInputs[std::size_t(e)]; }
 
 std::string KcFailure::message() const {
@@ -77,6 +107,8 @@ void KcOptions::validate() const {
     if (range / step > 1000) throw std::invalid_argument(fmt::format("KcOptions: the {} event has more than 1000 steps", kc_event_name(e)));
   }
   if (!(roll < 45)) throw std::invalid_argument("KcOptions.roll must be below 45 deg");
+  if (std::find(events.begin(), events.end(), true) == events.end())
+    throw std::invalid_argument("KcOptions.events: no event to run");
   compliant.validate();
 }
 
@@ -93,6 +125,10 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
     const int n = int(std::floor(range / step + 1e-9));
     KcCurve curve;
     curve.event = e;
+    if (!opt.events[std::size_t(e)]) {
+      out.curves.push_back(std::move(curve));
+      continue;
+    }
     for (int i = -n; i <= n; ++i) curve.input.push_back(i * step);
     for (Corner c : kCorners)
       if (model.has(axle_of(c))) curve.corner[std::size_t(c)].resize(curve.input.size());
@@ -112,7 +148,7 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
             at[s] = step_of(model, e, v, corners[s]);
             walk.report[s] = solve_corner(m, at[s].first, walk.pose[s], {}, &walk.report[s]);
             if (!walk.report[s].ok()) {
-              out.failure = KcFailure{e, v, corners[s], std::string(describe(walk.report[s].status))};
+              out.failure = KcFailure{e, v, corners[s], walk.report[s].status, std::string(describe(walk.report[s].status))};
               return out;
             }
           }
@@ -128,7 +164,7 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
               solved[s] = solve_compliant(model.corner(corners[s]), k, at[s].first, BodyPose{}, at[s].second,
                                           &pose[1 - s], p, walk.report[s], opt.compliant);
               if (!solved[s].converged) {
-                out.failure = KcFailure{e, v, corners[s], std::string(solved[s].problem)};
+                out.failure = KcFailure{e, v, corners[s], SolveStatus::NotConverged, std::string(solved[s].problem)};
                 return out;
               }
               moved = std::max(moved, k.tbar ? (p.apply(k.lower) - pose[s].apply(k.lower)).norm() / kTBarSettled
@@ -168,8 +204,14 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
   const auto travel = [](const KcState& s, double) { return s.wheel_centre.z(); };
   const auto pad = [](const KcState& s, double) { return s.pad_force; };
   const auto centre_x = [](const KcState& s, double) { return s.wheel_centre.x(); };
-  auto corner_row = [&](std::string_view name, std::string_view unit, std::string_view definition, auto f) {
-    KcGradient g{name, unit, definition, false, {}};
+  auto gradient = [](ChannelId id) {
+    const ChannelInfo& info = channel_info(id);
+    return KcGradient{id, info.name, info.unit, info.definition, info.scope == Scope::Axle, {}};
+  };
+  auto ran = [&](ChannelId id) { return opt.events[std::size_t(kc_event_of(id))]; };
+  auto corner_row = [&](ChannelId id, auto f) {
+    if (!ran(id)) return;
+    KcGradient g = gradient(id);
     for (Corner c : kCorners)
       if (model.has(axle_of(c))) g.value[std::size_t(c)] = f(c);
     out.summary.push_back(g);
@@ -188,30 +230,31 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
     const double give = sign * slope(e, c, [](const KcState& s, double) { return s.contact.y(); }, input) + 1 / k_tyre;
     return 1 / give;
   };
-  corner_row("bump_steer", "deg/mm", "toe change per mm of wheel travel (wheel centre z) in bump", [&](Corner c) { return slope(KcEvent::Bump, c, toe, travel); });
-  corner_row("bump_camber", "deg/mm", "camber change per mm of wheel travel in bump", [&](Corner c) { return slope(KcEvent::Bump, c, camber, travel); });
-  corner_row("wheel_rate", "N/mm", "pad force per mm of wheel travel in bump (the spring through the linkage)", [&](Corner c) { return slope(KcEvent::Bump, c, pad, travel); });
-  corner_row("ride_rate", "N/mm", "pad force per mm of pad travel in bump (the wheel rate and the tyre in series)", [&](Corner c) { return slope(KcEvent::Bump, c, pad, input); });
-  corner_row("roll_steer", "deg/deg", "toe change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, toe, input); });
-  corner_row("roll_camber", "deg/deg", "camber (to the ground) change per deg of body roll", [&](Corner c) { return slope(KcEvent::Roll, c, camber, input); });
-  corner_row("lateral_steer", "deg/kN", "toe change per kN of lateral force at the contact patch toward the centre line, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, toe); });
-  corner_row("lateral_camber", "deg/kN", "camber change per kN of lateral force toward the centre line, in phase", [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, camber); });
-  corner_row("lateral_stiffness", "N/mm", "lateral force per mm of the contact patch's lateral move (with the tyre's give), in phase", [&](Corner c) { return lateral_stiffness(KcEvent::LateralInPhase, c); });
-  corner_row("opposed_lateral_steer", "deg/kN", "toe change per kN of lateral force toward the centre line, the two sides in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, toe); });
-  corner_row("opposed_lateral_camber", "deg/kN", "camber change per kN of lateral force toward the centre line, in opposition", [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, camber); });
-  corner_row("opposed_lateral_stiffness", "N/mm", "lateral stiffness at the contact patch (with the tyre), in opposition", [&](Corner c) { return lateral_stiffness(KcEvent::LateralOpposed, c); });
-  corner_row("braking_steer", "deg/kN", "toe change per kN of Fx at the contact patch (negative Fx: braking)", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, toe, input); });
-  corner_row("braking_recession", "mm/kN", "wheel centre x move per kN of Fx at the contact patch", [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, centre_x, input); });
-  corner_row("traction_steer", "deg/kN", "toe change per kN of Fx at the wheel centre", [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, toe, input); });
-  corner_row("traction_recession", "mm/kN", "wheel centre x move per kN of Fx at the wheel centre", [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, centre_x, input); });
-  corner_row("aligning_steer", "deg/(100 N*m)", "toe change per 100 N m of aligning moment Mz", [&](Corner c) { return 100 * slope(KcEvent::Aligning, c, toe, input); });
-  KcGradient roll{"roll_stiffness", "N*m/deg", "roll moment of the pads' forces per deg of roll, with the tyres", true, {}};
-  KcGradient ratio{"steering_ratio", "-", "steering-wheel deg per deg of the average road-wheel angle at centre", true, {}};
+  corner_row(ChannelId::kc_bump_steer, [&](Corner c) { return slope(KcEvent::Bump, c, toe, travel); });
+  corner_row(ChannelId::kc_bump_camber, [&](Corner c) { return slope(KcEvent::Bump, c, camber, travel); });
+  corner_row(ChannelId::kc_wheel_rate, [&](Corner c) { return slope(KcEvent::Bump, c, pad, travel); });
+  corner_row(ChannelId::kc_ride_rate, [&](Corner c) { return slope(KcEvent::Bump, c, pad, input); });
+  corner_row(ChannelId::kc_roll_steer, [&](Corner c) { return slope(KcEvent::Roll, c, toe, input); });
+  corner_row(ChannelId::kc_roll_camber, [&](Corner c) { return slope(KcEvent::Roll, c, camber, input); });
+  corner_row(ChannelId::kc_lateral_steer, [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, toe); });
+  corner_row(ChannelId::kc_lateral_camber, [&](Corner c) { return lateral(KcEvent::LateralInPhase, c, camber); });
+  corner_row(ChannelId::kc_lateral_stiffness, [&](Corner c) { return lateral_stiffness(KcEvent::LateralInPhase, c); });
+  corner_row(ChannelId::kc_opposed_lateral_steer, [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, toe); });
+  corner_row(ChannelId::kc_opposed_lateral_camber, [&](Corner c) { return lateral(KcEvent::LateralOpposed, c, camber); });
+  corner_row(ChannelId::kc_opposed_lateral_stiffness, [&](Corner c) { return lateral_stiffness(KcEvent::LateralOpposed, c); });
+  corner_row(ChannelId::kc_braking_steer, [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, toe, input); });
+  corner_row(ChannelId::kc_braking_recession, [&](Corner c) { return 1000 * slope(KcEvent::Braking, c, centre_x, input); });
+  corner_row(ChannelId::kc_traction_steer, [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, toe, input); });
+  corner_row(ChannelId::kc_traction_recession, [&](Corner c) { return 1000 * slope(KcEvent::Traction, c, centre_x, input); });
+  corner_row(ChannelId::kc_aligning_steer, [&](Corner c) { return 100 * slope(KcEvent::Aligning, c, toe, input); });
+  KcGradient roll = gradient(ChannelId::kc_roll_stiffness), ratio = gradient(ChannelId::kc_steering_ratio);
   for (Axle a : kAxles) {
     if (!model.has(a)) continue;
     const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
     const double half = 0.5 * model.track(a) / 1000;  // m
-    roll.value[std::size_t(a)] = half * (slope(KcEvent::Roll, r, pad, input) - slope(KcEvent::Roll, l, pad, input));
+    if (ran(roll.channel))
+      roll.value[std::size_t(a)] = half * (slope(KcEvent::Roll, r, pad, input) - slope(KcEvent::Roll, l, pad, input));
+    if (!ran(ratio.channel)) continue;
     const KcCurve& k = curve_of(KcEvent::Steering);
     const std::size_t mid = k.input.size() / 2;
     auto road = [&](std::size_t i) {
@@ -220,8 +263,8 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
     ratio.value[std::size_t(a)] = model.has_rack(a) ? (k.input[mid + 1] - k.input[mid - 1]) / (road(mid + 1) - road(mid - 1))
                                                     : std::numeric_limits<double>::quiet_NaN();
   }
-  out.summary.push_back(roll);
-  out.summary.push_back(ratio);
+  for (const KcGradient& g : {roll, ratio})
+    if (ran(g.channel)) out.summary.push_back(g);
   return out;
 }
 

@@ -32,8 +32,13 @@ enum class ChannelId : std::uint8_t {
   force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg,
   force_lower_front_link, force_lower_rear_link, force_upper_front_link, force_upper_rear_link, force_tie_rod,
   force_toe_link, force_push_rod, force_pull_rod, force_drop_link, force_spring, link_force_max,
+  // The K&C rig's summary sheet (kc_rig.hpp): a study's K&C evaluation, never a sweep's column.
+  kc_bump_steer, kc_bump_camber, kc_wheel_rate, kc_ride_rate, kc_roll_steer, kc_roll_camber, kc_lateral_steer,
+  kc_lateral_camber, kc_lateral_stiffness, kc_opposed_lateral_steer, kc_opposed_lateral_camber,
+  kc_opposed_lateral_stiffness, kc_braking_steer, kc_braking_recession, kc_traction_steer, kc_traction_recession,
+  kc_aligning_steer, kc_roll_stiffness, kc_steering_ratio,
 };
-inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_max) + 1;
+inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::kc_steering_ratio) + 1;
 
 // Which of a solved corner's rates (CornerGeometry, channels.hpp) a channel reads: none, the
 // wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
@@ -60,6 +65,7 @@ struct ChannelInfo {
   bool both_wheels = false, geometric_centre = false, pitch_centre = false;
   std::optional<Side> side = std::nullopt;  // a vehicle channel of one side
   std::string_view member = {};  // a member force's: its name in CornerStatics (docs/forces.md)
+  bool kc = false;  // a gradient of the K&C rig's summary sheet, at the design position
 };
 
 std::span<const ChannelInfo> channel_registry();  // indexed by ChannelId

@@ -220,7 +220,7 @@ json Session::study_json(const ModelSpec& spec) const {
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const study::Objective& o = s.objectives[i];
       objectives.push_back({{"name", o.name},
-                            {"motion", motion_name(s.evaluations[o.evaluation].sweep.swept)},
+                            {"motion", s.evaluations[o.evaluation].motion()},
                             {"channel", o.channel},
                             {"unit", column_unit(*find_column(o.channel))},
                             {"fitness", f[i]},

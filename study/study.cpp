@@ -133,9 +133,20 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     opt.load = e.load;
     sweep_options_.push_back(opt);
     grid_.push_back(e.sweep.values());
+    kc_.push_back(e.kc ? std::optional(e.kc->summary_only()) : std::nullopt);
+    kc_layout_.push_back(e.kc ? ChannelLayout::make_kc(baseline) : ChannelLayout{});
   }
   Workspace ws = make_workspace();
   for (std::size_t e = 0; e < s.evaluations.size(); ++e) {
+    if (kc_[e]) {
+      try {
+        run_kc(baseline, e, ws.results[e]);
+      } catch (const Infeasible& x) {
+        throw StudyError(fmt::format("evaluation {}: the baseline design cannot be run on the K&C rig: {}",
+                                     s.evaluations[e].name, x.what()));
+      }
+      continue;
+    }
     run_sweep(baseline, s.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
     if (!ws.results[e].complete())
       throw StudyError(fmt::format("evaluation {}: the baseline design cannot be swept: {}",
@@ -234,6 +245,15 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
           add(c);
     for (const Constraint& c : s.constraints)
       if (!c.objective && c.evaluation == e) add(c.channel);
+    if (kc_[e]) {  // the rig runs only the events of the gradients read
+      kc_layout_[e] = ChannelLayout::make_kc(baseline, read);
+      kc_[e]->events.fill(false);
+      for (std::size_t i = 1; i < kc_layout_[e].ids.size(); ++i)
+        kc_[e]->events[std::size_t(kc_event_of(kc_layout_[e].ids[i].channel))] = true;
+      ws.results[e].layout = kc_layout_[e];
+      run_kc(baseline, e, ws.results[e]);
+      continue;
+    }
     if (!packaging_names_.empty()) {
       sweep_options_[e].positions = true;
       for (const std::string& c : packaging_->columns()) add(c);
@@ -251,7 +271,8 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     if (!s.constraints[k].objective)
       constraint_column_[k] = *ws.results[s.constraints[k].evaluation].layout.find(s.constraints[k].channel);
   if (!packaging_names_.empty())
-    for (const SweepResult& r : ws.results) packaging_at_.push_back(packaging_->locate(r.layout));
+    for (std::size_t e = 0; e < ws.results.size(); ++e)
+      packaging_at_.push_back(kc_[e] ? std::vector<std::size_t>{} : packaging_->locate(ws.results[e].layout));
   if (study_.normalize != Normalize::none) normalize();
 }
 
@@ -313,8 +334,21 @@ StudyProblem::Workspace StudyProblem::make_workspace() const {
   Workspace ws;
   ws.spec = study_.baseline;
   ws.results.resize(study_.evaluations.size());
+  for (std::size_t e = 0; e < kc_layout_.size(); ++e)
+    if (kc_[e]) ws.results[e].layout = kc_layout_[e];
   ws.constraints.resize(constraint_count());
   return ws;
+}
+
+void StudyProblem::run_kc(const Model& model, std::size_t e, SweepResult& out) const {
+  const KcResult r = kc_rig(model, *kc_[e]);
+  if (r.failure)
+    throw Infeasible(fmt::format("{}: {}", study_.evaluations[e].name, r.failure->message()),
+                     {FailureReason::Kind::Sweep, e, r.failure->corner, r.failure->status});
+  out.rows = 1;
+  out.failures.clear();
+  out.values.assign(out.layout.columns.size(), 0.0);  // the input column: 0
+  for (std::size_t i = 1; i < out.layout.ids.size(); ++i) out.values[i] = r.value(out.layout.ids[i]);
 }
 
 const Objective& StudyProblem::term(std::size_t i) const {
@@ -344,6 +378,10 @@ void StudyProblem::sweep_all(std::span<const Gene> genome, Workspace& ws) const 
     throw Infeasible(e.what(), {});
   }
   for (std::size_t e = 0; e < study_.evaluations.size(); ++e) {
+    if (kc_[e]) {
+      run_kc(ws.model, e, ws.results[e]);
+      continue;
+    }
     run_sweep(ws.model, study_.evaluations[e].sweep, sweep_options_[e], ws.results[e]);
     if (!ws.results[e].complete()) {
       const SweepFailure& f = ws.results[e].failures[0];
@@ -422,6 +460,7 @@ void StudyProblem::evaluate(std::span<const Gene> genome, Workspace& ws, std::sp
 Packaging::Excess StudyProblem::packaging_excess(const Workspace& ws) const {
   Packaging::Excess worst{-1e9, -1e9};
   for (std::size_t e = 0; e < ws.results.size(); ++e) {
+    if (kc_[e]) continue;  // the rig has no positions
     const Packaging::Excess x = packaging_->excess(ws.model, ws.results[e], packaging_at_[e]);
     worst.rim = std::max(worst.rim, x.rim);
     worst.links = std::max(worst.links, x.links);
@@ -453,7 +492,8 @@ std::vector<std::pair<std::size_t, PackagingViolation>> StudyProblem::packaging_
   Workspace ws = make_workspace();
   sweep_all(genome, ws);
   for (std::size_t e = 0; e < ws.results.size(); ++e)
-    for (PackagingViolation& v : packaging_->violations(ws.model, ws.results[e])) out.emplace_back(e, std::move(v));
+    if (!kc_[e])
+      for (PackagingViolation& v : packaging_->violations(ws.model, ws.results[e])) out.emplace_back(e, std::move(v));
   return out;
 }
 
@@ -502,7 +542,8 @@ std::string StudyProblem::describe(std::size_t k, const ConstraintValue& v) cons
     what = fmt::format("d {} / d {}", c.channel, motion_name(sweep.swept));
   else if (c.statistic != Constraint::Statistic::value)
     what = fmt::format("{} of {}", genetic::name(c.statistic), c.channel);
-  const std::string where = v.step ? fmt::format(" at {}", motion_step_name(sweep.swept, sweep.value(*v.step))) : "";
+  const bool kc = study_.evaluations[c.evaluation].kc.has_value();  // one row: no step to name
+  const std::string where = v.step && !kc ? fmt::format(" at {}", motion_step_name(sweep.swept, sweep.value(*v.step))) : "";
   return fmt::format("{}{} = {:.6g} {}({})", what, where, v.value,
                      c.statistic == Constraint::Statistic::slope ? "" : unit.empty() ? "" : unit + " ", bounds);
 }

@@ -16,6 +16,7 @@
 #include "genetic/fitness.hpp"
 #include "base/errors.hpp"
 #include "genetic/ga.hpp"
+#include "kinematics/kc_rig.hpp"
 #include "kinematics/packaging.hpp"
 #include "kinematics/sweep.hpp"
 #include "study/constraints.hpp"
@@ -39,6 +40,10 @@ struct Evaluation {
   SweepSpec sweep;
   // A load case on the wheels at every step (`load:`): the sweep's member-force columns.
   std::optional<std::array<WheelLoad, 4>> load;
+  // The K&C rig instead of a sweep (`kc:`, docs/study.md): one row, the summary sheet's
+  // gradients (the kc_ channels) at the design position; `sweep` is then its one step, 0.
+  std::optional<KcOptions> kc;
+  std::string_view motion() const { return kc ? "kc" : motion_name(sweep.swept); }  // for tables
 };
 
 // A constant target from a tire (thesis 5.7), computed when the study is prepared
@@ -249,6 +254,9 @@ class StudyProblem {
 
  private:
   void sweep_all(std::span<const Gene> genome, Workspace& ws) const;
+  // Evaluation e, a K&C one, on `model` into out (its layout set): the rig's gradients as one
+  // row; a step the rig cannot solve throws Infeasible (evaluation, corner and status).
+  void run_kc(const Model& model, std::size_t e, SweepResult& out) const;
   // Fitness (eq. 30) of term i from the sweeps in ws; fills ws.output and ws.target. The terms
   // are the objectives, then the bounded objectives (Study::bounded).
   double fitness(std::size_t i, Workspace& ws) const;
@@ -261,6 +269,10 @@ class StudyProblem {
   Study study_;
   std::vector<genetic::Locus<3>> loci_;
   std::vector<SweepOptions> sweep_options_;           // per evaluation
+  // Per evaluation, a K&C one's: the rig's options (the events its read columns need, one step
+  // each) and its columns.
+  std::vector<std::optional<KcOptions>> kc_;
+  std::vector<ChannelLayout> kc_layout_;
   std::vector<std::size_t> column_, target_column_;   // per term
   std::vector<std::vector<double>> fixed_target_, weight_;  // per term, per step
   std::vector<std::size_t> constraint_column_, constraint_step_;  // per constraint

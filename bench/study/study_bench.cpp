@@ -1,7 +1,8 @@
 // The GT3 case study (examples/gt3/case-study.yaml, 20 objectives over four motions):
 // case_study_run: 10 generations of the thesis's set-up on 2 threads, evaluations per second
 // counted by the run itself; case_study_evaluation: one full-car evaluation, one thread;
-// constrained_evaluation: one of the constrained case study (with its packaging checks).
+// constrained_evaluation: one of the constrained case study (with its packaging checks);
+// kc_study_evaluation and kc_lateral_summary: a study with a K&C channel, and the rig's share.
 #include <benchmark/benchmark.h>
 
 #include "io/study_file.hpp"
@@ -52,6 +53,33 @@ void constrained_evaluation(benchmark::State& state) {
   }
 }
 BENCHMARK(constrained_evaluation)->Unit(benchmark::kMicrosecond);
+
+// A study with a K&C channel (examples/fsae/study-kc.yaml: a heave sweep and the rig's lateral
+// compliance steer): one evaluation, and the rig's share alone (its one event, a step either side).
+const study::StudyProblem& kc_problem() {
+  static const study::StudyProblem p(io::read_study(HARDPOINT_SOURCE_DIR "/examples/fsae/study-kc.yaml"));
+  return p;
+}
+
+void kc_study_evaluation(benchmark::State& state) {
+  const auto genome = kc_problem().baseline_genome();
+  auto ws = kc_problem().make_workspace();
+  std::vector<double> f(kc_problem().objective_count()), g(kc_problem().constraint_count());
+  for (auto _ : state) {
+    kc_problem().evaluate(genome, ws, f, g);
+    benchmark::DoNotOptimize(g.data());
+  }
+}
+BENCHMARK(kc_study_evaluation)->Unit(benchmark::kMicrosecond);
+
+void kc_lateral_summary(benchmark::State& state) {
+  const Model model = build_model(kc_problem().study().baseline);
+  KcOptions o = kc_problem().study().evaluations[1].kc->summary_only();
+  o.events.fill(false);
+  o.events[std::size_t(KcEvent::LateralInPhase)] = true;
+  for (auto _ : state) benchmark::DoNotOptimize(kc_rig(model, o).summary.data());
+}
+BENCHMARK(kc_lateral_summary)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hardpoint

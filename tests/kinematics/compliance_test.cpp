@@ -253,9 +253,9 @@ TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
       const std::string k(corner_name(c));
       auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
       const double sweep = (test::value(s, 2, "toe_" + k) - test::value(s, 0, "toe_" + k)) / (travel(2) - travel(0));
-      EXPECT_NEAR(gradient(r, "bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
-      EXPECT_EQ(gradient(r, "lateral_steer").value[std::size_t(c)], 0) << k;
-      EXPECT_TRUE(std::isinf(gradient(r, "lateral_stiffness").value[std::size_t(c)])) << k;
+      EXPECT_NEAR(gradient(r, "kc_bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
+      EXPECT_EQ(gradient(r, "kc_lateral_steer").value[std::size_t(c)], 0) << k;
+      EXPECT_TRUE(std::isinf(gradient(r, "kc_lateral_stiffness").value[std::size_t(c)])) << k;
     }
   }
 }
@@ -286,15 +286,15 @@ TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
       auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
       rise[std::size_t(c)] = -(travel(2) - travel(0)) / 0.02;
       const double wheel = test::value(s, 1, "wheel_rate_heave_" + k), x = rise[std::size_t(c)];
-      EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << name << " " << k;
-      EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel)
+      EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << name << " " << k;
+      EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel)
           << name << " " << k;
     }
     for (Axle a : kAxles) {
       const double x = rise[std::size_t(corner_of(a, Side::Left))];
       const double roll = test::value(s, 1, fmt::format("roll_stiffness_{}", axle_name(a)));
       const double track = model.track(a), tyres = k_tyre * track * track / 2 / 1000 * (kPi / 180);  // N m/deg
-      EXPECT_NEAR(gradient(r, "roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll)
+      EXPECT_NEAR(gradient(r, "kc_roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll)
           << name << " " << axle_name(a);
     }
   }
@@ -322,9 +322,9 @@ TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
   ASSERT_FALSE(r.failure) << r.failure->message();
   const double k_t = (60 + 40 + 22.5) * 1000 / rad(1), hand = k_t / (500.0 * 500.0);  // N/mm
   for (Corner c : kCorners) {
-    EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
-    EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
-    EXPECT_NEAR(gradient(r, "bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
   }
 }
 

@@ -124,7 +124,7 @@ TEST(KcCommand, ALoadTooLargeIsNamedAndTheSummaryIsSymmetric) {
     if (!g["values"].contains("fl")) continue;
     // Per corner the same on both sides of a mirror-image car, but for roll (one side bumps as
     // the other rebounds) and the aligning moment (Mz along +z on both: mirrored, it turns).
-    const bool opposite = name == "roll_steer" || name == "roll_camber" || name == "aligning_steer";
+    const bool opposite = name == "kc_roll_steer" || name == "kc_roll_camber" || name == "kc_aligning_steer";
     const double fl = g["values"]["fl"].get<double>(), fr = g["values"]["fr"].get<double>();
     EXPECT_NEAR(fr, opposite ? -fl : fl, 1e-6 * std::abs(fl) + 1e-12) << name;
   }

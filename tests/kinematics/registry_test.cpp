@@ -40,9 +40,18 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
         EXPECT_EQ(find_column(r.layout.columns[i]), c) << r.layout.columns[i];
         EXPECT_EQ(r.layout.find(c), i) << r.layout.columns[i];
         if (c.kind == Column::Kind::Channel) written.insert(c.channel);
+        if (c.kind == Column::Kind::Channel) EXPECT_FALSE(c.info().kc) << r.layout.columns[i];
       }
       EXPECT_EQ(r.layout.ids[0].kind, Column::Kind::Input);
     }
+  // The K&C rig's gradients are the columns of a K&C layout, named as the sweeps' are, and no others.
+  const ChannelLayout kc = ChannelLayout::make_kc(gt3);
+  for (std::size_t i = 1; i < kc.ids.size(); ++i) {
+    EXPECT_EQ(find_column(kc.columns[i]), kc.ids[i]) << kc.columns[i];
+    EXPECT_TRUE(kc.ids[i].info().kc) << kc.columns[i];
+    written.insert(kc.ids[i].channel);
+  }
+  EXPECT_TRUE(kc.find("kc_steering_ratio_front") && !kc.find("kc_steering_ratio_rear"));  // the rear has no rack
   for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.id)) << c.name;
   // By hand, from docs/channels.md:
   EXPECT_EQ(column_unit(*find_column("camber_body_fl")), "deg");

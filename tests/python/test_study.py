@@ -1,6 +1,7 @@
 """hardpoint.Study for outside optimizers, and the Model's edges (CTest python_study).
 Needs HARDPOINT_BINARY_DIR and HARDPOINT_SOURCE_DIR, and PYTHONPATH=<build>/python."""
 import csv
+import json
 import math
 import os
 import pathlib
@@ -17,6 +18,7 @@ from test_hardpoint import CLI, GT3, RUN01, SOURCE, Scratch
 
 CASE = os.path.join(SOURCE, "examples", "gt3", "case-study.yaml")
 CONSTRAINED = os.path.join(SOURCE, "examples", "gt3", "case-study-constrained.yaml")
+KC = os.path.join(SOURCE, "examples", "fsae", "study-kc.yaml")
 
 
 def load(path):
@@ -111,6 +113,25 @@ class Evaluation(Scratch):
             self.assertTrue(np.isfinite(batch["overall"][i]), "a design that breaks a constraint is scored")
             broken += any(v > 0 for v in hard.values())
         self.assertGreater(broken, 0, "no design broke a constraint: the test compares only zeros")
+
+    def test_kc_channels_equal_the_kc_commands_summary(self):
+        # examples/fsae/study-kc.yaml: objective 1 is |kc_lateral_steer_fl| (target 0), the
+        # constraint its distance outside +-0.15 deg/kN over 0.01; `hardpoint kc` with the study's
+        # 500 N step runs the whole rig on the design's model file.
+        s = load(KC)
+        compared = 0
+        for i, x in enumerate(designs(s, 3, 5)):
+            model = os.path.join(self.dir, f"kc{i}.yaml")
+            s.save_design(x, model)
+            done = subprocess.run([CLI, "kc", model, "--lateral", "4000:500", "--json", "-"], capture_output=True, text=True)
+            if done.returncode != 0:  # another event of the whole rig cannot be followed
+                continue
+            steer = json.loads(done.stdout)["summary"]["kc_lateral_steer"]["values"]["fl"]
+            r = s.evaluate(x)
+            self.assertAlmostEqual(r["objectives"][1], abs(steer), delta=1e-9 * abs(steer))
+            self.assertAlmostEqual(r["constraints"][0], max(abs(steer) - 0.15, 0) / 0.01, delta=1e-7)
+            compared += 1
+        self.assertGreaterEqual(compared, 2)
 
     def test_constraints_measure_the_distance_outside_each_region(self):
         s = load(RUN01)

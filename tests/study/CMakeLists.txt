@@ -1,4 +1,5 @@
-hardpoint_add_test(study_tests fitness_test.cpp infeasible_test.cpp sensitivity_test.cpp constraints_test.cpp)
+hardpoint_add_test(study_tests fitness_test.cpp infeasible_test.cpp sensitivity_test.cpp constraints_test.cpp
+                   kc_channels_test.cpp)
 target_link_libraries(study_tests PRIVATE hp_study hp_io)
 hardpoint_add_test(optimize_run_tests run_test.cpp)
 target_link_libraries(optimize_run_tests PRIVATE hp_study hp_io hp_report)

@@ -318,6 +318,27 @@ TEST(Constraints, NoFeasibleDesignEndsTheRunSayingWhatWasViolatedMost) {
   EXPECT_FALSE(fs::exists(dir / "run" / "best.yaml"));
 }
 
+// A K&C limit no design can meet (examples/fsae/study-kc.yaml with a lateral stiffness above the
+// tyre's own 90 N/mm, which the linkage in series can only lower): "no feasible design", naming it.
+TEST(Constraints, AnImpossibleKcLimitEndsWithNoFeasibleDesignNamingIt) {
+  const fs::path dir = scratch("kc_infeasible");
+  fs::create_directories(dir);
+  const std::string fsae = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/";
+  fs::copy_file(fsae + "model.yaml", dir / "model.yaml");
+  std::string text = slurp(fsae + "study-kc.yaml");
+  text.replace(text.find("ga:"), 3,
+               "  - {name: stiff, evaluation: rig, channel: kc_lateral_stiffness_fl, min: 1000}\nga:");
+  std::ofstream(dir / "study.yaml") << text;
+  const std::string err = (dir / "stderr.txt").string();
+  const int raw = std::system((kHardpoint + " optimize " + (dir / "study.yaml").string() + " --out " +
+                               (dir / "run").string() + " --generations 2 --quiet >/dev/null 2>" + err).c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2);
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("no feasible design"), std::string::npos) << message;
+  EXPECT_NE(message.find("the least infeasible breaks stiff: kc_lateral_stiffness_fl = "), std::string::npos) << message;
+  EXPECT_NE(message.find(" N/mm (min 1000)"), std::string::npos) << message;
+}
+
 // `hardpoint optimize` on a study with a bad region: exit status 1 and a message naming the
 // file, line and key, and what was expected.
 TEST(StudyFileErrors, RegionShapesAreCheckedThroughTheCommandLine) {
