@@ -99,8 +99,8 @@ Hardpoints points_of(const std::map<std::string, Vec3>& given, const ExchangeLay
                                  missing.empty() || extra.empty() ? "" : "; ",
                                  extra.empty() ? "" : fmt::format("not points of it: {}", fmt::join(extra, ", ")),
                                  layout(l).what(), fmt::join(want, ", ")));
-  Hardpoints h{};
-  for (const TypePoint& t : layout(l).points) at(h, t.point) = given.at(std::string(t.name));
+  Hardpoints h;
+  for (const TypePoint& t : layout(l).points) at(h, t.name) = given.at(std::string(t.name));
   return h;
 }
 
@@ -344,8 +344,8 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
   for (Axle a : kAxles) {
     AxleSpec& ax = spec.axle(a);
     for (const TypePoint& t : ax.layout().points) {
-      at(ax.left, t.point) -= shift;
-      if (ax.right) at(*ax.right, t.point) -= shift;
+      at(ax.left, t.name) -= shift;
+      if (ax.right) at(*ax.right, t.name) -= shift;
     }
     for (Side s : {Side::Left, Side::Right}) {
       if (s == Side::Right && !ax.wheel_right) continue;
@@ -381,7 +381,7 @@ Exchange from_model_spec(const ModelSpec& spec) {
       if (s == Side::Right && !asymmetric) continue;
       auto& points = s == Side::Left ? x.left : x.right;
       const Hardpoints h = ax.hardpoints(s);
-      for (const TypePoint& t : ax.layout().points) points[std::string(t.name)] = at(h, t.point);
+      for (const TypePoint& t : ax.layout().points) points[std::string(t.name)] = at(h, t.name);
       points[std::string(kWheelCentre)] = model.corner(corner_of(a, s)).wheel_centre + Vec3(0, 0, ground);
     }
     const WheelSpec& w = ax.wheel_left;

@@ -128,20 +128,17 @@ namespace {
 Hardpoints read_hardpoints(const YamlContext& ctx, const YAML::Node& node, const std::string& path,
                            const AxleLayout& layout) {
   if (!node.IsMap()) ctx.fail(node, fmt::format("{} must map point names to [x, y, z]", path));
-  std::array<bool, kPointCount> given{};
-  Hardpoints h{};
+  Hardpoints h;
   for (const auto& kv : node) {
     const std::string name = ctx.key(kv.first, path);
-    const auto p = layout.find(name);
-    if (!p)
+    if (!layout.find(name))
       ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} (expected one of: {})", path, name,
                                      layout.what(), layout.point_names()));
-    if (given[std::size_t(*p)]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", path, name));
-    given[std::size_t(*p)] = true;
-    at(h, *p) = ctx.vec3(kv.second, path + "." + name);
+    if (h.contains(name)) ctx.fail(kv.first, fmt::format("{}.{} is given twice", path, name));
+    h[name] = ctx.vec3(kv.second, path + "." + name);
   }
   for (const TypePoint& t : layout.points)
-    if (!given[std::size_t(t.point)])
+    if (!h.contains(t.name))
       ctx.fail(node, fmt::format("{}: missing point {} (a {} has {})", path, t.name,
                                  layout.what(), layout.point_names()));
   return h;
@@ -330,7 +327,7 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
     if (!seen.insert(name).second) ctx.fail(kv.first, fmt::format("{} is given twice", where));
     ctx.check_keys(kv.second, where, {"stiffness", "rotational", "x_axis", "z_axis"});
     BushingSpec s;
-    s.point = *p;
+    s.point = name;
     const YAML::Node k = ctx.child(kv.second, "stiffness", where);
     if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
     for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
@@ -450,7 +447,7 @@ void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layo
   out << YAML::BeginMap;
   for (const TypePoint& t : layout.points) {
     out << YAML::Key << std::string(t.name) << YAML::Value;
-    emit_vec(out, at(h, t.point));
+    emit_vec(out, at(h, t.name));
   }
   out << YAML::EndMap;
 }
@@ -488,7 +485,7 @@ void emit_compliance(YAML::Emitter& out, const AxleSpec& ax) {
   if (ax.bushings.empty()) return;
   out << YAML::Key << "bushings" << YAML::Value << YAML::BeginMap;
   for (const BushingSpec& b : ax.bushings) {
-    out << YAML::Key << std::string(ax.layout().name(b.point)) << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
+    out << YAML::Key << b.point << YAML::Value << YAML::BeginMap << YAML::Key << "stiffness"
         << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) stiffness(b.stiffness[i]);
     out << YAML::EndSeq;

@@ -167,20 +167,21 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
     // K^-1 in hardpoint coordinates, the right side's the left's mirrored.
     const Eigen::Matrix3d compliance =
         mirror * b.axes * b.stiffness.cwiseInverse().asDiagonal() * b.axes.transpose() * mirror;
+    const std::optional<Point> at_point = m.layout.find(b.point);
     bool used = false;
     for (const End& i : ends)
       for (const End& j : ends)
-        if (i.point == b.point && j.point == b.point) {
+        if (i.point == at_point && j.point == at_point) {
           k.rows(i.row, j.row) += i.direction.dot(compliance * j.direction);
           used = true;
         }
     if (!used)
       throw ModelError(fmt::format("{} axle: a bushing at {}: no link holding the upright ends there",
-                                   axle_name(axle_of(c)), m.layout.name(b.point)));
-    if (b.point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
+                                   axle_name(axle_of(c)), b.point));
+    if (at_point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
     if (b.rotational != Vec3::Zero()) {
       // About the arm's pivot axis, N mm per rad from N m per deg.
-      const bool lower = b.point == P::CHAS_LowFor || b.point == P::CHAS_LowAft;
+      const bool lower = at_point == P::CHAS_LowFor || at_point == P::CHAS_LowAft;
       const Vec3 axis = (m[lower ? P::CHAS_LowAft : P::CHAS_UppAft] - m[lower ? P::CHAS_LowFor : P::CHAS_UppFor]).normalized();
       const Eigen::Matrix3d torsion = mirror * b.axes * b.rotational.asDiagonal() * b.axes.transpose() * mirror;
       k.arm_torsion[lower ? 0 : 1] += 1000 * axis.dot(torsion * axis) / rad(1);

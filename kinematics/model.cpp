@@ -17,7 +17,7 @@ constexpr double kSameHeight = 1e-9;
 
 Hardpoints mirror(const Hardpoints& h) {
   Hardpoints m;
-  for (std::size_t i = 0; i < kPointCount; ++i) m[i] = mirror(h[i]);
+  for (const auto& [name, p] : h) m.emplace(name, mirror(p));
   return m;
 }
 
@@ -46,7 +46,7 @@ void require(bool ok, Corner c, std::string_view what) {
 
 // A type whose steering axis is the rotation its four links allow (a five-link) must allow two
 // and its tie rod must hold the steering one.
-void check_link_axes(const SuspensionTypeInfo& type, const Hardpoints& h, Corner c) {
+void check_link_axes(const SuspensionTypeInfo& type, const CornerPoints& h, Corner c) {
   const LinkRotations r = link_rotations(type, h);
   require(r.real, c,
           "the four links (CHAS_LowFor-UPRI_LowFor, CHAS_LowAft-UPRI_LowAft, CHAS_UppFor-UPRI_UppFor, "
@@ -58,6 +58,20 @@ void check_link_axes(const SuspensionTypeInfo& type, const Hardpoints& h, Corner
   require(std::abs(tie.normalized().dot(moved)) > kDegenerate * steer.omega.norm() * tie.norm(), c,
           "the tie rod's line (CHAS_TiePnt-UPRI_TiePnt) meets the steering axis the four links allow: it cannot hold "
           "the upright's steering rotation");
+}
+
+// The side's hardpoints by the layout's names, the ground at z = 0. Each of the layout's points
+// must be given; others are not read (a model file refuses them, io/model_file.cpp).
+CornerPoints corner_points(const AxleSpec& axle, Side side, const AxleLayout& layout, double ground_z, Corner c) {
+  const Hardpoints given = axle.hardpoints(side);
+  CornerPoints h;
+  for (const TypePoint& t : layout.points) {
+    const auto p = given.find(t.name);
+    require(p != given.end(), c,
+            fmt::format("a {} has {}, which is not given (its points: {})", layout.what(), t.name, layout.point_names()));
+    at(h, t.point) = p->second - Vec3(0, 0, ground_z);
+  }
+  return h;
 }
 
 // The bodies turned about a chassis axis that the axle's points need, in solving order: the
@@ -127,8 +141,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.present);
   require(problem.empty(), c, problem);
   const AxleLayout layout = axle.layout();
-  Hardpoints h = axle.hardpoints(side);
-  for (auto& p : h) p.z() -= ground_z;
+  const CornerPoints h = corner_points(axle, side, layout, ground_z, c);
   const WheelSpec& w = axle.wheel(side);
 
   for (auto [a, b] : layout.distinct)
@@ -180,9 +193,8 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   require(span >= kLeastCornerSpan, c,
           fmt::format("the hardpoints span {:.6g} mm ({} to {}), expected at least {:g} mm: a file in metres read as mm?",
                       span, widest.first->name, widest.second->name, kLeastCornerSpan));
-  Vec3 other_bar = at(axle.hardpoints(side == Side::Left ? Side::Right : Side::Left), Point::CHAS_BarPnt);
-  other_bar.z() -= ground_z;
-  add_stages(m, other_bar);
+  const Side other = side == Side::Left ? Side::Right : Side::Left;
+  add_stages(m, at(corner_points(axle, other, layout, ground_z, corner_of(axle_of(c), other)), Point::CHAS_BarPnt));
   return m;
 }
 

@@ -39,7 +39,7 @@ struct SteeringSpec {
 // Compliance of an axle (docs/model.md, "Compliance"; kinematics/compliance.hpp). Without it
 // every link and the tyre are rigid, as the kinematics takes them.
 struct BushingSpec {
-  Point point = Point::CHAS_LowFor;  // a link's end (kinematics/compliance.hpp bushing_points)
+  std::string point;  // a link's end, by name (kinematics/compliance.hpp bushing_points)
   // N/mm along the bushing's own x, y, z; infinite: rigid along that axis.
   Vec3 stiffness = Vec3::Constant(std::numeric_limits<double>::infinity());
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: its x, y, z in hardpoint coordinates
@@ -56,7 +56,7 @@ struct AxleSpec {
   ActuationSpec actuation;                // direct (the type's coil-over) or a rod and rocker
   BarSpec bar;                            // anti-roll bar, if any
   ThirdSpringSpec third_spring;           // between the rockers, if any
-  Hardpoints left{};                      // the left side (the layout's points); the right mirrors it...
+  Hardpoints left;                        // the left side (the layout's points, by name); the right mirrors it...
   std::optional<Hardpoints> right;        // ...unless given explicitly (asymmetric car)
   WheelSpec wheel_left;
   std::optional<WheelSpec> wheel_right;
@@ -118,7 +118,7 @@ struct CornerModel {
   AxleLayout layout;  // the axle's points (type, actuation, bar), each with its body
   // The type's points at static (chassis points in the body frame, the others at their
   // static position); a body's pose maps these to its current position.
-  Hardpoints point{};
+  CornerPoints point;
   Vec3 wheel_centre, spin_axis;  // at static; spin_axis: unit, outward
   double wheel_radius = 0;
   // Rack travel (mm) moves CHAS_TiePnt along rack_direction; zero for a fixed toe link.

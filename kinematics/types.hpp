@@ -2,6 +2,9 @@
 // Names and small value types shared by the whole kinematics core.
 #include <Eigen/Core>
 #include <array>
+#include <map>
+#include <stdexcept>
+#include <string>
 #include <optional>
 #include <string_view>
 
@@ -47,12 +50,22 @@ enum class Point {
 };
 inline constexpr std::size_t kPointCount = 40;
 
-// Indexed by Point; a type's corner uses only its own points (the others stay zero).
-struct Hardpoints : std::array<Vec3, kPointCount> {
-  Hardpoints() { fill(Vec3::Zero()); }  // the points a type does not use stay zero
+// One side's hardpoints as the engineer gives them (ModelSpec): each by the name its template
+// gives it. build_model takes the axle layout's points from here, by name.
+using Hardpoints = std::map<std::string, Vec3, std::less<>>;
+inline Vec3& at(Hardpoints& h, std::string_view name) { return h[std::string(name)]; }  // adds it if new
+inline const Vec3& at(const Hardpoints& h, std::string_view name) {
+  const auto i = h.find(name);
+  if (i == h.end()) throw std::out_of_range(std::string("no hardpoint ") + std::string(name));
+  return i->second;
+}
+
+// A corner's points indexed by Point (its layout's only; the others stay zero).
+struct CornerPoints : std::array<Vec3, kPointCount> {
+  CornerPoints() { fill(Vec3::Zero()); }
 };
-inline Vec3& at(Hardpoints& h, Point p) { return h[std::size_t(p)]; }
-inline const Vec3& at(const Hardpoints& h, Point p) { return h[std::size_t(p)]; }
+inline Vec3& at(CornerPoints& h, Point p) { return h[std::size_t(p)]; }
+inline const Vec3& at(const CornerPoints& h, Point p) { return h[std::size_t(p)]; }
 
 // A line: a point on it and its unit direction.
 struct Axis {

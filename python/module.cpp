@@ -386,7 +386,7 @@ class PyModel {
   struct Where {
     Axle axle;
     bool right;
-    Point point;
+    std::string_view point;  // its name (the layout's)
   };
   // Every key of spec's points, in order: the points of each axle's type, actuation and bar.
   static std::vector<std::pair<std::string, Where>> keys(const ModelSpec& spec) {
@@ -397,10 +397,10 @@ class PyModel {
       for (const TypePoint& t : axle.layout().points) {
         const std::string key = std::string(t.name) + "_" + std::string(axle_name(a));
         if (!axle.right) {
-          out.push_back({key, {a, false, t.point}});
+          out.push_back({key, {a, false, t.name}});
         } else {
-          out.push_back({key + "_left", {a, false, t.point}});
-          out.push_back({key + "_right", {a, true, t.point}});
+          out.push_back({key + "_left", {a, false, t.name}});
+          out.push_back({key + "_right", {a, true, t.name}});
         }
       }
     }

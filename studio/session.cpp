@@ -32,7 +32,7 @@ SweepSpec sweep(Motion m, double from, double to, double step) {
 struct PointRef {
   Axle axle;
   Side side;
-  Point point;
+  std::string point;  // its name, as the axle's layout has it
 };
 
 std::optional<PointRef> find_point(const ModelSpec& spec, std::string_view key) {
@@ -40,8 +40,8 @@ std::optional<PointRef> find_point(const ModelSpec& spec, std::string_view key) 
   if (cut == std::string_view::npos) return std::nullopt;
   for (Corner c : kCorners)
     if (key.substr(cut + 1) == corner_name(c) && spec.has(axle_of(c)))
-      if (const auto point = spec.axle(axle_of(c)).layout().find(key.substr(0, cut)))
-        return PointRef{axle_of(c), side_of(c), *point};
+      if (spec.axle(axle_of(c)).layout().find(key.substr(0, cut)))
+        return PointRef{axle_of(c), side_of(c), std::string(key.substr(0, cut))};
   return std::nullopt;
 }
 
@@ -178,7 +178,7 @@ Evaluation Session::evaluate_design(const ModelSpec& spec) const {
           mirrors[key] = key_of(t, corner_of(a, Side::Left));
           continue;
         }
-        const Vec3 p = at(ax.hardpoints(side), t.point);   // hardpoints() returns a copy
+        const Vec3 p = at(ax.hardpoints(side), t.name);   // hardpoints() returns a copy
         points[key] = {p.x(), p.y(), p.z()};
       }
     }

@@ -41,12 +41,12 @@ genetic::Gene<3> to_gene(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 void apply(const DesignVariable& v, const genetic::Gene<3>& gene, ModelSpec& spec) {
   AxleSpec& axle = spec.axle(v.axle);
   const Vec3 p = to_vec(gene);
-  if (v.symmetric || v.side == Side::Left) at(axle.left, v.point) = p;
-  if (axle.right && (v.symmetric || v.side == Side::Right)) at(*axle.right, v.point) = v.symmetric ? mirror(p) : p;
+  if (v.symmetric || v.side == Side::Left) at(axle.left, v.name) = p;
+  if (axle.right && (v.symmetric || v.side == Side::Right)) at(*axle.right, v.name) = v.symmetric ? mirror(p) : p;
 }
 
 Vec3 point_of(const DesignVariable& v, const ModelSpec& spec) {
-  return at(spec.axle(v.axle).hardpoints(v.symmetric ? Side::Left : v.side), v.point);
+  return at(spec.axle(v.axle).hardpoints(v.symmetric ? Side::Left : v.side), v.name);
 }
 
 }  // namespace
@@ -91,18 +91,16 @@ StudyProblem::StudyProblem(Study study) : study_(std::move(study)) {
     throw StudyError(fmt::format("evaluations: {} given, at most {} (an infeasible design's reason code has 8 bits "
                                  "for its evaluation)",
                                  s.evaluations.size(), max_evaluations));
-  std::map<std::pair<Point, Axle>, int> sides;  // bit 1: left varied, bit 2: right varied
-  for (DesignVariable& v : study_.design) {
+  std::map<std::pair<std::string, Axle>, int> sides;  // bit 1: left varied, bit 2: right varied
+  for (const DesignVariable& v : s.design) {
     if (!s.baseline.has(v.axle))
       throw StudyError(fmt::format("design: {} on the {} axle, which the model does not have", v.name,
                                    axle_name(v.axle)));
     const AxleLayout layout = s.baseline.axle(v.axle).layout();
-    const std::optional<Point> point = layout.find(v.name);
-    if (!point)
+    if (!layout.find(v.name))
       throw StudyError(fmt::format("design: {} is not a point of the {} axle's {} (it has: {})", v.name,
                                    axle_name(v.axle), layout.what(), layout.point_names()));
-    v.point = *point;
-    int& used = sides[{v.point, v.axle}];
+    int& used = sides[{v.name, v.axle}];
     const int mine = v.symmetric ? 3 : v.side == Side::Left ? 1 : 2;
     if (used & mine)
       throw StudyError(fmt::format("design: {} on the {} axle is varied twice", v.name,

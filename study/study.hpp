@@ -32,7 +32,6 @@ struct DesignVariable {
   Side side = Side::Left;
   genetic::Region<3> region = genetic::Region<3>::box({}, {});
   std::string key() const;  // e.g. CHAS_TiePnt_front; one-sided: CHAS_TiePnt_front_left / _right
-  Point point{};  // the layout's point of that name (StudyProblem finds it)
 };
 
 struct Evaluation {

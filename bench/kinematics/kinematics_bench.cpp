@@ -117,7 +117,7 @@ const Model& compliant_gt3() {
     ModelSpec spec = gt3().spec;
     for (Axle a : kAxles) {
       AxleSpec& axle = spec.axle(a);
-      for (Point p : {Point::CHAS_LowFor, Point::CHAS_LowAft, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::CHAS_TiePnt})
+      for (const char* p : {"CHAS_LowFor", "CHAS_LowAft", "CHAS_UppFor", "CHAS_UppAft", "CHAS_TiePnt"})
         axle.bushings.push_back({p, Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
       axle.tire = {300, 200};
       axle.spring_rate = 120;

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   // side its mirror in y (docs/conventions.md), the total mass of its vehicle section.
   const hardpoint::Model gt3 = hardpoint::io::load_model(argv[1]);
   const hardpoint::Hardpoints& front = gt3.spec.axle(hardpoint::Axle::Front).left;
-  const hardpoint::Vec3 low_for = hardpoint::at(front, hardpoint::Point::CHAS_LowFor);
+  const hardpoint::Vec3 low_for = hardpoint::at(front, "CHAS_LowFor");
   expect_near("CHAS_LowFor front x", low_for.x(), 137.456);
   expect_near("CHAS_LowFor front y", low_for.y(), 416.950);
   expect_near("CHAS_LowFor front z", low_for.z(), 110.042);

@@ -62,7 +62,7 @@ void expect_same(const ModelSpec& a, const ModelSpec& b, double tol = 1e-9) {
     for (Side s : {Side::Left, Side::Right}) {
       const Hardpoints pa = a.axle(ax).hardpoints(s), pb = b.axle(ax).hardpoints(s);
       for (const TypePoint& t : a.axle(ax).layout().points)
-        EXPECT_LT((at(pa, t.point) - at(pb, t.point)).norm(), tol)
+        EXPECT_LT((at(pa, t.name) - at(pb, t.name)).norm(), tol)
             << axle_name(ax) << " " << int(s) << " " << t.name;
       const WheelSpec &wa = a.axle(ax).wheel(s), &wb = b.axle(ax).wheel(s);
       EXPECT_NEAR(wa.half_track, wb.half_track, tol);
@@ -88,16 +88,16 @@ TEST(ChronoImport, PointsAreTheFilesNumbersConverted) {
   const Hardpoints& f = m.axle(Axle::Front).left;
   const Hardpoints& r = m.axle(Axle::Rear).left;
   auto expect = [](const Vec3& got, Vec3 want) { EXPECT_LT((got - want).norm(), 1e-9) << got.transpose(); };
-  expect(at(f, Point::CHAS_UppFor), {160 + 40, 539, 243 + 336});    // UCA Location Chassis Front
-  expect(at(f, Point::CHAS_UppAft), {-339 + 40, 587, 249 + 336});   // UCA Location Chassis Back
-  expect(at(f, Point::UPRI_UppPnt), {-88 + 40, 808, 243 + 336});    // UCA Location Upright
-  expect(at(f, Point::CHAS_LowFor), {199 + 40, 479, -206 + 336});   // LCA Location Chassis Front
-  expect(at(f, Point::UPRI_LowPnt), {-40 + 40, 898, -265 + 336});   // LCA Location Upright
-  expect(at(f, Point::CHAS_TiePnt), {-279 + 40, 479, -26 + 336});   // Tierod Location Chassis
-  expect(at(f, Point::UPRI_TiePnt), {-220 + 40, 898, -26 + 336});   // Tierod Location Upright
-  expect(at(f, Point::CHAS_AttPnt), {-64 + 40, 659, 94 + 336});     // Spring Location Chassis
-  expect(at(f, Point::NSMA_AttPnt), {-40 + 40, 718, -206 + 336});   // Spring Location Arm
-  expect(at(r, Point::CHAS_UppFor), {160 + 40 - 2500, 539, 243 + 336});
+  expect(at(f, "CHAS_UppFor"), {160 + 40, 539, 243 + 336});    // UCA Location Chassis Front
+  expect(at(f, "CHAS_UppAft"), {-339 + 40, 587, 249 + 336});   // UCA Location Chassis Back
+  expect(at(f, "UPRI_UppPnt"), {-88 + 40, 808, 243 + 336});    // UCA Location Upright
+  expect(at(f, "CHAS_LowFor"), {199 + 40, 479, -206 + 336});   // LCA Location Chassis Front
+  expect(at(f, "UPRI_LowPnt"), {-40 + 40, 898, -265 + 336});   // LCA Location Upright
+  expect(at(f, "CHAS_TiePnt"), {-279 + 40, 479, -26 + 336});   // Tierod Location Chassis
+  expect(at(f, "UPRI_TiePnt"), {-220 + 40, 898, -26 + 336});   // Tierod Location Upright
+  expect(at(f, "CHAS_AttPnt"), {-64 + 40, 659, 94 + 336});     // Spring Location Chassis
+  expect(at(f, "NSMA_AttPnt"), {-40 + 40, 718, -206 + 336});   // Spring Location Arm
+  expect(at(r, "CHAS_UppFor"), {160 + 40 - 2500, 539, 243 + 336});
   const WheelSpec& w = m.axle(Axle::Front).wheel_left;
   EXPECT_NEAR(w.half_track, 1100, 1e-9);  // spindle y, camber 0
   EXPECT_NEAR(w.longitudinal_offset, 0, 1e-9);
@@ -131,18 +131,18 @@ TEST(ChronoImport, AMultiLinkIsAFiveLinkWithTheFilesNumbersConverted) {
   EXPECT_EQ(m.axle(Axle::Rear).type, SuspensionType::FiveLink);
   const Hardpoints& r = m.axle(Axle::Rear).left;
   auto expect = [](const Vec3& got, Vec3 want) { EXPECT_LT((got - want).norm(), 1e-9) << got.transpose(); };
-  expect(at(r, Point::CHAS_UppFor), {60 - 2460, 547, 82 + 310});     // Upper Arm Location Chassis Front
-  expect(at(r, Point::CHAS_UppAft), {-157 - 2460, 508, 62 + 310});   // Upper Arm Location Chassis Back
-  expect(at(r, Point::UPRI_UppFor), {56 - 2460, 864, 151 + 310});    // Upper Arm Location Upright
-  expect(at(r, Point::UPRI_UppAft), {56 - 2460, 864, 151 + 310});
-  expect(at(r, Point::CHAS_LowFor), {723 - 2460, 599, -72 + 310});   // Trailing Link Location Chassis
-  expect(at(r, Point::UPRI_LowFor), {0 - 2460, 864, -156 + 310});    // Trailing Link Location Upright
-  expect(at(r, Point::CHAS_LowAft), {36 - 2460, 338, -133 + 310});   // Lateral Location Chassis
-  expect(at(r, Point::UPRI_LowAft), {29 - 2460, 842, -93 + 310});    // Lateral Location Upright
-  expect(at(r, Point::CHAS_TiePnt), {-257 - 2460, 320, -116 + 310}); // Tierod Location Chassis
-  expect(at(r, Point::UPRI_TiePnt), {-144 - 2460, 862, -56 + 310});  // Tierod Location Upright
-  expect(at(r, Point::CHAS_AttPnt), {181 - 2460, 641, 110 + 310});   // Spring Location Chassis
-  expect(at(r, Point::NSMA_AttPnt), {181 - 2460, 669, -164 + 310});  // Spring Location Link
+  expect(at(r, "CHAS_UppFor"), {60 - 2460, 547, 82 + 310});     // Upper Arm Location Chassis Front
+  expect(at(r, "CHAS_UppAft"), {-157 - 2460, 508, 62 + 310});   // Upper Arm Location Chassis Back
+  expect(at(r, "UPRI_UppFor"), {56 - 2460, 864, 151 + 310});    // Upper Arm Location Upright
+  expect(at(r, "UPRI_UppAft"), {56 - 2460, 864, 151 + 310});
+  expect(at(r, "CHAS_LowFor"), {723 - 2460, 599, -72 + 310});   // Trailing Link Location Chassis
+  expect(at(r, "UPRI_LowFor"), {0 - 2460, 864, -156 + 310});    // Trailing Link Location Upright
+  expect(at(r, "CHAS_LowAft"), {36 - 2460, 338, -133 + 310});   // Lateral Location Chassis
+  expect(at(r, "UPRI_LowAft"), {29 - 2460, 842, -93 + 310});    // Lateral Location Upright
+  expect(at(r, "CHAS_TiePnt"), {-257 - 2460, 320, -116 + 310}); // Tierod Location Chassis
+  expect(at(r, "UPRI_TiePnt"), {-144 - 2460, 862, -56 + 310});  // Tierod Location Upright
+  expect(at(r, "CHAS_AttPnt"), {181 - 2460, 641, 110 + 310});   // Spring Location Chassis
+  expect(at(r, "NSMA_AttPnt"), {181 - 2460, 669, -164 + 310});  // Spring Location Link
   EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.half_track, 950, 1e-9);
   EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.longitudinal_offset, -2460, 1e-9);
   EXPECT_EQ(m.axle(Axle::Rear).steering.type, SteeringSpec::Type::Fixed);
@@ -231,7 +231,7 @@ TEST(RoundTrip, Adams) {
 TEST(RoundTrip, CsvWithAnAsymmetricAxle) {
   ModelSpec a = chrono_car();
   Hardpoints right = mirror(a.axle(Axle::Rear).left);
-  at(right, Point::CHAS_TiePnt) += Vec3(3, -2, 1);
+  at(right, "CHAS_TiePnt") += Vec3(3, -2, 1);
   a.axle(Axle::Rear).right = right;
   write_point_table(from_model_spec(a), temp("car.csv"));
   ImportOptions opt;
@@ -441,8 +441,8 @@ TEST(ChronoImport, AMacPhersonStrutIsTheMacPhersonType) {
   for (Axle a : kAxles) {
     EXPECT_EQ(m.axle(a).type, SuspensionType::MacPherson) << axle_name(a);
     for (const TypePoint& t : want.layout().points) {
-      const Vec3 p = at(want.left, t.point) - Vec3(a == Axle::Rear ? 2600 : 0, 0, 0);
-      EXPECT_LT((at(m.axle(a).left, t.point) - p).norm(), 1e-9) << axle_name(a) << " " << t.name;
+      const Vec3 p = at(want.left, t.name) - Vec3(a == Axle::Rear ? 2600 : 0, 0, 0);
+      EXPECT_LT((at(m.axle(a).left, t.name) - p).norm(), 1e-9) << axle_name(a) << " " << t.name;
     }
     EXPECT_NEAR(m.axle(a).wheel_left.half_track, 760, 1e-9);
   }
@@ -463,9 +463,9 @@ TEST(ChronoImport, AnAntirollBarRSDIsAUBarOnTheLowerArm) {
   EXPECT_EQ(f.bar.type, BarSpec::Type::UBar);
   EXPECT_EQ(f.bar.on, Mount::LowerArm);
   EXPECT_NEAR(f.bar.stiffness, 3000 * kPi / 180, 1e-9);
-  EXPECT_LT((at(f.left, Point::CHAS_BarPnt) - Vec3(-260, 520, 250)).norm(), 1e-9);
-  EXPECT_LT((at(f.left, Point::BARA_LnkPnt) - Vec3(-60, 520, 250)).norm(), 1e-9);
-  EXPECT_LT((at(f.left, Point::LOWA_BarPnt) - Vec3(-60, 520, 180)).norm(), 1e-9);
+  EXPECT_LT((at(f.left, "CHAS_BarPnt") - Vec3(-260, 520, 250)).norm(), 1e-9);
+  EXPECT_LT((at(f.left, "BARA_LnkPnt") - Vec3(-60, 520, 250)).norm(), 1e-9);
+  EXPECT_LT((at(f.left, "LOWA_BarPnt") - Vec3(-60, 520, 180)).norm(), 1e-9);
   EXPECT_EQ(m.axle(Axle::Rear).bar.type, BarSpec::Type::None);
   EXPECT_NO_THROW(build_model(m));
   // A bar of another template is named, never dropped silently.

@@ -265,7 +265,7 @@ TEST(WriteModel, NumbersAreTheShortestThatReadBackTheSame) {
   spec.axle(Axle::Front).steering.c_factor = 60.4;
   spec.vehicle.mass = 1420;
   const double x = 0.1 + 0.2;  // 0.30000000000000004, not 0.3
-  at(spec.axle(Axle::Front).left, Point::CHAS_LowFor).x() = x;
+  at(spec.axle(Axle::Front).left, "CHAS_LowFor").x() = x;
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / ("hp_shortest_" + std::to_string(::getpid()) + ".yaml");
   write_model_spec(spec, file);
@@ -275,7 +275,7 @@ TEST(WriteModel, NumbersAreTheShortestThatReadBackTheSame) {
   EXPECT_THAT(text, ::testing::HasSubstr("CHAS_LowFor: [0.30000000000000004, "));
   const ModelSpec back = read_model_spec(file);
   EXPECT_EQ(back.axle(Axle::Front).steering.c_factor, 60.4);
-  EXPECT_EQ(at(back.axle(Axle::Front).left, Point::CHAS_LowFor).x(), x);
+  EXPECT_EQ(at(back.axle(Axle::Front).left, "CHAS_LowFor").x(), x);
   std::filesystem::remove(file);
 }
 

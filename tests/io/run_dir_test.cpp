@@ -303,7 +303,7 @@ TEST_F(RunDirTest, ARunWithoutAFeasibleDesignIsWrittenWholeAndSaysSo) {
 // region, one point, puts it back level on both sides.
 TEST_F(RunDirTest, ADesignWithoutAnInstantaneousAxisIsInfeasibleByThatReason) {
   ModelSpec car = test::Planar{}.spec();
-  at(car.axle(Axle::Front).left, Point::CHAS_UppFor).z() += 20;  // (100, 300, 470)
+  at(car.axle(Axle::Front).left, "CHAS_UppFor").z() += 20;  // (100, 300, 470)
   io::write_model_spec(car, dir_ / "planar.yaml");
   spit(dir_ / "pitch.yaml", R"(name: no pitch centre
 model: planar.yaml
@@ -360,7 +360,7 @@ ga:
               HasSubstr("instantaneous roll or pitch axis is undefined or does not settle</td><td>pitch</td><td>pitch "
                         "+0.5 deg</td>"));
   // The level design on its own: evaluate names the motion, the step and the missing centre.
-  at(car.axle(Axle::Front).left, Point::CHAS_UppFor).z() -= 20;
+  at(car.axle(Axle::Front).left, "CHAS_UppFor").z() -= 20;
   io::write_model_spec(car, dir_ / "level.yaml");
   const Outcome level = hardpoint("evaluate pitch.yaml --design level.yaml");
   EXPECT_NE(level.status, 0);

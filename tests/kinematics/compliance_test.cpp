@@ -22,7 +22,7 @@ void add_bushings(ModelSpec& spec, double scale) {
     AxleSpec& ax = spec.axle(a);
     ax.bushings.clear();
     for (Point p : bushing_points(ax.layout()))
-      if (ax.layout().body(p) == kChassis) ax.bushings.push_back({p, scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+      if (ax.layout().body(p) == kChassis) ax.bushings.push_back({std::string(ax.layout().name(p)), scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
     ax.tire = {scale * 300, scale * 200};
     if (ax.spring_rate) *ax.spring_rate *= scale;
     ax.bar.stiffness *= scale;
@@ -162,8 +162,8 @@ TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
   // The same about every axis, so about the pivot axis too: N m/deg.
   const double lower = 50, upper = 30;
   for (BushingSpec& b : spec.axle(Axle::Front).bushings)
-    if (b.point == Point::CHAS_LowFor || b.point == Point::CHAS_UppAft)
-      b.rotational = Vec3::Constant(b.point == Point::CHAS_LowFor ? lower : upper);
+    if (b.point == "CHAS_LowFor" || b.point == "CHAS_UppAft")
+      b.rotational = Vec3::Constant(b.point == "CHAS_LowFor" ? lower : upper);
   const Model model = build_model(spec);
   const WheelLoad load{Vec3::Zero(), Vec3::Zero(), {-1500, 2500, 1200}};
   const Solved s = compliant(model, Corner::FL, {}, load);
@@ -203,7 +203,7 @@ TEST(Compliance, ASingleBushingGivesTheHandComputedComplianceSteer) {
   planar.upper_ball_y = planar.lower_ball_y;
   ModelSpec spec = planar.spec();
   const double k = 800;  // N/mm
-  spec.axle(Axle::Front).bushings = {{Point::CHAS_TiePnt, Vec3(kRigid, k, kRigid), Eigen::Matrix3d::Identity()}};
+  spec.axle(Axle::Front).bushings = {{"CHAS_TiePnt", Vec3(kRigid, k, kRigid), Eigen::Matrix3d::Identity()}};
   const Model model = build_model(spec);
   const double mz = 2;  // N m
   std::array<double, 2> toe{};
@@ -314,9 +314,9 @@ TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
   const Vec3 rigid = Vec3::Constant(kRigid);
   const Eigen::Matrix3d turned = Eigen::AngleAxisd(rad(30), Vec3::UnitZ()).toRotationMatrix();
   for (Axle a : kAxles)
-    spec.axle(a).bushings = {{Point::CHAS_LowFor, rigid, Eigen::Matrix3d::Identity(), Vec3(60, 0, 0)},
-                             {Point::CHAS_LowAft, rigid, Eigen::Matrix3d::Identity(), Vec3(40, 7, 9)},
-                             {Point::CHAS_UppFor, rigid, turned, Vec3(20, 30, 0)}};
+    spec.axle(a).bushings = {{"CHAS_LowFor", rigid, Eigen::Matrix3d::Identity(), Vec3(60, 0, 0)},
+                             {"CHAS_LowAft", rigid, Eigen::Matrix3d::Identity(), Vec3(40, 7, 9)},
+                             {"CHAS_UppFor", rigid, turned, Vec3(20, 30, 0)}};
   const Model model = build_model(spec);
   const KcResult r = kc_rig(model, small_steps());
   ASSERT_FALSE(r.failure) << r.failure->message();
@@ -331,7 +331,7 @@ TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
 // The model file carries the compliance keys both ways (an optimizer writes its best design).
 TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   ModelSpec spec = test::gt3().spec;
-  spec.axle(Axle::Front).bushings = {{Point::CHAS_LowFor, Vec3(3000, kRigid, 1500),
+  spec.axle(Axle::Front).bushings = {{"CHAS_LowFor", Vec3(3000, kRigid, 1500),
                                       Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix(), Vec3(12.5, 0, 0.3)}};
   spec.axle(Axle::Rear).tire = {280, kRigid};
   const std::string file = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/compliance.yaml";
@@ -339,7 +339,7 @@ TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   const ModelSpec back = io::read_model_spec(file);
   ASSERT_EQ(back.axle(Axle::Front).bushings.size(), 1u);
   const BushingSpec& b = back.axle(Axle::Front).bushings[0];
-  EXPECT_EQ(b.point, Point::CHAS_LowFor);
+  EXPECT_EQ(b.point, "CHAS_LowFor");
   EXPECT_EQ(b.stiffness, Vec3(3000, kRigid, 1500));
   EXPECT_EQ(b.rotational, Vec3(12.5, 0, 0.3));
   EXPECT_LT((b.axes - spec.axle(Axle::Front).bushings[0].axes).norm(), 1e-15);

@@ -107,7 +107,7 @@ TEST(Asymmetry, AnExplicitMirroredRightSideChangesNothingAndAChangedOneOnlyItsCo
   const SweepResult explicit_right = run_sweep(build_model(spec), heave);
   EXPECT_EQ(mirrored.values, explicit_right.values);
 
-  at(*spec.axle(Axle::Front).right, Point::UPRI_TiePnt).z() += 10;  // raise the right tie-rod end
+  at(*spec.axle(Axle::Front).right, "UPRI_TiePnt").z() += 10;  // raise the right tie-rod end
   const SweepResult changed = run_sweep(build_model(spec), heave);
   ASSERT_TRUE(changed.complete());
   for (std::size_t i = 0; i < changed.rows; ++i) {

@@ -24,9 +24,9 @@ ModelSpec gt3_as_five_links() {
     AxleSpec& ax = s.axle(a);
     ax.type = SuspensionType::FiveLink;
     Hardpoints& h = ax.left;
-    at(h, P::UPRI_LowFor) = at(h, P::UPRI_LowAft) = at(h, P::UPRI_LowPnt);
-    at(h, P::UPRI_UppFor) = at(h, P::UPRI_UppAft) = at(h, P::UPRI_UppPnt);
-    at(h, P::UPRI_LowPnt) = at(h, P::UPRI_UppPnt) = Vec3::Zero();
+    at(h, "UPRI_LowFor") = at(h, "UPRI_LowAft") = at(h, "UPRI_LowPnt");
+    at(h, "UPRI_UppFor") = at(h, "UPRI_UppAft") = at(h, "UPRI_UppPnt");
+    at(h, "UPRI_LowPnt") = at(h, "UPRI_UppPnt") = Vec3::Zero();
   }
   s.packaging = {};  // its parts are listed by point name, which differ
   return s;

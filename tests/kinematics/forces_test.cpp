@@ -141,8 +141,8 @@ TEST(MemberForces, ASweepWhoseMembersCannotCarryTheLoadSaysWhere) {
   ModelSpec spec = planar.spec();
   for (Axle a : kAxles) {
     const double x0 = a == Axle::Front ? 0 : -2500;
-    at(spec.axle(a).left, Point::NSMA_AttPnt) = {x0, 680, 250};
-    at(spec.axle(a).left, Point::CHAS_AttPnt) = {x0, 400, 250};
+    at(spec.axle(a).left, "NSMA_AttPnt") = {x0, 680, 250};
+    at(spec.axle(a).left, "CHAS_AttPnt") = {x0, 400, 250};
   }
   const Model model = build_model(spec);
   SweepOptions opt;

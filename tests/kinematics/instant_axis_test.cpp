@@ -52,11 +52,11 @@ Model swing_axles() {
   for (Axle a : kAxles) {
     const double x0 = a == Axle::Front ? 0 : -2500, pivot_z = a == Axle::Front ? 150 : 300;
     Hardpoints& h = s.axle(a).left;
-    at(h, Point::CHAS_LowFor) = {x0 + 100, 200, pivot_z};
-    at(h, Point::CHAS_LowAft) = {x0 - 100, 200, pivot_z};
-    at(h, Point::CHAS_UppFor) = {x0 + 50, 200, pivot_z};
-    at(h, Point::CHAS_UppAft) = {x0 - 50, 200, pivot_z};
-    at(h, Point::CHAS_TiePnt) = {x0 + 150, 200, pivot_z};
+    at(h, "CHAS_LowFor") = {x0 + 100, 200, pivot_z};
+    at(h, "CHAS_LowAft") = {x0 - 100, 200, pivot_z};
+    at(h, "CHAS_UppFor") = {x0 + 50, 200, pivot_z};
+    at(h, "CHAS_UppAft") = {x0 - 50, 200, pivot_z};
+    at(h, "CHAS_TiePnt") = {x0 + 150, 200, pivot_z};
   }
   return build_model(s);
 }

@@ -56,7 +56,7 @@ TEST(Packaging, TheGT3RearTieRodPointBeyondTheMountingFace) {
   ModelSpec spec = io::read_model_spec(HARDPOINT_SOURCE_DIR "/examples/gt3/gt3.yaml");
   spec.packaging = {true, 10, 0};
   for (Axle a : kAxles) spec.axle(a).wheel_left.rim_width = 330, spec.axle(a).wheel_left.rim_offset = 20;
-  at(spec.axle(Axle::Rear).left, Point::UPRI_TiePnt).y() = 906.9;
+  at(spec.axle(Axle::Rear).left, "UPRI_TiePnt").y() = 906.9;
   const Model model = build_model(spec);
   const Packaging packaging(model);
   SweepOptions o;

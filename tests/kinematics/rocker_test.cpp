@@ -59,17 +59,17 @@ ModelSpec planar_rocker(Mount bar_on) {
     axle.bar.type = BarSpec::Type::UBar;
     axle.bar.on = bar_on;
     Hardpoints& h = axle.left;
-    at(h, P::LOWA_RodPnt) = {x0, 600, 150};  // on the arm, 400 mm from its pivot axis (y 200, z 150)
+    at(h, "LOWA_RodPnt") = {x0, 600, 150};  // on the arm, 400 mm from its pivot axis (y 200, z 150)
     // The rocker's rod arm (O to ROCK_RodPnt) square to the rod at static.
-    at(h, P::CHAS_RocAx1) = {x0 - 20, 404, 495};
-    at(h, P::CHAS_RocAx2) = {x0 + 20, 404, 495};  // the axis points along +x
-    at(h, P::ROCK_RodPnt) = {x0, 350, 450};
-    at(h, P::ROCK_SprPnt) = {x0, 354, 555};
-    at(h, P::CHAS_SprPnt) = {x0, 50, 560};
-    at(h, P::ROCK_BarPnt) = {x0, 250, 450};
-    at(h, P::LOWA_BarPnt) = {x0, 500, 150};  // on the arm, 300 mm from its pivot axis
-    at(h, P::CHAS_BarPnt) = {x0 - 100, 450, 250};  // the bar axis is the y axis at x0 - 100, z 250
-    at(h, P::BARA_LnkPnt) = {x0, 450, 250};  // a 100 mm arm along +x
+    at(h, "CHAS_RocAx1") = {x0 - 20, 404, 495};
+    at(h, "CHAS_RocAx2") = {x0 + 20, 404, 495};  // the axis points along +x
+    at(h, "ROCK_RodPnt") = {x0, 350, 450};
+    at(h, "ROCK_SprPnt") = {x0, 354, 555};
+    at(h, "CHAS_SprPnt") = {x0, 50, 560};
+    at(h, "ROCK_BarPnt") = {x0, 250, 450};
+    at(h, "LOWA_BarPnt") = {x0, 500, 150};  // on the arm, 300 mm from its pivot axis
+    at(h, "CHAS_BarPnt") = {x0 - 100, 450, 250};  // the bar axis is the y axis at x0 - 100, z 250
+    at(h, "BARA_LnkPnt") = {x0, 450, 250};  // a 100 mm arm along +x
   }
   return s;
 }
@@ -116,6 +116,22 @@ double planar_rocker_angle(const SweepResult& r, std::size_t i) {
   const double ry = 200 + 400 * std::cos(alpha), rz = 150 + 400 * std::sin(alpha);
   // Turning about +x takes y towards z: the rocker angle is the growth of atan2(z, y).
   return rocker_point_angle(ry, rz, sign) - q0;
+}
+
+// A spec built in code meets its layout by name, as a model file does: a point its templates
+// declare but the spec does not give is refused, naming the corner, the layout and the point.
+TEST(PlanarRocker, ASpecWithoutOneOfItsLayoutsPointsIsRefusedNamingTheTemplateAndThePoint) {
+  ModelSpec s = planar_rocker(Mount::LowerArm);
+  s.axle(Axle::Rear).left.erase("ROCK_RodPnt");
+  try {
+    build_model(s);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("rear axle, left side: a double_wishbone suspension with a push_rod and a "
+                                         "u_bar has ROCK_RodPnt, which is not given (its points: CHAS_LowFor, "),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PlanarRocker, RockerAngleFollowsTheRodByTheLawOfCosines) {
@@ -538,7 +554,7 @@ TEST(ThirdSpring, ItsTravelInHeaveIsTheHandValueOfThePlanarRockers) {
   ModelSpec spec = planar_rocker(Mount::LowerArm);
   for (Axle a : kAxles) {
     spec.axle(a).third_spring.present = true;
-    at(spec.axle(a).left, P::ROCK_3rdPnt) = {a == Axle::Front ? 0.0 : -2500.0, 380, 560};
+    at(spec.axle(a).left, "ROCK_3rdPnt") = {a == Axle::Front ? 0.0 : -2500.0, 380, 560};
   }
   SweepOptions opt;
   opt.positions = true;
@@ -615,8 +631,8 @@ TEST(SeparateSpring, ASpringOnTheLowerArmAndTheDamperOnTheUprightByHand) {
   ModelSpec spec = test::Planar{}.spec();
   AxleSpec& front = spec.axle(Axle::Front);
   front.actuation.spring_on = Mount::LowerArm;
-  at(front.left, P::LOWA_SprPnt) = {0, 500, 150};
-  at(front.left, P::CHAS_SprPnt) = {0, 450, 520};
+  at(front.left, "LOWA_SprPnt") = {0, 500, 150};
+  at(front.left, "CHAS_SprPnt") = {0, 450, 520};
   const Model model = build_model(spec);
   SweepOptions opt;
   opt.positions = true;

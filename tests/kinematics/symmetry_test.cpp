@@ -73,7 +73,7 @@ TEST(MirrorShortcut, RockersAndBarArmsOfTheFsaeCarEqualTheSolvedOnes) {
 TEST(MirrorShortcut, SolvesEveryCornerOfAnAsymmetricCarOrAnAsymmetricMotion) {
   ModelSpec spec = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/gt3/gt3.yaml");
   spec.axle(Axle::Front).right = mirror(spec.axle(Axle::Front).left);
-  at(*spec.axle(Axle::Front).right, Point::UPRI_TiePnt).z() += 1e-6;  // far below any tolerance
+  at(*spec.axle(Axle::Front).right, "UPRI_TiePnt").z() += 1e-6;  // far below any tolerance
   const Model lopsided = build_model(spec);
   for (const SweepSpec& motion : kMotionCases) {
     // Roll and steer mirror into the opposite step, so every axle must mirror, or none does.

@@ -32,8 +32,8 @@ inline Model fsae_torsion_bars(double front, double rear) {
   for (Axle a : kAxles) {
     AxleSpec& axle = s.axle(a);
     if (!axle.actuation.damper) {
-      at(axle.left, Point::ROCK_DmpPnt) = at(axle.left, Point::ROCK_SprPnt);
-      at(axle.left, Point::CHAS_DmpPnt) = at(axle.left, Point::CHAS_SprPnt);
+      at(axle.left, "ROCK_DmpPnt") = at(axle.left, "ROCK_SprPnt");
+      at(axle.left, "CHAS_DmpPnt") = at(axle.left, "CHAS_SprPnt");
       axle.actuation.damper = true;
     }
     axle.actuation.torsion_bar = true;
@@ -70,16 +70,16 @@ struct Planar {
     for (Axle a : kAxles) {
       const double x0 = a == Axle::Front ? 0 : -2500;
       Hardpoints& h = s.axle(a).left;
-      at(h, Point::CHAS_LowFor) = {x0 + 100, lower_pivot_y, lower_pivot_z};
-      at(h, Point::CHAS_LowAft) = {x0 - 100, lower_pivot_y, lower_pivot_z};
-      at(h, Point::CHAS_UppFor) = {x0 + 100, upper_pivot_y, upper_pivot_z};
-      at(h, Point::CHAS_UppAft) = {x0 - 100, upper_pivot_y, upper_pivot_z};
-      at(h, Point::UPRI_LowPnt) = {x0, lower_ball_y, lower_ball_z};
-      at(h, Point::UPRI_UppPnt) = {x0, upper_ball_y, upper_ball_z};
-      at(h, Point::CHAS_TiePnt) = {x0 + 150, lower_pivot_y, lower_pivot_z};
-      at(h, Point::UPRI_TiePnt) = {x0 + 150, lower_ball_y, lower_ball_z};
-      at(h, Point::NSMA_AttPnt) = {x0, 680, 250};
-      at(h, Point::CHAS_AttPnt) = {x0, 400, 600};
+      at(h, "CHAS_LowFor") = {x0 + 100, lower_pivot_y, lower_pivot_z};
+      at(h, "CHAS_LowAft") = {x0 - 100, lower_pivot_y, lower_pivot_z};
+      at(h, "CHAS_UppFor") = {x0 + 100, upper_pivot_y, upper_pivot_z};
+      at(h, "CHAS_UppAft") = {x0 - 100, upper_pivot_y, upper_pivot_z};
+      at(h, "UPRI_LowPnt") = {x0, lower_ball_y, lower_ball_z};
+      at(h, "UPRI_UppPnt") = {x0, upper_ball_y, upper_ball_z};
+      at(h, "CHAS_TiePnt") = {x0 + 150, lower_pivot_y, lower_pivot_z};
+      at(h, "UPRI_TiePnt") = {x0 + 150, lower_ball_y, lower_ball_z};
+      at(h, "NSMA_AttPnt") = {x0, 680, 250};
+      at(h, "CHAS_AttPnt") = {x0, 400, 600};
       s.axle(a).wheel_left = {half_track, x0, 0, 0, 0, 0, 400, tire_diameter, 250};
       s.axle(a).steering = a == Axle::Front ? SteeringSpec{SteeringSpec::Type::Rack, c_factor}
                                             : SteeringSpec{};
@@ -107,13 +107,13 @@ struct PlanarStrut {
       AxleSpec& axle = s.axle(a);
       axle.type = SuspensionType::MacPherson;
       Hardpoints& h = axle.left;
-      at(h, Point::CHAS_LowFor) = {x0 + 100, lower_pivot_y, lower_pivot_z};
-      at(h, Point::CHAS_LowAft) = {x0 - 100, lower_pivot_y, lower_pivot_z};
-      at(h, Point::UPRI_LowPnt) = {x0, lower_ball_y, lower_ball_z};
-      at(h, Point::CHAS_TiePnt) = {x0 + 150, lower_pivot_y, lower_pivot_z};
-      at(h, Point::UPRI_TiePnt) = {x0 + 150, lower_ball_y, lower_ball_z};
-      at(h, Point::UPRI_StrPnt) = {x0, strut_y, strut_z};
-      at(h, Point::CHAS_StrPnt) = {x0, top_y, top_z};
+      at(h, "CHAS_LowFor") = {x0 + 100, lower_pivot_y, lower_pivot_z};
+      at(h, "CHAS_LowAft") = {x0 - 100, lower_pivot_y, lower_pivot_z};
+      at(h, "UPRI_LowPnt") = {x0, lower_ball_y, lower_ball_z};
+      at(h, "CHAS_TiePnt") = {x0 + 150, lower_pivot_y, lower_pivot_z};
+      at(h, "UPRI_TiePnt") = {x0 + 150, lower_ball_y, lower_ball_z};
+      at(h, "UPRI_StrPnt") = {x0, strut_y, strut_z};
+      at(h, "CHAS_StrPnt") = {x0, top_y, top_z};
       axle.wheel_left = {half_track, x0, 0, 0, 0, 0, 400, tire_diameter, 250};
     }
     return s;

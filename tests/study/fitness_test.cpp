@@ -20,7 +20,7 @@ Study planar_study(Objective o) {
   DesignVariable v;
   v.name = "UPRI_TiePnt";
   v.axle = Axle::Front;
-  const Vec3 p = at(s.baseline.axle(Axle::Front).left, Point::UPRI_TiePnt);
+  const Vec3 p = at(s.baseline.axle(Axle::Front).left, "UPRI_TiePnt");
   v.region = genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5);
   s.design = {v};
   s.evaluations = {{"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}}};
@@ -131,19 +131,19 @@ TEST(Design, SymmetricVariablesMirrorAndOneSidedOnesMoveOnlyTheirSide) {
   Study s = planar_study({});
   s.design[0].symmetric = false;
   s.design[0].side = Side::Right;
-  const Vec3 right0 = mirror(at(s.baseline.axle(Axle::Front).left, Point::UPRI_TiePnt));
+  const Vec3 right0 = mirror(at(s.baseline.axle(Axle::Front).left, "UPRI_TiePnt"));
   s.design[0].region = genetic::Region<3>::sphere({right0.x(), right0.y(), right0.z()}, 5);
   const StudyProblem p(s);
   EXPECT_EQ(p.loci()[0].key, "UPRI_TiePnt_front_right");
   const genetic::Gene<3> moved{right0.x() + 1, right0.y() - 2, right0.z() + 3};
   const ModelSpec d = p.design(std::vector<genetic::Gene<3>>{moved});
-  EXPECT_EQ(at(d.axle(Axle::Front).hardpoints(Side::Right), Point::UPRI_TiePnt), Vec3(moved[0], moved[1], moved[2]));
-  EXPECT_EQ(at(d.axle(Axle::Front).hardpoints(Side::Left), Point::UPRI_TiePnt), mirror(right0));
+  EXPECT_EQ(at(d.axle(Axle::Front).hardpoints(Side::Right), "UPRI_TiePnt"), Vec3(moved[0], moved[1], moved[2]));
+  EXPECT_EQ(at(d.axle(Axle::Front).hardpoints(Side::Left), "UPRI_TiePnt"), mirror(right0));
 
   const StudyProblem sym(planar_study({}));
   const genetic::Gene<3> left{1, 700, 200};
   const ModelSpec e = sym.design(std::vector<genetic::Gene<3>>{left});
-  EXPECT_EQ(at(e.axle(Axle::Front).hardpoints(Side::Right), Point::UPRI_TiePnt), Vec3(1, -700, 200));
+  EXPECT_EQ(at(e.axle(Axle::Front).hardpoints(Side::Right), "UPRI_TiePnt"), Vec3(1, -700, 200));
 }
 
 }  // namespace

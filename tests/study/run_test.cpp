@@ -375,8 +375,8 @@ TEST(Regions, PackagingExampleKeepsItsRegionsAndDrawsTheExclusions) {
   const std::string study = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/packaging.yaml";
   ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 20 --quiet", study, dir.string())), 0);
   const ModelSpec best = io::read_model_spec(dir / "best.yaml");
-  const Vec3 inner = at(best.axle(Axle::Front).left, Point::CHAS_TiePnt);
-  const Vec3 outer = at(best.axle(Axle::Front).left, Point::UPRI_TiePnt);
+  const Vec3 inner = at(best.axle(Axle::Front).left, "CHAS_TiePnt");
+  const Vec3 outer = at(best.axle(Axle::Front).left, "UPRI_TiePnt");
   const double slack = 1e-9;
   const Vec3 lo(63.3, 203.0, 233.2), hi(73.3, 213.0, 243.2);
   for (int k = 0; k < 3; ++k) {

@@ -18,7 +18,7 @@ Study kpi_study() {
   Study s;
   s.name = "planar kpi";
   s.baseline = test::Planar{}.spec();
-  const Vec3 p = at(s.baseline.axle(Axle::Front).left, Point::UPRI_UppPnt);
+  const Vec3 p = at(s.baseline.axle(Axle::Front).left, "UPRI_UppPnt");
   DesignVariable v{"UPRI_UppPnt", Axle::Front, true, Side::Left,
                    genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5)};
   s.design = {v};
