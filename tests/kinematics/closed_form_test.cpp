@@ -194,7 +194,7 @@ TEST(SingleAxleModel, FrontChannelsEqualThoseOfTheSameFrontWithARearAxle) {
   AxleSpec& rear = both.axle(Axle::Rear);
   rear = both.axle(Axle::Front);
   const double wb = single.spec.vehicle.wheelbase;
-  for (Vec3& p : rear.left) p.x() -= wb;
+  for (auto& [name, p] : rear.left) p.x() -= wb;
   rear.wheel_left.longitudinal_offset -= wb;
   rear.steering = {};
   both.vehicle.wheelbase = 0;
