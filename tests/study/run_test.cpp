@@ -63,7 +63,7 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   const ModelSpec best = io::read_model_spec(dir_ / "best.yaml");
   std::vector<genetic::Gene<3>> genome;
   for (const auto& v : problem.study().design) {
-    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    const Vec3 p = at(best.axle(v.axle).left, v.name);
     genome.push_back({p.x(), p.y(), p.z()});
   }
   auto ws = problem.make_workspace();
@@ -163,7 +163,7 @@ TEST(Polish, PolishedDesignIsTheBestAndStaysInItsRegions) {
   std::vector<genetic::Gene<3>> genome;
   for (std::size_t i = 0; i < problem.study().design.size(); ++i) {
     const auto& v = problem.study().design[i];
-    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    const Vec3 p = at(best.axle(v.axle).left, v.name);
     genome.push_back({p.x(), p.y(), p.z()});
     const auto& region = problem.loci()[i].region;
     ASSERT_TRUE(region.hard());
