@@ -25,23 +25,28 @@ enum class ChannelId : std::uint8_t {
   rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio, bar_arm_angle,
   torsion_bar_twist, torsion_bar_twist_rate,
   roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track,
-  steer_angle, ackerman, steering_ratio, rack_travel, bar_twist, bar_motion_ratio, tbar_heave_angle,
+  steer_angle, ackerman, steering_ratio, rack_travel, pitman_arm_angle, bar_twist, bar_motion_ratio, tbar_heave_angle,
   roll_stiffness, third_spring_length, third_spring_travel, third_spring_motion_ratio,
   wheelbase_left, wheelbase_right, pitch_centre_x_left, pitch_centre_z_left, pitch_centre_x_right,
   pitch_centre_z_right,
   force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg,
   force_lower_front_link, force_lower_rear_link, force_upper_front_link, force_upper_rear_link, force_tie_rod,
   force_toe_link, force_push_rod, force_pull_rod, force_drop_link, force_spring, link_force_max,
+  // The K&C rig's summary sheet (kc_rig.hpp): a study's K&C evaluation, never a sweep's column.
+  kc_bump_steer, kc_bump_camber, kc_wheel_rate, kc_ride_rate, kc_roll_steer, kc_roll_camber, kc_lateral_steer,
+  kc_lateral_camber, kc_lateral_stiffness, kc_opposed_lateral_steer, kc_opposed_lateral_camber,
+  kc_opposed_lateral_stiffness, kc_braking_steer, kc_braking_recession, kc_traction_steer, kc_traction_recession,
+  kc_aligning_steer, kc_roll_stiffness, kc_steering_ratio,
 };
-inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::link_force_max) + 1;
+inline constexpr std::size_t kChannelCount = std::size_t(ChannelId::kc_steering_ratio) + 1;
 
 // Which of a solved corner's rates (CornerGeometry, channels.hpp) a channel reads: none, the
 // wheel carrier's bump velocities, or also the springs', dampers' and bars' (point velocities).
 enum class Rates { None, Carrier, All };
-// What an axle must have for a channel's columns to exist (Coil: a coil spring, not a torsion bar;
+// What an axle must have for a channel's columns to exist (Steering: a rack or a Pitman arm; Coil: a coil spring, not a torsion bar;
 // Damper: a damper apart from the spring; Load: a sweep under a load, and for a member's force
 // that member).
-enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
+enum class Needs { Nothing, Steering, Rack, PitmanArm, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
 
 struct ChannelInfo {
   ChannelId id;
@@ -60,6 +65,7 @@ struct ChannelInfo {
   bool both_wheels = false, geometric_centre = false, pitch_centre = false;
   std::optional<Side> side = std::nullopt;  // a vehicle channel of one side
   std::string_view member = {};  // a member force's: its name in CornerStatics (docs/forces.md)
+  bool kc = false;  // a gradient of the K&C rig's summary sheet, at the design position
 };
 
 std::span<const ChannelInfo> channel_registry();  // indexed by ChannelId

@@ -19,9 +19,10 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   std::set<ChannelId> written;
   // FSAE: rockers and anti-roll bars (U-bars, T-bars), torsion bars and third springs.
   // Heave again under a load: the force channels (refused with a torsion bar). The five-link
-  // car: its links' forces.
+  // car: its links' forces. The truck front: its Pitman arm.
   const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link})
+  const Model pitman = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/pitman/model.yaml");
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
@@ -40,9 +41,18 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
         EXPECT_EQ(find_column(r.layout.columns[i]), c) << r.layout.columns[i];
         EXPECT_EQ(r.layout.find(c), i) << r.layout.columns[i];
         if (c.kind == Column::Kind::Channel) written.insert(c.channel);
+        if (c.kind == Column::Kind::Channel) EXPECT_FALSE(c.info().kc) << r.layout.columns[i];
       }
       EXPECT_EQ(r.layout.ids[0].kind, Column::Kind::Input);
     }
+  // The K&C rig's gradients are the columns of a K&C layout, named as the sweeps' are, and no others.
+  const ChannelLayout kc = ChannelLayout::make_kc(gt3);
+  for (std::size_t i = 1; i < kc.ids.size(); ++i) {
+    EXPECT_EQ(find_column(kc.columns[i]), kc.ids[i]) << kc.columns[i];
+    EXPECT_TRUE(kc.ids[i].info().kc) << kc.columns[i];
+    written.insert(kc.ids[i].channel);
+  }
+  EXPECT_TRUE(kc.find("kc_steering_ratio_front") && !kc.find("kc_steering_ratio_rear"));  // the rear has no rack
   for (const ChannelInfo& c : channel_registry()) EXPECT_TRUE(written.count(c.id)) << c.name;
   // By hand, from docs/channels.md:
   EXPECT_EQ(column_unit(*find_column("camber_body_fl")), "deg");
