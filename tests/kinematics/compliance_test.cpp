@@ -22,7 +22,7 @@ void add_bushings(ModelSpec& spec, double scale) {
     AxleSpec& ax = spec.axle(a);
     ax.bushings.clear();
     for (Point p : bushing_points(ax.layout()))
-      if (ax.layout().body(p) == kChassis) ax.bushings.push_back({p, scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
+      if (ax.layout().body(p) == kChassis) ax.bushings.push_back({std::string(ax.layout().name(p)), scale * Vec3(4000, 2500, 6000), Eigen::Matrix3d::Identity()});
     ax.tire = {scale * 300, scale * 200};
     if (ax.spring_rate) *ax.spring_rate *= scale;
     ax.bar.stiffness *= scale;
@@ -162,8 +162,8 @@ TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
   // The same about every axis, so about the pivot axis too: N m/deg.
   const double lower = 50, upper = 30;
   for (BushingSpec& b : spec.axle(Axle::Front).bushings)
-    if (b.point == Point::CHAS_LowFor || b.point == Point::CHAS_UppAft)
-      b.rotational = Vec3::Constant(b.point == Point::CHAS_LowFor ? lower : upper);
+    if (b.point == "CHAS_LowFor" || b.point == "CHAS_UppAft")
+      b.rotational = Vec3::Constant(b.point == "CHAS_LowFor" ? lower : upper);
   const Model model = build_model(spec);
   const WheelLoad load{Vec3::Zero(), Vec3::Zero(), {-1500, 2500, 1200}};
   const Solved s = compliant(model, Corner::FL, {}, load);
@@ -203,7 +203,7 @@ TEST(Compliance, ASingleBushingGivesTheHandComputedComplianceSteer) {
   planar.upper_ball_y = planar.lower_ball_y;
   ModelSpec spec = planar.spec();
   const double k = 800;  // N/mm
-  spec.axle(Axle::Front).bushings = {{Point::CHAS_TiePnt, Vec3(kRigid, k, kRigid), Eigen::Matrix3d::Identity()}};
+  spec.axle(Axle::Front).bushings = {{"CHAS_TiePnt", Vec3(kRigid, k, kRigid), Eigen::Matrix3d::Identity()}};
   const Model model = build_model(spec);
   const double mz = 2;  // N m
   std::array<double, 2> toe{};
@@ -253,9 +253,9 @@ TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
       const std::string k(corner_name(c));
       auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
       const double sweep = (test::value(s, 2, "toe_" + k) - test::value(s, 0, "toe_" + k)) / (travel(2) - travel(0));
-      EXPECT_NEAR(gradient(r, "bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
-      EXPECT_EQ(gradient(r, "lateral_steer").value[std::size_t(c)], 0) << k;
-      EXPECT_TRUE(std::isinf(gradient(r, "lateral_stiffness").value[std::size_t(c)])) << k;
+      EXPECT_NEAR(gradient(r, "kc_bump_steer").value[std::size_t(c)], sweep, 1e-9) << k;
+      EXPECT_EQ(gradient(r, "kc_lateral_steer").value[std::size_t(c)], 0) << k;
+      EXPECT_TRUE(std::isinf(gradient(r, "kc_lateral_stiffness").value[std::size_t(c)])) << k;
     }
   }
 }
@@ -286,15 +286,15 @@ TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
       auto travel = [&](std::size_t i) { return test::value(s, i, "wheel_centre_z_" + k) - test::value(s, i, "heave_mm"); };
       rise[std::size_t(c)] = -(travel(2) - travel(0)) / 0.02;
       const double wheel = test::value(s, 1, "wheel_rate_heave_" + k), x = rise[std::size_t(c)];
-      EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << name << " " << k;
-      EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel)
+      EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], wheel * x, 1e-4 * wheel) << name << " " << k;
+      EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], 1 / (1 / (wheel * x * x) + 1 / k_tyre), 1e-4 * wheel)
           << name << " " << k;
     }
     for (Axle a : kAxles) {
       const double x = rise[std::size_t(corner_of(a, Side::Left))];
       const double roll = test::value(s, 1, fmt::format("roll_stiffness_{}", axle_name(a)));
       const double track = model.track(a), tyres = k_tyre * track * track / 2 / 1000 * (kPi / 180);  // N m/deg
-      EXPECT_NEAR(gradient(r, "roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll)
+      EXPECT_NEAR(gradient(r, "kc_roll_stiffness").value[std::size_t(a)], 1 / (1 / (roll * x * x) + 1 / tyres), 1e-4 * roll)
           << name << " " << axle_name(a);
     }
   }
@@ -314,24 +314,24 @@ TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
   const Vec3 rigid = Vec3::Constant(kRigid);
   const Eigen::Matrix3d turned = Eigen::AngleAxisd(rad(30), Vec3::UnitZ()).toRotationMatrix();
   for (Axle a : kAxles)
-    spec.axle(a).bushings = {{Point::CHAS_LowFor, rigid, Eigen::Matrix3d::Identity(), Vec3(60, 0, 0)},
-                             {Point::CHAS_LowAft, rigid, Eigen::Matrix3d::Identity(), Vec3(40, 7, 9)},
-                             {Point::CHAS_UppFor, rigid, turned, Vec3(20, 30, 0)}};
+    spec.axle(a).bushings = {{"CHAS_LowFor", rigid, Eigen::Matrix3d::Identity(), Vec3(60, 0, 0)},
+                             {"CHAS_LowAft", rigid, Eigen::Matrix3d::Identity(), Vec3(40, 7, 9)},
+                             {"CHAS_UppFor", rigid, turned, Vec3(20, 30, 0)}};
   const Model model = build_model(spec);
   const KcResult r = kc_rig(model, small_steps());
   ASSERT_FALSE(r.failure) << r.failure->message();
   const double k_t = (60 + 40 + 22.5) * 1000 / rad(1), hand = k_t / (500.0 * 500.0);  // N/mm
   for (Corner c : kCorners) {
-    EXPECT_NEAR(gradient(r, "wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
-    EXPECT_NEAR(gradient(r, "ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
-    EXPECT_NEAR(gradient(r, "bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
   }
 }
 
 // The model file carries the compliance keys both ways (an optimizer writes its best design).
 TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   ModelSpec spec = test::gt3().spec;
-  spec.axle(Axle::Front).bushings = {{Point::CHAS_LowFor, Vec3(3000, kRigid, 1500),
+  spec.axle(Axle::Front).bushings = {{"CHAS_LowFor", Vec3(3000, kRigid, 1500),
                                       Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix(), Vec3(12.5, 0, 0.3)}};
   spec.axle(Axle::Rear).tire = {280, kRigid};
   const std::string file = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/compliance.yaml";
@@ -339,7 +339,7 @@ TEST(Compliance, TheModelFileWritesAndReadsBushingsAndTyre) {
   const ModelSpec back = io::read_model_spec(file);
   ASSERT_EQ(back.axle(Axle::Front).bushings.size(), 1u);
   const BushingSpec& b = back.axle(Axle::Front).bushings[0];
-  EXPECT_EQ(b.point, Point::CHAS_LowFor);
+  EXPECT_EQ(b.point, "CHAS_LowFor");
   EXPECT_EQ(b.stiffness, Vec3(3000, kRigid, 1500));
   EXPECT_EQ(b.rotational, Vec3(12.5, 0, 0.3));
   EXPECT_LT((b.axes - spec.axle(Axle::Front).bushings[0].axes).norm(), 1e-15);
