@@ -163,10 +163,10 @@ TEST(ChronoImport, ASemiTrailingArmIsTheSemiTrailingArmType) {
   const ModelSpec m = import(ex, tyre(620));
   const Hardpoints& r = m.axle(Axle::Rear).left;
   auto expect = [](const Vec3& got, Vec3 want) { EXPECT_LT((got - want).norm(), 1e-9) << got.transpose(); };
-  expect(at(r, Point::CHAS_ArmFor), {500 - 2460, 900, 0 + 310});    // Trailing Arm Location Chassis Outer
-  expect(at(r, Point::CHAS_ArmAft), {420 - 2460, 600, -50 + 310});  // Trailing Arm Location Chassis Inner
-  expect(at(r, Point::CHAS_AttPnt), {300 - 2460, 800, 400 + 310});  // Spring Location Chassis
-  expect(at(r, Point::NSMA_AttPnt), {300 - 2460, 800, 0 + 310});    // Spring Location Arm
+  expect(at(r, "CHAS_ArmFor"), {500 - 2460, 900, 0 + 310});    // Trailing Arm Location Chassis Outer
+  expect(at(r, "CHAS_ArmAft"), {420 - 2460, 600, -50 + 310});  // Trailing Arm Location Chassis Inner
+  expect(at(r, "CHAS_AttPnt"), {300 - 2460, 800, 400 + 310});  // Spring Location Chassis
+  expect(at(r, "NSMA_AttPnt"), {300 - 2460, 800, 0 + 310});    // Spring Location Arm
   EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.half_track, 1100, 1e-9);
   EXPECT_NEAR(m.axle(Axle::Rear).wheel_left.longitudinal_offset, -2460, 1e-9);
   EXPECT_EQ(m.axle(Axle::Rear).steering.type, SteeringSpec::Type::Fixed);
