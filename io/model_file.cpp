@@ -8,6 +8,7 @@
 #include "base/input_text.hpp"
 #include "base/numbers.hpp"
 #include "kinematics/compliance.hpp"
+#include "kinematics/solid_axle.hpp"
 
 namespace hardpoint::io {
 
@@ -356,14 +357,57 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
   }
 }
 
+// `type: solid_axle` (docs/model.md, "solid_axle"): its links, lateral locator, points and wheel.
+AxleSpec read_solid_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+  ctx.check_keys(n, path, {"type", "links", "lateral", "hardpoints", "wheel", "spring_rate"});
+  SolidAxleSpec s;
+  const std::string links = ctx.text(n, "links", path), lateral = ctx.text(n, "lateral", path);
+  const auto l = find_axle_links(links);
+  if (!l) ctx.fail(n["links"], fmt::format("{}.links: unknown locating linkage '{}' (expected four_link or three_link)", path, links));
+  const auto lat = find_lateral_locator(lateral);
+  if (!lat) ctx.fail(n["lateral"], fmt::format("{}.lateral: unknown lateral locator '{}' (expected none, panhard or watt)", path, lateral));
+  s.links = *l;
+  s.lateral = *lat;
+  const auto points = axle_points(s.links, s.lateral);
+  std::vector<std::string_view> names;
+  for (AxlePoint p : points) names.push_back(axle_point_name(p));
+  const std::string what = axle_layout_name(s.links, s.lateral), at = path + ".hardpoints";
+  const YAML::Node h = ctx.child(n, "hardpoints", path);
+  if (!h.IsMap()) ctx.fail(h, fmt::format("{} must map point names to [x, y, z]", at));
+  for (const auto& kv : h) {
+    const std::string name = ctx.key(kv.first, at);
+    const auto p = find_axle_point(name);
+    if (!p && point_from_name(name))
+      ctx.fail(kv.first, fmt::format("{}: {} is a corner's point; a solid axle is one body with both wheels and its own "
+                                     "points (a {} has: {})", at, name, what, fmt::join(names, ", ")));
+    if (!p || std::find(points.begin(), points.end(), *p) == points.end())
+      ctx.fail(kv.first, fmt::format("{}: unknown point {} for a {} (expected one of: {})", at, name, what, fmt::join(names, ", ")));
+    if (s.point[std::size_t(*p)]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", at, name));
+    s.set(*p, ctx.vec3(kv.second, at + "." + name));
+  }
+  for (AxlePoint p : points)
+    if (!s.point[std::size_t(p)])
+      ctx.fail(h, fmt::format("{}: missing point {} (a {} has {})", at, axle_point_name(p), what, fmt::join(names, ", ")));
+  s.wheel = read_wheel(ctx, ctx.child(n, "wheel", path), path + ".wheel");
+  if (n["spring_rate"]) {
+    const double rate = ctx.number(n, "spring_rate", path);
+    if (!(rate > 0)) ctx.fail(n["spring_rate"], fmt::format("{}.spring_rate: expected a positive rate (N/mm), got {}", path, rate));
+    s.spring_rate = rate;
+  }
+  AxleSpec a;
+  a.solid_axle = std::make_shared<const SolidAxleSpec>(std::move(s));
+  return a;
+}
+
 AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
+  if (n.IsMap() && n["type"] && n["type"].IsScalar() && n["type"].Scalar() == "solid_axle") return read_solid_axle(ctx, n, path);
   ctx.check_keys(n, path, {"type", "actuation", "anti_roll_bar", "hardpoints", "hardpoints_right", "wheel",
                            "wheel_right", "steering", "spring_rate", "torsion_bar_rate", "third_spring", "tire", "bushings"});
   AxleSpec a;
   if (n["type"]) {
     const SuspensionTypeInfo* type = find_suspension_type(ctx.text(n, "type", path));
     if (!type)
-      ctx.fail(n["type"], fmt::format("{}.type: unknown suspension type '{}' (expected one of: {})", path,
+      ctx.fail(n["type"], fmt::format("{}.type: unknown suspension type '{}' (expected one of: {}, solid_axle)", path,
                                       n["type"].Scalar(), suspension_type_names()));
     a.type = type->type;
   }
@@ -521,10 +565,24 @@ std::string model_text(const ModelSpec& spec) {
   if (v.wheelbase > 0) out << YAML::Key << "wheelbase" << YAML::Value << shortest(v.wheelbase);
   out << YAML::EndMap;
   for (Axle a : kAxles) {
-    if (!spec.has(a)) continue;
+    if (!spec.has(a) && !spec.axle(a).solid_axle) continue;  // build_model hides a solid axle from has()
     const AxleSpec& ax = spec.axle(a);
-    const AxleLayout layout = ax.layout();
     out << YAML::Key << std::string(axle_name(a)) << YAML::Value << YAML::BeginMap;
+    if (const SolidAxleSpec* s = ax.solid_axle.get()) {
+      out << YAML::Key << "type" << YAML::Value << "solid_axle" << YAML::Key << "links" << YAML::Value
+          << std::string(axle_links_name(s->links)) << YAML::Key << "lateral" << YAML::Value
+          << std::string(lateral_locator_name(s->lateral)) << YAML::Key << "hardpoints" << YAML::Value << YAML::BeginMap;
+      for (AxlePoint p : axle_points(s->links, s->lateral)) {
+        out << YAML::Key << std::string(axle_point_name(p)) << YAML::Value;
+        emit_vec(out, *s->point[std::size_t(p)]);
+      }
+      out << YAML::EndMap << YAML::Key << "wheel" << YAML::Value;
+      emit_wheel(out, s->wheel);
+      if (s->spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*s->spring_rate);
+      out << YAML::EndMap;
+      continue;
+    }
+    const AxleLayout layout = ax.layout();
     if (ax.type != SuspensionType::DoubleWishbone)
       out << YAML::Key << "type" << YAML::Value << std::string(layout.type->name);
     if (ax.actuation.separate_damper()) {

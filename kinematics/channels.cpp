@@ -358,6 +358,7 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
     case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
+    case Needs::SolidAxle: return false;  // a corner axle: a solid axle's columns are its own (below)
     default: return true;
   }
 }
@@ -395,6 +396,25 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
       case Scope::Vehicle:
         if (present[0] && present[1]) emit(col, vehicle_value(info.id));
         break;
+    }
+  }
+  for (Axle a : kAxles) {
+    if (!layout.solid[int(a)]) continue;
+    for (const SolidAxleColumn& s : solid_axle_columns()) {
+      if (s.needs_rate && !layout.rates[int(a)]) continue;
+      Column col{Column::Kind::Channel};
+      col.channel = s.id;
+      col.axle = a;
+      if (!s.wheel) {
+        emit(col, [i = int(a), f = s.axle](const StepChannels& ch, const StepGeometry&) { return ch.solid[i].*f; });
+        continue;
+      }
+      for (Side side : {Side::Left, Side::Right}) {
+        col.corner = corner_of(a, side);
+        emit(col, [i = int(a), k = int(side), f = s.wheel](const StepChannels& ch, const StepGeometry&) {
+          return ch.solid[i].wheel[k].*f;
+        });
+      }
     }
   }
   if (layout.forces)
@@ -436,6 +456,7 @@ struct Reads {
   std::array<Rates, 4> rates{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
   std::array<bool, 2> forces{};  // the axle's forces, from both its corners (and its bar)
+  std::array<bool, 2> solid{};   // a solid axle's channels
 };
 
 Reads reads_of(const ChannelLayout& layout, const Column& col) {
@@ -448,6 +469,13 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
     return r;
   }
   const ChannelInfo& info = col.info();
+  if (info.scope != Scope::Vehicle) {
+    const Axle a = info.scope == Scope::Corner ? axle_of(col.corner) : col.axle;
+    if (layout.solid[int(a)]) {
+      r.solid[int(a)] = true;
+      return r;
+    }
+  }
   for (Corner c : kCorners) {
     const bool own = info.scope == Scope::Corner && col.corner == c;
     const bool axle = info.scope == Scope::Axle && col.axle == axle_of(c);
@@ -484,6 +512,10 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     layout.steering[int(a)] = model.has_rack(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
+    if (const SolidAxleModel* s = model.solid_axle(a)) {
+      layout.solid[int(a)] = true;
+      layout.rates[int(a)] = s->spec.spring_rate.has_value();
+    }
     if (forces && model.has(a)) {
       const CornerStatics s = corner_statics(model.corner(corner_of(a, Side::Left)));
       for (std::size_t k = 0; k < s.members.count; ++k) {
@@ -529,6 +561,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
     add(layout.geometric_centre, reads.geometric_centre);
     add(layout.pitch_centre, reads.pitch_centre);
     add(layout.axle_forces, reads.forces);
+    add(layout.solid_needed, reads.solid);
     if (all[i].kind == Column::Kind::Channel && all[i].channel == ChannelId::steering_ratio)
       layout.steering_ratio[int(all[i].axle)] = true;
   }
@@ -538,6 +571,7 @@ ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positio
       layout.corner_rates[int(c)] = Rates::All;
     }
     layout.axle_channels = layout.geometric_centre = layout.present;
+    layout.solid_needed = layout.solid;
     layout.pitch_centre.fill(layout.present[0] && layout.present[1]);
     if (forces) layout.axle_forces = layout.present;
   }

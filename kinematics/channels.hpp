@@ -7,6 +7,7 @@
 
 #include "kinematics/motion.hpp"
 #include "kinematics/registry.hpp"
+#include "kinematics/solid_axle.hpp"
 #include "kinematics/solver.hpp"
 
 namespace hardpoint {
@@ -114,6 +115,7 @@ struct StepChannels {
   // the largest size of a link's (every member but the spring and damper).
   std::array<std::array<double, kMaxMembers>, 4> member_force;
   std::array<double, 4> link_force_max;
+  std::array<SolidAxleChannels, 2> solid;  // by axle, a solid axle's
 };
 
 // The corners' geometry of one step, by corner; null for a corner no kept column reads.
@@ -142,6 +144,8 @@ struct ChannelLayout {
   std::array<bool, 4> corner_channels{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
   std::array<Rates, 4> corner_rates{};  // the rates of each corner's geometry that are read
+  // Solid axles (solid_axle.hpp: not corners, so not `present`), and those a kept column reads.
+  std::array<bool, 2> solid{}, solid_needed{};
   // With a load (SweepOptions::load): each axle's members with a force channel, in CornerStatics
   // order (a damper, quasi-static, has none), and the axles whose forces a kept column reads
   // (both corners solved).

@@ -1,5 +1,7 @@
 #include "kinematics/model.hpp"
 
+#include "kinematics/solid_axle.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fmt/format.h>
@@ -251,7 +253,21 @@ Linkage type_linkage(const CornerModel& m) {
 
 }  // namespace
 
-Model build_model(const ModelSpec& spec) {
+Model build_model(const ModelSpec& given) {
+  // The corners' model without its solid axles (solved apart), which need the other axle.
+  ModelSpec spec = given;
+  for (Axle a : kAxles)
+    if (given.has(a) && given.axle(a).solid_axle) {
+      spec.present[int(a)] = false;
+      const Axle other = a == Axle::Front ? Axle::Rear : Axle::Front;
+      if (!given.has(other) || given.axle(other).solid_axle)
+        throw ModelError(fmt::format("{} axle: a solid axle needs the other axle to have corners (double_wishbone, "
+                                     "macpherson or five_link): a model of solid axles alone is not supported yet",
+                                     axle_name(a)));
+      if (!(spec.vehicle.wheelbase > 0))
+        spec.vehicle.wheelbase = std::abs(given.axle(other).wheel(Side::Left).longitudinal_offset -
+                                          given.axle(a).solid_axle->wheel.longitudinal_offset);
+    }
   const VehicleSpec& v = spec.vehicle;
   // The range a physical car can have: a value outside it is a unit or typing mistake (a
   // cg_height of 1e-300 mm gave an anti-dive of 4.9e302 %), refused however the model was made.
@@ -282,6 +298,15 @@ Model build_model(const ModelSpec& spec) {
 
   Model model;
   model.spec = spec;
+  for (Axle a : kAxles)
+    if (given.has(a) && given.axle(a).solid_axle) {
+      const SolidAxleSpec& s = *given.axle(a).solid_axle;
+      if (std::abs(s.wheel.vertical_offset - ground_z) > kSameHeight)
+        throw ModelError(fmt::format("{} axle: wheel.vertical_offset differs from the {} left's ({} mm); all static "
+                                     "contact patches must lie on one ground plane",
+                                     axle_name(a), axle_name(first), ground_z));
+      model.solid_axles[int(a)] = std::make_shared<const SolidAxleModel>(build_solid_axle(s, a));
+    }
   for (Corner c : kCorners)
     if (spec.has(axle_of(c))) model.corners[std::size_t(c)] = build_corner(spec, c, ground_z);
 

@@ -3,6 +3,7 @@
 // derived from it once (Model). A Model is shared read-only by every thread; all per-solve
 // state lives in the caller's workspace (see sweep.hpp).
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ struct TireStiffness {
   double lateral = std::numeric_limits<double>::infinity();   // N/mm, the patch against the wheel
 };
 
+struct SolidAxleSpec;   // solid_axle.hpp
+struct SolidAxleModel;
+
 struct AxleSpec {
   SuspensionType type = SuspensionType::DoubleWishbone;  // which points and constraints
   ActuationSpec actuation;                // direct (the type's coil-over) or a rod and rocker
@@ -69,6 +73,9 @@ struct AxleSpec {
   bool has_rates() const { return spring_rate || torsion_bar_rate || third_spring.rate; }
   std::vector<BushingSpec> bushings;  // the left side's; the right mirrors them (y -> -y)
   TireStiffness tire;
+  // type: solid_axle: the axle is one body with both wheels (solid_axle.hpp), its own points and
+  // wheel there; the corner fields above are not used and build_model builds no corners for it.
+  std::shared_ptr<const SolidAxleSpec> solid_axle;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
   AxleLayout layout() const { return axle_layout(type, actuation, bar, third_spring.present); }  // its points, checks, links
@@ -143,6 +150,10 @@ struct Model {
   std::array<std::optional<TBar>, 2> tbars;  // per axle with a T-bar (solved after both corners)
   const CornerModel& corner(Corner c) const { return corners[int(c)]; }
   const TBar* tbar(Axle a) const { return tbars[int(a)] ? &*tbars[int(a)] : nullptr; }
+  // A solid axle is no pair of corners: spec.present is false for it (has() and every corner
+  // loop pass it by) and the sweep solves it as one body beside the corners.
+  std::array<std::shared_ptr<const SolidAxleModel>, 2> solid_axles;
+  const SolidAxleModel* solid_axle(Axle a) const { return solid_axles[int(a)].get(); }
   const VehicleSpec& vehicle() const { return spec.vehicle; }
   bool has(Axle a) const { return spec.has(a); }
   bool has_rack(Axle a) const { return has(a) && spec.axle(a).steering.type == SteeringSpec::Type::Rack; }

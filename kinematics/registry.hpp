@@ -23,10 +23,11 @@ enum class ChannelId : std::uint8_t {
   wheel_centre_x, wheel_centre_y, wheel_centre_z, contact_patch_x, contact_patch_y,
   coilover_length, motion_ratio, wheel_rate_heave, wheel_rate_roll, anti_dive, anti_lift, anti_squat,
   rocker_angle, rocker_angle_rate, rod_length, damper_length, damper_motion_ratio, bar_arm_angle,
-  torsion_bar_twist, torsion_bar_twist_rate,
+  torsion_bar_twist, torsion_bar_twist_rate, wheel_travel,
   roll_centre_y, roll_centre_z, roll_centre_geometric_y, roll_centre_geometric_z, track,
   steer_angle, ackerman, steering_ratio, rack_travel, bar_twist, bar_motion_ratio, tbar_heave_angle,
   roll_stiffness, third_spring_length, third_spring_travel, third_spring_motion_ratio,
+  axle_roll, axle_roll_steer, axle_lateral_shift, pinion_angle, roll_axis_z, axle_anti_squat, link_bind,
   wheelbase_left, wheelbase_right, pitch_centre_x_left, pitch_centre_z_left, pitch_centre_x_right,
   pitch_centre_z_right,
   force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg,
@@ -41,7 +42,8 @@ enum class Rates { None, Carrier, All };
 // What an axle must have for a channel's columns to exist (Coil: a coil spring, not a torsion bar;
 // Damper: a damper apart from the spring; Load: a sweep under a load, and for a member's force
 // that member).
-enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load };
+// SolidAxle: a solid axle's own channel (its wheels have those of SolidAxleChannels, solid_axle.hpp).
+enum class Needs { Nothing, Rack, Rocker, Damper, Bar, UBar, TBar, Rate, Coil, TorsionBar, ThirdSpring, Load, SolidAxle };
 
 struct ChannelInfo {
   ChannelId id;

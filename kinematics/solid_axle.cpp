@@ -290,6 +290,23 @@ std::array<VecN, 2> solid_axle_rates(const SolidAxleModel& m, const CornerInput&
   return rates;
 }
 
+std::span<const SolidAxleColumn> solid_axle_columns() {
+  using W = SolidAxleWheel;
+  using C = SolidAxleChannels;
+  using I = ChannelId;
+  static constexpr SolidAxleColumn columns[] = {
+      {I::camber, &W::camber}, {I::toe, &W::toe}, {I::wheel_centre_x, &W::wheel_centre_x},
+      {I::wheel_centre_y, &W::wheel_centre_y}, {I::wheel_centre_z, &W::wheel_centre_z},
+      {I::contact_patch_x, &W::contact_patch_x}, {I::contact_patch_y, &W::contact_patch_y},
+      {I::coilover_length, &W::coilover_length}, {I::motion_ratio, &W::motion_ratio},
+      {I::wheel_rate_heave, &W::wheel_rate_heave, nullptr, true}, {I::wheel_travel, &W::wheel_travel},
+      {I::track, nullptr, &C::track}, {I::axle_roll, nullptr, &C::axle_roll},
+      {I::axle_roll_steer, nullptr, &C::axle_roll_steer}, {I::axle_lateral_shift, nullptr, &C::axle_lateral_shift},
+      {I::pinion_angle, nullptr, &C::pinion_angle}, {I::roll_axis_z, nullptr, &C::roll_axis_z},
+      {I::axle_anti_squat, nullptr, &C::anti_squat}, {I::link_bind, nullptr, &C::link_bind}};
+  return columns;
+}
+
 std::string solid_axle_problem(const SolidAxleModel& m, const SolidAxleReport& r, const SolidAxleOptions& opt) {
   const std::string at = where(m.axle, m.spec);
   if (r.status == SolveStatus::NotConverged && r.residual < opt.tolerance && r.bind_link >= 0)

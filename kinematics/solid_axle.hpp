@@ -14,6 +14,7 @@
 #include "kinematics/linkage.hpp"
 #include "kinematics/model.hpp"
 #include "kinematics/motion.hpp"
+#include "kinematics/registry.hpp"
 #include "kinematics/solver.hpp"
 
 namespace hardpoint {
@@ -61,8 +62,8 @@ struct SolidAxleOptions {
   int max_iterations = 30;
   double max_rotation_step = 0.2; // rad per iteration and body
   // mm: redundant links that bind by more than this (the largest link-length error of the
-  // least-squares pose) fail the step; bushings take less.
-  double max_bind = 0.05;
+  // least-squares pose) fail the step; the rubber bushings of a truck's links take less.
+  double max_bind = 1;
   void validate() const;  // throws std::invalid_argument naming the bad field
 };
 
@@ -145,6 +146,16 @@ struct SolidAxleChannels {
   double link_bind;          // mm, the largest link-length error (redundant links)
 };
 // `vehicle` and `wheelbase` for the anti-squat (cg height, drive split).
+// The columns a solid axle has (docs/channels.md), in column order: a channel per wheel
+// (corner scope; left, then right) or of the axle, and where SolidAxleChannels keeps it.
+struct SolidAxleColumn {
+  ChannelId id;
+  double SolidAxleWheel::*wheel = nullptr;
+  double SolidAxleChannels::*axle = nullptr;
+  bool needs_rate = false;  // with a spring_rate only
+};
+std::span<const SolidAxleColumn> solid_axle_columns();
+
 // Why a step failed, without the step: "the links bind by 0.31 mm (...) ..." (sweep messages).
 std::string solid_axle_problem(const SolidAxleModel& m, const SolidAxleReport& r, const SolidAxleOptions& opt);
 

@@ -51,6 +51,7 @@ std::size_t SweepSpec::static_step() const {
 
 void SweepOptions::validate() const {
   solver.validate();
+  solid_axle.validate();
   for (Motion m : kMotions)
     if (!(max_increment[m] > 0))
       throw std::invalid_argument(
@@ -67,6 +68,7 @@ void SweepOptions::validate() const {
 
 std::string SweepFailure::message() const {
   const std::string step = motion_step_name(motion, value);
+  if (!solid_axle.empty()) return fmt::format("{}: {}", step, solid_axle);
   if (!forces.empty()) return fmt::format("{}: corner {}: the members cannot carry the load: {}", step, corner_name(corner), forces);
   if (axis)
     return std::isfinite(residual)
@@ -93,10 +95,13 @@ std::string SweepFailure::message() const {
 
 namespace {
 
+// The ground z = 0 seen from the body: n.x = -t_z with n = R^T e_z.
+CornerInput ground_input(const BodyPose& body) { return {body.rotation.row(2).transpose(), -body.translation.z(), 0}; }
+
 CornerInput corner_input(const CornerModel& m, const BodyPose& body, const MotionState& s) {
-  // The ground z = 0 seen from the body: n.x = -t_z with n = R^T e_z.
-  return {body.rotation.row(2).transpose(), -body.translation.z(),
-          m.rack_per_steer_deg * s[Motion::Steer]};
+  CornerInput in = ground_input(body);
+  in.rack = m.rack_per_steer_deg * s[Motion::Steer];
+  return in;
 }
 
 MotionState lerp(const MotionState& a, const MotionState& b, double t) {
@@ -123,6 +128,20 @@ SolveReport advance(const CornerModel& m, const MotionAxes& axes, const MotionSt
 
 // A step that could not be made (run_sweep fills in the motion and the value).
 using Failure = std::optional<SweepFailure>;
+
+// A solid axle from its solved state s0 to s1, halving the step when the solve fails.
+SolidAxleReport advance_solid_axle(const SolidAxleModel& m, const MotionAxes& axes, const MotionState& s0,
+                                   const MotionState& s1, Pose& pose, const SweepOptions& opt, int depth) {
+  Pose trial = pose;
+  const SolidAxleReport r = solve_solid_axle(m, ground_input(body_pose(s1, axes)), trial, opt.solid_axle);
+  if (r.ok() || depth == opt.max_bisections) {
+    if (r.ok()) pose = trial;
+    return r;
+  }
+  const MotionState mid = lerp(s0, s1, 0.5);
+  const SolidAxleReport first = advance_solid_axle(m, axes, s0, mid, pose, opt, depth + 1);
+  return first.ok() ? advance_solid_axle(m, axes, mid, s1, pose, opt, depth + 1) : first;
+}
 
 // The constraint of the linkage's row `row`: a member of the upright by name and ends, the
 // strut's top mount or the tyre.
@@ -215,6 +234,8 @@ struct Car {
   std::array<double, 4> toe{};
   std::array<double, 4> toe_rate{};  // deg of toe per steering-wheel deg
   std::array<TBarPose, 2> tbar{};  // per axle with a T-bar, set by record()
+  std::array<Pose, 2> solid_pose{};  // per solid axle
+  std::array<SolidAxleReport, 2> solid_report{};
 };
 
 InstantAxes instant_axes(const Model& model, const Car& car) {
@@ -410,6 +431,26 @@ void move_to(const Model& model, const SweepSpec& spec, const SweepOptions& opt,
         from = to;
       }
     }
+    // A solid axle (which has no corners) moves with the body in the same pieces.
+    for (Axle a : kAxles) {
+      const SolidAxleModel* s = model.solid_axle(a);
+      if (!s || !layout.solid_needed[int(a)] || car.failed) continue;
+      MotionState from = car.state;
+      for (int k = 1; k <= int(pieces); ++k) {
+        const MotionState to = lerp(car.state, target, k / pieces);
+        car.solid_report[int(a)] = advance_solid_axle(*s, car.axes, from, to, car.solid_pose[int(a)], opt, 0);
+        if (!car.solid_report[int(a)].ok()) {
+          SweepFailure f;
+          f.corner = corner_of(a, Side::Left);
+          f.status = car.solid_report[int(a)].status;
+          f.residual = car.solid_report[int(a)].residual;
+          f.solid_axle = solid_axle_problem(*s, car.solid_report[int(a)], opt.solid_axle);
+          car.failed = f;
+          break;
+        }
+        from = to;
+      }
+    }
     if (!car.failed) car.state = target;
   }
   if (car.failed) return;
@@ -540,6 +581,10 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
       }
     }
   }
+  for (Axle a : kAxles)
+    if (layout.solid_needed[int(a)])
+      ch.solid[int(a)] = solid_axle_channels(*model.solid_axle(a), ground_input(body), car.solid_pose[int(a)], body,
+                                             car.solid_report[int(a)], model.wheelbase(), model.vehicle());
   write_row(layout, input, ch, geo, row);
   return std::nullopt;
 }
@@ -550,11 +595,15 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
                SweepResult& out) {
   spec.validate();
   opt.validate();
-  if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear)))
+  if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear))) {
+    const Axle other = model.has(Axle::Front) ? Axle::Rear : Axle::Front;
     throw std::invalid_argument(fmt::format(
-        "the instantaneous {} axis needs both axles (it runs through front and rear centres); this model has "
-        "only the {} axle: give a fixed axis",
-        spec.instant_roll ? "roll" : "pitch", axle_name(model.has(Axle::Front) ? Axle::Front : Axle::Rear)));
+        "the instantaneous {} axis needs both axles' corners (it runs through front and rear centres); this model has "
+        "{}: give a fixed axis",
+        spec.instant_roll ? "roll" : "pitch",
+        model.solid_axle(other) ? fmt::format("a solid {} axle, which has no corners", axle_name(other))
+                                : fmt::format("only the {} axle", axle_name(model.has(Axle::Front) ? Axle::Front : Axle::Rear))));
+  }
   if (out.layout.columns.empty() || out.layout.positions != opt.positions ||
       out.layout.columns[0] != motion_column(spec.swept) || out.layout.selection != opt.columns ||
       out.layout.forces != opt.load.has_value())

@@ -36,6 +36,7 @@ struct WheelLoad {
 
 struct SweepOptions {
   SolverOptions solver;
+  SolidAxleOptions solid_axle;  // a solid axle's solve (solid_axle.hpp)
   bool positions = false;        // add <POINT>_<corner>_x|y|z columns
   // Only these columns (CSV header names, e.g. "camber_fl", "roll_centre_z_front"); empty:
   // every column. Corners no selected column reads are not solved, and the toe rates of the
@@ -87,6 +88,8 @@ struct SweepFailure {
   std::array<double, 2> centres{};
   // The corner assembled but its members cannot carry the load (CornerForces::problem).
   std::string_view forces;
+  // A solid axle that could not be moved there (solid_axle_problem: it binds, or cannot assemble).
+  std::string solid_axle;
   std::string message() const;
 };
 

@@ -2,7 +2,7 @@
 // channel); corner_step_macpherson_ns the same for a MacPherson strut corner;
 // corner_step_pushrod_ns for the FSAE front corner (push rod, rocker, U-bar on the rocker);
 // corner_step_fivelink_ns for the five-link rear corner of examples/five-link (its steering axis
-// from the links' rotations at every step). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
+// from the links' rotations at every step); solid_axle_step_ns a whole solid axle's step (below). vehicle_evaluation_us: the whole GT3 car through the four motions of the case
 // study, every channel (steering ratios included). tbar_step_ns: one axle's T-bar solve.
 // member_forces_step_ns: the member forces of the GT3 front-left corner at a solved pose
 // (kinematics/forces.hpp), for a contact-patch load. compliant_step_us: one compliant
@@ -61,6 +61,25 @@ BENCHMARK(corner_step_macpherson);
 BENCHMARK(corner_step_pushrod);
 BENCHMARK(corner_step_fivelink);
 BENCHMARK(corner_step);
+
+// solid_axle_step_ns: the truck's four-link rear with its Panhard rod (examples/truck, redundant
+// links: least squares), one sweep step as step_corner's: the solve from the other step, 5 mm
+// of heave away, and every channel (the rates included).
+void solid_axle_step(benchmark::State& state) {
+  static const Model model = io::load_model(HARDPOINT_SOURCE_DIR "/examples/truck/model.yaml");
+  const SolidAxleModel& m = *model.solid_axle(Axle::Rear);
+  Pose pose = solid_axle_static_pose(m);
+  const BodyPose body;
+  double offset = 0;
+  for (auto _ : state) {
+    offset = offset == 0 ? 5 : 0;
+    const CornerInput in{Vec3::UnitZ(), offset, 0};
+    const SolidAxleReport r = solve_solid_axle(m, in, pose);
+    SolidAxleChannels ch = solid_axle_channels(m, in, pose, body, r, model.wheelbase(), model.vehicle());
+    benchmark::DoNotOptimize(ch);
+  }
+}
+BENCHMARK(solid_axle_step);
 
 // One T-bar solve (the FSAE T-bar car's front axle, kinematics/tbar.hpp), its rates and
 // points included, alternating between the corners solved at heave 0 and 5 mm as in a sweep.

@@ -168,7 +168,7 @@ TEST(BadInput, LinkThatCannotReachStopsTheSweepAndSaysWhere) {
 TEST(BadInput, UnknownSuspensionTypeListsTheKnownOnes) {
   const std::string f = variant("type", "front:\n  hardpoints:", "front:\n  type: multilink\n  hardpoints:");
   expect_error(hardpoint("check " + f), f + ":[0-9]+: front.type: unknown suspension type 'multilink' "
-                                            "\\(expected one of: double_wishbone, macpherson, five_link\\)");
+                                            "\\(expected one of: double_wishbone, macpherson, five_link, solid_axle\\)");
 }
 
 TEST(BadInput, MissingPointNamesTheTypeAndThePoint) {

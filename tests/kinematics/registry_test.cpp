@@ -21,7 +21,9 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   // Heave again under a load: the force channels (refused with a torsion bar). The five-link
   // car: its links' forces.
   const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link})
+  // The truck: a solid axle's own channels.
+  const Model truck = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml");
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, truck})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;

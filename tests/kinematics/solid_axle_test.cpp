@@ -7,7 +7,9 @@
 
 #include <cmath>
 
+#include "io/model_file.hpp"
 #include "kinematics/solid_axle.hpp"
+#include "kinematics/sweep.hpp"
 
 namespace hardpoint {
 namespace {
@@ -363,6 +365,70 @@ TEST(SolidAxle, BadGeometryIsRefusedSayingWhy) {
   const SolidAxleReport r = solve_solid_axle(m, at(700, 0).in, pose);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(solid_axle_problem(m, r, {}).find("could not be assembled"), std::string::npos) << solid_axle_problem(m, r, {});
+}
+
+TEST(SolidAxle, TruckExampleGoesThroughEveryMotionWithItsOwnChannelsOnly) {
+  const std::string file = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const Model model = io::load_model(file);
+  ASSERT_TRUE(model.solid_axle(Axle::Rear));
+  const SolidAxleModel& axle = *model.solid_axle(Axle::Rear);
+  EXPECT_EQ(axle.redundant, 1);  // four links parallel in side view and a Panhard rod
+  const SweepSpec motions[] = {
+      {Motion::Heave, -80, 80, 10, {}, {}, {}},
+      {Motion::Roll, -3, 3, 0.5, {}, {}, {}},
+      {Motion::Pitch, -2, 2, 0.5, {}, {}, {}},
+      {Motion::Steer, -270, 270, 30, {}, {}, {}},
+      {Motion::Roll, -3, 3, 1, MotionState{{-40, 0, 0, 90}}, {}, {}},
+  };
+  for (const SweepSpec& spec : motions) {
+    const std::string what = fmt::format("{} from {}", motion_name(spec.swept), spec.from);
+    const SweepResult r = run_sweep(model, spec);
+    ASSERT_TRUE(r.complete()) << what << ": " << r.failures[0].message();
+    ASSERT_EQ(r.rows, spec.count()) << what;
+    for (const char* present : {"camber_rl", "toe_rr", "wheel_travel_rl", "motion_ratio_rr", "wheel_rate_heave_rl",
+                                "track_rear", "axle_roll_steer_rear", "axle_lateral_shift_rear", "pinion_angle_rear",
+                                "roll_axis_z_rear", "axle_anti_squat_rear", "link_bind_rear", "caster_fl", "track_front"})
+      EXPECT_TRUE(r.layout.find(present)) << present;
+    for (const char* absent : {"caster_rl", "kpi_rr", "scrub_radius_rl", "roll_centre_z_rear", "anti_squat_rl",
+                               "wheel_travel_fl", "link_bind_front", "wheelbase_left"})
+      EXPECT_FALSE(r.layout.find(absent)) << absent;
+    for (std::size_t i = 0; i < r.rows; ++i)
+      for (std::size_t c = 0; c < r.layout.columns.size(); ++c)
+        ASSERT_TRUE(std::isfinite(r.at(i, c))) << what << " row " << i << " " << r.layout.columns[c];
+    // The links bind a little in roll, well inside what is allowed.
+    const std::size_t bind = *r.layout.find("link_bind_rear");
+    for (std::size_t i = 0; i < r.rows; ++i) EXPECT_LE(r.at(i, bind), SweepOptions{}.solid_axle.max_bind) << what;
+  }
+  // In heave the truck's axle rises against the body as the body comes down, both wheels alike.
+  const SweepResult h = run_sweep(model, {Motion::Heave, -50, 50, 50, {}, {}, {}});
+  const std::size_t travel = *h.layout.find("wheel_travel_rl"), right = *h.layout.find("wheel_travel_rr");
+  EXPECT_NEAR(h.at(0, travel), 50, 1e-6);
+  EXPECT_NEAR(h.at(0, right), 50, 1e-6);
+}
+
+TEST(SolidAxle, ModelFileRefusesCornerPointsAndReadsBackWhatItWrites) {
+  const std::string file = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const ModelSpec spec = io::read_model_spec(file);
+  // Written and read again: the same axle.
+  const ModelSpec again = io::read_model_text(io::model_text(spec), "again");
+  ASSERT_TRUE(again.axle(Axle::Rear).solid_axle);
+  const SolidAxleSpec &a = *spec.axle(Axle::Rear).solid_axle, &b = *again.axle(Axle::Rear).solid_axle;
+  EXPECT_EQ(a.links, b.links);
+  EXPECT_EQ(a.lateral, b.lateral);
+  for (std::size_t i = 0; i < kAxlePointCount; ++i) EXPECT_EQ(a.point[i], b.point[i]) << i;
+  EXPECT_EQ(a.spring_rate, b.spring_rate);
+  std::string text = io::model_text(spec);
+  const std::size_t at = text.find("AXLE_LowLnk");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("AXLE_LowLnk").size(), "UPRI_LowPnt");
+  try {
+    io::read_model_text(text, "corner points");
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("rear.hardpoints: UPRI_LowPnt is a corner's point; a solid axle is one body"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
