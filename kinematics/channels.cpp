@@ -28,7 +28,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     body_of[std::size_t(t.point)] = t.body;
     if (t.body == kTBar) continue;  // the axle's T-bar solve places them
     Vec3 p = t.body == 0 ? carrier(m[t.point]) : pose.apply({t.body, m[t.point]});
-    if (t.point == Point::CHAS_TiePnt) p += in.rack * m.rack_direction;
+    if (t.point == Point::CHAS_TiePnt) p += in.tie;
     g.point[std::size_t(t.point)] = body.to_ground(p);
   }
   g.wheel_centre = body.to_ground(centre);
@@ -65,7 +65,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
   if (m.layout.bar.type == BarSpec::Type::UBar) {
     g.bar_rate = point_rate.angle_rate(kBarArm);
   } else if (m.layout.bar.type == BarSpec::Type::TBar) {
-    const Point lower = mount_point(m.layout.bar.on, false);
+    const Point lower = mount_point(m.layout.bar.on, false).point;
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
   if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
@@ -122,7 +122,7 @@ CornerChannels corner_channels(const Model& model, const CornerModel& m, const C
   // Mirror-image motions give equal angles: the right rocker's axis is the mirrored left's.
   c.rocker_angle = m.side * deg(g.rocker_angle);
   c.rocker_angle_rate = m.side * deg(g.rocker_rate / g.centre_rise_rate);
-  const Point rod = mount_point(layout.actuation.rod_on, true);
+  const Point rod = mount_point(layout.actuation.rod_on, true).point;
   c.rod_length = layout.actuation.rocker() ? (g[rod] - g[Point::ROCK_RodPnt]).norm() : 0;
   c.damper_length = (g[layout.damper.first] - g[layout.damper.second]).norm();
   c.damper_motion_ratio = -g.damper_rate / g.centre_rise_rate;
@@ -320,6 +320,7 @@ double AxleChannels::*axle_field(ChannelId id) {
     case I::ackerman: return &A::ackerman;
     case I::steering_ratio: return &A::steering_ratio;
     case I::rack_travel: return &A::rack_travel;
+    case I::pitman_arm_angle: return &A::pitman_arm_angle;
     case I::bar_twist: return &A::bar_twist;
     case I::bar_motion_ratio: return &A::bar_motion_ratio;
     case I::tbar_heave_angle: return &A::tbar_heave_angle;
@@ -348,7 +349,9 @@ ColumnValue vehicle_value(ChannelId id) {
 
 bool has(const ChannelLayout& layout, Axle a, Needs needs) {
   switch (needs) {
-    case Needs::Rack: return layout.steering[int(a)];
+    case Needs::Steering: return layout.steering[int(a)];
+    case Needs::Rack: return layout.steering[int(a)] && !layout.pitman_arm[int(a)];
+    case Needs::PitmanArm: return layout.pitman_arm[int(a)];
     case Needs::Rocker: return layout.axle[int(a)].actuation.rocker();
     case Needs::Damper: return layout.axle[int(a)].actuation.separate_damper();
     case Needs::Bar: return layout.axle[int(a)].bar.type != BarSpec::Type::None;
@@ -370,7 +373,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
   // A single-axle model has no columns for the missing axle nor the vehicle's.
   const auto& present = layout.present;
   for (const ChannelInfo& info : channel_registry()) {
-    if (info.needs == Needs::Load) continue;  // the forces' own block below
+    if (info.needs == Needs::Load || info.kc != layout.kc) continue;  // the forces' own block below
     Column col{Column::Kind::Channel};
     col.channel = info.id;
     switch (info.scope) {
@@ -379,7 +382,9 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
           const Axle a = axle_of(c);
           if (!present[int(a)] || !(a == Axle::Front ? info.front : info.rear) || !has(layout, a, info.needs)) continue;
           col.corner = c;
-          emit(col, [i = int(c), field = corner_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+          // The rig's gradients are no step's: the K&C rig fills them (kc_rig.hpp).
+          if (info.kc) emit(col, ColumnValue{});
+          else emit(col, [i = int(c), field = corner_field(info.id)](const StepChannels& ch, const StepGeometry&) {
             return ch.corner[i].*field;
           });
         }
@@ -388,7 +393,8 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         for (Axle a : kAxles) {
           if (!present[int(a)] || !has(layout, a, info.needs)) continue;
           col.axle = a;
-          emit(col, [i = int(a), field = axle_field(info.id)](const StepChannels& ch, const StepGeometry&) {
+          if (info.kc) emit(col, ColumnValue{});
+          else emit(col, [i = int(a), field = axle_field(info.id)](const StepChannels& ch, const StepGeometry&) {
             return ch.axle[i].*field;
           });
         }
@@ -417,6 +423,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
       }
     }
   }
+  if (layout.kc) return;
   if (layout.forces)
     for (Corner c : kCorners) {
       if (!present[int(axle_of(c))]) continue;
@@ -439,7 +446,7 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         emit(col, [get, i = int(c), k = col.xyz](const StepChannels&, const StepGeometry& geo) { return get(*geo[i])[k]; });
     };
     for (const TypePoint& t : layout.axle[int(axle_of(c))].points) {
-      col.point = t.point;
+      col.point = t;
       point([p = t.point](const CornerGeometry& g) -> const Vec3& { return g[p]; });
     }
     col.locus = Column::Locus::WheelCentre;
@@ -464,7 +471,7 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
   if (col.kind == Column::Kind::Position) {
     // A T-bar's points are solved from both corners of its axle.
     const Axle a = axle_of(col.corner);
-    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point) == kTBar;
+    const bool tbar = col.locus == Column::Locus::Point && layout.axle[int(a)].body(col.point.point) == kTBar;
     for (Corner c : kCorners) r.geometry[int(c)] = c == col.corner || (tbar && axle_of(c) == a);
     return r;
   }
@@ -503,13 +510,24 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
 
 ChannelLayout ChannelLayout::make(const Model& model, Motion swept, bool positions,
                                   const std::vector<std::string>& selection, bool forces) {
+  return build(model, swept, positions, selection, forces, false);
+}
+
+ChannelLayout ChannelLayout::make_kc(const Model& model, const std::vector<std::string>& selection) {
+  return build(model, Motion::Heave, false, selection, false, true);
+}
+
+ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positions,
+                                   const std::vector<std::string>& selection, bool forces, bool kc) {
   ChannelLayout layout;
+  layout.kc = kc;
   layout.positions = positions;
   layout.selection = selection;
   layout.forces = forces;
   for (Axle a : kAxles) {
     layout.present[int(a)] = model.has(a);
-    layout.steering[int(a)] = model.has_rack(a);
+    layout.steering[int(a)] = model.has_steering(a);
+    layout.pitman_arm[int(a)] = model.has_pitman_arm(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
     if (const SolidAxleModel* s = model.solid_axle(a)) {

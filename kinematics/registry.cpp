@@ -78,13 +78,15 @@ constexpr ChannelInfo kRegistry[] = {
     {.id = ChannelId::track, .name = "track", .unit = "mm", .scope = Scope::Axle,
      .definition = "CP_left.y - CP_right.y"},
     {.id = ChannelId::steer_angle, .name = "steer_angle", .unit = "deg", .scope = Scope::Axle,
-     .definition = "racked axles: average road-wheel angle; + left", .needs = Needs::Rack},
+     .definition = "steered axles: average road-wheel angle; + left", .needs = Needs::Steering},
     {.id = ChannelId::ackerman, .name = "ackerman", .unit = "deg", .scope = Scope::Axle,
-     .definition = "racked axles: inner minus outer road-wheel angle; + pro-Ackerman", .needs = Needs::Rack},
+     .definition = "steered axles: inner minus outer road-wheel angle; + pro-Ackerman", .needs = Needs::Steering},
     {.id = ChannelId::steering_ratio, .name = "steering_ratio", .unit = "-", .scope = Scope::Axle,
-     .definition = "racked axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative", .needs = Needs::Rack},
+     .definition = "steered axles: d(steering-wheel angle) / d(average road-wheel angle), eq. 47-48 as a derivative", .needs = Needs::Steering},
     {.id = ChannelId::rack_travel, .name = "rack_travel", .unit = "mm", .scope = Scope::Axle,
      .definition = "racked axles: c-factor x steer / 360, signed like the steering input", .needs = Needs::Rack},
+    {.id = ChannelId::pitman_arm_angle, .name = "pitman_arm_angle", .unit = "deg", .scope = Scope::Axle,
+     .definition = "Pitman-arm axles: the arm's turn, steer / box_ratio, right-handed about CHAS_PitAx1 -> CHAS_PitAx2", .needs = Needs::PitmanArm},
     {.id = ChannelId::bar_twist, .name = "bar_twist", .unit = "deg", .scope = Scope::Axle,
      .definition = "anti-roll-bar axles: U-bar, left minus right arm angle about the bar axis (towards the left bearing); T-bar, the lever's twist about CHAS_TbrPiv->TBAR_Junc; 0 in heave", .needs = Needs::Bar},
     {.id = ChannelId::bar_motion_ratio, .name = "bar_motion_ratio", .unit = "deg/mm", .scope = Scope::Axle,
@@ -157,6 +159,46 @@ constexpr ChannelInfo kRegistry[] = {
      .definition = "with a load: the spring element, tension + (carrying the car: negative)", .needs = Needs::Load, .member = "spring"},
     {.id = ChannelId::link_force_max, .name = "link_force_max", .unit = "N", .scope = Scope::Corner,
      .definition = "with a load: the largest |force| of the corner's links (every member but spring and damper)", .needs = Needs::Load},
+    // The K&C rig's summary sheet (kc_rig.hpp, docs/forces.md): central differences over the
+    // first steps either side of the design position, the compliant car on the rig's pads.
+    {.id = ChannelId::kc_bump_steer, .name = "kc_bump_steer", .unit = "deg/mm", .scope = Scope::Corner,
+     .definition = "toe change per mm of wheel travel (wheel centre z) in bump", .kc = true},
+    {.id = ChannelId::kc_bump_camber, .name = "kc_bump_camber", .unit = "deg/mm", .scope = Scope::Corner,
+     .definition = "camber change per mm of wheel travel in bump", .kc = true},
+    {.id = ChannelId::kc_wheel_rate, .name = "kc_wheel_rate", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "pad force per mm of wheel travel in bump (the spring through the linkage)", .kc = true},
+    {.id = ChannelId::kc_ride_rate, .name = "kc_ride_rate", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "pad force per mm of pad travel in bump (the wheel rate and the tyre in series)", .kc = true},
+    {.id = ChannelId::kc_roll_steer, .name = "kc_roll_steer", .unit = "deg/deg", .scope = Scope::Corner,
+     .definition = "toe change per deg of body roll", .kc = true},
+    {.id = ChannelId::kc_roll_camber, .name = "kc_roll_camber", .unit = "deg/deg", .scope = Scope::Corner,
+     .definition = "camber (to the ground) change per deg of body roll", .kc = true},
+    {.id = ChannelId::kc_lateral_steer, .name = "kc_lateral_steer", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "toe change per kN of lateral force at the contact patch toward the centre line, in phase", .kc = true},
+    {.id = ChannelId::kc_lateral_camber, .name = "kc_lateral_camber", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "camber change per kN of lateral force toward the centre line, in phase", .kc = true},
+    {.id = ChannelId::kc_lateral_stiffness, .name = "kc_lateral_stiffness", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "lateral force per mm of the contact patch's lateral move (with the tyre's give), in phase", .kc = true},
+    {.id = ChannelId::kc_opposed_lateral_steer, .name = "kc_opposed_lateral_steer", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "toe change per kN of lateral force toward the centre line, the two sides in opposition", .kc = true},
+    {.id = ChannelId::kc_opposed_lateral_camber, .name = "kc_opposed_lateral_camber", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "camber change per kN of lateral force toward the centre line, in opposition", .kc = true},
+    {.id = ChannelId::kc_opposed_lateral_stiffness, .name = "kc_opposed_lateral_stiffness", .unit = "N/mm", .scope = Scope::Corner,
+     .definition = "lateral stiffness at the contact patch (with the tyre), in opposition", .kc = true},
+    {.id = ChannelId::kc_braking_steer, .name = "kc_braking_steer", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "toe change per kN of Fx at the contact patch (negative Fx: braking)", .kc = true},
+    {.id = ChannelId::kc_braking_recession, .name = "kc_braking_recession", .unit = "mm/kN", .scope = Scope::Corner,
+     .definition = "wheel centre x move per kN of Fx at the contact patch", .kc = true},
+    {.id = ChannelId::kc_traction_steer, .name = "kc_traction_steer", .unit = "deg/kN", .scope = Scope::Corner,
+     .definition = "toe change per kN of Fx at the wheel centre", .kc = true},
+    {.id = ChannelId::kc_traction_recession, .name = "kc_traction_recession", .unit = "mm/kN", .scope = Scope::Corner,
+     .definition = "wheel centre x move per kN of Fx at the wheel centre", .kc = true},
+    {.id = ChannelId::kc_aligning_steer, .name = "kc_aligning_steer", .unit = "deg/(100 N*m)", .scope = Scope::Corner,
+     .definition = "toe change per 100 N m of aligning moment Mz", .kc = true},
+    {.id = ChannelId::kc_roll_stiffness, .name = "kc_roll_stiffness", .unit = "N*m/deg", .scope = Scope::Axle,
+     .definition = "roll moment of the pads' forces per deg of roll, with the tyres", .kc = true},
+    {.id = ChannelId::kc_steering_ratio, .name = "kc_steering_ratio", .unit = "-", .scope = Scope::Axle,
+     .definition = "racked axles: steering-wheel deg per deg of the average road-wheel angle at centre", .needs = Needs::Rack, .kc = true},
 };
 constexpr bool indexed_by_id() {
   for (std::size_t i = 0; i < std::size(kRegistry); ++i)
@@ -211,14 +253,14 @@ bool Column::operator==(const Column& o) const {
       return channel == o.channel && (info().scope != Scope::Corner || corner == o.corner) &&
              (info().scope != Scope::Axle || axle == o.axle);
     case Kind::Position:
-      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point == o.point) && xyz == o.xyz;
+      return corner == o.corner && locus == o.locus && (locus != Locus::Point || point.name == o.point.name) && xyz == o.xyz;
   }
   return false;
 }
 
 std::string position_key(const Column& c) {
   constexpr std::array<std::string_view, 3> loci{"", "TIRE_WheelCentre", "TIRE_ContactPatch"};
-  const std::string_view point = c.locus == Column::Locus::Point ? point_name(c.point) : loci[std::size_t(c.locus)];
+  const std::string_view point = c.locus == Column::Locus::Point ? c.point.name : loci[std::size_t(c.locus)];
   return fmt::format("{}_{}", point, corner_name(c.corner));
 }
 
@@ -256,8 +298,8 @@ std::optional<Column> find_column(std::string_view name) {
   for (p.corner = Corner::FL; !found && int(p.corner) < 4; p.corner = Corner(int(p.corner) + 1))
     for (p.xyz = 0; p.xyz < 3; ++p.xyz) {
       p.locus = Column::Locus::Point;
-      for (std::size_t i = 0; i < kPointCount; ++i) {
-        p.point = Point(i);
+      for (const TypePoint& t : template_points()) {
+        p.point = t;
         match(p);
       }
       p.point = {};

@@ -24,9 +24,9 @@ ModelSpec gt3_as_five_links() {
     AxleSpec& ax = s.axle(a);
     ax.type = SuspensionType::FiveLink;
     Hardpoints& h = ax.left;
-    at(h, P::UPRI_LowFor) = at(h, P::UPRI_LowAft) = at(h, P::UPRI_LowPnt);
-    at(h, P::UPRI_UppFor) = at(h, P::UPRI_UppAft) = at(h, P::UPRI_UppPnt);
-    at(h, P::UPRI_LowPnt) = at(h, P::UPRI_UppPnt) = Vec3::Zero();
+    at(h, "UPRI_LowFor") = at(h, "UPRI_LowAft") = at(h, "UPRI_LowPnt");
+    at(h, "UPRI_UppFor") = at(h, "UPRI_UppAft") = at(h, "UPRI_UppPnt");
+    at(h, "UPRI_LowPnt") = at(h, "UPRI_UppPnt") = Vec3::Zero();
   }
   s.packaging = {};  // its parts are listed by point name, which differ
   return s;
@@ -107,7 +107,7 @@ TEST(FiveLink, TheExampleKeepsEveryLinkAndItsTyresOnTheGroundThroughEveryMotion)
         for (auto [a, b] : links)
           ASSERT_NEAR((test::position(r, i, a, c) - test::position(r, i, b, c)).norm(),
                       (test::position(statics, 0, a, c) - test::position(statics, 0, b, c)).norm(), 1e-9)
-              << motion_name(spec.swept) << " row " << i << " " << point_name(a) << "-" << point_name(b);
+              << motion_name(spec.swept) << " row " << i << " " << test::name(r, a, c) << "-" << test::name(r, b, c);
         ASSERT_NEAR(r.at(i, *r.layout.find(fmt::format("TIRE_ContactPatch_{}_z", corner_name(c)))), 0.0, 1e-9);
       }
   }

@@ -141,8 +141,8 @@ TEST(MemberForces, ASweepWhoseMembersCannotCarryTheLoadSaysWhere) {
   ModelSpec spec = planar.spec();
   for (Axle a : kAxles) {
     const double x0 = a == Axle::Front ? 0 : -2500;
-    at(spec.axle(a).left, Point::NSMA_AttPnt) = {x0, 680, 250};
-    at(spec.axle(a).left, Point::CHAS_AttPnt) = {x0, 400, 250};
+    at(spec.axle(a).left, "NSMA_AttPnt") = {x0, 680, 250};
+    at(spec.axle(a).left, "CHAS_AttPnt") = {x0, 400, 250};
   }
   const Model model = build_model(spec);
   SweepOptions opt;
@@ -347,7 +347,7 @@ TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
       for (std::size_t k = 0; k < l.members.count; ++k)
         EXPECT_NEAR(l.members.item[k].force, r.members.item[k].force, 1e-9 * 3900) << l.members.item[k].name;
       for (const PickupForce& p : l.pickups)
-        EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << point_name(p.point);
+        EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << p.name;
     }
   }
 }
