@@ -202,14 +202,45 @@ BarSpec read_bar(const YamlContext& ctx, const YAML::Node& n, const std::string&
   return b;
 }
 
-// `third_spring: {on: rockers, rate: N/mm}` (docs/model.md).
+// `hardpoints:` of an axle's own element (a Pitman arm, a third spring on a T-bar): its points
+// `names`, each exactly once, in hardpoint coordinates; `what` names the element in messages.
+template <std::size_t N>
+std::array<Vec3, N> read_element_points(const YamlContext& ctx, const YAML::Node& n, const std::string& path,
+                                        const std::array<std::string_view, N>& names, std::string_view what) {
+  const std::string where = path + ".hardpoints";
+  const YAML::Node points = ctx.child(n, "hardpoints", path);
+  if (!points.IsMap()) ctx.fail(points, fmt::format("{} must map point names to [x, y, z]", where));
+  const std::string list = fmt::format("{}", fmt::join(names, ", "));
+  std::array<bool, N> given{};
+  std::array<Vec3, N> out{};
+  for (const auto& kv : points) {
+    const std::string name = ctx.key(kv.first, where);
+    const auto* p = std::find(names.begin(), names.end(), name);
+    if (p == names.end()) ctx.fail(kv.first, fmt::format("{}: unknown point {} for {} (expected one of: {})", where, name, what, list));
+    const std::size_t i = std::size_t(p - names.begin());
+    if (given[i]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", where, name));
+    given[i] = true;
+    out[i] = ctx.vec3(kv.second, where + "." + name);
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    if (!given[i]) ctx.fail(points, fmt::format("{}: missing point {} ({} has {})", where, names[i], what, list));
+  return out;
+}
+
+// `third_spring: {on: rockers | t_bar, rate: N/mm, hardpoints}` (docs/model.md).
 ThirdSpringSpec read_third_spring(const YamlContext& ctx, const YAML::Node& n, const std::string& path) {
-  ctx.check_keys(n, path, {"on", "rate"});
   ThirdSpringSpec t;
   t.present = true;
-  if (n["on"] && ctx.text(n, "on", path) != "rockers")
-    ctx.fail(n["on"], fmt::format("{}.on: unknown '{}' (expected rockers; a third spring on a T-bar is not modelled yet)",
-                                  path, ctx.text(n, "on", path)));
+  const std::string on = n["on"] ? ctx.text(n, "on", path) : "rockers";
+  if (on != "rockers" && on != "t_bar")
+    ctx.fail(n["on"], fmt::format("{}.on: unknown '{}' (expected rockers or t_bar)", path, on));
+  if (on == "t_bar") {
+    ctx.check_keys(n, path, {"on", "rate", "hardpoints"});
+    t.on = ThirdSpring::TBar;
+    t.tbar_points = read_element_points(ctx, n, path, kTBarThirdSpringPointNames, "a third spring on a T-bar");
+  } else {
+    ctx.check_keys(n, path, {"on", "rate"});
+  }
   if (n["rate"]) {
     t.rate = ctx.number(n, "rate", path);
     if (!(*t.rate > 0)) ctx.fail(n["rate"], fmt::format("{}.rate: expected a positive rate (N/mm), got {}", path, *t.rate));
@@ -281,24 +312,7 @@ SteeringSpec read_steering(const YamlContext& ctx, const YAML::Node& n, const st
     ctx.check_keys(n, path, {"type", "box_ratio", "hardpoints"});
     s.type = SteeringSpec::Type::PitmanArm;
     s.box_ratio = ctx.number_or(n, "box_ratio", path, 1);
-    const std::string where = path + ".hardpoints";
-    const YAML::Node points = ctx.child(n, "hardpoints", path);
-    if (!points.IsMap()) ctx.fail(points, fmt::format("{} must map point names to [x, y, z]", where));
-    const std::string names = fmt::format("{}", fmt::join(kPitmanPointNames, ", "));
-    std::array<bool, kPitmanPointCount> given{};
-    for (const auto& kv : points) {
-      const std::string name = ctx.key(kv.first, where);
-      const auto* p = std::find(kPitmanPointNames.begin(), kPitmanPointNames.end(), name);
-      if (p == kPitmanPointNames.end())
-        ctx.fail(kv.first, fmt::format("{}: unknown point {} for a pitman_arm steering (expected one of: {})", where, name, names));
-      const std::size_t i = std::size_t(p - kPitmanPointNames.begin());
-      if (given[i]) ctx.fail(kv.first, fmt::format("{}.{} is given twice", where, name));
-      given[i] = true;
-      s.points[i] = ctx.vec3(kv.second, where + "." + name);
-    }
-    for (std::size_t i = 0; i < kPitmanPointCount; ++i)
-      if (!given[i])
-        ctx.fail(points, fmt::format("{}: missing point {} (a pitman_arm steering has {})", where, kPitmanPointNames[i], names));
+    s.points = read_element_points(ctx, n, path, kPitmanPointNames, "a pitman_arm steering");
   } else {
     ctx.fail(type, fmt::format("{}.type: expected 'rack', 'pitman_arm' or 'fixed', got '{}'", path, t));
   }
@@ -398,7 +412,7 @@ AxleSpec read_axle(const YamlContext& ctx, const YAML::Node& n, const std::strin
   if (n["actuation"]) a.actuation = read_actuation(ctx, n["actuation"], path + ".actuation", points);
   if (n["anti_roll_bar"]) a.bar = read_bar(ctx, n["anti_roll_bar"], path + ".anti_roll_bar");
   if (n["third_spring"]) a.third_spring = read_third_spring(ctx, n["third_spring"], path + ".third_spring");
-  if (const std::string problem = layout_problem(a.type, a.actuation, a.bar, a.third_spring.present); !problem.empty()) {
+  if (const std::string problem = layout_problem(a.type, a.actuation, a.bar, a.third_spring.kind()); !problem.empty()) {
     const std::string_view key = problem.substr(0, problem.find_first_of(":."));
     ctx.fail(n[std::string(key)], fmt::format("{}.{}", path, problem));
   }
@@ -477,6 +491,16 @@ void emit_points(YAML::Emitter& out, const Hardpoints& h, const AxleLayout& layo
   for (const TypePoint& t : layout.points) {
     out << YAML::Key << std::string(t.name) << YAML::Value;
     emit_vec(out, at(h, t.point));
+  }
+  out << YAML::EndMap;
+}
+// `hardpoints:` of an axle's own element, as read_element_points reads it.
+template <std::size_t N>
+void emit_element_points(YAML::Emitter& out, const std::array<Vec3, N>& points, const std::array<std::string_view, N>& names) {
+  out << YAML::Key << "hardpoints" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < N; ++i) {
+    out << YAML::Key << std::string(names[i]) << YAML::Value;
+    emit_vec(out, points[i]);
   }
   out << YAML::EndMap;
 }
@@ -583,20 +607,18 @@ std::string model_text(const ModelSpec& spec) {
         << (st.type == SteeringSpec::Type::Rack ? "rack" : st.type == SteeringSpec::Type::PitmanArm ? "pitman_arm" : "fixed");
     if (st.type == SteeringSpec::Type::Rack) out << YAML::Key << "c_factor" << YAML::Value << shortest(st.c_factor);
     if (st.type == SteeringSpec::Type::PitmanArm) {
-      out << YAML::Key << "box_ratio" << YAML::Value << shortest(st.box_ratio) << YAML::Key << "hardpoints" << YAML::Value
-          << YAML::BeginMap;
-      for (std::size_t i = 0; i < kPitmanPointCount; ++i) {
-        out << YAML::Key << std::string(kPitmanPointNames[i]) << YAML::Value;
-        emit_vec(out, st.points[i]);
-      }
-      out << YAML::EndMap;
+      out << YAML::Key << "box_ratio" << YAML::Value << shortest(st.box_ratio);
+      emit_element_points(out, st.points, kPitmanPointNames);
     }
     out << YAML::EndMap;
     if (ax.spring_rate) out << YAML::Key << "spring_rate" << YAML::Value << shortest(*ax.spring_rate);
     if (ax.torsion_bar_rate) out << YAML::Key << "torsion_bar_rate" << YAML::Value << shortest(*ax.torsion_bar_rate);
     if (ax.third_spring.present) {
-      out << YAML::Key << "third_spring" << YAML::Value << YAML::BeginMap << YAML::Key << "on" << YAML::Value << "rockers";
+      const bool tbar = ax.third_spring.on == ThirdSpring::TBar;
+      out << YAML::Key << "third_spring" << YAML::Value << YAML::BeginMap << YAML::Key << "on" << YAML::Value
+          << (tbar ? "t_bar" : "rockers");
       if (ax.third_spring.rate) out << YAML::Key << "rate" << YAML::Value << shortest(*ax.third_spring.rate);
+      if (tbar) emit_element_points(out, ax.third_spring.tbar_points, kTBarThirdSpringPointNames);
       out << YAML::EndMap;
     }
     emit_compliance(out, ax);

@@ -68,7 +68,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     const Point lower = mount_point(m.layout.bar.on, false).point;
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
-  if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
+  if (m.layout.third_spring == ThirdSpring::Rockers) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
   return g;
 }
 
@@ -234,6 +234,16 @@ ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeom
           -e.dot(right.third_point_rate) / right.centre_rise_rate};
 }
 
+ThirdSpringState tbar_third_spring_state(const TBar& t, double heave, const std::array<Vec3, 2>& ends,
+                                         const CornerGeometry& left, const CornerGeometry& right) {
+  const Vec3 arm = Eigen::AngleAxisd(heave, t.axis).toRotationMatrix() * (ends[0] - t.pivot);
+  const Vec3 d = t.pivot + arm - ends[1];
+  // d(length)/d(heave) = e.(axis x arm), e the spring's unit vector from its chassis end.
+  const double per_heave = d.normalized().dot(t.axis.cross(arm));
+  return {d.norm(), per_heave * left.tbar_heave_rate / left.centre_rise_rate,
+          per_heave * right.tbar_heave_rate / right.centre_rise_rate};
+}
+
 void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r) {
   l.wheel_rate_heave += rate * s.left * (s.left + s.right);
   r.wheel_rate_heave += rate * s.right * (s.left + s.right);
@@ -360,7 +370,7 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Rate: return layout.rates[int(a)];
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
-    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
+    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring != ThirdSpring::None;
     default: return true;
   }
 }
@@ -457,7 +467,7 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
     const bool side = info.side == side_of(c);
     // Both wheels of the corner's axle (a wheel's rate in roll has the anti-roll bar's share, in
     // heave too a third spring's).
-    const bool third = col.channel == ChannelId::wheel_rate_heave && layout.axle[int(axle_of(c))].third_spring;
+    const bool third = col.channel == ChannelId::wheel_rate_heave && layout.axle[int(axle_of(c))].third_spring != ThirdSpring::None;
     const bool both = (info.both_wheels || third) && info.scope == Scope::Corner && axle_of(col.corner) == axle_of(c);
     // A corner's forces are solved with its axle's (both corners, and the bar between them).
     const bool force = info.needs == Needs::Load && axle_of(col.corner) == axle_of(c);

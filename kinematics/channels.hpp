@@ -26,6 +26,7 @@ struct CornerGeometry {
   // T-bar: bar_angle and bar_rate are set per axle (tbar.hpp), and its points; this is the
   // drop link's lower end's bump velocity, which the T-bar's rates need.
   Vec3 bar_point_rate = Vec3::Zero();
+  double tbar_heave_rate = 0;  // T-bar axles: d(the T's heave angle, rad)/d(bump) of this wheel (tbar.hpp)
   Vec3 third_point_rate = Vec3::Zero();  // ROCK_3rdPnt's bump velocity (a third spring's end)
   const Vec3& operator[](Point p) const { return point[std::size_t(p)]; }
 };
@@ -98,6 +99,11 @@ ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeom
 // U = k (a_l z_l + a_r z_r)^2 / 2, so in heave (z_l = z_r) the left wheel's rate gains
 // k a_l (a_l + a_r) and in roll (z_r = -z_l) k a_l (a_l - a_r); likewise on the right.
 void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r);
+// The same for a third spring from a T-bar's shaft to the chassis, `ends` its static TBAR_3rdPnt
+// and CHAS_3rdPnt (body frame): the shaft's end turns with the T's heave about its pivot axis, at
+// the rates per wheel that the axle's T-bar solve has put into both geometries (tbar_heave_rate).
+ThirdSpringState tbar_third_spring_state(const TBar& t, double heave, const std::array<Vec3, 2>& ends,
+                                         const CornerGeometry& left, const CornerGeometry& right);
 // Average road-wheel angle (positive left) and Ackerman (inner minus outer) from the toes.
 double average_steer_deg(double toe_left, double toe_right);
 

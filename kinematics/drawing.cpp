@@ -62,7 +62,7 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
                            fmt::format("CHAS_BarPnt_{}", corner_name(corner_of(a, Side::Right))));
   // A third spring runs across the car between the two rockers.
   for (Axle a : kAxles)
-    if (model.has(a) && model.spec.axle(a).third_spring.present)
+    if (model.has(a) && model.spec.axle(a).third_spring.kind() == ThirdSpring::Rockers)
       g.elements.push_back({Element::Kind::spring, fmt::format("ROCK_3rdPnt_{}", corner_name(corner_of(a, Side::Left))),
                             fmt::format("ROCK_3rdPnt_{}", corner_name(corner_of(a, Side::Right)))});
   return g;

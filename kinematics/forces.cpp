@@ -91,9 +91,11 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 std::string forces_refusal(const AxleLayout& layout, Axle a) {
-  if (!layout.actuation.torsion_bar && !layout.third_spring) return {};
+  if (!layout.actuation.torsion_bar && layout.third_spring == ThirdSpring::None) return {};
   return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
-                     layout.third_spring ? "third spring couples the two rockers" : "spring is a torsion bar on the rocker axis");
+                     layout.third_spring == ThirdSpring::Rockers ? "third spring couples the two rockers"
+                     : layout.third_spring == ThirdSpring::TBar  ? "third spring on the T-bar couples the two sides"
+                                                                 : "spring is a torsion bar on the rocker axis");
 }
 
 CornerStatics corner_statics(const CornerModel& m) {

@@ -124,7 +124,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const Side side = side_of(c);
   const double s = side_sign(side);
   const SuspensionTypeInfo& type = suspension_type(axle.type);
-  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.present);
+  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.kind());
   require(problem.empty(), c, problem);
   const AxleLayout layout = axle.layout();
   Hardpoints h = axle.hardpoints(side);
@@ -376,14 +376,26 @@ Model build_model(const ModelSpec& spec) {
   for (CornerModel& m : model.corners)
     if (m.type) m.linkage = type_linkage(m);
   for (Axle a : kAxles)
+    if (spec.has(a) && spec.axle(a).third_spring.kind() == ThirdSpring::TBar)
+      for (std::size_t i = 0; i < 2; ++i)
+        (model.tbar_third_spring[int(a)][i] = spec.axle(a).third_spring.tbar_points[i]).z() -= ground_z;
+  for (Axle a : kAxles)
     if (spec.has(a) && spec.axle(a).third_spring.present && !(model.third_spring_length(a) > kDegenerate))
-      throw ModelError(fmt::format("{} axle: the left and right ROCK_3rdPnt coincide; the third spring runs between them "
-                                   "(with mirrored hardpoints ROCK_3rdPnt must be off the centre plane y = 0)",
-                                   axle_name(a)));
+      throw ModelError(spec.axle(a).third_spring.on == ThirdSpring::TBar
+                           ? fmt::format("{} axle: TBAR_3rdPnt and CHAS_3rdPnt coincide; the third spring runs between them",
+                                         axle_name(a))
+                           : fmt::format("{} axle: the left and right ROCK_3rdPnt coincide; the third spring runs between them "
+                                         "(with mirrored hardpoints ROCK_3rdPnt must be off the centre plane y = 0)",
+                                         axle_name(a)));
   for (Axle a : kAxles)
     if (spec.has(a) && spec.axle(a).bar.type == BarSpec::Type::TBar)
       model.tbars[int(a)] = make_tbar(model.corner(corner_of(a, Side::Left)), model.corner(corner_of(a, Side::Right)),
                                       spec.axle(a).bar.on);
+  for (Axle a : kAxles)
+    if (const TBar* t = model.tbar(a); t && spec.axle(a).third_spring.kind() == ThirdSpring::TBar &&
+                                       !(t->axis.cross(model.tbar_third_spring[int(a)][0] - t->pivot).norm() > kDegenerate))
+      throw ModelError(fmt::format("{} axle: TBAR_3rdPnt lies on the T-bar's pivot axis (CHAS_TbrPiv-CHAS_TbrAxs): the T's "
+                                   "heave does not move it", axle_name(a)));
   return model;
 }
 
@@ -393,6 +405,7 @@ double Model::track(Axle a) const {
 }
 
 double Model::third_spring_length(Axle a) const {
+  if (spec.axle(a).third_spring.on == ThirdSpring::TBar) return (tbar_third_spring[int(a)][0] - tbar_third_spring[int(a)][1]).norm();
   return (corner(corner_of(a, Side::Left))[Point::ROCK_3rdPnt] - corner(corner_of(a, Side::Right))[Point::ROCK_3rdPnt]).norm();
 }
 

@@ -76,7 +76,7 @@ struct AxleSpec {
   TireStiffness tire;
 
   Hardpoints hardpoints(Side s) const;  // the right side is the mirrored left unless given
-  AxleLayout layout() const { return axle_layout(type, actuation, bar, third_spring.present); }  // its points, checks, links
+  AxleLayout layout() const { return axle_layout(type, actuation, bar, third_spring.kind()); }  // its points, checks, links
   const WheelSpec& wheel(Side s) const;
 };
 
@@ -164,7 +164,9 @@ struct Model {
   // single-axle model.
   double wheelbase() const;
   Vec3 cg() const;              // static centre of gravity, on the centreline
-  double third_spring_length(Axle a) const;  // static, between both sides' ROCK_3rdPnt, mm
+  // Per axle with a third spring on its T-bar: TBAR_3rdPnt and CHAS_3rdPnt, body frame, static.
+  std::array<std::array<Vec3, 2>, 2> tbar_third_spring{};
+  double third_spring_length(Axle a) const;  // static, between its ends, mm
 };
 
 // A wheel from its spec on one side, the ground at z = 0 (thesis 3.5): its centre, its spin axis

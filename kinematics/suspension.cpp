@@ -171,7 +171,7 @@ std::optional<BarSpec::Type> find_bar(std::string_view name) {
 const TypePoint& mount_point(Mount m, bool rod) { return (rod ? kRodEnds : kDropEnds)[std::size_t(m)]; }
 const TypePoint& spring_point(Mount m) { return kSpringEnds[std::size_t(m)]; }
 
-std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring) {
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, ThirdSpring third_spring) {
   const SuspensionTypeInfo& type = suspension_type(t);
   if (a.spring_on && a.rocker())
     return "actuation.spring_on: a rocker's spring is on the rocker (ROCK_SprPnt); spring_on is for a direct actuation";
@@ -187,7 +187,9 @@ std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSp
     return "actuation.spring: a torsion bar lies on a rocker's axis; a direct actuation has no rocker";
   if (a.torsion_bar && !a.damper)
     return "actuation.spring: a torsion bar on the rocker axis needs a separate damper (ROCK_DmpPnt, CHAS_DmpPnt)";
-  if (third_spring && !a.rocker())
+  if (third_spring == ThirdSpring::TBar && b.type != BarSpec::Type::TBar)
+    return "third_spring.on: t_bar: this axle has no T-bar (anti_roll_bar: {type: t_bar})";
+  if (third_spring == ThirdSpring::Rockers && !a.rocker())
     return "third_spring: it runs between the axle's two rockers; a direct actuation has none (give a push_rod or pull_rod)";
   if (b.type != BarSpec::Type::None && !has_mount(type, a, b.on))
     return fmt::format("anti_roll_bar.on: {}: this {} axle with actuation {} has no {} (it has: {})",
@@ -195,7 +197,7 @@ std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSp
   return {};
 }
 
-AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring) {
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& b, ThirdSpring third_spring) {
   if (const std::string problem = layout_problem(t, a, b, third_spring); !problem.empty()) throw std::invalid_argument(problem);
   AxleLayout l;
   l.type = &suspension_type(t);
@@ -255,7 +257,7 @@ AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a, const BarSpec& 
     l.links.push({end, anchor(*a.spring_on)});
     l.spring = {end, P::CHAS_SprPnt};
   }
-  if (third_spring) {  // its other end is the other side's: drawn across the car (drawing.cpp)
+  if (third_spring == ThirdSpring::Rockers) {  // its other end is the other side's: drawn across the car (drawing.cpp)
     add(kThirdSpringEnd);
     l.links.push({P::ROCK_3rdPnt, P::CHAS_RocAx1});
   }
@@ -315,7 +317,7 @@ std::string AxleLayout::what() const {
   std::string s = fmt::format("{} suspension", type->name);
   if (actuation.rocker()) s += fmt::format(" with a {}", actuation_name(actuation.type));
   if (bar.type != BarSpec::Type::None) s += fmt::format(" {} a {}", actuation.rocker() ? "and" : "with", bar_name(bar.type));
-  if (third_spring) s += " and a third spring";
+  if (third_spring != ThirdSpring::None) s += third_spring == ThirdSpring::TBar ? " and a third spring on the T-bar" : " and a third spring";
   return s;
 }
 

@@ -116,12 +116,20 @@ struct BarSpec {
   Mount on = Mount::Rocker;  // where the drop link's lower end is
   double stiffness = 0;      // N m per deg of twist; kinematics does not use it (rates do)
 };
-// A third (heave) spring between the axle's two rockers, ROCK_3rdPnt left to ROCK_3rdPnt right:
-// it shortens as both wheels rise and keeps its length, to first order, as they roll.
+// A third (heave) spring: between the axle's two rockers, ROCK_3rdPnt left to ROCK_3rdPnt right,
+// or from a T-bar's shaft to the chassis; either shortens as both wheels rise and keeps its
+// length, to first order, as they roll.
+enum class ThirdSpring { None, Rockers, TBar };
 struct ThirdSpringSpec {
   bool present = false;
+  ThirdSpring on = ThirdSpring::Rockers;
   std::optional<double> rate;  // N/mm along the spring; without it no rate channels change
+  // On a T-bar: TBAR_3rdPnt on the T's shaft, CHAS_3rdPnt on the chassis (hardpoint coordinates;
+  // the axle's own points, as the T is one body for both sides: not mirrored).
+  std::array<Vec3, 2> tbar_points{};
+  ThirdSpring kind() const { return present ? on : ThirdSpring::None; }
 };
+inline constexpr std::array<std::string_view, 2> kTBarThirdSpringPointNames{"TBAR_3rdPnt", "CHAS_3rdPnt"};
 std::string_view actuation_name(Actuation a);  // "direct", "push_rod", "pull_rod"
 std::string_view mount_name(Mount m);          // "rocker", "lower_arm", "upper_arm", "upright"
 std::optional<Mount> find_mount(std::string_view name);
@@ -143,7 +151,7 @@ struct AxleLayout {
   const SuspensionTypeInfo* type = nullptr;
   ActuationSpec actuation;
   BarSpec bar;
-  bool third_spring = false;  // ROCK_3rdPnt on each rocker (ThirdSpringSpec)
+  ThirdSpring third_spring = ThirdSpring::None;  // Rockers: ROCK_3rdPnt on each rocker (ThirdSpringSpec)
   FixedList<TypePoint, kPointCount> points;
   FixedList<std::pair<Point, Point>, 32> distinct;
   FixedList<OffAxis, 8> off_axis;
@@ -161,8 +169,8 @@ struct AxleLayout {
 };
 // Empty if the actuation and bar fit the type, else why not (a pull rod without an upper arm,
 // a bar on a rocker the axle does not have, ...), listing what exists.
-std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, bool third_spring = false);
-AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {}, bool third_spring = false);
+std::string layout_problem(SuspensionType t, const ActuationSpec& a, const BarSpec& b, ThirdSpring third = ThirdSpring::None);
+AxleLayout axle_layout(SuspensionType t, const ActuationSpec& a = {}, const BarSpec& b = {}, ThirdSpring third = ThirdSpring::None);
 // The point on `m` that a rod (rod = true) or drop link ends at: LOWA_RodPnt, ROCK_BarPnt, ...
 const TypePoint& mount_point(Mount m, bool rod);
 const TypePoint& spring_point(Mount m);  // a spring's moving end on `m`: ROCK_SprPnt, LOWA_SprPnt, ...

@@ -489,7 +489,10 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
     if (wheels && spec.has_rates() && spec.bar.type != BarSpec::Type::None)
       add_bar_roll_rates(spec.bar.stiffness, *geo[l], *geo[r], ch.corner[l], ch.corner[r]);
     std::optional<ThirdSpringState> third;
-    if (spec.third_spring.present && geo[l] && geo[r]) third = third_spring_state(*geo[l], *geo[r]);
+    if (spec.third_spring.present && geo[l] && geo[r])
+      third = spec.third_spring.on == ThirdSpring::TBar
+                  ? tbar_third_spring_state(*model.tbar(a), car.tbar[int(a)].heave, model.tbar_third_spring[int(a)], *geo[l], *geo[r])
+                  : third_spring_state(*geo[l], *geo[r]);
     if (wheels && third && spec.third_spring.rate) add_third_spring_rates(*spec.third_spring.rate, *third, ch.corner[l], ch.corner[r]);
     if (!layout.axle_channels[int(a)]) continue;
     AxleChannels& ax = ch.axle[int(a)];

@@ -87,7 +87,9 @@ bool solve_axle_tbar(const TBar& t, const BodyPose& body, TBarPose& pose, Corner
     CornerGeometry& g = *side[i];
     const Vec3 end = tbar_point(t, pose, t.end[i]);
     const Vec3 v = body.rotation.transpose() * g.bar_point_rate;
-    const double twist_rate = inverse(1, i) * (end - lower[i]).normalized().dot(v);
+    const double along = (end - lower[i]).normalized().dot(v);
+    const double twist_rate = inverse(1, i) * along;
+    g.tbar_heave_rate = inverse(0, i) * along;  // a third spring on the T reads it
     // The axle's bar_twist is left minus right bar_angle, the rates likewise.
     g.bar_angle = i == 0 ? pose.twist : 0;
     g.bar_rate = i == 0 ? twist_rate : -twist_rate;

@@ -332,6 +332,16 @@ TEST(BadInput, ThirdSpringOnAnAxleWithoutRockers) {
                                             "a direct actuation has none");
 }
 
+TEST(BadInput, ThirdSpringOnATBarTheAxleDoesNotHaveOrMissingAPoint) {
+  const std::string none = variant("third_tbar_none", "  steering:",
+                                   "  third_spring: {on: t_bar, hardpoints: {TBAR_3rdPnt: [0, 0, 400], CHAS_3rdPnt: [0, 0, 500]}}\n  steering:");
+  expect_error(hardpoint("check " + none), none + ":[0-9]+: front.third_spring.on: t_bar: this axle has no T-bar");
+  const std::string missing = variant_of(kFsaeTBar, "third_tbar_missing", "  steering:",
+                                         "  third_spring: {on: t_bar, hardpoints: {TBAR_3rdPnt: [-40, 0, 480]}}\n  steering:");
+  expect_error(hardpoint("check " + missing), missing + ":[0-9]+: front.third_spring.hardpoints: missing point CHAS_3rdPnt "
+                                                        "\\(a third spring on a T-bar has TBAR_3rdPnt, CHAS_3rdPnt\\)");
+}
+
 TEST(BadInput, SeparateSpringOnARockerAxleOrABodyTheAxleDoesNotHave) {
   const std::string rocker = variant_of(kFsae, "spring_on_rocker", "type: push_rod ", "spring_on: lower_arm\n    type: push_rod ");
   expect_error(hardpoint("check " + rocker), rocker + ":[0-9]+: front.actuation.spring_on: a rocker's spring is on the rocker");

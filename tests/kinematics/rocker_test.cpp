@@ -606,6 +606,63 @@ TEST(ThirdSpring, ItsRateStiffensHeaveByRateTimesTheRatioSquaredAndLeavesRollSti
   }
 }
 
+// The FSAE car with T-bars and a third spring on the front T: from TBAR_3rdPnt on the shaft,
+// 60 mm ahead of the pivot axis (y through (x -100, z 480)), straight up to CHAS_3rdPnt
+// (x -40, z 600), rate 50 N/mm.
+Model fsae_tbar_third_spring(std::optional<double> rate = 50.0) {
+  ModelSpec spec = test::fsae_tbar().spec;
+  ThirdSpringSpec& t = spec.axle(Axle::Front).third_spring;
+  t.present = true;
+  t.on = ThirdSpring::TBar;
+  t.rate = rate;
+  t.tbar_points = {Vec3(-40, 0, 480), Vec3(-40, 0, 600)};
+  return build_model(spec);
+}
+
+TEST(ThirdSpring, OnTheTBarItsLengthIsTheHandValueOfTheTurnedShaft) {
+  // The T turns about +y by its heave angle h (tbar_heave_angle), right-handed: the shaft's end
+  // 60 mm ahead of the axis goes to (60 cos h, -60 sin h) in (x, z) from the pivot, and the
+  // chassis end is (60, 120) from it: L = hypot(60 cos h - 60, -60 sin h - 120).
+  const Model model = fsae_tbar_third_spring();
+  for (Motion m : {Motion::Heave, Motion::Roll}) {
+    const SweepResult r = m == Motion::Heave ? run_sweep(model, {Motion::Heave, -30, 30, 5, {}, {}, {}})
+                                             : run_sweep(model, {Motion::Roll, -2, 2, 0.5, {}, {}, {}});
+    ASSERT_TRUE(r.complete()) << r.failures[0].message();
+    for (std::size_t i = 0; i < r.rows; ++i) {
+      const double h = rad(test::value(r, i, "tbar_heave_angle_front"));
+      const double length = std::hypot(60 * std::cos(h) - 60, -60 * std::sin(h) - 120);
+      EXPECT_NEAR(test::value(r, i, "third_spring_length_front"), length, 1e-9) << motion_name(m) << " " << r.at(i, 0);
+      EXPECT_NEAR(test::value(r, i, "third_spring_travel_front"), 120 - length, 1e-9) << motion_name(m) << " " << r.at(i, 0);
+    }
+    if (m == Motion::Heave) EXPECT_GT(std::abs(test::value(r, 0, "third_spring_travel_front")), 0.5);  // it does move
+  }
+}
+
+TEST(ThirdSpring, OnTheTBarItsRatioIsTheCentralDifferenceAndItsRateStiffensHeaveOnly) {
+  const Model with = fsae_tbar_third_spring(), without = fsae_tbar_third_spring(std::nullopt);
+  SweepOptions opt;
+  opt.positions = true;
+  const double h = 1e-3;
+  const SweepResult r = run_sweep(with, {Motion::Heave, -h, h, h, {}, {}, {}}, opt);
+  const SweepResult r0 = run_sweep(without, {Motion::Heave, -h, h, h, {}, {}, {}}, opt);
+  const SweepResult roll = run_sweep(with, {Motion::Roll, -h, h, h, {}, {}, {}}, opt);
+  ASSERT_TRUE(r.complete() && r0.complete() && roll.complete());
+  const Corner l = Corner::FL;
+  const double travel = wheel_travel(r, 2, l) - wheel_travel(r, 0, l);
+  const double mr3 = -(test::value(r, 2, "third_spring_length_front") - test::value(r, 0, "third_spring_length_front")) / travel;
+  EXPECT_NEAR(test::value(r, 1, "third_spring_motion_ratio_front"), mr3, 1e-6);
+  EXPECT_GT(std::abs(mr3), 0.01);
+  for (Corner c : {Corner::FL, Corner::FR}) {
+    const std::string heave = fmt::format("wheel_rate_heave_{}", corner_name(c)), rate = fmt::format("wheel_rate_roll_{}", corner_name(c));
+    EXPECT_NEAR(test::value(r, 1, heave) - test::value(r0, 1, heave), 50 * mr3 * mr3 / 2, 1e-5) << corner_name(c);
+    EXPECT_NEAR(test::value(r, 1, rate) - test::value(r0, 1, rate), 0.0, 1e-9) << corner_name(c);
+  }
+  // In roll of the symmetric car the T does not turn to first order: the spring keeps its length.
+  const double roll_travel = wheel_travel(roll, 2, l) - wheel_travel(roll, 0, l);
+  EXPECT_NEAR((test::value(roll, 2, "third_spring_length_front") - test::value(roll, 0, "third_spring_length_front")) / roll_travel,
+              0.0, 1e-8);
+}
+
 TEST(SeparateSpring, ASpringOnTheLowerArmAndTheDamperOnTheUprightByHand) {
   // The planar double wishbone's front with its spring apart on the lower arm: LOWA_SprPnt
   // (y 500, z 150) is 300 mm out along the arm from its pivot axis (y 200, z 150), CHAS_SprPnt
