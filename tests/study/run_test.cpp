@@ -63,7 +63,7 @@ TEST_F(Run01, ResimulatingBestYamlReproducesTheFitnessInObjectivesCsv) {
   const ModelSpec best = io::read_model_spec(dir_ / "best.yaml");
   std::vector<genetic::Gene<3>> genome;
   for (const auto& v : problem.study().design) {
-    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    const Vec3 p = at(best.axle(v.axle).left, v.name);
     genome.push_back({p.x(), p.y(), p.z()});
   }
   auto ws = problem.make_workspace();
@@ -163,7 +163,7 @@ TEST(Polish, PolishedDesignIsTheBestAndStaysInItsRegions) {
   std::vector<genetic::Gene<3>> genome;
   for (std::size_t i = 0; i < problem.study().design.size(); ++i) {
     const auto& v = problem.study().design[i];
-    const Vec3 p = at(best.axle(v.axle).left, v.point);
+    const Vec3 p = at(best.axle(v.axle).left, v.name);
     genome.push_back({p.x(), p.y(), p.z()});
     const auto& region = problem.loci()[i].region;
     ASSERT_TRUE(region.hard());
@@ -323,6 +323,27 @@ TEST(Constraints, NoFeasibleDesignEndsTheRunSayingWhatWasViolatedMost) {
   EXPECT_FALSE(fs::exists(dir / "run" / "best.yaml"));
 }
 
+// A K&C limit no design can meet (examples/fsae/study-kc.yaml with a lateral stiffness above the
+// tyre's own 90 N/mm, which the linkage in series can only lower): "no feasible design", naming it.
+TEST(Constraints, AnImpossibleKcLimitEndsWithNoFeasibleDesignNamingIt) {
+  const fs::path dir = scratch("kc_infeasible");
+  fs::create_directories(dir);
+  const std::string fsae = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/";
+  fs::copy_file(fsae + "model.yaml", dir / "model.yaml");
+  std::string text = slurp(fsae + "study-kc.yaml");
+  text.replace(text.find("ga:"), 3,
+               "  - {name: stiff, evaluation: rig, channel: kc_lateral_stiffness_fl, min: 1000}\nga:");
+  std::ofstream(dir / "study.yaml") << text;
+  const std::string err = (dir / "stderr.txt").string();
+  const int raw = std::system((kHardpoint + " optimize " + (dir / "study.yaml").string() + " --out " +
+                               (dir / "run").string() + " --generations 2 --quiet >/dev/null 2>" + err).c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2);
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("no feasible design"), std::string::npos) << message;
+  EXPECT_NE(message.find("the least infeasible breaks stiff: kc_lateral_stiffness_fl = "), std::string::npos) << message;
+  EXPECT_NE(message.find(" N/mm (min 1000)"), std::string::npos) << message;
+}
+
 // `hardpoint optimize` on a study with a bad region: exit status 1 and a message naming the
 // file, line and key, and what was expected.
 TEST(StudyFileErrors, RegionShapesAreCheckedThroughTheCommandLine) {
@@ -375,8 +396,8 @@ TEST(Regions, PackagingExampleKeepsItsRegionsAndDrawsTheExclusions) {
   const std::string study = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/packaging.yaml";
   ASSERT_EQ(run(fmt::format("optimize {} --out {} --generations 20 --quiet", study, dir.string())), 0);
   const ModelSpec best = io::read_model_spec(dir / "best.yaml");
-  const Vec3 inner = at(best.axle(Axle::Front).left, Point::CHAS_TiePnt);
-  const Vec3 outer = at(best.axle(Axle::Front).left, Point::UPRI_TiePnt);
+  const Vec3 inner = at(best.axle(Axle::Front).left, "CHAS_TiePnt");
+  const Vec3 outer = at(best.axle(Axle::Front).left, "UPRI_TiePnt");
   const double slack = 1e-9;
   const Vec3 lo(63.3, 203.0, 233.2), hi(73.3, 213.0, 243.2);
   for (int k = 0; k < 3; ++k) {
