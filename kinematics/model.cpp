@@ -67,8 +67,9 @@ CornerPoints corner_points(const AxleSpec& axle, Side side, const AxleLayout& la
   CornerPoints h;
   for (const TypePoint& t : layout.points) {
     const auto p = given.find(t.name);
-    require(p != given.end(), c,
-            fmt::format("a {} has {}, which is not given (its points: {})", layout.what(), t.name, layout.point_names()));
+    if (p == given.end())  // the message only then: it lists every point
+      require(false, c,
+              fmt::format("a {} has {}, which is not given (its points: {})", layout.what(), t.name, layout.point_names()));
     at(h, t.point) = p->second - Vec3(0, 0, ground_z);
   }
   return h;
