@@ -68,7 +68,7 @@ CornerGeometry corner_geometry(const CornerModel& m, const CornerInput& in, cons
     const Point lower = mount_point(m.layout.bar.on, false).point;
     g.bar_point_rate = body.rotation * point_rate({body_of[std::size_t(lower)], m[lower]});
   }
-  if (m.layout.third_spring) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
+  if (m.layout.third_spring == ThirdSpring::Rockers) g.third_point_rate = body.rotation * point_rate({kRocker, m[Point::ROCK_3rdPnt]});
   return g;
 }
 
@@ -239,6 +239,16 @@ ThirdSpringState third_spring_state(const CornerGeometry& left, const CornerGeom
           -e.dot(right.third_point_rate) / right.centre_rise_rate};
 }
 
+ThirdSpringState tbar_third_spring_state(const TBar& t, double heave, const std::array<Vec3, 2>& ends,
+                                         const CornerGeometry& left, const CornerGeometry& right) {
+  const Vec3 arm = Eigen::AngleAxisd(heave, t.axis).toRotationMatrix() * (ends[0] - t.pivot);
+  const Vec3 d = t.pivot + arm - ends[1];
+  // d(length)/d(heave) = e.(axis x arm), e the spring's unit vector from its chassis end.
+  const double per_heave = d.normalized().dot(t.axis.cross(arm));
+  return {d.norm(), per_heave * left.tbar_heave_rate / left.centre_rise_rate,
+          per_heave * right.tbar_heave_rate / right.centre_rise_rate};
+}
+
 void add_third_spring_rates(double rate, const ThirdSpringState& s, CornerChannels& l, CornerChannels& r) {
   l.wheel_rate_heave += rate * s.left * (s.left + s.right);
   r.wheel_rate_heave += rate * s.right * (s.left + s.right);
@@ -365,8 +375,9 @@ bool has(const ChannelLayout& layout, Axle a, Needs needs) {
     case Needs::Rate: return layout.rates[int(a)];
     case Needs::Coil: return layout.axle[int(a)].coil_spring();
     case Needs::TorsionBar: return layout.axle[int(a)].actuation.torsion_bar;
-    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring;
+    case Needs::ThirdSpring: return layout.axle[int(a)].third_spring != ThirdSpring::None;
     case Needs::SteeringAxis: return layout.axle[int(a)].type->has_steering_axis();
+    case Needs::SolidAxle: return false;  // a corner axle: a solid axle's columns are its own (below)
     default: return true;
   }
 }
@@ -409,6 +420,25 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
         break;
     }
   }
+  for (Axle a : kAxles) {
+    if (!layout.solid[int(a)] || layout.kc) continue;  // the K&C rig does not take a solid axle
+    for (const SolidAxleColumn& s : solid_axle_columns()) {
+      if (s.needs_rate && !layout.rates[int(a)]) continue;
+      Column col{Column::Kind::Channel};
+      col.channel = s.id;
+      col.axle = a;
+      if (!s.wheel) {
+        emit(col, [i = int(a), f = s.axle](const StepChannels& ch, const StepGeometry&) { return ch.solid[i].*f; });
+        continue;
+      }
+      for (Side side : {Side::Left, Side::Right}) {
+        col.corner = corner_of(a, side);
+        emit(col, [i = int(a), k = int(side), f = s.wheel](const StepChannels& ch, const StepGeometry&) {
+          return ch.solid[i].wheel[k].*f;
+        });
+      }
+    }
+  }
   if (layout.kc) return;
   if (layout.forces)
     for (Corner c : kCorners) {
@@ -449,6 +479,7 @@ struct Reads {
   std::array<Rates, 4> rates{};
   std::array<bool, 2> axle_channels{}, geometric_centre{}, pitch_centre{};
   std::array<bool, 2> forces{};  // the axle's forces, from both its corners (and its bar)
+  std::array<bool, 2> solid{};   // a solid axle's channels
 };
 
 Reads reads_of(const ChannelLayout& layout, const Column& col) {
@@ -461,13 +492,20 @@ Reads reads_of(const ChannelLayout& layout, const Column& col) {
     return r;
   }
   const ChannelInfo& info = col.info();
+  if (info.scope != Scope::Vehicle) {
+    const Axle a = info.scope == Scope::Corner ? axle_of(col.corner) : col.axle;
+    if (layout.solid[int(a)]) {
+      r.solid[int(a)] = true;
+      return r;
+    }
+  }
   for (Corner c : kCorners) {
     const bool own = info.scope == Scope::Corner && col.corner == c;
     const bool axle = info.scope == Scope::Axle && col.axle == axle_of(c);
     const bool side = info.side == side_of(c);
     // Both wheels of the corner's axle (a wheel's rate in roll has the anti-roll bar's share, in
     // heave too a third spring's).
-    const bool third = col.channel == ChannelId::wheel_rate_heave && layout.axle[int(axle_of(c))].third_spring;
+    const bool third = col.channel == ChannelId::wheel_rate_heave && layout.axle[int(axle_of(c))].third_spring != ThirdSpring::None;
     const bool both = (info.both_wheels || third) && info.scope == Scope::Corner && axle_of(col.corner) == axle_of(c);
     // A corner's forces are solved with its axle's (both corners, and the bar between them).
     const bool force = info.needs == Needs::Load && axle_of(col.corner) == axle_of(c);
@@ -508,6 +546,10 @@ ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positi
     layout.pitman_arm[int(a)] = model.has_pitman_arm(a);
     if (model.has(a)) layout.axle[int(a)] = model.corner(corner_of(a, Side::Left)).layout;
     layout.rates[int(a)] = model.has(a) && model.spec.axle(a).has_rates();
+    if (const SolidAxleModel* s = model.solid_axle(a)) {
+      layout.solid[int(a)] = true;
+      layout.rates[int(a)] = s->spec.spring_rate.has_value();
+    }
     if (forces && model.has(a)) {
       const CornerStatics s = corner_statics(model.corner(corner_of(a, Side::Left)));
       for (std::size_t k = 0; k < s.members.count; ++k) {
@@ -553,6 +595,7 @@ ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positi
     add(layout.geometric_centre, reads.geometric_centre);
     add(layout.pitch_centre, reads.pitch_centre);
     add(layout.axle_forces, reads.forces);
+    add(layout.solid_needed, reads.solid);
     if (all[i].kind == Column::Kind::Channel && all[i].channel == ChannelId::steering_ratio)
       layout.steering_ratio[int(all[i].axle)] = true;
   }
@@ -562,6 +605,7 @@ ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positi
       layout.corner_rates[int(c)] = Rates::All;
     }
     layout.axle_channels = layout.geometric_centre = layout.present;
+    layout.solid_needed = layout.solid;
     layout.pitch_centre.fill(layout.present[0] && layout.present[1]);
     if (forces) layout.axle_forces = layout.present;
   }

@@ -94,9 +94,11 @@ std::string forces_refusal(const AxleLayout& layout, Axle a) {
   if (layout.type->pivot)
     return fmt::format("{} axle: its {} turns in pivot bearings that carry moments, which the member forces and the "
                        "K&C rig do not carry yet", axle_name(a), layout.type->name);
-  if (!layout.actuation.torsion_bar && !layout.third_spring) return {};
+  if (!layout.actuation.torsion_bar && layout.third_spring == ThirdSpring::None) return {};
   return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
-                     layout.third_spring ? "third spring couples the two rockers" : "spring is a torsion bar on the rocker axis");
+                     layout.third_spring == ThirdSpring::Rockers ? "third spring couples the two rockers"
+                     : layout.third_spring == ThirdSpring::TBar  ? "third spring on the T-bar couples the two sides"
+                                                                 : "spring is a torsion bar on the rocker axis");
 }
 
 CornerStatics corner_statics(const CornerModel& m) {

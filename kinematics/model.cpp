@@ -1,5 +1,7 @@
 #include "kinematics/model.hpp"
 
+#include "kinematics/solid_axle.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fmt/format.h>
@@ -67,8 +69,9 @@ CornerPoints corner_points(const AxleSpec& axle, Side side, const AxleLayout& la
   CornerPoints h;
   for (const TypePoint& t : layout.points) {
     const auto p = given.find(t.name);
-    require(p != given.end(), c,
-            fmt::format("a {} has {}, which is not given (its points: {})", layout.what(), t.name, layout.point_names()));
+    if (p == given.end())  // the message only then: it lists every point
+      require(false, c,
+              fmt::format("a {} has {}, which is not given (its points: {})", layout.what(), t.name, layout.point_names()));
     at(h, t.point) = p->second - Vec3(0, 0, ground_z);
   }
   return h;
@@ -138,7 +141,7 @@ CornerModel build_corner(const ModelSpec& spec, Corner c, double ground_z) {
   const Side side = side_of(c);
   const double s = side_sign(side);
   const SuspensionTypeInfo& type = suspension_type(axle.type);
-  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.present);
+  const std::string problem = layout_problem(axle.type, axle.actuation, axle.bar, axle.third_spring.kind());
   require(problem.empty(), c, problem);
   const AxleLayout layout = axle.layout();
   const CornerPoints h = corner_points(axle, side, layout, ground_z, c);
@@ -331,7 +334,21 @@ void steer(const CornerModel& m, double steer, CornerInput& in) {
   in.tie_rate = rad(1) * link->rate(m[Point::CHAS_TiePnt]);
 }
 
-Model build_model(const ModelSpec& spec) {
+Model build_model(const ModelSpec& given) {
+  // The corners' model without its solid axles (solved apart), which need the other axle.
+  ModelSpec spec = given;
+  for (Axle a : kAxles)
+    if (given.has(a) && given.axle(a).solid_axle) {
+      spec.present[int(a)] = false;
+      const Axle other = a == Axle::Front ? Axle::Rear : Axle::Front;
+      if (!given.has(other) || given.axle(other).solid_axle)
+        throw ModelError(fmt::format("{} axle: a solid axle needs the other axle to have corners (double_wishbone, "
+                                     "macpherson or five_link): a model of solid axles alone is not supported yet",
+                                     axle_name(a)));
+      if (!(spec.vehicle.wheelbase > 0))
+        spec.vehicle.wheelbase = std::abs(given.axle(other).wheel(Side::Left).longitudinal_offset -
+                                          given.axle(a).solid_axle->wheel.longitudinal_offset);
+    }
   const VehicleSpec& v = spec.vehicle;
   // The range a physical car can have: a value outside it is a unit or typing mistake (a
   // cg_height of 1e-300 mm gave an anti-dive of 4.9e302 %), refused however the model was made.
@@ -362,6 +379,15 @@ Model build_model(const ModelSpec& spec) {
 
   Model model;
   model.spec = spec;
+  for (Axle a : kAxles)
+    if (given.has(a) && given.axle(a).solid_axle) {
+      const SolidAxleSpec& s = *given.axle(a).solid_axle;
+      if (std::abs(s.wheel.vertical_offset - ground_z) > kSameHeight)
+        throw ModelError(fmt::format("{} axle: wheel.vertical_offset differs from the {} left's ({} mm); all static "
+                                     "contact patches must lie on one ground plane",
+                                     axle_name(a), axle_name(first), ground_z));
+      model.solid_axles[int(a)] = std::make_shared<const SolidAxleModel>(build_solid_axle(s, a));
+    }
   for (Corner c : kCorners)
     if (spec.has(axle_of(c))) model.corners[std::size_t(c)] = build_corner(spec, c, ground_z);
 
@@ -404,14 +430,26 @@ Model build_model(const ModelSpec& spec) {
   for (CornerModel& m : model.corners)
     if (m.type) m.linkage = type_linkage(m);
   for (Axle a : kAxles)
+    if (spec.has(a) && spec.axle(a).third_spring.kind() == ThirdSpring::TBar)
+      for (std::size_t i = 0; i < 2; ++i)
+        (model.tbar_third_spring[int(a)][i] = spec.axle(a).third_spring.tbar_points[i]).z() -= ground_z;
+  for (Axle a : kAxles)
     if (spec.has(a) && spec.axle(a).third_spring.present && !(model.third_spring_length(a) > kDegenerate))
-      throw ModelError(fmt::format("{} axle: the left and right ROCK_3rdPnt coincide; the third spring runs between them "
-                                   "(with mirrored hardpoints ROCK_3rdPnt must be off the centre plane y = 0)",
-                                   axle_name(a)));
+      throw ModelError(spec.axle(a).third_spring.on == ThirdSpring::TBar
+                           ? fmt::format("{} axle: TBAR_3rdPnt and CHAS_3rdPnt coincide; the third spring runs between them",
+                                         axle_name(a))
+                           : fmt::format("{} axle: the left and right ROCK_3rdPnt coincide; the third spring runs between them "
+                                         "(with mirrored hardpoints ROCK_3rdPnt must be off the centre plane y = 0)",
+                                         axle_name(a)));
   for (Axle a : kAxles)
     if (spec.has(a) && spec.axle(a).bar.type == BarSpec::Type::TBar)
       model.tbars[int(a)] = make_tbar(model.corner(corner_of(a, Side::Left)), model.corner(corner_of(a, Side::Right)),
                                       spec.axle(a).bar.on);
+  for (Axle a : kAxles)
+    if (const TBar* t = model.tbar(a); t && spec.axle(a).third_spring.kind() == ThirdSpring::TBar &&
+                                       !(t->axis.cross(model.tbar_third_spring[int(a)][0] - t->pivot).norm() > kDegenerate))
+      throw ModelError(fmt::format("{} axle: TBAR_3rdPnt lies on the T-bar's pivot axis (CHAS_TbrPiv-CHAS_TbrAxs): the T's "
+                                   "heave does not move it", axle_name(a)));
   return model;
 }
 
@@ -421,6 +459,7 @@ double Model::track(Axle a) const {
 }
 
 double Model::third_spring_length(Axle a) const {
+  if (spec.axle(a).third_spring.on == ThirdSpring::TBar) return (tbar_third_spring[int(a)][0] - tbar_third_spring[int(a)][1]).norm();
   return (corner(corner_of(a, Side::Left))[Point::ROCK_3rdPnt] - corner(corner_of(a, Side::Right))[Point::ROCK_3rdPnt]).norm();
 }
 

@@ -168,7 +168,7 @@ TEST(BadInput, LinkThatCannotReachStopsTheSweepAndSaysWhere) {
 TEST(BadInput, UnknownSuspensionTypeListsTheKnownOnes) {
   const std::string f = variant("type", "front:\n  hardpoints:", "front:\n  type: multilink\n  hardpoints:");
   expect_error(hardpoint("check " + f), f + ":[0-9]+: front.type: unknown suspension type 'multilink' "
-                                            "\\(expected one of: double_wishbone, macpherson, five_link, semi_trailing_arm\\)");
+                                            "\\(expected one of: double_wishbone, macpherson, five_link, semi_trailing_arm, solid_axle\\)");
 }
 
 TEST(BadInput, MissingPointNamesTheTypeAndThePoint) {
@@ -330,6 +330,16 @@ TEST(BadInput, ThirdSpringOnAnAxleWithoutRockers) {
   const std::string f = variant("third_no_rockers", "  steering:", "  third_spring: {rate: 50}\n  steering:");
   expect_error(hardpoint("check " + f), f + ":[0-9]+: front.third_spring: it runs between the axle's two rockers; "
                                             "a direct actuation has none");
+}
+
+TEST(BadInput, ThirdSpringOnATBarTheAxleDoesNotHaveOrMissingAPoint) {
+  const std::string none = variant("third_tbar_none", "  steering:",
+                                   "  third_spring: {on: t_bar, hardpoints: {TBAR_3rdPnt: [0, 0, 400], CHAS_3rdPnt: [0, 0, 500]}}\n  steering:");
+  expect_error(hardpoint("check " + none), none + ":[0-9]+: front.third_spring.on: t_bar: this axle has no T-bar");
+  const std::string missing = variant_of(kFsaeTBar, "third_tbar_missing", "  steering:",
+                                         "  third_spring: {on: t_bar, hardpoints: {TBAR_3rdPnt: [-40, 0, 480]}}\n  steering:");
+  expect_error(hardpoint("check " + missing), missing + ":[0-9]+: front.third_spring.hardpoints: missing point CHAS_3rdPnt "
+                                                        "\\(a third spring on a T-bar has TBAR_3rdPnt, CHAS_3rdPnt\\)");
 }
 
 TEST(BadInput, SeparateSpringOnARockerAxleOrABodyTheAxleDoesNotHave) {

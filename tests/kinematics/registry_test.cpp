@@ -22,7 +22,9 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   // car: its links' forces. The truck front: its Pitman arm.
   const Model five_link = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/five-link/model.yaml");
   const Model pitman = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/pitman/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman})
+  // The truck: a solid axle's own channels.
+  const Model truck = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml");
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman, truck})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
