@@ -415,7 +415,7 @@ AxleSpec read_solid_axle(const YamlContext& ctx, const YAML::Node& n, const std:
   for (const auto& kv : h) {
     const std::string name = ctx.key(kv.first, at);
     const auto p = find_axle_point(name);
-    if (!p && point_from_name(name))
+    if (!p && std::ranges::any_of(template_points(), [&](const TypePoint& t) { return t.name == name; }))
       ctx.fail(kv.first, fmt::format("{}: {} is a corner's point; a solid axle is one body with both wheels and its own "
                                      "points (a {} has: {})", at, name, what, fmt::join(names, ", ")));
     if (!p || std::find(points.begin(), points.end(), *p) == points.end())
