@@ -211,7 +211,7 @@ TEST(BadInput, MotionAxisIsInstantOrSixNumbersAndInstantNeedsBothAxles) {
                "--pitch-axis 0,0,0,0,1: expected instant or X,Y,Z,DX,DY,DZ");
   const std::string one = std::string(HARDPOINT_SOURCE_DIR) + "/examples/parametric/model.yaml";
   expect_error(hardpoint("simulate " + one + " --motion roll --range -1:1:1 --roll-axis instant"),
-               "the instantaneous roll axis needs both axles .*only the front axle: give a fixed axis");
+               "the instantaneous roll axis needs both axles' corners .*only the front axle: give a fixed axis");
   EXPECT_EQ(hardpoint("simulate " + gt3 + " --motion roll --range -1:1:0.5 --roll-axis instant").status, 0);
 }
 
