@@ -2,6 +2,7 @@
 // docs/forces.md.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -48,6 +49,29 @@ std::string pose_text(const MotionState& s) {
                      s[Motion::Roll], s[Motion::Pitch], s[Motion::Steer]);
 }
 
+// A solid axle's members and pickups: the per-side ones under their corner, the central ones
+// under the axle.
+void print_solid_axle(const SolidAxleModel& m, const SolidAxleForces& f, const People& say) {
+  const std::array<std::string_view, 3> where{axle_place(m.axle, Side::Left), axle_place(m.axle, Side::Right),
+                                              axle_place(m.axle, std::nullopt)};
+  std::vector<std::string> rows;
+  std::map<std::string, std::array<std::string, 3>> cells;
+  auto cell = [&](const std::string& row, std::string_view at, std::string text) {
+    if (!cells.count(row)) rows.push_back(row);
+    cells[row][std::size_t(std::find(where.begin(), where.end(), at) - where.begin())] = std::move(text);
+  };
+  for (const AxleMemberForce& x : f.members) cell(std::string(x.name), x.where, fmt::format("{:.1f}", x.force + 0.0));
+  for (const AxlePickupForce& p : f.pickups)
+    cell(fmt::format("|{}| [N]", axle_point_name(p.point)), p.where, fmt::format("{:.1f}", p.force.norm()));
+  if (m.spec.lateral == LateralLocator::Watt) cell("|AXLE_WatPiv| [N]", where[2], fmt::format("{:.1f}", f.watt_pivot.norm()));
+  say("\n{} axle, {} [N, tension +]\n{:<26}{:>12}{:>12}{:>12}\n", axle_name(m.axle), axle_layout_name(m.spec.links, m.spec.lateral),
+      "member", where[0], where[1], where[2]);
+  for (const std::string& r : rows) {
+    const auto& v = cells[r];
+    say("{:<26}{:>12}{:>12}{:>12}\n", r, v[0].empty() ? "-" : v[0], v[1].empty() ? "-" : v[1], v[2].empty() ? "-" : v[2]);
+  }
+}
+
 // A table per case: members (tension +) and pickup reactions' sizes by corner.
 void print_case(const Model& model, const CaseForces& c, const People& say) {
   std::vector<std::string> rows;
@@ -67,12 +91,15 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
     if (model.has(axle_of(k)))
       for (const PickupForce& p : c.corner[std::size_t(k)].pickups)
         cell(fmt::format("|{}| [N]", p.name), k, fmt::format("{:.1f}", p.force.norm()));
-  say("\ncase {}\n{:<26}{:>12}{:>12}{:>12}{:>12}\n", c.load.name, "member [N, tension +]", "fl", "fr", "rl", "rr");
+  say("\ncase {}\n", c.load.name);
+  if (!rows.empty()) say("{:<26}{:>12}{:>12}{:>12}{:>12}\n", "member [N, tension +]", "fl", "fr", "rl", "rr");
   for (const std::string& r : rows) {
     const auto& v = cells[r];
     say("{:<26}{:>12}{:>12}{:>12}{:>12}\n", r, v[0].empty() ? "-" : v[0], v[1].empty() ? "-" : v[1],
                v[2].empty() ? "-" : v[2], v[3].empty() ? "-" : v[3]);
   }
+  for (Axle x : kAxles)
+    if (const auto& f = c.solid[std::size_t(x)]) print_solid_axle(*model.solid_axle(x), *f, say);
 }
 
 // An element the forces do not carry is refused before anything runs, naming the file.
@@ -90,15 +117,25 @@ void run_forces(const ForcesArgs& a) {
   const std::vector<LoadCase> cases = study::load_cases(model, a.model, a.load);
   const SolvedCar car = solve_car(model, state);
   if (car.failure)
-    throw InputError(fmt::format("{}: the pose ({}) cannot be solved: corner {} could not be assembled: {}", a.model,
-                                 pose_text(state), corner_name(car.failure->corner), describe(car.failure->status)));
+    throw InputError(fmt::format("{}: the pose ({}) cannot be solved: {}", a.model, pose_text(state),
+                                 !car.failure->solid_axle.empty()
+                                     ? car.failure->solid_axle
+                                     : fmt::format("corner {} could not be assembled: {}", corner_name(car.failure->corner),
+                                                   describe(car.failure->status))));
   std::vector<CaseForces> out;
   for (const LoadCase& lc : cases) {
-    CaseForces c{lc, car_forces(model, car, lc.wheel)};
+    CaseForces c{lc, car_forces(model, car, lc.wheel), {}};
     for (Corner k : kCorners)
       if (model.has(axle_of(k)) && !c.corner[std::size_t(k)].problem.empty())
         throw InputError(fmt::format("{}: case {}, corner {}: the pose cannot carry the load: {}", a.model, lc.name,
                                      corner_name(k), c.corner[std::size_t(k)].problem));
+    for (Axle x : kAxles)
+      if (model.solid_axle(x)) {
+        c.solid[std::size_t(x)] = solid_axle_forces(model, x, car, lc.wheel);
+        if (!c.solid[std::size_t(x)]->problem.empty())
+          throw InputError(fmt::format("{}: case {}: the pose cannot carry the load: {}", a.model, lc.name,
+                                       c.solid[std::size_t(x)]->problem));
+      }
     out.push_back(std::move(c));
   }
   const People say({a.csv, a.json, a.plot}, a.quiet);
@@ -109,7 +146,7 @@ void run_forces(const ForcesArgs& a) {
   if (!a.plot.empty()) {
     report::ForcesPage page{fmt::format("{}: member forces", model.spec.name), HARDPOINT_VERSION,
                             {{"model", a.model}, {"pose", pose_text(state)}},
-                            *geometry_at(model, a.model, state), out, {}};
+                            *geometry_at(model, a.model, state), out, {}, &model};
     for (Corner k : kCorners) page.corners[std::size_t(k)] = model.has(axle_of(k));
     report::write_forces_page(page, a.plot);
   }

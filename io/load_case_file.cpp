@@ -37,9 +37,11 @@ std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const M
   const YAML::Node cases = ctx.child(root, "cases", "load cases");
   if (!cases.IsMap() || cases.size() == 0)
     ctx.fail(cases, "cases: expected a mapping of case names to their corners' loads");
+  // A solid axle's wheels are loaded as a pair of corners would be.
+  auto loaded = [&](Corner c) { return model.has(axle_of(c)) || model.axle(axle_of(c)).solid_axle; };
   std::vector<std::string_view> corners;
   for (Corner c : kCorners)
-    if (model.has(axle_of(c))) corners.push_back(corner_name(c));
+    if (loaded(c)) corners.push_back(corner_name(c));
   const std::string list = fmt::format("{}", fmt::join(corners, ", "));
   std::vector<LoadCase> out;
   for (const auto& kv : cases) {
@@ -58,7 +60,7 @@ std::vector<LoadCase> read_load_cases(const std::filesystem::path& file, const M
         ctx.fail(corner.first, fmt::format("{}.{}: not a corner of the model (it has: {})", path, name, list));
     }
     for (Corner c : kCorners) {
-      if (!model.has(axle_of(c))) continue;
+      if (!loaded(c)) continue;
       const std::string key(corner_name(c));
       const YAML::Node w = n[key];
       if (!w)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "kinematics/solid_axle_forces.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint {
@@ -11,6 +12,54 @@ Geometry static_geometry(const Model& model, const std::string& label) {
   if (!g) throw std::invalid_argument("static_geometry: the static position cannot be solved");
   return *g;
 }
+
+namespace {
+
+// A solid axle (which has no corners, so no position columns) at its solved pose: its points,
+// a side's keyed by its corner and the central ones by the axle (drawn in the left corner's views), its
+// links and springs, the axle tube between the wheel centres with its brackets, and its wheels.
+void add_solid_axle(const SolidAxleModel& m, const Pose& pose, const BodyPose& body, Geometry& g) {
+  auto key = [&](std::string_view point, std::optional<Side> side) {
+    return fmt::format("{}_{}", point, axle_place(m.axle, side));
+  };
+  auto side_of = [&](AxlePoint p, Side s) { return per_side(p, m.spec.links) ? std::optional<Side>(s) : std::nullopt; };
+  auto put = [&](const std::string& k, const Vec3& body_frame, std::optional<Side> side) {
+    const Vec3 p = body.to_ground(body_frame);
+    g.points[k] = {p.x(), p.y(), p.z()};
+    g.corners[k] = corner_name(corner_of(m.axle, side.value_or(Side::Left)));
+  };
+  const std::string centre = key("AXLE_Centre", std::nullopt);
+  put(centre, pose.body[0].apply(m.centre), std::nullopt);
+  for (Side s : {Side::Left, Side::Right}) {
+    const std::size_t i = std::size_t(s);
+    const std::string wheel = key("TIRE_WheelCentre", s);
+    put(wheel, pose.body[0].apply(m.wheel_centre[i]), s);
+    g.links.emplace_back(centre, wheel);
+    const Vec3 axis = body.rotation * (pose.body[0].rotation * m.spin_axis[i]);
+    Wheel& w = g.wheels[std::string(corner_name(corner_of(m.axle, s)))];
+    w = {g.points.at(wheel), {axis.x(), axis.y(), axis.z()}, 2 * m.wheel_radius, m.spec.wheel.tire_width};
+  }
+  for (AxlePoint p : axle_points(m.spec.links, m.spec.lateral)) {
+    const std::string_view name = axle_point_name(p);
+    const int on = name.starts_with("CHAS_") ? kChassis : name.starts_with("WATT_") ? 1 : 0;
+    for (Side s : {Side::Left, Side::Right}) {
+      const std::optional<Side> side = side_of(p, s);
+      if (!side && s == Side::Right) continue;
+      const std::string k = key(name, side);
+      put(k, on == kChassis ? m(p, s) : pose.body[std::size_t(on)].apply(m(p, s)), side);
+      // The axle's brackets: each of its points to its side's wheel centre, or to its centre.
+      if (on == 0) g.links.emplace_back(side ? key("TIRE_WheelCentre", side) : centre, k);
+      if (on == 0 && side) g.wheels[std::string(corner_name(corner_of(m.axle, s)))].carrier.push_back(k);
+      if (on == 1) g.links.emplace_back(key("AXLE_WatPiv", std::nullopt), k);
+    }
+  }
+  for (const AxleLink& l : m.links)
+    g.links.emplace_back(key(axle_point_name(l.axle_end), l.side), key(axle_point_name(l.chassis_end), l.side));
+  for (Side s : {Side::Left, Side::Right})
+    g.elements.push_back({Element::Kind::coilover, key("AXLE_SprPnt", s), key("CHAS_SprPnt", s)});
+}
+
+}  // namespace
 
 std::optional<Geometry> geometry_at(const Model& model, const std::string& label, const MotionState& state) {
   SweepOptions opt;
@@ -54,6 +103,12 @@ std::optional<Geometry> geometry_at(const Model& model, const std::string& label
     for (const TypePoint& t : layout.points)
       if (t.body == kUpright) w.carrier.push_back(fmt::format("{}_{}", t.name, corner_name(c)));
   }
+  for (Axle a : kAxles)
+    if (model.solid_axle(a)) {
+      const SolvedCar car = solve_car(model, state);
+      if (car.failure) return std::nullopt;
+      add_solid_axle(*model.solid_axle(a), car.solid_pose[std::size_t(a)], car.body, g);
+    }
   // A U-bar's tube runs across the car, from one side's bearing to the other's (a T-bar's
   // lever halves meet at its junction: the layout's links draw it).
   for (Axle a : kAxles)

@@ -64,13 +64,17 @@ constexpr double kDeadPoint = 1e-9;
 
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load) {
-  const RigidPose& up = pose.upright();
-  const Vec3 centre = up.apply(m.wheel_centre);
-  const Vec3 axis = up.rotation * m.spin_axis;
+  return wheel_wrench(pose.upright(), m.wheel_centre, m.spin_axis, m.wheel_radius, in, body, load);
+}
+
+Wrench wheel_wrench(const RigidPose& carrier, const Vec3& wheel_centre, const Vec3& spin_axis, double radius,
+                    const CornerInput& in, const BodyPose& body, const WheelLoad& load) {
+  const Vec3 centre = carrier.apply(wheel_centre);
+  const Vec3 axis = carrier.rotation * spin_axis;
   const Vec3& n = in.ground_normal;
   Wrench w;
   // As corner_geometry places the contact patch: the wheel's lowest point.
-  w.point = centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized();
+  w.point = centre - radius * (n - n.dot(axis) * axis).normalized();
   const Vec3 at_centre = body.rotation.transpose() * load.centre_force;
   w.force = body.rotation.transpose() * load.force + at_centre;
   w.moment = 1000 * (body.rotation.transpose() * load.moment) + (centre - w.point).cross(at_centre);

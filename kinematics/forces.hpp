@@ -8,6 +8,7 @@
 // kept factors (solver.hpp). Nothing is allocated.
 #include <string_view>
 
+#include "kinematics/solid_axle_forces.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint {
@@ -26,6 +27,9 @@ struct Wrench {
 // contact patch.
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load);
+// The same for a wheel (centre, spin axis and radius at static) on a body at pose `carrier`.
+Wrench wheel_wrench(const RigidPose& carrier, const Vec3& wheel_centre, const Vec3& spin_axis, double radius,
+                    const CornerInput& in, const BodyPose& body, const WheelLoad& load);
 
 // The stage (rocker.hpp) that solves `body`, or nullptr.
 const Stage* stage_of(const CornerModel& m, int body);
@@ -115,6 +119,7 @@ void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::ar
 struct CaseForces {
   LoadCase load;
   std::array<CornerForces, 4> corner;
+  std::array<std::optional<SolidAxleForces>, 2> solid;  // by axle: a solid axle's (solid_axle_forces.hpp)
 };
 
 }  // namespace hardpoint

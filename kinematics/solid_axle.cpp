@@ -1,5 +1,7 @@
 #include "kinematics/solid_axle.hpp"
 
+#include "kinematics/solid_axle_forces.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <Eigen/SVD>
@@ -210,22 +212,40 @@ namespace {
 //   [J_L^T J_L  J_H^T] [dx]   [-J_L^T f_L]
 //   [J_H        0    ] [mu] = [-f_H      ]
 // (with no redundant row J itself is square and the step Newton's).
+// Its transpose gives the statics (solid_axle_multipliers): the least-norm link tensions t = J_L y
+// with J_L^T t + J_H^T mu = q, from the same matrix with the right-hand side (q, 0).
 struct Step {
   const SolidAxleModel& m;
   const MatN& j;
+  int links() const { return m.link_rows(); }
+  int hard() const { return int(j.rows()) - links(); }
+  MatK kkt() const {
+    const int n = m.linkage.unknowns();
+    MatK k = MatK::Zero(n + hard(), n + hard());
+    const auto jl = j.topRows(links()), jh = j.bottomRows(hard());
+    k.topLeftCorner(n, n).noalias() = jl.transpose() * jl;
+    k.topRightCorner(n, hard()) = jh.transpose();
+    k.bottomLeftCorner(hard(), n) = jh;
+    return k;
+  }
   VecN solve(const VecN& f) const {
     const int n = m.linkage.unknowns();
     if (m.redundant == 0) return Eigen::PartialPivLU<MatN>(j).solve(-f);
-    const int links = m.link_rows(), hard = int(j.rows()) - links;
-    MatK k = MatK::Zero(n + hard, n + hard);
-    const auto jl = j.topRows(links), jh = j.bottomRows(hard);
-    k.topLeftCorner(n, n).noalias() = jl.transpose() * jl;
-    k.topRightCorner(n, hard) = jh.transpose();
-    k.bottomLeftCorner(hard, n) = jh;
-    VecK rhs(n + hard);
-    rhs.head(n).noalias() = -jl.transpose() * f.head(links);
-    rhs.tail(hard) = -f.tail(hard);
-    return Eigen::PartialPivLU<MatK>(k).solve(rhs).head(n);
+    VecK rhs(n + hard());
+    rhs.head(n).noalias() = -j.topRows(links()).transpose() * f.head(links());
+    rhs.tail(hard()) = -f.tail(hard());
+    return Eigen::PartialPivLU<MatK>(kkt()).solve(rhs).head(n);
+  }
+  VecN multipliers(const VecN& q) const {
+    if (m.redundant == 0) return Eigen::PartialPivLU<MatN>(j.transpose()).solve(q);
+    const int n = m.linkage.unknowns();
+    VecK rhs = VecK::Zero(n + hard());
+    rhs.head(n) = q;
+    const VecK y = Eigen::PartialPivLU<MatK>(kkt()).solve(rhs);
+    VecN out(j.rows());
+    out.head(links()).noalias() = j.topRows(links()) * y.head(n);
+    out.tail(hard()) = y.tail(hard());
+    return out;
   }
 };
 
@@ -289,6 +309,8 @@ std::array<VecN, 2> solid_axle_rates(const SolidAxleModel& m, const CornerInput&
   }
   return rates;
 }
+
+VecN solid_axle_multipliers(const SolidAxleModel& m, const MatN& j, const VecN& q) { return Step{m, j}.multipliers(q); }
 
 std::span<const SolidAxleColumn> solid_axle_columns() {
   using W = SolidAxleWheel;

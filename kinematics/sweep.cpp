@@ -96,10 +96,10 @@ std::string SweepFailure::message() const {
                      link == Side::Left ? "left" : "right", by);
 }
 
-namespace {
-
 // The ground z = 0 seen from the body: n.x = -t_z with n = R^T e_z.
 CornerInput ground_input(const BodyPose& body) { return {body.rotation.row(2).transpose(), -body.translation.z(), 0}; }
+
+namespace {
 
 CornerInput corner_input(const CornerModel& m, const BodyPose& body, const MotionState& s) {
   CornerInput in = ground_input(body);
@@ -608,6 +608,12 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
                SweepResult& out) {
   spec.validate();
   opt.validate();
+  if (opt.load)
+    for (Axle a : kAxles)
+      if (model.solid_axle(a))
+        throw std::invalid_argument(fmt::format(
+            "the {} solid axle's member forces are not columns of a sweep yet: `hardpoint forces` gives them at a pose",
+            axle_name(a)));
   if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear))) {
     const Axle other = model.has(Axle::Front) ? Axle::Rear : Axle::Front;
     throw std::invalid_argument(fmt::format(
@@ -698,7 +704,8 @@ SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOpt
   opt.validate();
   const SweepSpec spec{Motion::Heave, 0, 0, 1, state, {}, {}};
   spec.validate();
-  const ChannelLayout layout;  // no column: no geometry, no toe rates
+  ChannelLayout layout;  // no column: no geometry, no toe rates; every solid axle
+  for (Axle a : kAxles) layout.solid_needed[int(a)] = model.solid_axle(a) != nullptr;
   Plan every;
   for (Corner c : kCorners) every.solve[int(c)] = model.has(axle_of(c));
   Car car;
@@ -709,6 +716,8 @@ SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOpt
   out.body = body_pose(state, car.axes);
   out.pose = car.pose;
   out.report = car.report;
+  out.solid_pose = car.solid_pose;
+  out.solid_report = car.solid_report;
   for (Corner c : kCorners)
     if (model.has(axle_of(c))) out.input[int(c)] = corner_input(model.corner(c), out.body, state);
   out.failure = car.failed;  // its motion and value do not apply: the state is `state`

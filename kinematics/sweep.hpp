@@ -116,15 +116,21 @@ SweepResult static_position(const Model& model, const SweepOptions& opt = {});
 
 // The car at one motion state, every corner solved from the static position as a sweep steps
 // there (about the default axes): the poses in the body frame of `body`, each with its
-// report (the solve's factors) and input. What the forces read (forces.hpp).
+// report (the solve's factors) and input, and each solid axle's (by axle; its input is
+// ground_input(body)). What the forces read (forces.hpp, solid_axle_forces.hpp).
 struct SolvedCar {
   MotionState state;
   BodyPose body;
   std::array<Pose, 4> pose;
   std::array<SolveReport, 4> report;
   std::array<CornerInput, 4> input;
+  std::array<Pose, 2> solid_pose{};
+  std::array<SolidAxleReport, 2> solid_report{};
   std::optional<SweepFailure> failure;  // the first corner that cannot be assembled (no motion, value)
 };
 SolvedCar solve_car(const Model& model, const MotionState& state, const SweepOptions& opt = {});
+
+// The ground z = 0 seen from the body (`body` its pose), without steering.
+CornerInput ground_input(const BodyPose& body);
 
 }  // namespace hardpoint

@@ -19,26 +19,36 @@ constexpr std::array<double, 3> kWidths{1.6, 3.2, 5.0};  // by thirds of the cas
 std::string number(double v, int decimals = 1) { return fmt::format("{:.{}f}", std::abs(v) < 0.05 ? 0.0 : v, decimals); }
 
 std::vector<Overlay> force_lines(const ForcesPage& page, const CaseForces& c) {
+  // Every member drawn: its end keys, the view's corner (none for one across the car), its force.
+  struct Drawn {
+    std::string a, b, corner;
+    double force;
+  };
+  std::vector<Drawn> drawn;
+  for (Corner k : kCorners) {
+    if (!page.corners[std::size_t(k)]) continue;
+    const std::string corner(corner_name(k));
+    for (const MemberForce& m : c.corner[std::size_t(k)].members)
+      drawn.push_back({fmt::format("{}_{}", m.ends[0], corner), fmt::format("{}_{}", m.ends[1], corner), corner, m.force});
+  }
+  for (Axle a : kAxles)
+    if (const std::optional<SolidAxleForces>& f = c.solid[std::size_t(a)])
+      for (const AxleMemberForce& m : f->members)  // one across the car in the left corner's views, as drawn
+        drawn.push_back({fmt::format("{}_{}", axle_point_name(m.a), m.where), fmt::format("{}_{}", axle_point_name(m.b), m.where),
+                         std::string(m.where == axle_name(a) ? corner_name(corner_of(a, Side::Left)) : m.where), m.force});
   double largest = 0;
-  for (Corner k : kCorners)
-    if (page.corners[std::size_t(k)])
-      for (const MemberForce& m : c.corner[std::size_t(k)].members) largest = std::max(largest, std::abs(m.force));
+  for (const Drawn& d : drawn) largest = std::max(largest, std::abs(d.force));
   std::vector<Overlay> out;  // tension by width class, then compression
   for (int compression = 0; compression < 2; ++compression)
     for (std::size_t w = 0; w < kWidths.size(); ++w)
       out.push_back({fmt::format("{} up to {:.1f} kN", compression ? "compression" : "tension", largest * double(w + 1) / 3000),
                      Style{compression ? kCompression : kTension, kWidths[w], compression ? kCompressionDash : ""},
                      {}});
-  for (Corner k : kCorners) {
-    if (!page.corners[std::size_t(k)]) continue;
-    const std::string corner(corner_name(k));
-    for (const MemberForce& m : c.corner[std::size_t(k)].members) {
-      const auto a = page.geometry.points.find(fmt::format("{}_{}", m.ends[0], corner));
-      const auto b = page.geometry.points.find(fmt::format("{}_{}", m.ends[1], corner));
-      if (m.force == 0 || a == page.geometry.points.end() || b == page.geometry.points.end()) continue;
-      const std::size_t w = std::min<std::size_t>(2, std::size_t(3 * std::abs(m.force) / largest));
-      out[(m.force < 0 ? 3 : 0) + w].lines.push_back({corner, a->second, b->second});
-    }
+  for (const Drawn& d : drawn) {
+    const auto a = page.geometry.points.find(d.a), b = page.geometry.points.find(d.b);
+    if (d.force == 0 || a == page.geometry.points.end() || b == page.geometry.points.end()) continue;
+    const std::size_t w = std::min<std::size_t>(2, std::size_t(3 * std::abs(d.force) / largest));
+    out[(d.force < 0 ? 3 : 0) + w].lines.push_back({d.corner, a->second, b->second});
   }
   std::erase_if(out, [](const Overlay& o) { return o.lines.empty(); });
   return out;
@@ -65,6 +75,36 @@ std::string corner_tables(const CaseForces& c, Corner k) {
   return out;
 }
 
+// A solid axle's loads, members and pickups (docs/forces.md, "Solid axles").
+std::string solid_axle_tables(const CaseForces& c, const Model& model, Axle a) {
+  const SolidAxleForces& f = *c.solid[std::size_t(a)];
+  const SolidAxleModel& m = *model.solid_axle(a);
+  std::vector<std::vector<std::string>> members, pickups;
+  for (const AxleMemberForce& x : f.members)
+    members.push_back({std::string(x.name), std::string(x.where), fmt::format("{}–{}", axle_point_name(x.a), axle_point_name(x.b)),
+                       number(x.force), x.force >= 0 ? "tension" : "compression"});
+  for (const AxlePickupForce& p : f.pickups)
+    pickups.push_back({std::string(axle_point_name(p.point)), std::string(p.where), number(p.force.x()), number(p.force.y()),
+                       number(p.force.z()), number(p.force.norm())});
+  std::string out = fmt::format("<h3>{} axle: {}</h3>", axle_name(a), escape(axle_layout_name(m.spec.links, m.spec.lateral)));
+  std::vector<std::pair<std::string, std::string>> facts;
+  for (Side s : {Side::Left, Side::Right}) {
+    const Corner k = corner_of(a, s);
+    const WheelLoad& w = c.load.wheel[std::size_t(k)];
+    facts.push_back({fmt::format("{}: contact patch force [N], moment [N·m], wheel centre force [N]", corner_name(k)),
+                     fmt::format("{} {} {}; {} {} {}; {} {} {}", number(w.force.x()), number(w.force.y()), number(w.force.z()),
+                                 number(w.moment.x()), number(w.moment.y()), number(w.moment.z()), number(w.centre_force.x()),
+                                 number(w.centre_force.y()), number(w.centre_force.z()))});
+  }
+  if (m.spec.lateral == LateralLocator::Watt)
+    facts.push_back({"Watt's centre bar on the axle at AXLE_WatPiv [N]",
+                     fmt::format("{} {} {}", number(f.watt_pivot.x()), number(f.watt_pivot.y()), number(f.watt_pivot.z()))});
+  out += html::facts(facts);
+  out += html::table({"member", "where", "ends", "force [N]", ""}, members);
+  out += html::table({"chassis pickup", "where", "Fx [N]", "Fy [N]", "Fz [N]", "|F| [N]"}, pickups);
+  return out;
+}
+
 }  // namespace
 
 std::string forces_page_html(const ForcesPage& page) {
@@ -79,6 +119,8 @@ std::string forces_page_html(const ForcesPage& page) {
     body += html::figures(svgs, 520);
     for (Corner k : kCorners)
       if (page.corners[std::size_t(k)]) body += corner_tables(c, k);
+    for (Axle a : kAxles)
+      if (c.solid[std::size_t(a)] && page.model) body += solid_axle_tables(c, *page.model, a);
   }
   body += "<p>hardpoint " + escape(page.version) + "</p>";
   return html::document(page.title, body);

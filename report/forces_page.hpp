@@ -18,6 +18,7 @@ struct ForcesPage {
   Geometry geometry;                                       // the linkage at the pose
   std::vector<CaseForces> cases;
   std::array<bool, 4> corners{};                           // corners the model has
+  const Model* model = nullptr;                            // for a solid axle's layout
 };
 
 std::string forces_page_html(const ForcesPage& page);

@@ -162,6 +162,46 @@ TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   }
 }
 
+// The truck's solid rear axle: its members under rl, rr and rear; what reaches the chassis at
+// its pickups is, in every case of the shipped file, what the road puts on its wheels (the
+// file's rl and rr, summed by hand here: braking 2 x (-3600, 0, 4500), the left turn (0, 1900 +
+// 5900, 3300 + 8100), traction 2 x (5100, 0, 6500)).
+TEST(ForcesCommand, ASolidAxlesPickupsTakeItsWheelsLoads) {
+  const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const fs::path csv = scratch("truck.csv");
+  const Outcome r = hardpoint("forces " + truck + " --case " + std::string(HARDPOINT_SOURCE_DIR) +
+                              "/examples/truck/load-cases.yaml --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("rear axle, four_link solid axle with a Panhard rod"), std::string::npos) << r.out;
+  const std::map<std::string, std::array<double, 3>> expected{
+      {"braking", {-7200, 0, 9000}}, {"left_turn", {0, 7800, 11400}}, {"traction", {10200, 0, 13000}}};
+  std::map<std::string, std::array<double, 3>> sum;
+  std::map<std::string, int> members;
+  std::istringstream lines(hardpoint::test::slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cell;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
+    if (cell[1] != "rl" && cell[1] != "rr" && cell[1] != "rear") continue;
+    if (cell[2] == "member") ++members[cell[0] + " " + cell[1]];
+    if (cell[2] != "pickup") continue;
+    for (int k = 0; k < 3; ++k) sum[cell[0]][std::size_t(k)] += std::stod(cell[std::size_t(8 + k)]);
+  }
+  for (const auto& [name, load] : expected) {
+    EXPECT_EQ(members[name + " rl"], 3) << name;  // lower and upper link, spring
+    EXPECT_EQ(members[name + " rr"], 3) << name;
+    EXPECT_EQ(members[name + " rear"], 1) << name;  // the Panhard rod
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(sum[name][k], load[k], 0.01) << name << " " << k;
+  }
+  // Not yet in a sweep: said so, not left out.
+  const Outcome sweep = hardpoint("simulate " + truck + " --motion heave --range -10:10:10 --case " +
+                                  std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/load-cases.yaml --case-name braking");
+  EXPECT_NE(sweep.status, 0);
+  EXPECT_NE(sweep.err.find("the rear solid axle's member forces are not columns of a sweep yet"), std::string::npos) << sweep.err;
+}
+
 // The CSV's rows as maps from column to value.
 std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
   std::istringstream lines(hardpoint::test::slurp(file));

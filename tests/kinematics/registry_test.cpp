@@ -30,7 +30,8 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
       SweepOptions opt;
       opt.positions = true;
       if (k == kMotions.size()) {
-        if (model.spec.axle(Axle::Front).actuation.torsion_bar) continue;
+        // Refused with a torsion bar, and on a solid axle (its forces are not sweep columns yet).
+        if (model.spec.axle(Axle::Front).actuation.torsion_bar || model.solid_axle(Axle::Rear)) continue;
         opt.load.emplace();
       }
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);

@@ -9,6 +9,7 @@
 
 #include "io/model_file.hpp"
 #include "kinematics/solid_axle.hpp"
+#include "kinematics/solid_axle_forces.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint {
@@ -428,6 +429,234 @@ TEST(SolidAxle, ModelFileRefusesCornerPointsAndReadsBackWhatItWrites) {
     EXPECT_NE(std::string(e.what()).find("rear.hardpoints: UPRI_LowPnt is a corner's point; a solid axle is one body"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// ---- Member forces (kinematics/solid_axle_forces.hpp) ----
+
+// For statics by hand: the lateral locator in the vertical plane of the wheel centres (so it turns
+// nothing about z) and the springs vertical above AXLE_SprPnt.
+SolidAxleSpec for_statics(LateralLocator lateral) {
+  SolidAxleSpec s = parallel_four_link(lateral);
+  const Vec3 x0(-3000, 0, 0);
+  s.set(A::CHAS_SprPnt, *s.point[std::size_t(A::AXLE_SprPnt)] + Vec3(0, 0, 300));
+  for (std::size_t i = std::size_t(A::CHAS_PanPnt); i < kAxlePointCount; ++i)
+    if (s.point[i]) s.point[i]->x() = x0.x();
+  return s;
+}
+
+struct Solved {
+  Step st;
+  Pose pose;
+};
+Solved solved_at(const SolidAxleModel& m, double heave, double roll) {
+  Solved out{at(heave, roll), solid_axle_static_pose(m)};
+  for (int k = 1; k <= 4; ++k) {  // outward from static, as a sweep
+    const Step st = at(heave * k / 4, roll * k / 4);
+    EXPECT_TRUE(solve_solid_axle(m, st.in, out.pose).ok());
+  }
+  return out;
+}
+
+WheelLoad load(const Vec3& force, const Vec3& moment = Vec3::Zero(), const Vec3& centre = Vec3::Zero()) {
+  WheelLoad w;
+  w.force = force, w.moment = moment, w.centre_force = centre;
+  return w;
+}
+
+double force_of(const SolidAxleForces& f, std::string_view name, std::string_view where) {
+  const AxleMemberForce* m = f.member(name, where);
+  EXPECT_NE(m, nullptr) << name << " " << where;
+  return m ? m->force : NAN;
+}
+
+TEST(SolidAxleForces, ALateralLoadGoesToThePanhardRodOrTheWattsLinkageAndItsRollMomentToTheSprings) {
+  // By hand, for Fy on each contact patch (z = 0): the links along x carry nothing across, so
+  // the lateral locator takes 2 Fy: the Panhard rod (its axle end on the right, e = -y from its
+  // chassis end) a tension -2 Fy; the Watt's bar, held at its pivot, balances its links about x,
+  // 100 t_u + 100 t_l = 0, so t_u = Fy (its chassis end on the right), t_l = -Fy, and its pivot
+  // pushes the axle by -2 Fy along y. That force at the locator's height h rolls the axle by
+  // 2 Fy h, which the vertical springs at y = +-600 hold as a couple: T_left = -Fy h / 600 =
+  // -T_right. Nothing along x or about z: the trailing links carry nothing.
+  const double fy = 2500;
+  for (LateralLocator lateral : {LateralLocator::Panhard, LateralLocator::Watt}) {
+    const SolidAxleModel m = build_solid_axle(for_statics(lateral), Axle::Rear);
+    const Solved s = solved_at(m, 0, 0);
+    const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {load({0, fy, 0}), load({0, fy, 0})});
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    const bool panhard = lateral == LateralLocator::Panhard;
+    const double h = m(panhard ? A::AXLE_PanPnt : A::AXLE_WatPiv, Side::Left).z(), y = m(A::AXLE_SprPnt, Side::Left).y();
+    const std::string what(lateral_locator_name(lateral));
+    if (panhard) {
+      EXPECT_NEAR(force_of(f, "panhard_rod", "rear"), -2 * fy, 1e-6) << what;
+    } else {
+      EXPECT_NEAR(force_of(f, "watt_upper_link", "rear"), fy, 1e-6) << what;
+      EXPECT_NEAR(force_of(f, "watt_lower_link", "rear"), -fy, 1e-6) << what;
+      EXPECT_LT((f.watt_pivot - Vec3(0, -2 * fy, 0)).norm(), 1e-6) << what;
+    }
+    EXPECT_NEAR(force_of(f, "spring", "rl"), -fy * h / y, 1e-6) << what;
+    EXPECT_NEAR(force_of(f, "spring", "rr"), fy * h / y, 1e-6) << what;
+    for (std::string_view link : {"lower_link", "upper_link"})
+      for (std::string_view where : {"rl", "rr"}) EXPECT_NEAR(force_of(f, link, where), 0, 1e-6) << what << link << where;
+    for (double u : f.unbalanced) EXPECT_NEAR(u, 0, 1e-6) << what;
+  }
+}
+
+TEST(SolidAxleForces, AVerticalSymmetricLoadIsCarriedByTheSpringsThroughTheirMotionRatio) {
+  // By hand: the parallel four-link translates in heave, so per mm of both wheels' rise the spring
+  // from AXLE_SprPnt to CHAS_SprPnt = AXLE_SprPnt + d, d = (20, -20, 300) (mirrored on the right),
+  // shortens by 300 / |d| (its motion ratio): 2 Fz = 2 T (-300 / |d|)... so T = -Fz |d| / 300.
+  // Its sideways parts cancel across the car (the Panhard rod carries nothing) and its parts
+  // along x, -T (-20 / |d|) each, are the links': the sum of their tensions (each pulling the axle
+  // along +x) is -40 T / |d|.
+  const SolidAxleModel m = build_solid_axle(parallel_four_link(), Axle::Rear);
+  const Solved s = solved_at(m, 0, 0);
+  const double fz = 6000, d = std::sqrt(20.0 * 20 + 20 * 20 + 300 * 300), t = -fz * d / 300;
+  const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {load({0, 0, fz}), load({0, 0, fz})});
+  ASSERT_TRUE(f.problem.empty()) << f.problem;
+  EXPECT_NEAR(force_of(f, "spring", "rl"), t, 1e-6);
+  EXPECT_NEAR(force_of(f, "spring", "rr"), t, 1e-6);
+  EXPECT_NEAR(force_of(f, "panhard_rod", "rear"), 0, 1e-6);
+  double links = 0;
+  for (std::string_view link : {"lower_link", "upper_link"})
+    for (std::string_view where : {"rl", "rr"}) links += force_of(f, link, where);
+  EXPECT_NEAR(links, -40 * t / d, 1e-6);
+}
+
+// The work of the wheels' loads and the members' (their forces times their length changes) over
+// a small rigid motion delta of the axle (the Watt's bar moving with it), central differences
+// of positions and lengths: no Jacobian.
+void expect_virtual_work(const SolidAxleModel& m, const Solved& s, const std::array<WheelLoad, 2>& loads,
+                         const std::string& what) {
+  const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, loads);
+  ASSERT_TRUE(f.problem.empty()) << what << f.problem;
+  const Linkage& l = m.linkage;
+  VecN delta = VecN::Zero(l.unknowns());
+  for (int i = 0; i < 6; ++i) delta[i] = (i < 3 ? 1e-4 : 0.1) * std::sin(2.0 + 3 * i);
+  if (l.bodies == 2) {  // the bar with the axle: the same turn, its reference carried along
+    const Vec3 w = delta.head<3>(), arm = s.pose.body[1].apply(l.reference[1]) - s.pose.body[0].apply(l.reference[0]);
+    delta.segment<3>(6) = w;
+    delta.segment<3>(9) = delta.segment<3>(3) + w.cross(arm);
+  }
+  const double eps = 1e-3;
+  const Pose plus = perturbed(l, s.pose, VecN(eps * delta)), minus = perturbed(l, s.pose, VecN(-eps * delta));
+  const Eigen::Matrix3d to_body = s.st.body.rotation.transpose();
+  const RigidPose& axle = s.pose.body[0];
+  auto moved = [&](const Vec3& now) {  // the axle's material point at `now`: where +eps and -eps put it
+    const Vec3 x = axle.rotation.inverse() * (now - axle.translation);
+    return Vec3(plus.body[0].apply(x) - minus.body[0].apply(x));
+  };
+  const Vec3 turn = 2 * eps * delta.head<3>();
+  double external = 0;
+  for (Side side : {Side::Left, Side::Right}) {
+    const std::size_t i = std::size_t(side);
+    const Vec3 centre = axle.apply(m.wheel_centre[i]), axis = axle.rotation * m.spin_axis[i];
+    const Vec3& n = s.st.in.ground_normal;
+    const Vec3 patch = centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized();
+    external += (to_body * loads[i].force).dot(moved(patch)) + 1000 * (to_body * loads[i].moment).dot(turn) +
+                (to_body * loads[i].centre_force).dot(moved(centre));
+  }
+  double internal = 0;
+  for (std::size_t k = 0; k < m.links.count; ++k)
+    internal += f.members.item[k].force * (length(m, plus, m.links.item[k]) - length(m, minus, m.links.item[k]));
+  for (Side side : {Side::Left, Side::Right}) {
+    auto spring = [&](const Pose& p) { return (p.body[0].apply(m(A::AXLE_SprPnt, side)) - m(A::CHAS_SprPnt, side)).norm(); };
+    internal += f.members.item[m.links.count + std::size_t(side)].force * (spring(plus) - spring(minus));
+  }
+  EXPECT_NEAR(internal, external, 1e-6 * std::abs(external)) << what;
+  for (double u : f.unbalanced) EXPECT_NEAR(u, 0, 1e-9 * 10000) << what;
+}
+
+TEST(SolidAxleForces, VirtualWorkOfTheLoadsEqualsTheMembersForcesTimesTheirLengthChanges) {
+  const std::array<WheelLoad, 2> loads{load({-1800, 2300, 5200}, {120, -60, 90}, {900, 0, 0}),
+                                       load({-1200, 1700, 3900}, {-40, 30, 70}, {600, 0, 0})};
+  for (const auto& [name, spec] :
+       {std::pair{"parallel four-link, Panhard", parallel_four_link()}, {"angled four-link", angled_four_link()},
+        {"three-link", three_link()}, {"Watt's", parallel_four_link(LateralLocator::Watt)}})
+    for (const auto& [heave, roll] : {std::pair{0.0, 0.0}, {-30.0, 1.5}}) {
+      const SolidAxleModel m = build_solid_axle(spec, Axle::Rear);
+      expect_virtual_work(m, solved_at(m, heave, roll), loads, fmt::format("{} at heave {}, roll {}", name, heave, roll));
+    }
+}
+
+TEST(SolidAxleForces, MirroredLoadsOnAMirrorSymmetricAxleGiveMirroredForces) {
+  // Mirrored: y components of forces change sign, x and z components of moments (axial vectors).
+  auto mirrored = [](const WheelLoad& w) {
+    return load(mirror(w.force), Vec3(-w.moment.x(), w.moment.y(), -w.moment.z()), mirror(w.centre_force));
+  };
+  const SolidAxleModel m = build_solid_axle(angled_four_link(), Axle::Rear);
+  const Solved s = solved_at(m, 0, 0);
+  const WheelLoad left = load({-1800, 2300, 5200}, {120, -60, 90}, {900, 0, 0}), right = load({-1200, 1700, 3900}, {-40, 30, 70});
+  const SolidAxleForces a = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {left, right});
+  const SolidAxleForces b = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {mirrored(right), mirrored(left)});
+  for (const AxleMemberForce& x : a.members) {
+    const double other = force_of(b, x.name, x.where == "rl" ? "rr" : "rl");
+    EXPECT_NEAR(x.force, other, 1e-9 * std::abs(other)) << x.name << " " << x.where;
+  }
+  for (const AxlePickupForce& p : a.pickups)
+    for (const AxlePickupForce& q : b.pickups)
+      if (q.point == p.point && q.where != p.where) EXPECT_LT((p.force - mirror(q.force)).norm(), 1e-9 * p.force.norm());
+}
+
+TEST(SolidAxleForces, ALoadAlongALinkIsThatLinksForceAlone) {
+  // The load's line of action along a link through its axle end (the force at the contact patch
+  // and the moment carrying it there): that link holds it alone, every other member nothing.
+  auto along = [](const SolidAxleModel& m, const AxleLink& link, double size) {
+    const Side side = link.side.value_or(Side::Left);
+    const Vec3 end = m(link.axle_end, side), e = (end - m(link.chassis_end, side)).normalized();
+    const Vec3 patch = m.wheel_centre[0] - Vec3(0, 0, m.wheel_radius);
+    return load(size * e, (end - patch).cross(size * e) / 1000);
+  };
+  struct Case {
+    std::string name;
+    SolidAxleSpec spec;
+    std::size_t link;
+  };
+  for (const Case& c : {Case{"angled four-link, left lower link", angled_four_link(), 0},
+                        Case{"angled four-link, right upper link", angled_four_link(), 3},
+                        Case{"parallel four-link, Panhard rod", parallel_four_link(), 4},
+                        Case{"three-link, upper link", three_link(), 2}}) {
+    const SolidAxleModel m = build_solid_axle(c.spec, Axle::Rear);
+    const Solved s = solved_at(m, 0, 0);
+    const double size = 3000;
+    const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {along(m, m.links.item[c.link], size), load(Vec3::Zero())});
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    for (std::size_t k = 0; k < f.members.count; ++k)
+      EXPECT_NEAR(f.members.item[k].force, k == c.link ? size : 0.0, 1e-6 * size)
+          << c.name << ": " << f.members.item[k].name << " " << f.members.item[k].where;
+  }
+}
+
+TEST(SolidAxleForces, ThePickupsTakeTheWheelsLoadsInForceAndMoment) {
+  // The axle (and a Watt's bar) is in equilibrium: what reaches the chassis at its pickups is
+  // what the road puts on the wheels, forces and moments about the origin (ground frame).
+  const std::array<WheelLoad, 2> loads{load({-1800, 2300, 5200}, {120, -60, 90}, {900, 0, 0}),
+                                       load({-1200, 1700, 3900}, {-40, 30, 70}, {600, 0, 0})};
+  for (const auto& [name, spec] : {std::pair{"three-link", three_link()}, {"Watt's", parallel_four_link(LateralLocator::Watt)},
+                                   {"parallel four-link, Panhard", parallel_four_link()}}) {
+    const SolidAxleModel m = build_solid_axle(spec, Axle::Rear);
+    const Solved s = solved_at(m, -20, 1);
+    const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, loads);
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    for (const AxlePickupForce& p : f.pickups) {
+      const Vec3 at = s.st.body.to_ground(m(p.point, p.where == "rr" ? Side::Right : Side::Left));
+      force += p.force;
+      moment += at.cross(p.force) / 1000;
+    }
+    Vec3 load_force = Vec3::Zero(), load_moment = Vec3::Zero();
+    for (Side side : {Side::Left, Side::Right}) {
+      const std::size_t i = std::size_t(side);
+      const RigidPose& axle = s.pose.body[0];
+      const Vec3 centre = axle.apply(m.wheel_centre[i]), axis = axle.rotation * m.spin_axis[i];
+      const Vec3& n = s.st.in.ground_normal;
+      const Vec3 patch = s.st.body.to_ground(centre - m.wheel_radius * (n - n.dot(axis) * axis).normalized());
+      load_force += loads[i].force + loads[i].centre_force;
+      load_moment += patch.cross(loads[i].force) / 1000 + loads[i].moment +
+                     s.st.body.to_ground(centre).cross(loads[i].centre_force) / 1000;
+    }
+    EXPECT_LT((force - load_force).norm(), 1e-6 * load_force.norm()) << name;
+    EXPECT_LT((moment - load_moment).norm(), 1e-6 * load_moment.norm()) << name;
   }
 }
 
