@@ -91,9 +91,6 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 std::string forces_refusal(const AxleLayout& layout, Axle a) {
-  if (layout.type->pivot)
-    return fmt::format("{} axle: its {} turns in pivot bearings that carry moments, which the member forces and the "
-                       "K&C rig do not carry yet", axle_name(a), layout.type->name);
   if (!layout.actuation.torsion_bar && layout.third_spring == ThirdSpring::None) return {};
   return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
                      layout.third_spring == ThirdSpring::Rockers ? "third spring couples the two rockers"
@@ -110,7 +107,8 @@ CornerStatics corner_statics(const CornerModel& m) {
   const std::span<const TypeLink> links = m.type->upright_links;
   for (int k = 0; k < l.constraints; ++k) {
     const Constraint& c = l.constraint[std::size_t(k)];
-    if (c.kind == Constraint::Kind::PointOnLine) s.top_mount_row = row;
+    if (c.kind == Constraint::Kind::Coincident) s.pivot_row = row;
+    if (c.kind == Constraint::Kind::PointOnLine && s.pivot_row < 0) s.top_mount_row = row;
     if (c.kind == Constraint::Kind::Distance) {
       const TypeLink t = link < links.size() ? links[link++]
                                              : TypeLink{P::UPRI_TiePnt, P::CHAS_TiePnt,
@@ -261,13 +259,27 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     // A tension pulls the chassis end towards the other.
     if (mb.pb.body == kChassis) on_chassis(mb.b, t * along[i]);
   }
-  if (s.top_mount_row >= 0) {
-    // The strut's rows hold the top mount on the strut axis with t_j n_j on the upright.
-    const Constraint* c = nullptr;
-    for (int k = 0; k < l.constraints; ++k)
-      if (l.constraint[std::size_t(k)].kind == Constraint::Kind::PointOnLine) c = &l.constraint[std::size_t(k)];
-    on_chassis(P::CHAS_StrPnt, -(out.row[s.top_mount_row] * (upright * c->normal1) +
-                                 out.row[s.top_mount_row + 1] * (upright * c->normal2)));
+  // The one point-on-line joint (a strut's top mount, an arm's second pivot) and its rows' force
+  // across its line, its normals turning with the body carrying the line.
+  const Constraint* on_line = nullptr;
+  for (int k = 0; k < l.constraints; ++k)
+    if (l.constraint[std::size_t(k)].kind == Constraint::Kind::PointOnLine) on_line = &l.constraint[std::size_t(k)];
+  auto across_line = [&](int r) {
+    const Eigen::Matrix3d turn = on_line->b.body == kChassis ? Eigen::Matrix3d::Identity() : upright;
+    return Vec3(out.row[r] * (turn * on_line->normal1) + out.row[r + 1] * (turn * on_line->normal2));
+  };
+  // The strut's rows hold the top mount (their point a) on the strut axis with t_j n_j on the upright.
+  if (s.top_mount_row >= 0) on_chassis(P::CHAS_StrPnt, -across_line(s.top_mount_row));
+  if (s.pivot_row >= 0) {
+    // The arm's pivots: its first holds it with the 3 rows' force, its second across the axis
+    // (the two a couple carrying the moment across the axis). The thrust along the axis, all on
+    // the first in the rows, is shared equally as in every pair of bearings (moving a force
+    // along the axis changes no moment).
+    const auto [first, second] = *m.type->pivot;
+    const Vec3 at_first = out.row.segment<3>(s.pivot_row), at_second = across_line(s.pivot_row + 3);
+    const Vec3 half_thrust = 0.5 * at_first.dot(on_line->direction) * on_line->direction;
+    on_chassis(first, at_first - half_thrust);
+    on_chassis(second, at_second + half_thrust);
   }
   if (s.rod >= 0) {
     on_chassis(P::CHAS_RocAx1, -rocker.first);

@@ -53,6 +53,9 @@ struct CornerStatics {
   FixedList<Member, kMaxMembers> members;
   int spring = -1, damper = -1, rod = -1, drop_link = -1;  // indices into members
   int top_mount_row = -1;  // MacPherson: the two rows holding the top mount on the strut axis
+  // A pivot axis (semi-trailing arm): the 3 rows holding the arm at its first pivot, then the 2
+  // holding its point at the second on the axis.
+  int pivot_row = -1;
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
 };
 // Throws ModelError for an element the member forces do not carry (forces_refusal).

@@ -196,7 +196,7 @@ TEST(MemberForces, EveryExampleCornerIsBalancedByItsPickups) {
   rolled[Motion::Roll] = 1.2;
   rolled[Motion::Steer] = 40;
   rolled[Motion::Heave] = -8;
-  for (const std::string file : {"gt3/gt3.yaml", "macpherson/model.yaml", "fsae/model.yaml"}) {
+  for (const std::string file : {"gt3/gt3.yaml", "macpherson/model.yaml", "fsae/model.yaml", "semi-trailing/model.yaml"}) {
     const Model model = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
     for (const MotionState& state : {MotionState{}, rolled}) {
       SCOPED_TRACE(file);
@@ -335,7 +335,8 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
 }
 
 TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
-  for (const Model& model : {test::gt3(), test::fsae()}) {
+  for (const Model& model :
+       {test::gt3(), test::fsae(), io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/semi-trailing/model.yaml")}) {
     const SolvedCar car = solved(model);
     const WheelLoad left{{-900, 2600, 3900}, {12, -30, 45}};
     // The mirror image (y -> -y): a force's y and a moment's x and z change sign.

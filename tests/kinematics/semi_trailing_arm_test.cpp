@@ -103,7 +103,7 @@ TEST(SemiTrailingArm, TheArmStaysRigidOnItsAxisThroughEveryMotion) {
   }
 }
 
-TEST(SemiTrailingArm, HasNoSteeringAxisChannelsNorMemberForces) {
+TEST(SemiTrailingArm, HasNoSteeringAxisChannels) {
   // Caster ... spindle length are absent at the rear, not NaN; the front strut keeps them.
   const Model model = example();
   const SweepResult s = static_position(model);
@@ -113,11 +113,85 @@ TEST(SemiTrailingArm, HasNoSteeringAxisChannelsNorMemberForces) {
     EXPECT_FALSE(s.layout.find(fmt::format("{}_rr", c))) << c;
   }
   for (std::size_t c = 0; c < s.layout.columns.size(); ++c) EXPECT_TRUE(std::isfinite(s.at(0, c))) << s.layout.columns[c];
-  try {
-    corner_statics(model.corner(Corner::RL));
-    FAIL() << "member forces of a pivot axis";
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("semi_trailing_arm turns in pivot bearings"), std::string::npos) << e.what();
+}
+
+CornerForces rear_forces(const Model& model, const SolvedCar& car, const WheelLoad& load) {
+  const CornerModel& m = model.corner(Corner::RL);
+  const int i = int(Corner::RL);
+  return corner_forces(m, corner_statics(m), car.input[i], car.pose[i], car.body, car.report[i],
+                       wheel_wrench(m, car.input[i], car.pose[i], car.body, load));
+}
+
+TEST(SemiTrailingArm, MemberForcesMatchTheHandStaticsAboutThePivotAxis) {
+  // By hand at the static position (the file's points; the contact patch C = (-2565, 710, 0)
+  // under the wheel centre, the body frame the ground frame). The arm turns about the axis
+  // a = (P2 - P1) / |P2 - P1|, P1 = CHAS_ArmFor (-2250, 560, 310), P2 = CHAS_ArmAft
+  // (-2370, 210, 290), |P2 - P1| = sqrt(120^2 + 350^2 + 20^2) = 370.54 mm. Only the spring
+  // (N = NSMA_AttPnt (-2450, 520, 240) on the arm, S = CHAS_AttPnt (-2460, 500, 540), tension
+  // F_s pulls N towards S: -F_s e, e = (N - S) / |N - S|) holds it about the axis:
+  //   a.((C - P1) x F) + a.((N - P1) x (-F_s e)) = 0.
+  // The pivots take the rest: R1 at P1 and R2 at P2 on the arm with R1 + R2 = -(F - F_s e) and
+  // (P2 - P1) x R2 = -M, M = (C - P1) x F - (N - P1) x F_s e (a.M = 0 by the first line):
+  // R2 across the axis = a x M / |P2 - P1|; the thrust -(F - F_s e).a half on each. The chassis
+  // takes -R1, -R2.
+  const Model model = example();
+  const SolvedCar car = solve_car(model, {});
+  ASSERT_FALSE(car.failure);
+  const Vec3 P1(-2250, 560, 310), P2(-2370, 210, 290), N(-2450, 520, 240), S(-2460, 500, 540), C(-2565, 710, 0);
+  const double length = (P2 - P1).norm();
+  EXPECT_NEAR(length, 370.54, 0.005);
+  const Vec3 a = (P2 - P1) / length, e = (N - S).normalized();
+  for (const Vec3& F : {Vec3(0, 0, 3000), Vec3(-800, 1500, 3000)}) {
+    const double F_s = a.dot((C - P1).cross(F)) / a.dot((N - P1).cross(e));
+    const Vec3 rest = F - F_s * e, M = (C - P1).cross(F) - (N - P1).cross(F_s * e);
+    const Vec3 R2 = a.cross(M) / length - 0.5 * rest.dot(a) * a, R1 = -rest - R2;
+    const CornerForces f = rear_forces(model, car, WheelLoad{F, Vec3::Zero()});
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    const std::string what = fmt::format("F ({}, {}, {})", F.x(), F.y(), F.z());
+    ASSERT_EQ(f.members.count, 1u) << "the spring alone: no damper, no link";
+    EXPECT_NEAR(f.member("spring")->force, F_s, 1e-9 * F.norm()) << what;
+    EXPECT_LT(F_s, -1000) << "the spring carries the wheel in compression";
+    ASSERT_TRUE(f.pickup(P::CHAS_ArmFor) && f.pickup(P::CHAS_ArmAft));
+    EXPECT_LT((f.pickup(P::CHAS_ArmFor)->force + R1).norm(), 1e-9 * F.norm()) << what;
+    EXPECT_LT((f.pickup(P::CHAS_ArmAft)->force + R2).norm(), 1e-9 * F.norm()) << what;
+    EXPECT_EQ(f.pickup(P::CHAS_ArmFor)->name, "CHAS_ArmFor");
+    EXPECT_LT(std::abs(f.unbalanced), 1e-9 * F.norm()) << what;
+  }
+}
+
+TEST(SemiTrailingArm, VirtualWorkOfTheLoadEqualsThePivotsAndTheSpringsWork) {
+  // For a small motion of the arm in each of its 6 freedoms, from a rolled, pitched pose: the
+  // load's work equals the work against the pivots' reactions (the chassis pushes the arm by
+  // minus its pickups' forces, at the arm's points at the pivots) and the spring's force times
+  // its length change. Central differences of the actual positions, relative 1e-6.
+  const Model model = example();
+  const SolvedCar car = solve_car(model, MotionState{{-20, 1.5, 0.8, 0}});
+  ASSERT_FALSE(car.failure);
+  const CornerModel& m = model.corner(Corner::RL);
+  const Pose& pose = car.pose[int(Corner::RL)];
+  const WheelLoad load{{-1200, 2200, 3500}, {20, -40, 30}, {900, 0, 0}};
+  const CornerForces f = rear_forces(model, car, load);
+  ASSERT_TRUE(f.problem.empty()) << f.problem;
+  const Wrench w = wheel_wrench(m, car.input[int(Corner::RL)], pose, car.body, load);
+  auto on_arm = [&](const Pose& p, const Vec3& now) {  // where the arm's point now at `now` goes in p
+    return p.upright().apply(pose.upright().rotation.inverse() * (now - pose.upright().translation));
+  };
+  const CornerStatics s = corner_statics(m);
+  const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
+  for (int freedom = 0; freedom < 6; ++freedom) {
+    // A turn (rad) about the wheel centre, or a move (mm).
+    const VecN delta = VecN::Unit(6, freedom) * (freedom < 3 ? 1e-3 : 1.0);
+    const double h = 1e-4;
+    const Pose plus = perturbed(m, pose, h * delta), minus = perturbed(m, pose, -h * delta);
+    auto moved = [&](const Vec3& now) { return Vec3((on_arm(plus, now) - on_arm(minus, now)) / (2 * h)); };
+    const double load_work = w.force.dot(moved(w.point)) + w.moment.dot(delta.head<3>());
+    double reaction_work = 0;
+    for (P pivot : {P::CHAS_ArmFor, P::CHAS_ArmAft})
+      reaction_work -= (car.body.rotation.transpose() * f.pickup(pivot)->force).dot(moved(m[pivot]));
+    auto spring_length = [&](const Pose& p) { return (p.apply(spring.pa) - p.apply(spring.pb)).norm(); };
+    const double spring_work = f.member("spring")->force * (spring_length(plus) - spring_length(minus)) / (2 * h);
+    // The load's work is stored by the spring and done against the pivots: W_load + W_reactions = T dL.
+    EXPECT_NEAR(load_work + reaction_work, spring_work, 1e-6 * (std::abs(load_work) + w.force.norm())) << freedom;
   }
 }
 
