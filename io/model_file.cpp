@@ -373,10 +373,14 @@ void read_compliance(const YamlContext& ctx, const YAML::Node& n, const std::str
     if (!k.IsSequence() || k.size() != 3) ctx.fail(k, fmt::format("{}.stiffness: expected [kx, ky, kz] in N/mm (or rigid)", where));
     for (int i = 0; i < 3; ++i) s.stiffness[i] = read_stiffness(ctx, k[i], where + ".stiffness");
     if (const YAML::Node r = kv.second["rotational"]) {
-      if (!arm_pivot(a.layout(), *p))
-        ctx.fail(r, fmt::format("{}.rotational: only an A-arm's pivot (CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, "
-                                "CHAS_UppAft) turns in its bushing; a link's end carries no moment",
-                                where));
+      if (!arm_pivot(layout, *p)) {
+        std::vector<std::string_view> pivots;
+        for (Point q : allowed)
+          if (arm_pivot(layout, q)) pivots.push_back(layout.name(q));
+        ctx.fail(r, fmt::format("{}.rotational: only an arm's pivot turns in its bushing (here: {}); a link's end "
+                                "carries no moment",
+                                where, pivots.empty() ? "none" : fmt::format("{}", fmt::join(pivots, ", "))));
+      }
       if (!r.IsSequence() || r.size() != 3) ctx.fail(r, fmt::format("{}.rotational: expected [krx, kry, krz] in N m/deg", where));
       for (int i = 0; i < 3; ++i) {
         s.rotational[i] = ctx.value(r[i], where + ".rotational");

@@ -46,6 +46,17 @@ std::optional<TBarTwist> tbar_twist(const CornerCompliance& k, const Pose& pose,
   return TBarTwist{k.bar * at->twist, j.inverse()(1, k.side), u};
 }
 
+// J_l(theta)^-1 = I - [theta]x / 2 + c [theta]x^2, c = 1/phi^2 - (1 + cos phi) / (2 phi sin phi),
+// phi = |theta|; its series below 1e-4 rad.
+Eigen::Matrix3d left_jacobian_inverse(const Vec3& theta) {
+  const double phi = theta.norm();
+  const double c = phi < 1e-4 ? 1.0 / 12 + phi * phi / 720
+                              : 1 / (phi * phi) - (1 + std::cos(phi)) / (2 * phi * std::sin(phi));
+  Eigen::Matrix3d cross;
+  cross << 0, -theta.z(), theta.y(), theta.z(), 0, -theta.x(), -theta.y(), theta.x(), 0;
+  return Eigen::Matrix3d::Identity() - 0.5 * cross + c * cross * cross;
+}
+
 Balance balance_at(const CornerModel& m, const CornerCompliance& k, const CornerInput& in, const BodyPose& body,
                    const WheelLoad& load, const Pose* other, const Pose& pose, const VecN& t, MatN* jacobian) {
   const Linkage& l = m.linkage;
@@ -97,6 +108,13 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
       for (const Torsion& t : torsion) q[i] -= t.moment * t.across.dot(v(t.ball));
     }
   }
+  if (!k.arm_rotational.isZero(0)) {
+    // The arm's energy theta^T K theta / 2, theta its turn from static: perturbed() turns it by
+    // omega on the left, so d(theta) = J_l(theta)^-1 omega, SO(3)'s inverse left Jacobian.
+    const Eigen::AngleAxisd turn(pose.upright().rotation);
+    const Vec3 theta = turn.angle() * turn.axis();
+    q.head<3>() -= left_jacobian_inverse(theta).transpose() * (k.arm_rotational * theta);
+  }
   b.load_scale = q.cwiseAbs().maxCoeff();
   b.balance = J.transpose() * t - q;
   if (jacobian) *jacobian = J;
@@ -106,12 +124,13 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
 }  // namespace
 
 bool arm_pivot(const AxleLayout& layout, Point p) {
+  if (const auto& pivot = layout.type->pivot) return p == pivot->first || p == pivot->second;
   return !layout.type->link_axes &&
          (p == P::CHAS_LowFor || p == P::CHAS_LowAft || p == P::CHAS_UppFor || p == P::CHAS_UppAft);
 }
 
 std::vector<Point> bushing_points(const AxleLayout& layout) {
-  if (layout.type->pivot) return {};  // its pivots carry moments (forces_refusal)
+  if (const auto& pivot = layout.type->pivot) return {pivot->first, pivot->second};
   if (layout.type->link_axes) {
     std::vector<Point> out;
     for (const TypeLink& l : layout.type->upright_links) out.insert(out.end(), {l.chassis, l.upright});
@@ -154,12 +173,20 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
     ends.push({mb.a, mb.row, e});
     ends.push({mb.b, mb.row, -e});
   }
-  if (statics.top_mount_row >= 0)
+  // A pivot axis's first pivot holds the arm's point in x, y, z; a point-on-line joint's two rows
+  // (a strut's top mount, an arm's second pivot, which slides along the axis: its bushing's
+  // stiffness along it carries nothing) end at its chassis point.
+  const auto& pivot = m.type->pivot;
+  if (pivot)
+    for (int j = 0; j < 3; ++j) ends.push({pivot->first, statics.pivot_row + j, Vec3::Unit(j)});
+  const int line_row = pivot ? statics.pivot_row + 3 : statics.top_mount_row;
+  if (line_row >= 0)
     for (int k2 = 0; k2 < l.constraints; ++k2) {
       const Constraint& cn = l.constraint[std::size_t(k2)];
       if (cn.kind != Constraint::Kind::PointOnLine) continue;
-      ends.push({P::CHAS_StrPnt, statics.top_mount_row, cn.normal1});
-      ends.push({P::CHAS_StrPnt, statics.top_mount_row + 1, cn.normal2});
+      const Point at = pivot ? pivot->second : P::CHAS_StrPnt;
+      ends.push({at, line_row, cn.normal1});
+      ends.push({at, line_row + 1, cn.normal2});
     }
   const Eigen::Matrix3d mirror = Eigen::Vector3d(1, m.side, 1).asDiagonal();
   double spring_give = 0;  // mm/N along the spring, from a top mount's bushing
@@ -180,7 +207,10 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
       throw ModelError(fmt::format("{} axle: a bushing at {}: no link holding the upright ends there",
                                    axle_name(axle_of(c)), b.point));
     if (at_point == P::CHAS_StrPnt) spring_give += spring_axis.dot(compliance * spring_axis);
-    if (b.rotational != Vec3::Zero()) {
+    if (b.rotational != Vec3::Zero() && pivot) {
+      // The arm turns in it as a rigid body: about every axis, N mm per rad from N m per deg.
+      k.arm_rotational += 1000 / rad(1) * (mirror * b.axes * b.rotational.asDiagonal() * b.axes.transpose() * mirror);
+    } else if (b.rotational != Vec3::Zero()) {
       // About the arm's pivot axis, N mm per rad from N m per deg.
       const bool lower = at_point == P::CHAS_LowFor || at_point == P::CHAS_LowAft;
       const Vec3 axis = (m[lower ? P::CHAS_LowAft : P::CHAS_UppAft] - m[lower ? P::CHAS_LowFor : P::CHAS_UppFor]).normalized();

@@ -21,11 +21,12 @@
 
 namespace hardpoint {
 
-// The points a bushing may sit at: the ends of the links holding the upright and a strut's
-// top mount (the rows of the upright's linkage).
+// The points a bushing may sit at: the ends of the links holding the upright, a strut's top
+// mount, a semi-trailing arm's two pivots (the rows of the upright's linkage).
 std::vector<Point> bushing_points(const AxleLayout& layout);
-// An A-arm's chassis pivot, whose bushing's rotational stiffness resists the arm's turn (a
-// five-link's links end in ball joints: none).
+// An arm's chassis pivot, whose bushing's rotational stiffness resists the arm's turn: an
+// A-arm's (about its pivot axis), a semi-trailing arm's (about every axis); a five-link's links
+// end in ball joints: none.
 bool arm_pivot(const AxleLayout& layout, Point p);
 
 // A corner's compliance, derived once from its model.
@@ -42,6 +43,9 @@ struct CornerCompliance {
   BodyPoint lower, other_lower;
   // N mm per rad of the lower and upper A-arm's turn about its pivot axis, from its bushings.
   std::array<double, 2> arm_torsion{};
+  // A pivot axis's arm (semi-trailing arm), which turns in both bushings as one body: N mm per
+  // rad of its turn from static (a rotation vector), about every axis, both bushings' summed.
+  Eigen::Matrix3d arm_rotational = Eigen::Matrix3d::Zero();
   double tire_lateral = 0;  // N/mm (infinite: rigid), for the contact patch's lateral stiffness
 };
 // Throws ModelError for a bushing that is not at a row's end (io/ checks that when it reads).

@@ -48,3 +48,9 @@ rear:
   steering:
     type: fixed
   spring_rate: 30
+  # Compliance for the K&C rig (docs/model.md, "Compliance"): rubber pivot bushings, each with
+  # its x axis along the pivot axis (soft there and in torsion, stiff radially), and the tyre.
+  tire: {vertical_stiffness: 220, lateral_stiffness: 150}
+  bushings:
+    CHAS_ArmFor: {stiffness: [800, 4000, 4000], rotational: [5, 60, 60], x_axis: [-120, -350, -20], z_axis: [0, -20, 350]}
+    CHAS_ArmAft: {stiffness: [800, 4000, 4000], rotational: [5, 60, 60], x_axis: [-120, -350, -20], z_axis: [0, -20, 350]}

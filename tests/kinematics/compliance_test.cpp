@@ -68,10 +68,13 @@ ModelSpec rigid(ModelSpec spec) {
   return spec;
 }
 
+Model semi_trailing() { return io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/semi-trailing/model.yaml"); }
+
 TEST(Compliance, RigidIsTheKinematicSweepBitForBit) {
-  for (const Model& model : {test::gt3(), build_model(rigid(test::fsae().spec))}) {
-    const CornerModel& m = model.corner(Corner::FL);
-    const CornerCompliance k = corner_compliance(model, Corner::FL);
+  for (const auto& [model, corner] : {std::pair{test::gt3(), Corner::FL}, {build_model(rigid(test::fsae().spec)), Corner::FL},
+                                      {build_model(rigid(semi_trailing().spec)), Corner::RL}}) {
+    const CornerModel& m = model.corner(corner);
+    const CornerCompliance k = corner_compliance(model, corner);
     ASSERT_TRUE(k.rigid);
     Pose pose;
     SolveReport rep = solve_corner(m, {}, pose);
@@ -92,21 +95,22 @@ TEST(Compliance, RigidIsTheKinematicSweepBitForBit) {
 // In the linear range (small loads) every deflection is the load over the stiffness: doubling
 // every stiffness (bushings, tyre, spring, bar) halves the wheel's move and turn.
 TEST(Compliance, DoublingEveryStiffnessHalvesEveryDeflection) {
-  for (const std::string file : {"gt3/gt3.yaml", "fsae/model.yaml", "macpherson/model.yaml"}) {
+  for (const auto& [file, corner] : {std::pair{"gt3/gt3.yaml", Corner::FL}, {"fsae/model.yaml", Corner::FL},
+                                     {"macpherson/model.yaml", Corner::FL}, {"semi-trailing/model.yaml", Corner::RL}}) {
     const ModelSpec base = io::read_model_spec(std::string(HARDPOINT_SOURCE_DIR) + "/examples/" + file);
     const WheelLoad load{{-30, 50, 40}, {0, 0, 2}, Vec3::Zero()};
     std::array<VecN, 2> move;
     for (int k = 0; k < 2; ++k) {
       ModelSpec spec = base;
-      if (!spec.axle(Axle::Front).spring_rate) spec.axle(Axle::Front).spring_rate = 100;
+      if (!spec.axle(axle_of(corner)).spring_rate) spec.axle(axle_of(corner)).spring_rate = 100;
       add_bushings(spec, k == 0 ? 1.0 : 2.0);
       const Model model = build_model(spec);
       Pose rigid;
-      ASSERT_TRUE(solve_corner(model.corner(Corner::FL), {}, rigid).ok());
-      const Solved s = compliant(model, Corner::FL, {}, load);
+      ASSERT_TRUE(solve_corner(model.corner(corner), {}, rigid).ok());
+      const Solved s = compliant(model, corner, {}, load);
       // The upright's turn and its wheel centre's move from the kinematic pose.
       const Eigen::AngleAxisd turn(s.pose.upright().rotation * rigid.upright().rotation.inverse());
-      const Vec3 c = model.corner(Corner::FL).wheel_centre;
+      const Vec3 c = model.corner(corner).wheel_centre;
       move[k] = VecN(6);
       move[k].head<3>() = turn.angle() * turn.axis();
       move[k].tail<3>() = s.pose.upright().apply(c) - rigid.upright().apply(c);
@@ -133,6 +137,7 @@ struct Energy {
     Point pivot, aft, ball;
   };
   std::vector<Pivot> pivots;
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Zero();  // N mm/rad: a semi-trailing arm's bushings about every axis
   Pose at(const double* x) const {
     VecN d(6);
     for (int i = 0; i < 6; ++i) d[i] = x[i] * (i < 3 ? 1e-3 : 1.0);  // mrad and mm: one scale
@@ -151,9 +156,34 @@ struct Energy {
       const double angle = std::atan2(axis.dot(n0.cross(n)), n0.dot(n));
       torsion += 0.5 * a.k * angle * angle;
     }
+    const Eigen::AngleAxisd arm(p.upright().rotation);  // its turn from static: the static pose has none
+    torsion += 0.5 * (arm.angle() * arm.axis()).dot(turn * (arm.angle() * arm.axis()));
     return 0.5 * f.dot(stiffness * f) + 0.5 * spring * stretch * stretch + torsion - force.dot(moved);
   }
 };
+
+// The corner's kinematic pose's neighbour of least energy by NLopt equals `equilibrium` to 1e-6
+// of its move from the kinematic pose, in the wheel centre and the turn.
+void expect_energy_minimum(Energy& e, const Pose& equilibrium) {
+  ASSERT_TRUE(solve_corner(*e.m, {}, e.start).ok());
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 6);
+  nlopt_set_min_objective(
+      opt, [](unsigned, const double* x, double*, void* data) { return (*static_cast<const Energy*>(data))(x); }, &e);
+  nlopt_set_xtol_abs1(opt, 1e-11);
+  nlopt_set_maxeval(opt, 200000);
+  double x[6] = {0, 0, 0, 0, 0, 0}, value = 0;
+  const nlopt_result result = nlopt_optimize(opt, x, &value);
+  nlopt_destroy(opt);
+  ASSERT_GT(result, 0);
+  const Pose minimum = e.at(x);
+  const Vec3 c = e.m->wheel_centre;
+  const double deflection = (equilibrium.upright().apply(c) - c).norm();
+  EXPECT_GT(deflection, 0.5);
+  EXPECT_LT((minimum.upright().apply(c) - equilibrium.upright().apply(c)).norm(), 1e-6 * deflection);
+  const double turn = equilibrium.upright().rotation.angularDistance(e.start.upright().rotation);
+  EXPECT_GT(turn, 1e-4);
+  EXPECT_LT(minimum.upright().rotation.angularDistance(equilibrium.upright().rotation), 1e-6 * turn);
+}
 
 TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
   ModelSpec spec = test::gt3().spec;
@@ -172,25 +202,26 @@ TEST(Compliance, EquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
   Energy e{&model.corner(Corner::FL), k.rows.inverse(), 120, k.spring_length, load.centre_force, {},
            {{lower * per_rad, Point::CHAS_LowFor, Point::CHAS_LowAft, Point::UPRI_LowPnt},
             {upper * per_rad, Point::CHAS_UppFor, Point::CHAS_UppAft, Point::UPRI_UppPnt}}};
-  ASSERT_TRUE(solve_corner(*e.m, {}, e.start).ok());
+  expect_energy_minimum(e, s.pose);
+}
 
-  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 6);
-  nlopt_set_min_objective(
-      opt, [](unsigned, const double* x, double*, void* data) { return (*static_cast<const Energy*>(data))(x); }, &e);
-  nlopt_set_xtol_abs1(opt, 1e-11);
-  nlopt_set_maxeval(opt, 200000);
-  double x[6] = {0, 0, 0, 0, 0, 0}, value = 0;
-  const nlopt_result result = nlopt_optimize(opt, x, &value);
-  nlopt_destroy(opt);
-  ASSERT_GT(result, 0);
-  const Pose minimum = e.at(x);
-  const Vec3 c = e.m->wheel_centre;
-  const double deflection = (s.pose.upright().apply(c) - c).norm();
-  EXPECT_GT(deflection, 0.5);
-  EXPECT_LT((minimum.upright().apply(c) - s.pose.upright().apply(c)).norm(), 1e-6 * deflection);
-  const double turn = s.pose.upright().rotation.angularDistance(e.start.upright().rotation);
-  EXPECT_GT(turn, 1e-4);
-  EXPECT_LT(minimum.upright().rotation.angularDistance(s.pose.upright().rotation), 1e-6 * turn);
+// The semi-trailing arm on translational bushings at both pivots (the second's stiffness along
+// the axis unused: its point slides on it), turning in them against their rotational
+// stiffness about every axis (both bushings' in hardpoint coordinates summed, the arm's turn
+// from static as a rotation vector), and the tyre; a force at the wheel centre.
+TEST(Compliance, SemiTrailingArmEquilibriumIsTheMinimumOfTheTotalPotentialEnergy) {
+  ModelSpec spec = semi_trailing().spec;
+  add_bushings(spec, 1.0);
+  const Vec3 front(40, 60, 25), aft(30, 20, 50);  // N m/deg about x, y, z
+  for (BushingSpec& b : spec.axle(Axle::Rear).bushings) b.rotational = b.point == "CHAS_ArmFor" ? front : aft;
+  const Model model = build_model(spec);
+  const WheelLoad load{Vec3::Zero(), Vec3::Zero(), {-1500, 2500, 1200}};
+  const Solved s = compliant(model, Corner::RL, {}, load);
+  const CornerCompliance k = corner_compliance(model, Corner::RL);
+  const double per_rad = 1000 / rad(1);  // N mm/rad per N m/deg
+  Energy e{&model.corner(Corner::RL), k.rows.inverse(), *spec.axle(Axle::Rear).spring_rate, k.spring_length,
+           load.centre_force, {}, {}, Eigen::Matrix3d((front + aft).asDiagonal()) * per_rad};
+  expect_energy_minimum(e, s.pose);
 }
 
 // The planar double wishbone with a vertical steering axis through (0, 700) (upper ball joint
@@ -325,6 +356,38 @@ TEST(Compliance, ArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
     EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
     EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
     EXPECT_NEAR(gradient(r, "kc_bump_camber").value[std::size_t(c)], 0, 1e-12) << corner_name(c);
+  }
+}
+
+// The semi-trailing example's rear, no spring, a rigid tyre, its arm turning in pivot bushings
+// stiff only in torsion about the pivot axis (their x axes along it): k_t = 60 + 40 N m/deg. The
+// arm turns by theta about a = (P2 - P1) / |P2 - P1|, P1 = CHAS_ArmFor (-2250, 560, 310), P2 =
+// CHAS_ArmAft (-2370, 210, 290), |P2 - P1| = 370.54; the wheel centre W = (-2565, 710, 304)
+// rises at (a x (W - P1)).z = ((-120) 150 - (-350)(-315)) / 370.54 = -346.11 mm/rad, and so
+// does the contact patch (zero camber at design: the lowest point's height changes only with
+// the centre's). Virtual work: F dz = k_t theta dtheta, so F per mm of wheel travel at the
+// design position is k_t / 346.11^2 (k_t in N mm/rad): 47.8 N/mm.
+TEST(Compliance, SemiTrailingArmPivotBushingsInTorsionGiveTheHandComputedWheelRate) {
+  ModelSpec spec = rigid(semi_trailing().spec);
+  AxleSpec& rear = spec.axle(Axle::Rear);
+  rear.spring_rate.reset();
+  const Vec3 P1(-2250, 560, 310), P2(-2370, 210, 290), W(-2565, 710, 304), a = (P2 - P1).normalized();
+  Eigen::Matrix3d along;  // x along the axis, z across it: (0, -20, 350) . (-120, -350, -20) = 0
+  along.col(0) = a;
+  along.col(2) = Vec3(0, -20, 350).normalized();
+  along.col(1) = along.col(2).cross(along.col(0));
+  const Vec3 rigid_translation = Vec3::Constant(kRigid);
+  rear.bushings = {{"CHAS_ArmFor", rigid_translation, along, Vec3(60, 0, 0)},
+                   {"CHAS_ArmAft", rigid_translation, along, Vec3(40, 0, 0)}};
+  const Model model = build_model(spec);
+  const KcResult r = kc_rig(model, small_steps());
+  ASSERT_FALSE(r.failure) << r.failure->message();
+  const double rise = a.cross(W - P1).z();
+  EXPECT_NEAR(rise, -128250 / 370.54, 0.01);
+  const double k_t = 100 * 1000 / rad(1), hand = k_t / (rise * rise);  // N/mm
+  for (Corner c : {Corner::RL, Corner::RR}) {
+    EXPECT_NEAR(gradient(r, "kc_wheel_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
+    EXPECT_NEAR(gradient(r, "kc_ride_rate").value[std::size_t(c)], hand, 1e-6 * hand) << corner_name(c);
   }
 }
 

@@ -94,7 +94,7 @@ TEST(ForcesCommand, BadCompliance) {
   f = with("unknown", "  bushings:\n    CHAS_Foo: {stiffness: [1000, 1000, 1000]}\n");
   expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_Foo: a bushing must sit");
   f = with("rotational_link", "  bushings:\n    CHAS_TiePnt: {stiffness: [1000, 1000, 1000], rotational: [1, 1, 1]}\n");
-  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_TiePnt.rotational: only an A-arm's pivot");
+  expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_TiePnt.rotational: only an arm's pivot turns in its bushing \\(here: CHAS_LowFor, CHAS_LowAft, CHAS_UppFor, CHAS_UppAft\\)");
   f = with("rotational_negative", "  bushings:\n    CHAS_UppAft: {stiffness: [rigid, rigid, rigid], rotational: [0, -2, 1]}\n");
   expect_error(hardpoint("check " + f), f + ":15: front.bushings.CHAS_UppAft.rotational: expected a stiffness of zero or more \\(N m/deg\\), got -2");
   f = with("rotational_infinite", "  bushings:\n    CHAS_LowFor: {stiffness: [rigid, rigid, rigid], rotational: [.inf, 0, 0]}\n");
