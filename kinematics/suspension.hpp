@@ -70,7 +70,7 @@ struct SuspensionTypeInfo {
   bool link_axes = false;
   // A type turning about one chassis axis through these two pivots (a semi-trailing arm): it
   // has no steering axis (nor tie rod), and that axis is its instant axis.
-  std::optional<std::pair<Point, Point>> pivot;
+  std::optional<std::pair<Point, Point>> pivot = std::nullopt;
   bool has_steering_axis() const { return !pivot; }
   bool has(Point p) const;
 };

@@ -62,7 +62,7 @@ TEST(ExitStatus, AnInputThatCannotBeReadIsThree) {
   EXPECT_EQ(dir.status, 3);
   EXPECT_THAT(dir.err, HasSubstr(": is a directory, expected a model or study file"));
   // A load-case input is named as one, by `forces` and `simulate` alike.
-  for (const std::string command : {"forces " + kGt3, "simulate " + kGt3 + " --motion heave --range 0:0:1"}) {
+  for (const std::string& command : {"forces " + kGt3, "simulate " + kGt3 + " --motion heave --range 0:0:1"}) {
     const Outcome cases = hardpoint(command + " --case " + std::string(HARDPOINT_SOURCE_DIR));
     EXPECT_EQ(cases.status, 3) << command;
     EXPECT_THAT(cases.err, HasSubstr(std::string(HARDPOINT_SOURCE_DIR) + ": is a directory, expected a load-case file"))

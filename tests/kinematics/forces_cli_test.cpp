@@ -107,7 +107,7 @@ TEST(ForcesCommand, BadCompliance) {
 // corner; the summary's JSON alone on standard output is the mirror image side to side.
 TEST(ForcesCommand, TorsionBarsAndThirdSpringsAreRefusedNamingTheFileAndAxle) {
   const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml";
-  for (const std::string command : {"forces " + model + " --case combined", "kc " + model})
+  for (const std::string& command : {"forces " + model + " --case combined", "kc " + model})
     expect_error(hardpoint(command), model + ": front axle: its third spring couples the two rockers, which the member "
                                              "forces and the K&C rig do not carry yet");
 }

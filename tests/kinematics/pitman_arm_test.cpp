@@ -135,11 +135,11 @@ TEST(PitmanArm, TheTruckFrontKeepsItsTieRodsAndTurnsBothWheelsLeft) {
     const double arm = value(r, i, "pitman_arm_angle_front");
     EXPECT_NEAR(std::abs(arm), std::abs(steer) / 16, 1e-12);
     EXPECT_GE(arm * steer * value(r, 0, "pitman_arm_angle_front") * value(r, 0, "steer_deg"), 0);
-    if (steer > 0) EXPECT_GT(value(r, i, "steer_angle_front"), 0);  // positive steering turns left
-    if (steer < 0) EXPECT_LT(value(r, i, "steer_angle_front"), 0);
+    if (steer > 0) { EXPECT_GT(value(r, i, "steer_angle_front"), 0); }  // positive steering turns left
+    if (steer < 0) { EXPECT_LT(value(r, i, "steer_angle_front"), 0); }
     // Left turn: the left wheel toes out (toe < 0), the right one in, for every step.
-    if (steer != 0) EXPECT_LT(value(r, i, "toe_fl") * steer, 0);
-    if (steer != 0) EXPECT_GT(value(r, i, "toe_fr") * steer, 0);
+    if (steer != 0) { EXPECT_LT(value(r, i, "toe_fl") * steer, 0); }
+    if (steer != 0) { EXPECT_GT(value(r, i, "toe_fr") * steer, 0); }
   }
   EXPECT_EQ(r.layout.find("rack_travel_front"), std::nullopt);
   // The steering ratio (the solve's derivative, through the linkage's rates) against the central

@@ -43,7 +43,7 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
         EXPECT_EQ(find_column(r.layout.columns[i]), c) << r.layout.columns[i];
         EXPECT_EQ(r.layout.find(c), i) << r.layout.columns[i];
         if (c.kind == Column::Kind::Channel) written.insert(c.channel);
-        if (c.kind == Column::Kind::Channel) EXPECT_FALSE(c.info().kc) << r.layout.columns[i];
+        if (c.kind == Column::Kind::Channel) { EXPECT_FALSE(c.info().kc) << r.layout.columns[i]; }
       }
       EXPECT_EQ(r.layout.ids[0].kind, Column::Kind::Input);
     }

@@ -650,7 +650,7 @@ TEST(ThirdSpring, OnTheTBarItsLengthIsTheHandValueOfTheTurnedShaft) {
       EXPECT_NEAR(test::value(r, i, "third_spring_length_front"), length, 1e-9) << motion_name(m) << " " << r.at(i, 0);
       EXPECT_NEAR(test::value(r, i, "third_spring_travel_front"), 120 - length, 1e-9) << motion_name(m) << " " << r.at(i, 0);
     }
-    if (m == Motion::Heave) EXPECT_GT(std::abs(test::value(r, 0, "third_spring_travel_front")), 0.5);  // it does move
+    if (m == Motion::Heave) { EXPECT_GT(std::abs(test::value(r, 0, "third_spring_travel_front")), 0.5); }  // it does move
   }
 }
 

@@ -219,7 +219,7 @@ TEST(SolidAxle, LinksKeepTheirLengthsAndTheWheelsTouchTheGroundOverEveryMotion) 
       sweep(m, roll, to, step, [&](double v, const Step& st, const Pose& pose, const SolidAxleReport& r) {
         // Exactly where the links are not redundant; redundant ones (the Watt's linkage with
         // parallel links) bind in roll by at most what the solve reports.
-        if (m.redundant == 0) EXPECT_EQ(r.bind, 0) << name;
+        if (m.redundant == 0) { EXPECT_EQ(r.bind, 0) << name; }
         for (const AxleLink& l : m.links)
           EXPECT_NEAR(length(m, pose, l), length(m, rest, l), r.bind + 1e-9) << name << " " << v << " " << l.label();
         const SolidAxleChannels c = solid_axle_channels(m, st.in, pose, st.body, r, 3000, {.cg_height = 600});

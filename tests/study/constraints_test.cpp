@@ -131,7 +131,7 @@ TEST(Constraints, TheConstrainedCaseStudyFindsAFeasibleDesignOnHardSeeds) {
     ASSERT_GT(result.best.size(), 0u) << "seed " << seed << ": no feasible design in 6,000 evaluations";
     const auto values = p.constraint_values(result.best.genome(0));
     for (std::size_t k = 0; k < values.size(); ++k) {
-      if (p.hard(k)) EXPECT_EQ(values[k].violation, 0.0) << "seed " << seed << ": " << p.constraint_names()[k];
+      if (p.hard(k)) { EXPECT_EQ(values[k].violation, 0.0) << "seed " << seed << ": " << p.constraint_names()[k]; }
     }
   }
 }

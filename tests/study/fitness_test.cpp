@@ -23,7 +23,7 @@ Study planar_study(Objective o) {
   const Vec3 p = at(s.baseline.axle(Axle::Front).left, "UPRI_TiePnt");
   v.region = genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5);
   s.design = {v};
-  s.evaluations = {{"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}}};
+  s.evaluations = {{"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}, {}, {}}};
   o.name = "toe";
   o.channel = "toe_fl";
   s.objectives = {o};

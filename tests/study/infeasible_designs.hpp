@@ -23,8 +23,8 @@ inline study::Study infeasible_study() {
               DesignVariable{"CHAS_TiePnt", Axle::Front, true, Side::Left, box({100, -10, 100}, {200, 250, 200})},
               DesignVariable{"UPRI_LowPnt", Axle::Front, false, Side::Left, box({-50, 200, 100}, {50, 750, 200})},
               DesignVariable{"UPRI_TiePnt", Axle::Front, false, Side::Left, box({100, 200, 100}, {200, 750, 200})}};
-  s.evaluations = {{"small", SweepSpec{Motion::Heave, -1, 1, 1, {}, {}, {}}},
-                   {"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}}};
+  s.evaluations = {{"small", SweepSpec{Motion::Heave, -1, 1, 1, {}, {}, {}}, {}, {}},
+                   {"heave", SweepSpec{Motion::Heave, -40, 40, 10, {}, {}, {}}, {}, {}}};
   study::Objective o;
   o.name = "toe";
   o.evaluation = 1;

@@ -22,7 +22,7 @@ Study kpi_study() {
   DesignVariable v{"UPRI_UppPnt", Axle::Front, true, Side::Left,
                    genetic::Region<3>::sphere({p.x(), p.y(), p.z()}, 5)};
   s.design = {v};
-  s.evaluations = {{"static", SweepSpec{Motion::Heave, 0, 0, 1, {}, {}, {}}}};
+  s.evaluations = {{"static", SweepSpec{Motion::Heave, 0, 0, 1, {}, {}, {}}, {}, {}}};
   Objective kpi, camber;
   kpi.name = "kpi";
   kpi.channel = "kpi_fl";  // target 0, weight 1, scaling 1: one step, f = |kpi|
