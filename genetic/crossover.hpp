@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <type_traits>
 #include <variant>
 
 #include "genetic/operator.hpp"
@@ -84,12 +87,58 @@ struct Sbx {
   }
 };
 
-using Crossover = std::variant<UniformCrossover, BlxLinear, BlxVoluminal, Sbx>;
+// The genomes differential evolution draws beside its target: three other members of the
+// population, distinct, and the population's best (the engine draws them, ga.hpp).
+template <std::size_t D>
+struct Donors {
+  std::span<const Gene<D>> best, r0, r1, r2;
+};
 
+// Differential evolution's variation (Storn and Price 1997) of a whole genome, the first parent
+// being its target: the mutant v = r0 + best (x_best - r0) + f (r1 - r2) (best 0: DE/rand/1,
+// 1: DE/best/1, between: DE/rand-to-best/1), and the child takes each coordinate from v with
+// probability cr, else from the target; one coordinate, drawn first, always from v (binomial
+// crossover), so that the child differs from its target.
+struct DifferentialEvolution {
+  static constexpr std::string_view name = "de";
+  double f = 0.5;
+  double cr = 0.9;
+  double best = 0.0;
+  static constexpr auto parameters() {
+    return std::tuple{Parameter{"f", &DifferentialEvolution::f}, Parameter{"cr", &DifferentialEvolution::cr},
+                      Parameter{"best", &DifferentialEvolution::best}};
+  }
+  void validate(std::size_t population) const {
+    require(f >= 0.0 && f <= 2.0, "crossover.f", "in [0, 2]", f);  // false for NaN
+    require(cr >= 0.0 && cr <= 1.0, "crossover.cr", "in [0, 1]", cr);
+    require(best >= 0.0 && best <= 1.0, "crossover.best", "in [0, 1]", best);
+    require(population >= 4, "population_size", "at least 4 for crossover de (a target and three donors)", population);
+  }
+  template <std::size_t D>
+  void vary(std::span<const Gene<D>> target, const Donors<D>& d, Random& random, std::span<Gene<D>> child) const {
+    const std::size_t forced = random.below(target.size() * D);
+    for (std::size_t l = 0; l < target.size(); ++l)
+      for (std::size_t c = 0; c < D; ++c) {
+        const bool mutant = l * D + c == forced || random.uniform() < cr;
+        child[l][c] = mutant ? d.r0[l][c] + best * (d.best[l][c] - d.r0[l][c]) + f * (d.r1[l][c] - d.r2[l][c])
+                             : target[l][c];
+      }
+  }
+};
+
+using Crossover = std::variant<UniformCrossover, BlxLinear, BlxVoluminal, Sbx, DifferentialEvolution>;
+
+// One child gene of a gene-wise crossover (every alternative but DifferentialEvolution, which
+// varies whole genomes: make_child).
 template <std::size_t D>
 Gene<D> cross(const Gene<D>& a, const Gene<D>& b, const Region<D>& region, const Crossover& crossover,
               Random& random) {
-  return std::visit([&](const auto& c) { return c.cross(a, b, region, random); }, crossover);
+  return std::visit([&](const auto& c) -> Gene<D> {
+    if constexpr (std::is_same_v<std::decay_t<decltype(c)>, DifferentialEvolution>)
+      throw std::logic_error("genetic: crossover de varies whole genomes, not one gene");
+    else
+      return c.cross(a, b, region, random);
+  }, crossover);
 }
 
 }  // namespace genetic

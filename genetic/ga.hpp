@@ -211,7 +211,7 @@ class Engine {
       const bool paired = tournament && 2 * i + 1 < g;
       const std::size_t a = paired ? 2 * i : random.below(g);
       const std::size_t b = paired ? 2 * i + 1 : g > 1 ? (a + 1 + random.below(g - 1)) % g : a;
-      breed(pop.genome(group_[a]), pop.genome(group_[b]), random, offspring_.genome(i));
+      breed(pop, group_[a], group_[b], random, offspring_.genome(i));
     }
     const std::size_t failed = evaluate(offspring_);
     assess(offspring_, options_.overall);
@@ -223,17 +223,28 @@ class Engine {
     state.log.push_back(row(state, generation, evaluations, failed_evaluations));
   }
 
-  // A child equal to a parent would waste its evaluation and crowd the population: it is
-  // redrawn, a bounded number of times (identical parents without mutation cannot differ).
-  void breed(std::span<const Gene<D>> a, std::span<const Gene<D>> b, Random& random,
-             std::span<Gene<D>> child) const {
+  // The child of members a and b of the population sorted into order_. A child equal to a
+  // parent would waste its evaluation and crowd the population: it is redrawn, a bounded number
+  // of times (identical parents without mutation cannot differ).
+  void breed(const Population<D>& pop, std::size_t a, std::size_t b, Random& random, std::span<Gene<D>> child) const {
+    const auto pa = pop.genome(a), pb = pop.genome(b);
     const auto same = [&](std::span<const Gene<D>> parent) {
       return std::equal(child.begin(), child.end(), parent.begin());
     };
+    const bool de = std::holds_alternative<DifferentialEvolution>(options_.crossover);
     for (int attempt = 0; attempt < 10; ++attempt) {
-      make_child<D>(a, b, loci_, options_, random, child);
-      if (!same(a) && !same(b)) return;
+      make_child<D>(pa, pb, loci_, options_, random, child, de ? donors(pop, a, random) : Donors<D>{});
+      if (!same(pa) && !same(pb)) return;
     }
+  }
+
+  // Differential evolution's: three distinct members other than the target, uniformly, and the best.
+  Donors<D> donors(const Population<D>& pop, std::size_t target, Random& random) const {
+    std::size_t r[3];
+    for (std::size_t k = 0; k < 3; ++k) do
+        r[k] = random.below(pop.size());
+      while (r[k] == target || std::find(r, r + k, r[k]) != r + k);
+    return {pop.genome(order_[0]), pop.genome(r[0]), pop.genome(r[1]), pop.genome(r[2])};
   }
 
   std::optional<StopReason> stop_reason(const State<D>& state) const {

@@ -87,6 +87,54 @@ TEST(Crossover, SbxIsSymmetricAboutTheParentsAndBounded) {
   EXPECT_NEAR(sum / n, 0.5 * 0.45 + 0.5 * 0.5, 0.002);
 }
 
+// Two loci; the donors are small integers so that every mutant coordinate is done by hand.
+const std::vector<Gene<3>> de_target{{0, 0, 0}, {0, 0, 0}}, de_best{{10, 10, 10}, {20, 20, 20}},
+    de_r0{{2, 4, 6}, {8, 10, 12}}, de_r1{{3, 3, 3}, {1, 1, 1}}, de_r2{{1, 1, 1}, {1, 5, 9}};
+const genetic::Donors<3> de_donors{de_best, de_r0, de_r1, de_r2};
+
+TEST(Crossover, DifferentialEvolutionsMutantByHand) {
+  // v = r0 + best (x_best - r0) + f (r1 - r2), f = 0.5, best = 0.5:
+  //   locus 0: (2, 4, 6) + 0.5 (8, 6, 4) + 0.5 (2, 2, 2) = (7, 8, 9)
+  //   locus 1: (8, 10, 12) + 0.5 (12, 10, 8) + 0.5 (0, -4, -8) = (14, 13, 12)
+  const genetic::DifferentialEvolution de{.f = 0.5, .cr = 1.0, .best = 0.5};
+  std::vector<Gene<3>> child(2);
+  Random r = stream(0);
+  de.vary<3>(de_target, de_donors, r, child);  // cr 1: every coordinate from the mutant
+  EXPECT_EQ(child, (std::vector<Gene<3>>{{7, 8, 9}, {14, 13, 12}}));
+  // best 0 (DE/rand/1), f = 1: r0 + r1 - r2 = (4, 6, 8), (8, 6, 4).
+  r = stream(0);
+  genetic::DifferentialEvolution{.f = 1.0, .cr = 1.0, .best = 0.0}.vary<3>(de_target, de_donors, r, child);
+  EXPECT_EQ(child, (std::vector<Gene<3>>{{4, 6, 8}, {8, 6, 4}}));
+}
+
+TEST(Crossover, DifferentialEvolutionsBinomialCrossover) {
+  const genetic::DifferentialEvolution de{.f = 0.5, .cr = 0.0, .best = 0.5};
+  const std::vector<double> mutant{7, 8, 9, 14, 13, 12};  // the hand-computed mutant above
+  std::vector<int> forced(6, 0);
+  for (std::uint64_t i = 0; i < 600; ++i) {
+    std::vector<Gene<3>> child(2);
+    Random r = stream(i);
+    de.vary<3>(de_target, de_donors, r, child);  // cr 0: the forced coordinate alone from the mutant
+    int from_mutant = 0;
+    for (std::size_t k = 0; k < 6; ++k)
+      if (child[k / 3][k % 3] != 0.0) {
+        EXPECT_EQ(child[k / 3][k % 3], mutant[k]);
+        ++from_mutant, ++forced[k];
+      }
+    EXPECT_EQ(from_mutant, 1);
+  }
+  for (int n : forced) EXPECT_GT(n, 60);  // each of the 6 forced about 100 times
+  // For fixed draws: the forced coordinate is the first draw (below 6), then one uniform per
+  // other coordinate, the mutant's where it is below cr = 0.5.
+  Random draws = stream(7), r = stream(7);
+  const std::size_t k_forced = draws.below(6);
+  std::vector<Gene<3>> expected(2), child(2);
+  for (std::size_t k = 0; k < 6; ++k)
+    expected[k / 3][k % 3] = k == k_forced || draws.uniform() < 0.5 ? mutant[k] : 0.0;
+  genetic::DifferentialEvolution{.f = 0.5, .cr = 0.5, .best = 0.5}.vary<3>(de_target, de_donors, r, child);
+  EXPECT_EQ(child, expected);
+}
+
 TEST(Mutation, GaussianHasTheRequestedRateAndSigma) {
   Options o;
   o.mutation = genetic::GaussianMutation{.sigma = 2.0};

@@ -114,12 +114,22 @@ Options nsga3_options(const genetic::problems::Benchmark& dtlz2, std::size_t thr
   return o;
 }
 
+// Differential evolution's variation (its donors drawn by the engine) in the steady state.
+Options de_options(std::size_t threads) {
+  Options o = zdt_options(threads);
+  o.crossover = genetic::DifferentialEvolution{.f = 0.6, .cr = 0.8, .best = 0.3};
+  o.mutation_rate = 0.0;
+  o.replacement = genetic::SteadyState{.size = 20};
+  return o;
+}
+
 TEST(Run, OneAndThreeThreadsAreBitIdentical) {
   const genetic::problems::Benchmark zdt1("zdt1");
   expect_same_run(genetic::optimize(zdt1, zdt_options(1)), genetic::optimize(zdt1, zdt_options(3)));
   const genetic::problems::Benchmark dtlz2("dtlz2", 5);
   expect_same_run(genetic::optimize(dtlz2, nsga3_options(dtlz2, 1)),
                   genetic::optimize(dtlz2, nsga3_options(dtlz2, 3)));
+  expect_same_run(genetic::optimize(zdt1, de_options(1)), genetic::optimize(zdt1, de_options(3)));
 }
 
 TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
@@ -191,6 +201,7 @@ TEST(Run, ResumedRunEqualsUninterrupted) {
   const genetic::problems::Benchmark dtlz2("dtlz2", 5);
   expect_resume_equals_uninterrupted(dtlz2, [&](std::size_t threads) { return nsga3_options(dtlz2, threads); });
   expect_resume_equals_uninterrupted(ShapesProblem{}, shapes_options);
+  expect_resume_equals_uninterrupted(genetic::problems::Benchmark("zdt1"), de_options);
 }
 
 TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
@@ -368,6 +379,14 @@ TEST(Options, ValidateNamesTheBadField) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o = Options{};
   o.crossover = genetic::Sbx{.eta = -1};
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = Options{};
+  o.crossover = genetic::DifferentialEvolution{.cr = NAN};
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o.crossover = genetic::DifferentialEvolution{.f = 3};
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o.crossover = genetic::DifferentialEvolution{};
+  o.population_size = 3;  // a target and three other members
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o = Options{};
   o.mutation_rate = NAN;
