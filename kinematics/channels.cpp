@@ -452,6 +452,22 @@ void for_each_column(const ChannelLayout& layout, Emit&& emit) {
       col.channel = ChannelId::link_force_max;
       emit(col, [i = int(c)](const StepChannels& ch, const StepGeometry&) { return ch.link_force_max[i]; });
     }
+  if (layout.forces)
+    for (Axle a : kAxles) {
+      if (!layout.solid[int(a)]) continue;
+      Column col{Column::Kind::Channel};
+      for (const ChannelLayout::AxleMemberColumn& m : layout.solid_members[int(a)]) {
+        col.channel = m.channel;
+        if (m.side) col.corner = corner_of(a, *m.side);
+        col.axle = a;
+        emit(col, [i = int(a), k = m.index](const StepChannels& ch, const StepGeometry&) { return ch.solid_force[i][k]; });
+      }
+      col.channel = ChannelId::link_force_max;
+      for (Side side : {Side::Left, Side::Right}) {
+        col.corner = corner_of(a, side);
+        emit(col, [i = int(corner_of(a, side))](const StepChannels& ch, const StepGeometry&) { return ch.link_force_max[i]; });
+      }
+    }
   if (!layout.positions) return;
   for (Corner c : kCorners) {
     if (!present[int(axle_of(c))]) continue;
@@ -549,6 +565,13 @@ ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positi
     if (const SolidAxleModel* s = model.solid_axle(a)) {
       layout.solid[int(a)] = true;
       layout.rates[int(a)] = s->spec.spring_rate.has_value();
+      if (forces) {  // its links (a three-link's central upper link has a channel of its own), its springs
+        std::size_t k = 0;
+        for (const AxleLink& l : s->links)
+          layout.solid_members[int(a)].push_back(
+              {!l.side && l.name == "upper_link" ? ChannelId::force_central_upper_link : member_channel(l.name)->id, l.side, k++});
+        for (Side side : {Side::Left, Side::Right}) layout.solid_members[int(a)].push_back({ChannelId::force_spring, side, k++});
+      }
     }
     if (forces && model.has(a)) {
       const CornerStatics s = corner_statics(model.corner(corner_of(a, Side::Left)));

@@ -111,6 +111,8 @@ double average_steer_deg(double toe_left, double toe_right);
 // The most members a corner has (forces.hpp CornerStatics): legs, tie rod, rod, drop link,
 // spring, damper.
 inline constexpr std::size_t kMaxMembers = 10;
+// A solid axle's (solid_axle_forces.hpp SolidAxleForces): its links and its two springs.
+inline constexpr std::size_t kMaxAxleMembers = 8;
 
 struct StepChannels {
   std::array<CornerChannels, 4> corner;
@@ -122,6 +124,7 @@ struct StepChannels {
   std::array<std::array<double, kMaxMembers>, 4> member_force;
   std::array<double, 4> link_force_max;
   std::array<SolidAxleChannels, 2> solid;  // by axle, a solid axle's
+  std::array<std::array<double, kMaxAxleMembers>, 2> solid_force;  // under a load, by axle: its members' (N)
 };
 
 // The corners' geometry of one step, by corner; null for a corner no kept column reads.
@@ -162,6 +165,13 @@ struct ChannelLayout {
   };
   bool forces = false;
   std::array<std::vector<MemberColumn>, 2> members;
+  // A solid axle's members (SolidAxleForces order): a side's column per wheel, or the axle's.
+  struct AxleMemberColumn {
+    ChannelId channel;
+    std::optional<Side> side;
+    std::size_t index;  // into StepChannels::solid_force
+  };
+  std::array<std::vector<AxleMemberColumn>, 2> solid_members;
   std::array<bool, 2> axle_forces{};
   std::vector<ColumnValue> values;      // per kept column after the input, in order (write_row)
   // The K&C rig's summary (make_kc): the columns are the rig's gradients the model has (their

@@ -159,6 +159,21 @@ constexpr ChannelInfo kRegistry[] = {
      .definition = "with a load: the spring element, tension + (carrying the car: negative)", .needs = Needs::Load, .member = "spring"},
     {.id = ChannelId::link_force_max, .name = "link_force_max", .unit = "N", .scope = Scope::Corner,
      .definition = "with a load: the largest |force| of the corner's links (every member but spring and damper)", .needs = Needs::Load},
+    // A solid axle's members under a load (solid_axle_forces.hpp): a side's per wheel, one across
+    // the car per axle; its springs are force_spring and link_force_max a wheel's side's and the
+    // central links.
+    {.id = ChannelId::force_lower_link, .name = "force_lower_link", .unit = "N", .scope = Scope::Corner,
+     .definition = "with a load, solid axles: the lower link AXLE_LowLnk-CHAS_LowLnk, tension +", .needs = Needs::Load, .member = "lower_link"},
+    {.id = ChannelId::force_upper_link, .name = "force_upper_link", .unit = "N", .scope = Scope::Corner,
+     .definition = "with a load, four-link solid axles: the upper link AXLE_UppLnk-CHAS_UppLnk, tension +", .needs = Needs::Load, .member = "upper_link"},
+    {.id = ChannelId::force_central_upper_link, .name = "force_central_upper_link", .unit = "N", .scope = Scope::Axle,
+     .definition = "with a load, three-link solid axles: the upper link AXLE_UppLnk-CHAS_UppLnk, tension +", .needs = Needs::Load},
+    {.id = ChannelId::force_panhard_rod, .name = "force_panhard_rod", .unit = "N", .scope = Scope::Axle,
+     .definition = "with a load, solid axles: the Panhard rod AXLE_PanPnt-CHAS_PanPnt, tension +", .needs = Needs::Load, .member = "panhard_rod"},
+    {.id = ChannelId::force_watt_upper_link, .name = "force_watt_upper_link", .unit = "N", .scope = Scope::Axle,
+     .definition = "with a load, solid axles: the Watt's linkage's upper link WATT_UppPnt-CHAS_WatUpp, tension +", .needs = Needs::Load, .member = "watt_upper_link"},
+    {.id = ChannelId::force_watt_lower_link, .name = "force_watt_lower_link", .unit = "N", .scope = Scope::Axle,
+     .definition = "with a load, solid axles: the Watt's linkage's lower link WATT_LowPnt-CHAS_WatLow, tension +", .needs = Needs::Load, .member = "watt_lower_link"},
     // The K&C rig's summary sheet (kc_rig.hpp, docs/forces.md): central differences over the
     // first steps either side of the design position, the compliant car on the rig's pads.
     {.id = ChannelId::kc_bump_steer, .name = "kc_bump_steer", .unit = "deg/mm", .scope = Scope::Corner,

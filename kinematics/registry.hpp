@@ -33,6 +33,8 @@ enum class ChannelId : std::uint8_t {
   force_lower_front_leg, force_lower_rear_leg, force_upper_front_leg, force_upper_rear_leg,
   force_lower_front_link, force_lower_rear_link, force_upper_front_link, force_upper_rear_link, force_tie_rod,
   force_toe_link, force_push_rod, force_pull_rod, force_drop_link, force_spring, link_force_max,
+  force_lower_link, force_upper_link, force_central_upper_link, force_panhard_rod, force_watt_upper_link,
+  force_watt_lower_link,
   // The K&C rig's summary sheet (kc_rig.hpp): a study's K&C evaluation, never a sweep's column.
   kc_bump_steer, kc_bump_camber, kc_wheel_rate, kc_ride_rate, kc_roll_steer, kc_roll_camber, kc_lateral_steer,
   kc_lateral_camber, kc_lateral_stiffness, kc_opposed_lateral_steer, kc_opposed_lateral_camber,

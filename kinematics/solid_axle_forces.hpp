@@ -32,7 +32,7 @@ struct AxlePickupForce {
 
 struct SolidAxleForces {
   // The links in SolidAxleModel::links order, then the springs (left, right).
-  FixedList<AxleMemberForce, 8> members;
+  FixedList<AxleMemberForce, kMaxAxleMembers> members;
   FixedList<AxlePickupForce, 8> pickups;  // each link's and spring's chassis end
   Vec3 watt_pivot = Vec3::Zero();  // N: the Watt's centre bar's force on the axle at AXLE_WatPiv, ground frame
   // N: the ground rows' multipliers (left, right), the part of the loads the springs do not

@@ -594,6 +594,28 @@ Failure record(const Model& model, const ChannelLayout& layout, const Plan& plan
       }
     }
   }
+  // A solid axle's forces: link_force_max of a wheel is the largest of its side's links and the
+  // central ones.
+  for (Axle a : kAxles) {
+    if (!load || !layout.solid_needed[int(a)]) continue;
+    const std::array<Corner, 2> wheel{corner_of(a, Side::Left), corner_of(a, Side::Right)};
+    const SolidAxleForces f = solid_axle_forces(*model.solid_axle(a), ground_input(body), car.solid_pose[int(a)], body,
+                                                {(*load)[int(wheel[0])], (*load)[int(wheel[1])]});
+    if (!f.problem.empty()) {
+      SweepFailure x;
+      x.solid_axle = f.problem;
+      return as(wheel[0], x);
+    }
+    for (Corner c : wheel) ch.link_force_max[int(c)] = 0;
+    for (std::size_t k = 0; k < f.members.count; ++k) {
+      const AxleMemberForce& m = f.members.item[k];
+      ch.solid_force[int(a)][k] = m.force;
+      if (m.name == "spring") continue;
+      for (Corner c : wheel)
+        if (m.where == corner_name(c) || m.where == axle_name(a))
+          ch.link_force_max[int(c)] = std::max(ch.link_force_max[int(c)], std::abs(m.force));
+    }
+  }
   for (Axle a : kAxles)
     if (layout.solid_needed[int(a)])
       ch.solid[int(a)] = solid_axle_channels(*model.solid_axle(a), ground_input(body), car.solid_pose[int(a)], body,
@@ -608,12 +630,6 @@ void run_sweep(const Model& model, const SweepSpec& spec, const SweepOptions& op
                SweepResult& out) {
   spec.validate();
   opt.validate();
-  if (opt.load)
-    for (Axle a : kAxles)
-      if (model.solid_axle(a))
-        throw std::invalid_argument(fmt::format(
-            "the {} solid axle's member forces are not columns of a sweep yet: `hardpoint forces` gives them at a pose",
-            axle_name(a)));
   if ((spec.instant_roll || spec.instant_pitch) && !(model.has(Axle::Front) && model.has(Axle::Rear))) {
     const Axle other = model.has(Axle::Front) ? Axle::Rear : Axle::Front;
     throw std::invalid_argument(fmt::format(

@@ -162,46 +162,6 @@ TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   }
 }
 
-// The truck's solid rear axle: its members under rl, rr and rear; what reaches the chassis at
-// its pickups is, in every case of the shipped file, what the road puts on its wheels (the
-// file's rl and rr, summed by hand here: braking 2 x (-3600, 0, 4500), the left turn (0, 1900 +
-// 5900, 3300 + 8100), traction 2 x (5100, 0, 6500)).
-TEST(ForcesCommand, ASolidAxlesPickupsTakeItsWheelsLoads) {
-  const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
-  const fs::path csv = scratch("truck.csv");
-  const Outcome r = hardpoint("forces " + truck + " --case " + std::string(HARDPOINT_SOURCE_DIR) +
-                              "/examples/truck/load-cases.yaml --csv " + csv.string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("rear axle, four_link solid axle with a Panhard rod"), std::string::npos) << r.out;
-  const std::map<std::string, std::array<double, 3>> expected{
-      {"braking", {-7200, 0, 9000}}, {"left_turn", {0, 7800, 11400}}, {"traction", {10200, 0, 13000}}};
-  std::map<std::string, std::array<double, 3>> sum;
-  std::map<std::string, int> members;
-  std::istringstream lines(hardpoint::test::slurp(csv));
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<std::string> cell;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
-    if (cell[1] != "rl" && cell[1] != "rr" && cell[1] != "rear") continue;
-    if (cell[2] == "member") ++members[cell[0] + " " + cell[1]];
-    if (cell[2] != "pickup") continue;
-    for (int k = 0; k < 3; ++k) sum[cell[0]][std::size_t(k)] += std::stod(cell[std::size_t(8 + k)]);
-  }
-  for (const auto& [name, load] : expected) {
-    EXPECT_EQ(members[name + " rl"], 3) << name;  // lower and upper link, spring
-    EXPECT_EQ(members[name + " rr"], 3) << name;
-    EXPECT_EQ(members[name + " rear"], 1) << name;  // the Panhard rod
-    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(sum[name][k], load[k], 0.01) << name << " " << k;
-  }
-  // Not yet in a sweep: said so, not left out.
-  const Outcome sweep = hardpoint("simulate " + truck + " --motion heave --range -10:10:10 --case " +
-                                  std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/load-cases.yaml --case-name braking");
-  EXPECT_NE(sweep.status, 0);
-  EXPECT_NE(sweep.err.find("the rear solid axle's member forces are not columns of a sweep yet"), std::string::npos) << sweep.err;
-}
-
 // The CSV's rows as maps from column to value.
 std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
   std::istringstream lines(hardpoint::test::slurp(file));
@@ -218,6 +178,63 @@ std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
     for (std::string c; std::getline(s, c, ',') && k < header.size(); ++k) row[header[k]] = std::stod(c);
   }
   return rows;
+}
+
+// The truck's solid rear axle: its members under rl, rr and rear; what reaches the chassis at
+// its pickups is, in every case of the shipped file, what the road puts on its wheels (the
+// file's rl and rr, summed by hand here: braking 2 x (-3600, 0, 4500), the left turn (0, 1900 +
+// 5900, 3300 + 8100), traction 2 x (5100, 0, 6500)).
+TEST(ForcesCommand, ASolidAxlesPickupsTakeItsWheelsLoads) {
+  const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const fs::path csv = scratch("truck.csv");
+  const Outcome r = hardpoint("forces " + truck + " --case " + std::string(HARDPOINT_SOURCE_DIR) +
+                              "/examples/truck/load-cases.yaml --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("rear axle, four_link solid axle with a Panhard rod"), std::string::npos) << r.out;
+  const std::map<std::string, std::array<double, 3>> expected{
+      {"braking", {-7200, 0, 9000}}, {"left_turn", {0, 7800, 11400}}, {"traction", {10200, 0, 13000}}};
+  std::map<std::string, std::array<double, 3>> sum;
+  std::map<std::string, int> members;
+  std::map<std::string, double> braking;  // "member_where" -> N
+  std::istringstream lines(hardpoint::test::slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cell;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
+    if (cell[1] != "rl" && cell[1] != "rr" && cell[1] != "rear") continue;
+    if (cell[2] == "member") ++members[cell[0] + " " + cell[1]];
+    if (cell[2] == "member" && cell[0] == "braking") braking[cell[3] + "_" + cell[1]] = std::stod(cell[5]);
+    if (cell[2] != "pickup") continue;
+    for (int k = 0; k < 3; ++k) sum[cell[0]][std::size_t(k)] += std::stod(cell[std::size_t(8 + k)]);
+  }
+  for (const auto& [name, load] : expected) {
+    EXPECT_EQ(members[name + " rl"], 3) << name;  // lower and upper link, spring
+    EXPECT_EQ(members[name + " rr"], 3) << name;
+    EXPECT_EQ(members[name + " rear"], 1) << name;  // the Panhard rod
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(sum[name][k], load[k], 0.01) << name << " " << k;
+  }
+  // A sweep under the braking case has them as columns: at its static step the same as here,
+  // and link_force_max of a wheel the largest of its side's and the Panhard rod's.
+  const fs::path swept = scratch("truck-sweep.csv");
+  const Outcome sweep = hardpoint("simulate " + truck + " --motion heave --range -10:10:10 --case " +
+                                  std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/load-cases.yaml --case-name braking --csv " +
+                                  swept.string());
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const std::map<std::string, double> row = csv_rows(swept).at(1);
+  ASSERT_EQ(row.at("heave_mm"), 0);
+  for (const auto& [member, force] : braking) {
+    const std::string column = "force_" + member;
+    ASSERT_TRUE(row.count(column)) << column;
+    EXPECT_NEAR(row.at(column), force, 1e-3 * std::abs(force) + 1e-3) << column;
+  }
+  for (const std::string wheel : {"rl", "rr"})
+    EXPECT_NEAR(row.at("link_force_max_" + wheel),
+                std::max({std::abs(braking["lower_link_" + wheel]), std::abs(braking["upper_link_" + wheel]),
+                          std::abs(braking["panhard_rod_rear"])}),
+                1e-3 * std::abs(braking["lower_link_" + wheel]))
+        << wheel;
 }
 
 // `simulate --case`: a heave sweep under one case of a file has, at each step, the members'

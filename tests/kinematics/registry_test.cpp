@@ -24,14 +24,28 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   const Model pitman = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/pitman/model.yaml");
   // The truck: a solid axle's own channels.
   const Model truck = io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml");
-  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman, truck})
+  // Its rear as a three-link (the upper link on the centreline) with a Watt's linkage.
+  ModelSpec watt = truck.spec;
+  SolidAxleSpec axle = *watt.axle(Axle::Rear).solid_axle;
+  axle.links = AxleLinks::ThreeLink;
+  axle.lateral = LateralLocator::Watt;
+  axle.point[std::size_t(AxlePoint::CHAS_PanPnt)] = axle.point[std::size_t(AxlePoint::AXLE_PanPnt)] = std::nullopt;
+  axle.set(AxlePoint::AXLE_UppLnk, {-3380, 0, 560});
+  axle.set(AxlePoint::CHAS_UppLnk, {-2930, 0, 620});
+  axle.set(AxlePoint::AXLE_WatPiv, {-3300, 0, 420});
+  axle.set(AxlePoint::WATT_UppPnt, {-3300, 0, 500});
+  axle.set(AxlePoint::WATT_LowPnt, {-3300, 0, 340});
+  axle.set(AxlePoint::CHAS_WatUpp, {-3300, -500, 500});
+  axle.set(AxlePoint::CHAS_WatLow, {-3300, 500, 340});
+  watt.axle(Axle::Rear).solid_axle = std::make_shared<const SolidAxleSpec>(axle);
+  const Model truck_watt = build_model(watt);
+  for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman, truck, truck_watt})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {
       const Motion m = k < kMotions.size() ? kMotions[k] : Motion::Heave;
       SweepOptions opt;
       opt.positions = true;
       if (k == kMotions.size()) {
-        // Refused with a torsion bar, and on a solid axle (its forces are not sweep columns yet).
-        if (model.spec.axle(Axle::Front).actuation.torsion_bar || model.solid_axle(Axle::Rear)) continue;
+        if (model.spec.axle(Axle::Front).actuation.torsion_bar) continue;
         opt.load.emplace();
       }
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);

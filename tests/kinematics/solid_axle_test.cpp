@@ -73,6 +73,16 @@ SolidAxleSpec three_link() {
   return s;
 }
 
+// A three-link, its upper link on the centreline along x, with a Watt's linkage.
+SolidAxleSpec three_link_watt() {
+  SolidAxleSpec s = parallel_four_link(LateralLocator::Watt);
+  s.links = AxleLinks::ThreeLink;
+  const Vec3 x0(-3000, 0, 0);
+  s.set(A::AXLE_UppLnk, x0 + Vec3(0, 0, 550));
+  s.set(A::CHAS_UppLnk, x0 + Vec3(kL, 0, 550));
+  return s;
+}
+
 // The ground as the body sees it after heave (mm, body up) and roll (deg, ISO: right side down)
 // about the x axis on the ground (motion.hpp's default roll axis).
 struct Step {
@@ -168,6 +178,28 @@ TEST(SolidAxle, RollAxisOfAPanhardAxleRunsThroughTheRodAndParallelLinksGiveNoRol
   ASSERT_TRUE(r2.ok());
   EXPECT_NEAR(solid_axle_channels(inclined, st.in, p2, st.body, r2, 3000, vehicle).anti_squat,
               3000.0 / 600 * std::tan(rad(beta)) * 100, 1e-6);
+}
+
+TEST(SolidAxle, AThreeLinkWithAWattsLinkageRollsAboutTheWattsPivot) {
+  // By hand: its three links along x forbid every velocity along x at three points not on a
+  // line, so it turns about an axis along x; the Watt's links, level and either side of the bar,
+  // leave the pivot no lateral velocity at static, so the axis runs through the pivot, at its
+  // height; the links being level, no roll steer. Its links keep their lengths (not redundant).
+  const SolidAxleModel m = build_solid_axle(three_link_watt(), Axle::Rear);
+  EXPECT_EQ(m.redundant, 0);
+  const Step st = at(0, 0);
+  Pose pose = solid_axle_static_pose(m);
+  const SolidAxleReport r = solve_solid_axle(m, st.in, pose);
+  ASSERT_TRUE(r.ok());
+  const SolidAxleChannels c = solid_axle_channels(m, st.in, pose, st.body, r, 3000, {.cg_height = 600});
+  EXPECT_NEAR(c.roll_axis_z, m(A::AXLE_WatPiv, Side::Left).z(), 1e-6);
+  EXPECT_NEAR(c.axle_roll_steer, 0, 1e-12);
+  const Pose rest = solid_axle_static_pose(m);
+  for (const auto& [roll, to, step] : {std::tuple{false, 80.0, 10.0}, {false, -80.0, 10.0}, {true, 3.0, 0.5}, {true, -3.0, 0.5}})
+    sweep(m, roll, to, step, [&](double v, const Step&, const Pose& p, const SolidAxleReport& rep) {
+      EXPECT_EQ(rep.bind, 0) << v;
+      for (const AxleLink& l : m.links) EXPECT_NEAR(length(m, p, l), length(m, rest, l), 1e-9) << v << " " << l.label();
+    });
 }
 
 TEST(SolidAxle, WattsLinkagePivotKeepsToItsNearStraightLine) {
@@ -436,8 +468,7 @@ TEST(SolidAxle, ModelFileRefusesCornerPointsAndReadsBackWhatItWrites) {
 
 // For statics by hand: the lateral locator in the vertical plane of the wheel centres (so it turns
 // nothing about z) and the springs vertical above AXLE_SprPnt.
-SolidAxleSpec for_statics(LateralLocator lateral) {
-  SolidAxleSpec s = parallel_four_link(lateral);
+SolidAxleSpec for_statics(SolidAxleSpec s) {
   const Vec3 x0(-3000, 0, 0);
   s.set(A::CHAS_SprPnt, *s.point[std::size_t(A::AXLE_SprPnt)] + Vec3(0, 0, 300));
   for (std::size_t i = std::size_t(A::CHAS_PanPnt); i < kAxlePointCount; ++i)
@@ -479,14 +510,16 @@ TEST(SolidAxleForces, ALateralLoadGoesToThePanhardRodOrTheWattsLinkageAndItsRoll
   // 2 Fy h, which the vertical springs at y = +-600 hold as a couple: T_left = -Fy h / 600 =
   // -T_right. Nothing along x or about z: the trailing links carry nothing.
   const double fy = 2500;
-  for (LateralLocator lateral : {LateralLocator::Panhard, LateralLocator::Watt}) {
-    const SolidAxleModel m = build_solid_axle(for_statics(lateral), Axle::Rear);
+  for (const SolidAxleSpec& spec : {parallel_four_link(LateralLocator::Panhard), parallel_four_link(LateralLocator::Watt),
+                                    three_link_watt()}) {
+    const LateralLocator lateral = spec.lateral;
+    const SolidAxleModel m = build_solid_axle(for_statics(spec), Axle::Rear);
     const Solved s = solved_at(m, 0, 0);
     const SolidAxleForces f = solid_axle_forces(m, s.st.in, s.pose, s.st.body, {load({0, fy, 0}), load({0, fy, 0})});
     ASSERT_TRUE(f.problem.empty()) << f.problem;
     const bool panhard = lateral == LateralLocator::Panhard;
     const double h = m(panhard ? A::AXLE_PanPnt : A::AXLE_WatPiv, Side::Left).z(), y = m(A::AXLE_SprPnt, Side::Left).y();
-    const std::string what(lateral_locator_name(lateral));
+    const std::string what = axle_layout_name(spec.links, lateral);
     if (panhard) {
       EXPECT_NEAR(force_of(f, "panhard_rod", "rear"), -2 * fy, 1e-6) << what;
     } else {
@@ -496,8 +529,9 @@ TEST(SolidAxleForces, ALateralLoadGoesToThePanhardRodOrTheWattsLinkageAndItsRoll
     }
     EXPECT_NEAR(force_of(f, "spring", "rl"), -fy * h / y, 1e-6) << what;
     EXPECT_NEAR(force_of(f, "spring", "rr"), fy * h / y, 1e-6) << what;
-    for (std::string_view link : {"lower_link", "upper_link"})
-      for (std::string_view where : {"rl", "rr"}) EXPECT_NEAR(force_of(f, link, where), 0, 1e-6) << what << link << where;
+    for (std::size_t k = 0; k < m.links.count; ++k)
+      if (m.links.item[k].name == "lower_link" || m.links.item[k].name == "upper_link")
+        EXPECT_NEAR(f.members.item[k].force, 0, 1e-6) << what << " " << m.links.item[k].label();
     for (double u : f.unbalanced) EXPECT_NEAR(u, 0, 1e-6) << what;
   }
 }
@@ -572,7 +606,8 @@ TEST(SolidAxleForces, VirtualWorkOfTheLoadsEqualsTheMembersForcesTimesTheirLengt
                                        load({-1200, 1700, 3900}, {-40, 30, 70}, {600, 0, 0})};
   for (const auto& [name, spec] :
        {std::pair{"parallel four-link, Panhard", parallel_four_link()}, {"angled four-link", angled_four_link()},
-        {"three-link", three_link()}, {"Watt's", parallel_four_link(LateralLocator::Watt)}})
+        {"three-link", three_link()}, {"Watt's", parallel_four_link(LateralLocator::Watt)},
+        {"three-link, Watt's", three_link_watt()}})
     for (const auto& [heave, roll] : {std::pair{0.0, 0.0}, {-30.0, 1.5}}) {
       const SolidAxleModel m = build_solid_axle(spec, Axle::Rear);
       expect_virtual_work(m, solved_at(m, heave, roll), loads, fmt::format("{} at heave {}, roll {}", name, heave, roll));
