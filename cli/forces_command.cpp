@@ -204,6 +204,7 @@ void run_kc(const KcArgs& a) {
   if (r.failure)
     throw InputError(fmt::format("{}: the K&C rig cannot hold {}: lower that event's range", a.model, r.failure->message()));
   print_summary(model, r, People({a.csv, a.summary_csv, a.json, a.plot}, a.quiet));
+  if (const std::string left_out = io::kc_left_out(model); !left_out.empty()) fmt::print(stderr, "warning: {}: {}\n", a.model, left_out);
   if (!a.csv.empty()) io::write_kc_csv(r, a.csv);
   if (!a.summary_csv.empty()) io::write_kc_summary_csv(r, a.summary_csv);
   if (!a.json.empty()) io::write_json(io::kc_json(model, r), a.json);

@@ -1,6 +1,8 @@
 // `hardpoint simulate` and `hardpoint check`.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <map>
 #include <set>
 
@@ -126,8 +128,11 @@ void print_static(const Model& model, const SweepResult& r, const People& say) {
   // Per channel (in column order) its value per corner or axle.
   std::vector<std::pair<const ChannelInfo*, std::array<std::optional<double>, 4>>> corner, axle;
   std::vector<std::pair<const ChannelInfo*, double>> vehicle;
+  // A solid axle's columns come in a block of their own: its values join the corners' rows.
   auto row = [](auto& table, const ChannelInfo& c) -> auto& {
-    if (table.empty() || table.back().first != &c) table.push_back({&c, {}});
+    const auto it = std::find_if(table.begin(), table.end(), [&](const auto& r) { return r.first == &c; });
+    if (it != table.end()) return it->second;
+    table.push_back({&c, {}});
     return table.back().second;
   };
   for (std::size_t i = 1; i < r.layout.ids.size(); ++i) {

@@ -40,6 +40,15 @@ void write_kc_summary_csv(const KcResult& r, const std::filesystem::path& file) 
   write_file(file, out);
 }
 
+std::string kc_left_out(const Model& model) {
+  for (Axle a : kAxles)
+    if (const SolidAxleModel* s = model.solid_axle(a))
+      return fmt::format("the {} axle, a {}, is not on the K&C rig yet: its wheels have no K&C values; `hardpoint "
+                         "forces` gives its member forces and `hardpoint simulate` its kinematic rates",
+                         axle_name(a), axle_layout_name(s->spec.links, s->spec.lateral));
+  return {};
+}
+
 nlohmann::json kc_json(const Model& model, const KcResult& r) {
   nlohmann::json events = nlohmann::json::object(), summary = nlohmann::json::object();
   for (const KcCurve& c : r.curves) {
@@ -72,7 +81,9 @@ nlohmann::json kc_json(const Model& model, const KcResult& r) {
     }
     summary[std::string(g.name)] = {{"unit", g.unit}, {"definition", g.definition}, {"values", values}};
   }
-  return {{"model", model.spec.name}, {"events", events}, {"summary", summary}};
+  nlohmann::json out{{"model", model.spec.name}, {"events", events}, {"summary", summary}};
+  if (const std::string left_out = kc_left_out(model); !left_out.empty()) out["left_out"] = left_out;
+  return out;
 }
 
 }  // namespace hardpoint::io

@@ -279,6 +279,11 @@ PackagingSpec read_packaging(const YamlContext& ctx, const YAML::Node& n, const 
   for (const char* key : {"rim_clearance", "link_distance"})
     if (n[key] && !(ctx.number(n, key, "packaging") >= 0))
       ctx.fail(n[key], fmt::format("packaging.{}: expected a distance >= 0 (mm), got {}", key, ctx.number(n, key, "packaging")));
+  for (Axle a : kAxles)
+    if (const SolidAxleSpec* s = spec.axle(a).solid_axle.get())
+      ctx.fail(n, fmt::format("packaging: the {} axle is a {}, whose wheels and links packaging does not check yet: "
+                              "remove packaging, or check the corner axles in a model without it",
+                              axle_name(a), axle_layout_name(s->links, s->lateral)));
   for (Axle a : kAxles) {
     if (!spec.has(a)) continue;
     for (Side s : {Side::Left, Side::Right}) {

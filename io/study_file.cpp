@@ -14,6 +14,7 @@
 #include "io/load_case_file.hpp"
 #include "io/run_dir.hpp"
 #include "kinematics/registry.hpp"
+#include "kinematics/solid_axle.hpp"
 
 #include "tire/tir_file.hpp"
 
@@ -103,6 +104,10 @@ study::DesignVariable design_variable(const YamlContext& ctx, const YAML::Node& 
   if (axle != "front" && axle != "rear") ctx.fail(n["axle"], fmt::format("{}.axle: expected front or rear, got '{}'", path, axle));
   v.axle = axle == "front" ? Axle::Front : Axle::Rear;
   // The axle's layout names its points (an axle the model lacks is the study's error).
+  if (const SolidAxleSpec* s = baseline.axle(v.axle).solid_axle.get())
+    ctx.fail(pn, fmt::format("{}.point: the {} axle is a {}: its points are not design variables yet (vary the other "
+                             "axle's; its channels can be objectives and constraints)",
+                             path, axle, axle_layout_name(s->links, s->lateral)));
   if (baseline.has(v.axle))
     if (const AxleLayout layout = baseline.axle(v.axle).layout(); !layout.find(v.name))
       ctx.fail(pn, fmt::format("{}.point: unknown point '{}' (the {} axle's {} has: {})", path, v.name, axle,

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "io/atomic_file.hpp"
+#include "io/kc_table.hpp"
 #include "report/html.hpp"
 #include "report/style.hpp"
 #include "report/svg.hpp"
@@ -31,7 +32,9 @@ std::string kc_page_html(const Model& model, const KcResult& r, const std::strin
                      "<p>The K&amp;C rig (docs/forces.md): the body clamped, the wheels on pads, the compliant corners "
                      "in equilibrium at every step. Gradients at the design position, from the first steps either "
                      "side. Toe positive toe-in, camber positive top out (docs/channels.md); loads in the ground frame "
-                     "(ISO 8855).</p><h2>Summary</h2>" +
+                     "(ISO 8855).</p>" +
+                     (io::kc_left_out(model).empty() ? std::string() : "<p class=\"warning\">" + escape(io::kc_left_out(model)) + "</p>") +
+                     "<h2>Summary</h2>" +
                      html::table({"gradient", "unit", "fl", "fr", "rl", "rr", "definition"}, corner_rows) +
                      html::table({"gradient", "unit", "front", "rear", "definition"}, axle_rows);
   for (const KcCurve& c : r.curves) {

@@ -11,6 +11,7 @@
 #include "io/run_dir.hpp"   // region_json
 #include "io/study_file.hpp"
 #include "kinematics/registry.hpp"
+#include "kinematics/solid_axle.hpp"
 #include "report/channels.hpp"
 #include "report/view3d.hpp"
 #include "study/polish.hpp"   // overall_fitness
@@ -251,7 +252,17 @@ const Evaluation& Session::evaluate(const json& request) {
   ModelSpec spec = design_;
   for (const auto& [key, value] : request["points"].items()) {
     const auto ref = find_point(spec, key);
-    if (!ref) throw RequestError(400, fmt::format("unknown point '{}': not a point of this model", key));
+    if (!ref) {
+      // A solid axle's points are drawn (kinematics/drawing.hpp) but not edited here yet.
+      for (Axle a : kAxles)
+        if (const SolidAxleSpec* s = spec.axle(a).solid_axle.get();
+            s && (key.ends_with(fmt::format("_{}", axle_name(a))) || key.ends_with(fmt::format("_{}", corner_name(corner_of(a, Side::Left)))) ||
+                  key.ends_with(fmt::format("_{}", corner_name(corner_of(a, Side::Right))))))
+          throw RequestError(400, fmt::format("{}: the {} axle is a {}: its points are drawn but not edited in the studio yet "
+                                              "(edit them in the model file)",
+                                              key, axle_name(a), axle_layout_name(s->links, s->lateral)));
+      throw RequestError(400, fmt::format("unknown point '{}': not a point of this model", key));
+    }
     const Vec3 v = coordinates(value, key);
     AxleSpec& ax = spec.axle(ref->axle);
     if (ref->side == Side::Left) at(ax.left, ref->point) = v;

@@ -162,6 +162,39 @@ TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   }
 }
 
+// Where a solid axle is not taken yet, the command says so, naming the axle: the K&C rig (a
+// warning; the corners' values are still given), packaging (refused).
+TEST(ForcesCommand, WhatASolidAxleIsNotTakenByIsNamed) {
+  const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const Outcome kc = hardpoint("kc " + truck + " --quiet");
+  EXPECT_EQ(kc.status, 0) << kc.err;
+  EXPECT_NE(kc.err.find("warning: " + truck + ": the rear axle, a four_link solid axle with a Panhard rod, is not on the K&C rig yet"),
+            std::string::npos)
+      << kc.err;
+  const std::string packed = case_file("truck_packaging", hardpoint::test::slurp(truck) + "packaging: {rim_clearance: 5}\n");
+  expect_error(hardpoint("simulate " + packed + " --motion heave --range -10:10:10"),
+               "packaging: the rear axle is a four_link solid axle with a Panhard rod, whose wheels and links packaging "
+               "does not check yet");
+}
+
+// The static table lists each channel once: a solid axle's wheels in the corners' rows (camber
+// of all four wheels on one line), its track beside the front's.
+TEST(SimulateCommand, ASolidAxlesStaticValuesJoinTheCornersRows) {
+  const Outcome r = hardpoint("simulate " + std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml --motion heave --range 0:0:1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const std::string row : {"camber [deg]", "track [mm]", "toe [deg]"}) {
+    std::size_t count = 0;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      if (line.starts_with(row + " ")) {
+        ++count;
+        std::istringstream cells(line.substr(row.size()));
+        for (std::string c; cells >> c;) EXPECT_NE(c, "-") << line;  // every wheel (or both axles) has a value
+      }
+    EXPECT_EQ(count, 1u) << row << "\n" << r.out;
+  }
+}
+
 // The CSV's rows as maps from column to value.
 std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
   std::istringstream lines(hardpoint::test::slurp(file));

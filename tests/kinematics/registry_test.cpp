@@ -38,6 +38,7 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
   axle.set(AxlePoint::CHAS_WatUpp, {-3300, -500, 500});
   axle.set(AxlePoint::CHAS_WatLow, {-3300, 500, 340});
   watt.axle(Axle::Rear).solid_axle = std::make_shared<const SolidAxleSpec>(axle);
+  watt.present[int(Axle::Rear)] = true;  // build_model hides a solid axle from has()
   const Model truck_watt = build_model(watt);
   for (const Model& model : {gt3, test::fsae(), test::fsae_tbar(), test::fsae_third_spring(), five_link, pitman, truck, truck_watt})
     for (std::size_t k = 0; k <= kMotions.size(); ++k) {

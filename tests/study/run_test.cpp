@@ -225,6 +225,28 @@ TEST(Polish, FromRank1StartsFromEveryParetoMemberBestFirst) {
   EXPECT_DOUBLE_EQ(r.summary.best_overall_fitness, best);
 }
 
+// A solid axle's points are not design variables yet: the variable is refused at its line,
+// naming the axle (the truck as the model, a variable moved to its rear).
+TEST(StudyFileErrors, ASolidAxlesPointIsRefusedNamingTheAxle) {
+  const fs::path dir = scratch("solid_axle");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml", dir / "model.yaml",
+                fs::copy_options::overwrite_existing);
+  std::string text = slurp(kRun01);
+  const std::string from = "{point: CHAS_TiePnt, axle: front,";
+  text.replace(text.find(from), from.size(), "{point: CHAS_LowLnk, axle: rear,");
+  std::ofstream(dir / "study.yaml") << text;
+  try {
+    io::read_study(dir / "study.yaml");
+    FAIL() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("study.yaml:8: design[0].point: the rear axle is a four_link solid axle with a "
+                                         "Panhard rod: its points are not design variables yet"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(StudyFileErrors, NameTheFileLineAndKey) {
   const fs::path dir = scratch("errors");
   fs::create_directories(dir);
