@@ -3,7 +3,6 @@
 // upright's 6 unknowns. Its steering axis and instant centres are not points of a drawing but
 // the rotations its four other links allow (docs/model.md, "five_link").
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <cmath>
 
 #include "kinematics/suspension.hpp"
@@ -50,16 +49,36 @@ LinkRotations link_rotations(const SuspensionTypeInfo& type, const std::array<Ve
   for (const TypeLink& l : type.upright_links) origin += p[std::size_t(l.upright)] / 4;
   // A twist (omega, v at origin) keeps a link of direction e through u to first order iff
   // e.(v + omega x (u - origin)) = 0: one row (its line's Plücker coordinates) per link. The
-  // twists the four allow are the null space of the 4 x 6 rows: the last two columns of the
-  // Q of A^T = QR.
-  Eigen::Matrix<double, 6, 4> rows;
+  // twists the four allow are the null space of the 4 x 6 rows, an orthonormal basis of the
+  // complement of their span: the rows orthonormalized (Gram-Schmidt, twice for orthogonality
+  // to rounding), then of the unit vectors projected off them the two longest, orthonormalized.
+  // A fixed-size QR gives the same basis up to a rotation of the plane, at three times the cost
+  // (forming its Q), and the twists below do not depend on that rotation.
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  Eigen::Matrix<double, 6, 4> q;
   for (int i = 0; i < 4; ++i) {
     const TypeLink& l = type.upright_links[std::size_t(i)];
     const Vec3 u = p[std::size_t(l.upright)], e = (u - p[std::size_t(l.chassis)]).normalized();
-    rows.col(i) << (u - origin).cross(e), e;
+    Vec6 v;
+    v << (u - origin).cross(e), e;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int j = 0; j < i; ++j) v -= q.col(j).dot(v) * q.col(j);
+    q.col(i) = v.normalized();
   }
-  const Eigen::Matrix<double, 6, 6> q = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 4>>(rows).householderQ();
-  const Eigen::Matrix<double, 6, 2> basis = q.rightCols<2>();
+  Eigen::Matrix<double, 6, 6> complement = Eigen::Matrix<double, 6, 6>::Identity();
+  complement.noalias() -= q * q.transpose();
+  Eigen::Matrix<double, 6, 2> basis;
+  for (int k = 0; k < 2; ++k) {
+    int longest = 0;
+    complement.colwise().squaredNorm().maxCoeff(&longest);
+    Vec6 b = complement.col(longest);
+    for (int pass = 0; pass < 2; ++pass) {
+      b -= q * (q.transpose() * b);
+      if (k == 1) b -= basis.col(0).dot(b) * basis.col(0);
+    }
+    basis.col(k) = b.normalized();
+    if (k == 0) complement -= basis.col(0) * (basis.col(0).transpose() * complement);
+  }
   // A twist's pitch is omega.v / |omega|^2: zero pitch where the quadratic form
   // x^T P x = omega(x).v(x) vanishes, x the twist's coordinates in the basis.
   Eigen::Matrix2d form;

@@ -209,24 +209,38 @@ namespace {
 // the hard rows J_H (the Watt's pivot, the wheels on the ground) exact, through the KKT system
 //   [J_L^T J_L  J_H^T] [dx]   [-J_L^T f_L]
 //   [J_H        0    ] [mu] = [-f_H      ]
-// (with no redundant row J itself is square and the step Newton's).
-struct Step {
-  const SolidAxleModel& m;
-  const MatN& j;
-  VecN solve(const VecN& f) const {
+// (with no redundant row J itself is square and the step Newton's). Factored once: both wheels'
+// rates are two solves of it.
+class Step {
+ public:
+  Step(const SolidAxleModel& m, const MatN& j) : m_(m), j_(j) {
     const int n = m.linkage.unknowns();
-    if (m.redundant == 0) return Eigen::PartialPivLU<MatN>(j).solve(-f);
+    if (m.redundant == 0) {
+      square_.compute(j);
+      return;
+    }
     const int links = m.link_rows(), hard = int(j.rows()) - links;
     MatK k = MatK::Zero(n + hard, n + hard);
     const auto jl = j.topRows(links), jh = j.bottomRows(hard);
     k.topLeftCorner(n, n).noalias() = jl.transpose() * jl;
     k.topRightCorner(n, hard) = jh.transpose();
     k.bottomLeftCorner(hard, n) = jh;
-    VecK rhs(n + hard);
-    rhs.head(n).noalias() = -jl.transpose() * f.head(links);
-    rhs.tail(hard) = -f.tail(hard);
-    return Eigen::PartialPivLU<MatK>(k).solve(rhs).head(n);
+    kkt_.compute(k);
   }
+  VecN solve(const VecN& f) const {
+    if (m_.redundant == 0) return square_.solve(-f);
+    const int n = m_.linkage.unknowns(), links = m_.link_rows(), hard = int(j_.rows()) - links;
+    VecK rhs(n + hard);
+    rhs.head(n).noalias() = -j_.topRows(links).transpose() * f.head(links);
+    rhs.tail(hard) = -f.tail(hard);
+    return kkt_.solve(rhs).head(n);
+  }
+
+ private:
+  const SolidAxleModel& m_;
+  const MatN& j_;
+  Eigen::PartialPivLU<MatN> square_;
+  Eigen::PartialPivLU<MatK> kkt_;
 };
 
 }  // namespace
@@ -258,7 +272,7 @@ SolidAxleReport solve_solid_axle(const SolidAxleModel& m, const CornerInput& in,
       return r;
     }
     if (k == opt.max_iterations) break;
-    VecN dx = Step{m, j}.solve(f);
+    VecN dx = Step(m, j).solve(f);
     if (!dx.allFinite()) {
       r.status = SolveStatus::Singular;
       return r;
@@ -281,11 +295,12 @@ std::array<VecN, 2> solid_axle_rates(const SolidAxleModel& m, const CornerInput&
   MatN j;
   solid_axle_residual(m, in, pose, f, &j);
   std::array<VecN, 2> rates;
+  const Step step(m, j);
   for (Side s : {Side::Left, Side::Right}) {
     // The ground under that wheel rising 1 mm lowers its row by 1: the step that puts it back.
     VecN d = VecN::Zero(m.linkage.rows);
     d[m.ground_row(s)] = -1;
-    rates[std::size_t(s)] = Step{m, j}.solve(d);
+    rates[std::size_t(s)] = step.solve(d);
   }
   return rates;
 }
