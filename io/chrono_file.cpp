@@ -6,6 +6,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <ranges>
 #include <span>
 
 #include "io/atomic_file.hpp"
@@ -22,6 +23,8 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 constexpr double kMm = 1000;  // Chrono's metres to mm
+// Two points of the model one key of a template writes must be this close (mm).
+constexpr double kSamePoint = 1e-9;
 
 // A template's points (block, key) and their thesis names. In Chrono's DoubleWishbone the
 // spring's lower end is on the lower control arm; the model's coil-over end moves with the
@@ -312,11 +315,27 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
     const std::string name(axle_name(a));
     const ExchangeLayout layout = x.layout.value_or(ExchangeLayout{});
     const auto tmpl = std::ranges::find(kTemplates, layout.type, &Template::type);
-    if (tmpl == std::end(kTemplates) || layout.actuation.rocker() ||
+    if (tmpl == std::end(kTemplates) || layout.actuation.rocker() || layout.actuation.spring_on ||
         (layout.bar.type != BarSpec::Type::None && (layout.bar.type != BarSpec::Type::UBar || layout.bar.on != tmpl->antiroll_body)))
-      throw InputError(fmt::format("{} axle: a {}: Chrono's DoubleWishbone and MacPhersonStrut templates have no rocker "
-                                   "and its AntirollBarRSD is a U-bar on the lower arm; export it with --format csv or adams",
-                                   name, axle_layout(layout.type, layout.actuation, layout.bar).what()));
+      throw InputError(fmt::format("{} axle: a {}: Chrono's templates written are {} (no rocker, no spring apart from "
+                                   "its damper), and its AntirollBarRSD is a U-bar on the template's anti-roll body (the "
+                                   "lower arm; a MultiLink's or SemiTrailingArm's upright or arm); export it with "
+                                   "--format csv or adams",
+                                   name, axle_layout(layout.type, layout.actuation, layout.bar).what(),
+                                   fmt::join(kTemplates | std::views::transform(&Template::name), ", ")));
+    // One key of the template for two points (MultiLink's upper arm on the upright): they must
+    // be one point.
+    for (const Mapped& m : tmpl->points)
+      for (const Mapped& n : tmpl->points)
+        if (&m < &n && std::string_view(m.block) == n.block && std::string_view(m.key) == n.key) {
+          const Vec3 d = x.left.at(std::string(n.point)) - x.left.at(std::string(m.point));
+          if (d.norm() > kSamePoint)
+            throw InputError(fmt::format(
+                "{} axle: a {} whose {} and {} differ by [{:.6g}, {:.6g}, {:.6g}] mm cannot be Chrono's {}: its "
+                "\"{}.{}\" is one point for both; export it with --format csv or adams",
+                name, axle_layout(layout.type, layout.actuation, layout.bar).what(), m.point, n.point, d.x(), d.y(), d.z(),
+                tmpl->name, m.block, m.key));
+        }
     // The suspension frame sits at the wheel centres' x, as in Chrono's own vehicles.
     const Vec3 location(x.left.at(std::string(kWheelCentre)).x() / kMm, 0, 0);
     json s = {{"Name", fmt::format("{} {} (hardpoint export: geometry only)", ex.name, name)},

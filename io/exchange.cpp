@@ -44,7 +44,8 @@ std::vector<ExchangeLayout> all_layouts() {
   std::vector<ActuationSpec> actuations{{}};
   for (Mount m : {Mount::LowerArm, Mount::UpperArm, Mount::Upright})
     for (auto [damper, torsion_bar] : {std::pair{false, false}, {true, false}, {true, true}})
-      actuations.push_back({m == Mount::UpperArm ? Actuation::PullRod : Actuation::PushRod, m, damper, torsion_bar});
+      actuations.push_back(
+          {m == Mount::UpperArm ? Actuation::PullRod : Actuation::PushRod, m, damper, torsion_bar, std::nullopt});
   std::vector<BarSpec> bars{{}};
   for (BarSpec::Type t : {BarSpec::Type::UBar, BarSpec::Type::TBar})
     for (Mount m : {Mount::Rocker, Mount::LowerArm, Mount::UpperArm, Mount::Upright}) bars.push_back({t, m, 0});
@@ -59,8 +60,7 @@ std::vector<ExchangeLayout> all_layouts() {
 // The axle's layout: the file's, else the template's where it has the points given, else the
 // one the points make (said in a note). Without one, the nearest (fewest points missing or
 // extra; the template's first) names what is missing and what does not belong.
-ExchangeLayout layout_for(const ExchangeAxle& x, const AxleSpec* base, const std::string& source, Axle a,
-                          std::vector<std::string>& notes) {
+ExchangeLayout layout_for(const ExchangeAxle& x, const AxleSpec* base, Axle a, std::vector<std::string>& notes) {
   if (x.layout) return *x.layout;
   const std::vector<std::string> given = names_of(x.left);
   if (base) {
@@ -253,7 +253,7 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
     const AxleSpec* b = opt.base ? &opt.base->axle(a) : nullptr;
     const std::string name(axle_name(a));
     AxleSpec& ax = spec.axle(a);
-    const ExchangeLayout l = layout_for(x, b, source, a, notes);
+    const ExchangeLayout l = layout_for(x, b, a, notes);
     ax.type = l.type;
     ax.actuation = l.actuation;
     ax.bar = l.bar;

@@ -537,7 +537,8 @@ ImportOptions wheels_of(const ModelSpec& m) {
 // and lower arms and MacPherson struts; with the model as --template the same layout, bar
 // stiffness included; without it the layout from the points alone (the stiffness 0).
 TEST(RoundTrip, RockersRodsBarsAndStrutsThroughCsvAndAdams) {
-  for (const char* name : {"fsae/model.yaml", "fsae/model-tbar.yaml", "macpherson/model.yaml"}) {
+  for (const char* name : {"fsae/model.yaml", "fsae/model-tbar.yaml", "macpherson/model.yaml", "five-link/model.yaml",
+                           "semi-trailing/model.yaml"}) {
     SCOPED_TRACE(name);
     const ModelSpec a = read_model_spec(kExamples / name);
     const Exchange ex = from_model_spec(a);
@@ -564,11 +565,14 @@ TEST(RoundTrip, RockersRodsBarsAndStrutsThroughCsvAndAdams) {
   }
 }
 
-// Chrono's templates carry MacPherson struts and AntirollBarRSD U-bars (on the lower arm, its
-// arm along X, its drop link vertical): export then import gives the same points and bar.
-TEST(RoundTrip, ChronoMacPhersonStrutsAndAntirollBar) {
+// Chrono's templates carry MacPherson struts, AntirollBarRSD U-bars (on the lower arm, its arm
+// along X, its drop link vertical), five-links whose upper links meet at the upright (its
+// MultiLink) and semi-trailing arms: export then import gives the same points and bar.
+TEST(RoundTrip, ChronoStrutsMultiLinksSemiTrailingArmsAndAntirollBar) {
   for (const ModelSpec& a : {read_model_spec(kExamples / "macpherson/model.yaml"),
-                             import(read_chrono(kData / "chrono/hardpoint_vehicle_arb.json", std::nullopt), tyre(632))}) {
+                             import(read_chrono(kData / "chrono/hardpoint_vehicle_arb.json", std::nullopt), tyre(632)),
+                             read_model_spec(kExamples / "five-link/model.yaml"),
+                             read_model_spec(kExamples / "semi-trailing/model.yaml")}) {
     write_chrono(from_model_spec(a), temp("strut.json"));
     ImportOptions opt;
     for (Axle ax : kAxles) {
@@ -582,6 +586,18 @@ TEST(RoundTrip, ChronoMacPhersonStrutsAndAntirollBar) {
   }
 }
 
+// Chrono's MultiLink has an upper A-arm: one point on the upright for both upper links. A
+// five-link whose upper links do not meet there is refused with the reason, nothing written.
+TEST(ChronoExport, AFiveLinkWhoseUpperLinksDoNotMeetIsRefused) {
+  ModelSpec spec = read_model_spec(kExamples / "five-link/model.yaml");
+  at(spec.axle(Axle::Rear).left, "UPRI_UppAft") += Vec3(-30, 5, 0);
+  EXPECT_EQ(error_of([&] { write_chrono(from_model_spec(spec), temp("pure.json")); }),
+            "rear axle: a five_link suspension whose UPRI_UppFor and UPRI_UppAft differ by [-30, 5, 0] mm cannot be "
+            "Chrono's MultiLink: its \"Upper Arm.Location Upright\" is one point for both; export it with --format csv "
+            "or adams");
+  EXPECT_FALSE(fs::exists(temp("pure.json")));
+}
+
 // What a format cannot carry is refused by name (Chrono: a rocker) or said (a table: the bar's
 // stiffness; Adams: the points without a name in its template; every format: the vehicle data,
 // rates, bushings and tyre stiffness).
@@ -590,7 +606,8 @@ TEST(ExportCommand, NamesWhatTheFormatCannotCarry) {
   std::string out;
   EXPECT_EQ(run("export " + fsae + " --format chrono -o " + temp("fsae.json").string(), out), 1);
   EXPECT_THAT(out, HasSubstr("front axle: a double_wishbone suspension with a push_rod and a u_bar: Chrono's "
-                             "DoubleWishbone and MacPhersonStrut templates have no rocker"));
+                             "templates written are DoubleWishbone, MacPhersonStrut, MultiLink, SemiTrailingArm (no "
+                             "rocker, no spring apart from its damper)"));
   EXPECT_FALSE(fs::exists(temp("fsae.json")));
   ASSERT_EQ(run("export " + fsae + " --format csv -o " + temp("fsae.csv").string(), out), 0) << out;
   // examples/fsae/model.yaml's vehicle block, the front's spring rate, five bushings, tyre.
