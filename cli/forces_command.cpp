@@ -62,6 +62,8 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
     for (const MemberForce& m : f.members) cell(std::string(m.name), k, fmt::format("{:.1f}", m.force + 0.0));
     if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar)
       cell("bar torque [N*m]", k, fmt::format("{:.2f}", f.bar_torque + 0.0));
+    if (model.spec.axle(axle_of(k)).actuation.torsion_bar)
+      cell("torsion bar [N*m]", k, fmt::format("{:.2f}", f.torsion_bar_torque + 0.0));
   }
   for (Corner k : kCorners)
     if (model.has(axle_of(k)))

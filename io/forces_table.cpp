@@ -29,6 +29,8 @@ void write_forces_csv(const Model& model, const std::vector<CaseForces>& cases, 
                            p.force.norm(), p.force.x(), p.force.y(), p.force.z());
       if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar)
         out += fmt::format("{},{},bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.bar_torque);
+      if (model.spec.axle(axle_of(k)).actuation.torsion_bar)
+        out += fmt::format("{},{},torsion_bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.torsion_bar_torque);
     }
   write_file(file, out);
 }
@@ -52,6 +54,7 @@ nlohmann::json forces_json(const Model& model, const MotionState& state, const s
                             {"members", members},
                             {"pickups", pickups}};
       if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar) corner["bar_torque_Nm"] = f.bar_torque;
+      if (model.spec.axle(axle_of(k)).actuation.torsion_bar) corner["torsion_bar_torque_Nm"] = f.torsion_bar_torque;
       corners[std::string(corner_name(k))] = corner;
     }
     out["cases"].push_back({{"name", c.load.name}, {"corners", corners}});

@@ -34,6 +34,7 @@ struct CornerCompliance {
   bool rigid = true;        // C is zero: the kinematic pose
   double spring = 0;        // N/mm along the spring element (with a top mount's axial give); 0: none
   double spring_length = 0; // mm, at the design position
+  double torsion_bar = 0;   // N mm per rad of the rocker's turn, a torsion bar on its axis; 0: none
   double bar = 0;           // N mm per rad of the anti-roll bar's twist (0: none)
   // A T-bar (tbar.hpp; null: none, or a U-bar): this corner's side of it, and its drop links'
   // lower ends, this corner's and the other's (the other corner's body point, at its static).

@@ -91,9 +91,9 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 std::string forces_refusal(const AxleLayout& layout, Axle a) {
-  if (!layout.actuation.torsion_bar && !layout.third_spring) return {};
-  return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
-                     layout.third_spring ? "third spring couples the two rockers" : "spring is a torsion bar on the rocker axis");
+  if (!layout.third_spring) return {};
+  return fmt::format("{} axle: its third spring couples the two rockers, which the member forces and the K&C rig do "
+                     "not carry yet", axle_name(a));
 }
 
 CornerStatics corner_statics(const CornerModel& m) {
@@ -125,8 +125,10 @@ CornerStatics corner_statics(const CornerModel& m) {
     const Point upper = layout.bar.type == BarSpec::Type::UBar ? P::BARA_LnkPnt : P::TBAR_LnkPnt;
     element(s.drop_link, "drop_link", lower, upper);
   }
-  element(s.spring, "spring", layout.spring.first, layout.spring.second);
-  if (layout.damper != layout.spring) element(s.damper, "damper", layout.damper.first, layout.damper.second);
+  // A torsion bar's axle has the damper's ends as its spring element's (suspension.hpp).
+  s.torsion_bar = layout.actuation.torsion_bar;
+  if (!s.torsion_bar) element(s.spring, "spring", layout.spring.first, layout.spring.second);
+  if (s.torsion_bar || layout.damper != layout.spring) element(s.damper, "damper", layout.damper.first, layout.damper.second);
   s.arm_carries = {stage_of(m, kLowerArm) != nullptr, stage_of(m, kUpperArm) != nullptr};
   return s;
 }
@@ -193,15 +195,24 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   }
 
   // The spring from the power of every load along bump: the loads' power and the spring's,
-  // -tension times its length rate, add to zero. The damper carries nothing quasi-statically.
-  const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
-  const Vec3& e_spring = along[std::size_t(s.spring)];
-  const double length_rate = e_spring.dot(velocity(spring.pa) - velocity(spring.pb));
+  // -tension times its length rate (a torsion bar's: its torque on the rocker times the rocker's
+  // turn rate), add to zero. The damper carries nothing quasi-statically.
   const double power = load.force.dot(omega.cross(load.point - centre) + v0) + load.moment.dot(omega) + bar_power;
-  if (!(std::abs(length_rate) > kDeadPoint)) { fail("the spring cannot hold the corner in bump (motion ratio 0)"); return out; }
-  const double spring_force = power / length_rate;
-  tension[std::size_t(s.spring)] = spring_force;
-  loads.push({spring.pa.body, end_a[std::size_t(s.spring)], -spring_force * e_spring});
+  double torsion = 0;  // N mm, the torsion bar's on the rocker about its axis
+  if (s.torsion_bar) {
+    const double turn_rate = velocity.angle_rate(kRocker);
+    if (!(std::abs(turn_rate) > kDeadPoint)) { fail("the torsion bar cannot hold the corner in bump (twist rate 0)"); return out; }
+    torsion = -power / turn_rate;
+    out.torsion_bar_torque = torsion / 1000;
+  } else {
+    const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
+    const Vec3& e_spring = along[std::size_t(s.spring)];
+    const double length_rate = e_spring.dot(velocity(spring.pa) - velocity(spring.pb));
+    if (!(std::abs(length_rate) > kDeadPoint)) { fail("the spring cannot hold the corner in bump (motion ratio 0)"); return out; }
+    const double spring_force = power / length_rate;
+    tension[std::size_t(s.spring)] = spring_force;
+    loads.push({spring.pa.body, end_a[std::size_t(s.spring)], -spring_force * e_spring});
+  }
 
   // The rocker: the rod's tension balances the spring and the drop link about its axis.
   std::pair<Vec3, Vec3> rocker{Vec3::Zero(), Vec3::Zero()};
@@ -213,7 +224,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     const Vec3 q = end_b[i] - r.pivot;
     const double lever = r.axis.dot(q.cross(e));
     if (!(std::abs(lever) > kDeadPoint * q.norm())) { fail("the rod cannot turn the rocker (a dead point)"); return out; }
-    const double t = axial_moment(loads, kRocker, r.pivot, r.axis) / lever;
+    const double t = (axial_moment(loads, kRocker, r.pivot, r.axis) + torsion) / lever;
     tension[std::size_t(s.rod)] = t;
     loads.push({kRocker, end_b[i], -t * e});
     rocker = bearings(loads, kRocker, m[P::CHAS_RocAx1], m[P::CHAS_RocAx2]);

@@ -54,12 +54,12 @@ struct CornerStatics {
   int spring = -1, damper = -1, rod = -1, drop_link = -1;  // indices into members
   int top_mount_row = -1;  // MacPherson: the two rows holding the top mount on the strut axis
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
+  bool torsion_bar = false;  // the spring is a torsion bar on the rocker axis: a torque, no member
 };
 // Throws ModelError for an element the member forces do not carry (forces_refusal).
 CornerStatics corner_statics(const CornerModel& m);
 // Empty if the member forces (and so the K&C rig) carry every element of the axle's layout,
-// else why not, naming the axle: a torsion bar acts as a torque on the rocker, a third spring
-// couples the corners that are solved one by one.
+// else why not, naming the axle: a third spring couples the corners that are solved one by one.
 std::string forces_refusal(const AxleLayout& layout, Axle a);
 
 struct MemberForce {
@@ -78,6 +78,9 @@ struct CornerForces {
   FixedList<MemberForce, kMaxMembers> members;  // in the order of CornerStatics::members
   FixedList<PickupForce, 14> pickups;  // every chassis point that carries a load
   double bar_torque = 0;               // N m, U-bar: the tube on this side's arm
+  // N m, a torsion-bar rocker: the bar's torque on the rocker about CHAS_RocAx1->CHAS_RocAx2
+  // (the chassis takes the opposite at the bar's anchor).
+  double torsion_bar_torque = 0;
   // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
   // carry along bump; rounding only (tests read it).
   double unbalanced = 0;

@@ -300,6 +300,7 @@ class PyModel {
       corner["members"] = members;
       corner["pickups"] = pickups;
       if (model->spec.axle(axle_of(c)).bar.type == BarSpec::Type::UBar) corner["bar_torque"] = k.bar_torque;
+      if (model->spec.axle(axle_of(c)).actuation.torsion_bar) corner["torsion_bar_torque"] = k.torsion_bar_torque;
       out[py::str(std::string(corner_name(c)))] = corner;
     }
     return out;

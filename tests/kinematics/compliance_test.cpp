@@ -267,10 +267,11 @@ TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
 // own travel W rise^2, and with the tyre 1 / (1 / (W rise^2) + 1 / k_tyre). The axle's roll
 // stiffness likewise: 1 / (1 / (K rise^2) + 1 / K_tyres), K_tyres = k_tyre track^2 / 2 per rad
 // (both tyres at half the track). `rise` from a heave sweep: the wheel centre's travel relative
-// to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md), and
-// FSAE with T-bars, whose K includes the T's twist (its heave is free: nothing in heave).
+// to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md),
+// FSAE with T-bars, whose K includes the T's twist (its heave is free: nothing in heave), and
+// FSAE with torsion bars on the rockers, whose W is 1000 k_t (pi/180) (d rocker/d wheel)^2.
 TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
-  for (const Model& base : {test::fsae(), test::fsae_tbar()}) {
+  for (const Model& base : {test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(20, 25)}) {
     ModelSpec spec = rigid(base.spec);
     const double k_tyre = 110;
     for (Axle a : kAxles) spec.axle(a).tire.vertical = k_tyre;

@@ -334,6 +334,52 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
   }
 }
 
+// A torsion bar on the rocker axis holds the corner by a torque T on the rocker (no spring
+// member), from poses solved 0.01 mm up and down in bump. By hand: a vertical load F alone at
+// the contact patch, which rises with the pad (1 mm per mm), does F of work per mm of bump, and
+// T does T w, w the rocker's turn per mm from those poses: T = -F / w. Virtual work for a general
+// load: its work per mm equals the members' forces times their length changes less T w, as for
+// the U-bar's tube above.
+TEST(MemberForces, ATorsionBarHoldsTheCornerByATorqueOnTheRocker) {
+  const Model model = test::fsae_torsion_bars(20, 25);
+  const SolvedCar car = solved(model);
+  const std::size_t rocker = std::size_t(kRocker - kMaxBodies);
+  for (Corner c : {Corner::FL, Corner::RL}) {
+    const CornerModel& m = model.corner(c);
+    const int i = int(c);
+    const double h = 0.01;
+    std::array<Pose, 2> p{car.pose[i], car.pose[i]};
+    for (int k = 0; k < 2; ++k) {
+      CornerInput in = car.input[i];
+      in.ground_offset += k == 0 ? h : -h;
+      ASSERT_TRUE(solve_corner(m, in, p[k]).ok());
+    }
+    const double turn_rate = (p[0].angle[rocker] - p[1].angle[rocker]) / (2 * h);  // rad/mm
+    const CornerForces up = forces(model, car, c, WheelLoad{{0, 0, 1000}});
+    ASSERT_TRUE(up.problem.empty()) << up.problem;
+    EXPECT_FALSE(up.member("spring")) << corner_name(c);
+    EXPECT_NEAR(up.torsion_bar_torque, -1000 / turn_rate / 1000, 1e-6 * std::abs(up.torsion_bar_torque)) << corner_name(c);
+
+    const WheelLoad load{{-300, 900, 1200}, {5, 0, 8}};
+    const CornerForces f = forces(model, car, c, load);
+    ASSERT_TRUE(f.problem.empty()) << f.problem;
+    const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, load);
+    const RigidPose& pose = car.pose[i].upright();
+    const Vec3 contact_static = pose.rotation.inverse() * (w.point - pose.translation);
+    const CornerStatics s = corner_statics(m);
+    auto length = [&](const CornerStatics::Member& mb, const Pose& q) { return (q.apply(mb.pa) - q.apply(mb.pb)).norm(); };
+    const Vec3 moved = p[0].upright().apply(contact_static) - p[1].upright().apply(contact_static);
+    const Eigen::AngleAxisd turn(p[0].upright().rotation * p[1].upright().rotation.inverse());
+    const double load_work = (w.force.dot(moved) + w.moment.dot(turn.angle() * turn.axis())) / (2 * h);
+    double member_work = 0;
+    for (std::size_t k = 0; k < s.members.count; ++k)
+      member_work += f.members.item[k].force * (length(s.members.item[k], p[0]) - length(s.members.item[k], p[1])) / (2 * h);
+    member_work -= 1000 * f.torsion_bar_torque * turn_rate;
+    EXPECT_NEAR(member_work, load_work, 1e-6 * w.force.norm()) << corner_name(c);
+    EXPECT_NE(f.torsion_bar_torque, 0.0);
+  }
+}
+
 TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
   for (const Model& model : {test::gt3(), test::fsae()}) {
     const SolvedCar car = solved(model);
