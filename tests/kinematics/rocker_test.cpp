@@ -519,14 +519,13 @@ TEST(TorsionBar, WheelRateIsTheBarRateTimesTheSquaredTwistRateFromCentralDiffere
   }
 }
 
-TEST(TorsionBar, TheMemberForcesRefuseItNamingTheAxle) {
+// Under a load a torsion bar is no member: no force_spring column, the rod's and the links' are there.
+TEST(TorsionBar, IsATorqueNotAMemberOfTheForces) {
   const Model model = test::fsae_torsion_bars(3, 4);
-  try {
-    ChannelLayout::make(model, Motion::Heave, false, {}, true);
-    ADD_FAILURE() << "a torsion bar was taken for a member";
-  } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("front axle: its spring is a torsion bar on the rocker axis"));
-  }
+  const ChannelLayout l = ChannelLayout::make(model, Motion::Heave, false, {}, true);
+  EXPECT_FALSE(l.find("force_spring_fl"));
+  EXPECT_TRUE(l.find("force_push_rod_fl"));
+  EXPECT_TRUE(l.find("force_lower_front_leg_fl"));
 }
 
 TEST(ThirdSpring, ItsTravelInHeaveIsTheHandValueOfThePlanarRockers) {
