@@ -207,7 +207,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     const double turn_rate = velocity.angle_rate(kRocker);
     if (!(std::abs(turn_rate) > kDeadPoint)) { fail("the torsion bar cannot hold the corner in bump (twist rate 0)"); return out; }
     torsion = -power / turn_rate;
-    out.torsion_bar_torque = torsion / 1000;
+    out.torsion_bar_torque = m.side * torsion / 1000;  // signed as rocker_angle: mirrored loads, equal values
   } else {
     const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
     const Vec3& e_spring = along[std::size_t(s.spring)];

@@ -78,8 +78,8 @@ struct CornerForces {
   FixedList<MemberForce, kMaxMembers> members;  // in the order of CornerStatics::members
   FixedList<PickupForce, 14> pickups;  // every chassis point that carries a load
   double bar_torque = 0;               // N m, U-bar: the tube on this side's arm
-  // N m, a torsion-bar rocker: the bar's torque on the rocker about CHAS_RocAx1->CHAS_RocAx2
-  // (the chassis takes the opposite at the bar's anchor).
+  // N m, a torsion-bar rocker: the bar's torque on the rocker about CHAS_RocAx1->CHAS_RocAx2,
+  // flipped on the right as rocker_angle is (the chassis takes the opposite at the bar's anchor).
   double torsion_bar_torque = 0;
   // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
   // carry along bump; rounding only (tests read it).

@@ -816,7 +816,8 @@ PYBIND11_MODULE(hardpoint, m) {
       .def("forces", &PyModel::forces, py::arg("load"), py::arg("case") = py::none(), py::arg("conditions") = py::dict(),
            py::arg("pose") = py::dict(),
            "member forces at a pose for a load (as simulate's load), as hardpoint forces: "
-           "{'fl': {'load': {...}, 'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m}, ...}; "
+           "{'fl': {'load': {...}, 'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m, "
+           "'torsion_bar_torque': N m}, ...}; "
            "pose: {'heave': mm, 'roll': deg, 'pitch': deg, 'steer': deg}, default static")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")

@@ -160,13 +160,16 @@ TEST(MemberForces, ASweepWhoseMembersCannotCarryTheLoadSaysWhere) {
 }
 
 // The whole corner is balanced: the chassis takes the wheel's load (forces, and moments about
-// the origin; the contact patch's load and the wheel centre's); a T-bar's drop link adds its pull. An axle with a U-bar is balanced as a whole:
-// its tube is one body in two bearings, which take both sides' drop links.
+// the origin; the contact patch's load and the wheel centre's); a T-bar's drop link adds its
+// pull, a couple on the chassis beside its pickups (a torsion bar's anchor) its moment. An axle
+// with a U-bar is balanced as a whole: its tube is one body in two bearings, which take both
+// sides' drop links.
 void expect_balanced(const Model& model, const SolvedCar& car, std::initializer_list<Corner> corners,
                      const std::array<WheelLoad, 4>& loads, const std::array<CornerForces, 4>& f,
-                     const Vec3& bar_force = Vec3::Zero(), const Vec3& bar_force_at = Vec3::Zero()) {
+                     const Vec3& bar_force = Vec3::Zero(), const Vec3& bar_force_at = Vec3::Zero(),
+                     const Vec3& couple = Vec3::Zero()) {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), expected_force = bar_force,
-       expected_moment = bar_force_at.cross(bar_force);
+       expected_moment = bar_force_at.cross(bar_force) + couple;
   double scale = 1;
   for (Corner c : corners) {
     const int i = int(c);
@@ -292,6 +295,41 @@ TEST(MemberForces, VirtualWorkOfTheLoadEqualsTheMembersForcesTimesTheirLengthCha
   }
 }
 
+// A corner's poses solved h mm up and down in bump from the car's, and, per mm of bump, the work
+// of a wrench on its upright and of the members' forces times their length changes (central
+// differences of the actual positions).
+struct BumpStep {
+  std::array<Pose, 2> pose;
+  double h = 0.01;
+  double angle_rate(int body) const {  // rad/mm
+    const std::size_t slot = std::size_t(body - kMaxBodies);
+    return (pose[0].angle[slot] - pose[1].angle[slot]) / (2 * h);
+  }
+  double load_work(const Pose& at, const Wrench& w) const {
+    const RigidPose& up = at.upright();
+    const Vec3 contact_static = up.rotation.inverse() * (w.point - up.translation);
+    const Vec3 moved = pose[0].upright().apply(contact_static) - pose[1].upright().apply(contact_static);
+    const Eigen::AngleAxisd turn(pose[0].upright().rotation * pose[1].upright().rotation.inverse());
+    return (w.force.dot(moved) + w.moment.dot(turn.angle() * turn.axis())) / (2 * h);
+  }
+  double member_work(const CornerStatics& s, const CornerForces& f) const {
+    auto length = [&](const CornerStatics::Member& mb, const Pose& q) { return (q.apply(mb.pa) - q.apply(mb.pb)).norm(); };
+    double work = 0;
+    for (std::size_t k = 0; k < s.members.count; ++k)
+      work += f.members.item[k].force * (length(s.members.item[k], pose[0]) - length(s.members.item[k], pose[1])) / (2 * h);
+    return work;
+  }
+};
+BumpStep bump_step(const CornerModel& m, const SolvedCar& car, int i) {
+  BumpStep b{{car.pose[i], car.pose[i]}};
+  for (int k = 0; k < 2; ++k) {
+    CornerInput in = car.input[i];
+    in.ground_offset += k == 0 ? b.h : -b.h;
+    EXPECT_TRUE(solve_corner(m, in, b.pose[k]).ok()) << corner_name(m.corner);
+  }
+  return b;
+}
+
 // Along bump the rocker, rod, bar arm and drop link move with the upright: the load's work per
 // mm equals the spring's force times its length change plus the bar's torque times the twist
 // change (FSAE front: push rod, rocker, U-bar on the rockers; rear: pull rod on the upper arm,
@@ -307,29 +345,10 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
     const CornerForces f = forces(model, car, c, load, bar);
     ASSERT_TRUE(f.problem.empty()) << f.problem;
     const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, load);
-    const RigidPose& up = car.pose[i].upright();
-    const Vec3 contact_static = up.rotation.inverse() * (w.point - up.translation);
-    const double h = 0.01;
-    std::array<Pose, 2> p{car.pose[i], car.pose[i]};
-    for (int k = 0; k < 2; ++k) {
-      CornerInput in = car.input[i];
-      in.ground_offset += k == 0 ? h : -h;
-      ASSERT_TRUE(solve_corner(m, in, p[k]).ok());
-    }
-    const CornerStatics s = corner_statics(m);
-    auto length = [&](const CornerStatics::Member& mb, const Pose& q) { return (q.apply(mb.pa) - q.apply(mb.pb)).norm(); };
-    const Vec3 moved = p[0].upright().apply(contact_static) - p[1].upright().apply(contact_static);
-    const Eigen::AngleAxisd turn(p[0].upright().rotation * p[1].upright().rotation.inverse());
-    const double load_work = (w.force.dot(moved) + w.moment.dot(turn.angle() * turn.axis())) / (2 * h);
-    const std::size_t arm = std::size_t(kBarArm - kMaxBodies);
-    double member_work = 0;
-    for (std::size_t k = 0; k < s.members.count; ++k) {
-      const CornerStatics::Member& mb = s.members.item[k];
-      member_work += f.members.item[k].force * (length(mb, p[0]) - length(mb, p[1])) / (2 * h);
-    }
+    const BumpStep b = bump_step(m, car, i);
     // The tube's torque T on the arm does work T dangle on the mechanism, as the load does.
-    member_work -= bar.torque * (p[0].angle[arm] - p[1].angle[arm]) / (2 * h);
-    EXPECT_NEAR(member_work, load_work, 1e-6 * w.force.norm()) << corner_name(c);
+    const double member_work = b.member_work(corner_statics(m), f) - bar.torque * b.angle_rate(kBarArm);
+    EXPECT_NEAR(member_work, b.load_work(car.pose[i], w), 1e-6 * w.force.norm()) << corner_name(c);
     EXPECT_NE(member(f, "drop_link"), 0.0);
   }
 }
@@ -343,18 +362,11 @@ TEST(MemberForces, VirtualWorkAlongBumpThroughRockerAndBar) {
 TEST(MemberForces, ATorsionBarHoldsTheCornerByATorqueOnTheRocker) {
   const Model model = test::fsae_torsion_bars(20, 25);
   const SolvedCar car = solved(model);
-  const std::size_t rocker = std::size_t(kRocker - kMaxBodies);
   for (Corner c : {Corner::FL, Corner::RL}) {
     const CornerModel& m = model.corner(c);
     const int i = int(c);
-    const double h = 0.01;
-    std::array<Pose, 2> p{car.pose[i], car.pose[i]};
-    for (int k = 0; k < 2; ++k) {
-      CornerInput in = car.input[i];
-      in.ground_offset += k == 0 ? h : -h;
-      ASSERT_TRUE(solve_corner(m, in, p[k]).ok());
-    }
-    const double turn_rate = (p[0].angle[rocker] - p[1].angle[rocker]) / (2 * h);  // rad/mm
+    const BumpStep b = bump_step(m, car, i);
+    const double turn_rate = b.angle_rate(kRocker);
     const CornerForces up = forces(model, car, c, WheelLoad{{0, 0, 1000}});
     ASSERT_TRUE(up.problem.empty()) << up.problem;
     EXPECT_FALSE(up.member("spring")) << corner_name(c);
@@ -364,24 +376,32 @@ TEST(MemberForces, ATorsionBarHoldsTheCornerByATorqueOnTheRocker) {
     const CornerForces f = forces(model, car, c, load);
     ASSERT_TRUE(f.problem.empty()) << f.problem;
     const Wrench w = wheel_wrench(m, car.input[i], car.pose[i], car.body, load);
-    const RigidPose& pose = car.pose[i].upright();
-    const Vec3 contact_static = pose.rotation.inverse() * (w.point - pose.translation);
-    const CornerStatics s = corner_statics(m);
-    auto length = [&](const CornerStatics::Member& mb, const Pose& q) { return (q.apply(mb.pa) - q.apply(mb.pb)).norm(); };
-    const Vec3 moved = p[0].upright().apply(contact_static) - p[1].upright().apply(contact_static);
-    const Eigen::AngleAxisd turn(p[0].upright().rotation * p[1].upright().rotation.inverse());
-    const double load_work = (w.force.dot(moved) + w.moment.dot(turn.angle() * turn.axis())) / (2 * h);
-    double member_work = 0;
-    for (std::size_t k = 0; k < s.members.count; ++k)
-      member_work += f.members.item[k].force * (length(s.members.item[k], p[0]) - length(s.members.item[k], p[1])) / (2 * h);
-    member_work -= 1000 * f.torsion_bar_torque * turn_rate;
-    EXPECT_NEAR(member_work, load_work, 1e-6 * w.force.norm()) << corner_name(c);
+    const double member_work = b.member_work(corner_statics(m), f) - 1000 * f.torsion_bar_torque * turn_rate;
+    EXPECT_NEAR(member_work, b.load_work(car.pose[i], w), 1e-6 * w.force.norm()) << corner_name(c);
     EXPECT_NE(f.torsion_bar_torque, 0.0);
+  }
+  // The rod's tension, which the kinematic motion above does not stretch: with it the whole
+  // axle (one U-bar tube) is balanced by its pickups and the bars' anchors, where the chassis
+  // takes -T about each rocker's axis CHAS_RocAx1->CHAS_RocAx2 besides the pickups: so the
+  // pickups' moment is the loads' plus T along each axis (T is reported flipped on the right).
+  const WheelLoad left{{-300, 900, 1200}, {5, 0, 8}}, right{{200, -700, 1500}, {-3, 2, 0}};
+  const std::array<WheelLoad, 4> loads{left, right, right, left};
+  const std::array<CornerForces, 4> f = car_forces(model, car, loads);
+  for (Axle a : kAxles) {
+    const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
+    Vec3 couple = Vec3::Zero();
+    for (Corner c : {l, r}) {
+      const CornerModel& m = model.corner(c);
+      const Vec3 axis = car.body.rotation * (m[Point::CHAS_RocAx2] - m[Point::CHAS_RocAx1]).normalized();
+      couple += 1000 * m.side * f[int(c)].torsion_bar_torque * axis;  // flipped on the right
+    }
+    expect_balanced(model, car, {l, r}, loads, f, Vec3::Zero(), Vec3::Zero(), couple);
   }
 }
 
+// A torsion bar's torque is signed as rocker_angle, flipped on the right: equal on both sides.
 TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
-  for (const Model& model : {test::gt3(), test::fsae()}) {
+  for (const Model& model : {test::gt3(), test::fsae(), test::fsae_torsion_bars(20, 25)}) {
     const SolvedCar car = solved(model);
     const WheelLoad left{{-900, 2600, 3900}, {12, -30, 45}};
     // The mirror image (y -> -y): a force's y and a moment's x and z change sign.
@@ -394,6 +414,7 @@ TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
         EXPECT_NEAR(l.members.item[k].force, r.members.item[k].force, 1e-9 * 3900) << l.members.item[k].name;
       for (const PickupForce& p : l.pickups)
         EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << p.name;
+      EXPECT_NEAR(l.torsion_bar_torque, r.torsion_bar_torque, 1e-12 * 3900);
     }
   }
 }
