@@ -30,7 +30,8 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
       SweepOptions opt;
       opt.positions = true;
       if (k == kMotions.size()) {
-        if (model.spec.axle(Axle::Front).actuation.torsion_bar) continue;
+        // Refused with a torsion bar, and on a solid axle (its forces are not sweep columns yet).
+        if (model.spec.axle(Axle::Front).actuation.torsion_bar || model.solid_axle(Axle::Rear)) continue;
         opt.load.emplace();
       }
       const SweepResult r = run_sweep(model, SweepSpec{m, 0, 0, 1, {}, {}, {}}, opt);
@@ -43,7 +44,7 @@ TEST(ChannelRegistry, EveryColumnIsTypedWithAUnitAndEveryChannelIsWritten) {
         EXPECT_EQ(find_column(r.layout.columns[i]), c) << r.layout.columns[i];
         EXPECT_EQ(r.layout.find(c), i) << r.layout.columns[i];
         if (c.kind == Column::Kind::Channel) written.insert(c.channel);
-        if (c.kind == Column::Kind::Channel) EXPECT_FALSE(c.info().kc) << r.layout.columns[i];
+        if (c.kind == Column::Kind::Channel) { EXPECT_FALSE(c.info().kc) << r.layout.columns[i]; }
       }
       EXPECT_EQ(r.layout.ids[0].kind, Column::Kind::Input);
     }
