@@ -300,6 +300,7 @@ class PyModel {
       corner["members"] = members;
       corner["pickups"] = pickups;
       if (model->spec.axle(axle_of(c)).bar.type == BarSpec::Type::UBar) corner["bar_torque"] = k.bar_torque;
+      if (model->spec.axle(axle_of(c)).actuation.torsion_bar) corner["torsion_bar_torque"] = k.torsion_bar_torque;
       out[py::str(std::string(corner_name(c)))] = corner;
     }
     return out;
@@ -815,7 +816,8 @@ PYBIND11_MODULE(hardpoint, m) {
       .def("forces", &PyModel::forces, py::arg("load"), py::arg("case") = py::none(), py::arg("conditions") = py::dict(),
            py::arg("pose") = py::dict(),
            "member forces at a pose for a load (as simulate's load), as hardpoint forces: "
-           "{'fl': {'load': {...}, 'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m}, ...}; "
+           "{'fl': {'load': {...}, 'members': {name: N}, 'pickups': {point: (x, y, z) N}, 'bar_torque': N m, "
+           "'torsion_bar_torque': N m}, ...}; "
            "pose: {'heave': mm, 'roll': deg, 'pitch': deg, 'steer': deg}, default static")
       .def_property("points", &PyModel::points, &PyModel::set_points,
                     "hardpoints: {'CHAS_LowFor_front': (x, y, z), ...}; assign a dict to change some")
