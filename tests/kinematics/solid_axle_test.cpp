@@ -595,7 +595,7 @@ TEST(SolidAxleForces, MirroredLoadsOnAMirrorSymmetricAxleGiveMirroredForces) {
   }
   for (const AxlePickupForce& p : a.pickups)
     for (const AxlePickupForce& q : b.pickups)
-      if (q.point == p.point && q.where != p.where) EXPECT_LT((p.force - mirror(q.force)).norm(), 1e-9 * p.force.norm());
+      if (q.point == p.point && q.where != p.where) { EXPECT_LT((p.force - mirror(q.force)).norm(), 1e-9 * p.force.norm()); }
 }
 
 TEST(SolidAxleForces, ALoadAlongALinkIsThatLinksForceAlone) {
