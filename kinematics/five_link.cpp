@@ -52,8 +52,8 @@ LinkRotations link_rotations(const SuspensionTypeInfo& type, const std::array<Ve
   // twists the four allow are the null space of the 4 x 6 rows, an orthonormal basis of the
   // complement of their span: the rows orthonormalized (Gram-Schmidt, twice for orthogonality
   // to rounding), then of the unit vectors projected off them the two longest, orthonormalized.
-  // A fixed-size QR gives the same basis up to a rotation of the plane, at three times the cost
-  // (forming its Q), and the twists below do not depend on that rotation.
+  // A QR's Q gives the same plane in another orthonormal basis, at more cost (forming the 6 x 6
+  // Q), and the twists below do not depend on the basis.
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   Eigen::Matrix<double, 6, 4> q;
   for (int i = 0; i < 4; ++i) {
