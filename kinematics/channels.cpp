@@ -535,6 +535,7 @@ ChannelLayout ChannelLayout::make_kc(const Model& model, const std::vector<std::
 
 ChannelLayout ChannelLayout::build(const Model& model, Motion swept, bool positions,
                                    const std::vector<std::string>& selection, bool forces, bool kc) {
+  if (forces) require_forces(model);
   ChannelLayout layout;
   layout.kc = kc;
   layout.positions = positions;

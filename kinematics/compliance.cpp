@@ -156,6 +156,7 @@ void CompliantOptions::validate() const {
 }
 
 CornerCompliance corner_compliance(const Model& model, Corner c) {
+  require_forces(model);
   const CornerModel& m = model.corner(c);
   const AxleSpec& spec = model.spec.axle(axle_of(c));
   const Linkage& l = m.linkage;

@@ -101,8 +101,14 @@ std::string forces_refusal(const AxleLayout& layout, Axle a) {
                                                                  : "third spring on the T-bar couples the two sides");
 }
 
+void require_forces(const Model& model) {
+  for (Axle a : kAxles)
+    if (model.has(a))
+      if (const std::string why = forces_refusal(model.corner(corner_of(a, Side::Left)).layout, a); !why.empty())
+        throw ModelError(why);
+}
+
 CornerStatics corner_statics(const CornerModel& m) {
-  if (const std::string why = forces_refusal(m.layout, axle_of(m.corner)); !why.empty()) throw ModelError(why);
   CornerStatics s;
   const Linkage& l = m.linkage;
   int row = 0;
@@ -372,6 +378,7 @@ void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::ar
 }
 
 std::array<CornerForces, 4> car_forces(const Model& model, const SolvedCar& car, const std::array<WheelLoad, 4>& loads) {
+  require_forces(model);
   std::array<CornerForces, 4> out;
   for (Axle a : kAxles)
     if (model.has(a)) axle_forces(model, a, car.body, car.pose, car.report, car.input, loads, out);

@@ -63,11 +63,15 @@ struct CornerStatics {
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
   bool torsion_bar = false;  // the spring is a torsion bar on the rocker axis: a torque, no member
 };
-// Throws ModelError for an element the member forces do not carry (forces_refusal).
+// Of any layout: a sweep's failure names a linkage row by it (sweep.cpp), also where the forces
+// refuse the layout.
 CornerStatics corner_statics(const CornerModel& m);
 // Empty if the member forces (and so the K&C rig) carry every element of the axle's layout,
 // else why not, naming the axle: a third spring couples the corners that are solved one by one.
 std::string forces_refusal(const AxleLayout& layout, Axle a);
+// Throws ModelError with the first axle's forces_refusal: where the forces and the rig start
+// (car_forces, a sweep's layout under a load, corner_compliance).
+void require_forces(const Model& model);
 
 struct MemberForce {
   std::string_view name;  // docs/forces.md lists them

@@ -592,6 +592,18 @@ TEST(ThirdSpring, InRollOfTheSymmetricCarItsLengthIsStationaryAndInHeaveItsRatio
   }
 }
 
+// A step that does not converge (one Newton iteration allowed) on an axle the member forces
+// refuse is reported, naming the step, the corner and the row furthest off, not thrown (the
+// row's name comes from the member list, which the forces' refusal must not guard).
+TEST(ThirdSpring, AStepThatDoesNotConvergeIsReportedNamingTheCornerAndStep) {
+  SweepOptions opt;
+  opt.solver.max_iterations = 1;
+  const SweepResult r = run_sweep(test::fsae_third_spring(), {Motion::Heave, 0, 20, 10, {}, {}, {}}, opt);
+  ASSERT_FALSE(r.complete());
+  EXPECT_THAT(r.failures[0].message(),
+              ::testing::MatchesRegex("heave \\+10 mm: corner fl could not be assembled: .*worst at the .*"));
+}
+
 TEST(ThirdSpring, ItsRateStiffensHeaveByRateTimesTheRatioSquaredAndLeavesRollStiffnessAlone) {
   // U = k3 dL^2 / 2 with dL = -MR3 z in heave (z both wheels' travel): the axle's heave force is
   // k3 MR3^2 z, half on each wheel of the symmetric car; in roll dL = 0 to first order.
