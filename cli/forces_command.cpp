@@ -88,6 +88,8 @@ void print_case(const Model& model, const CaseForces& c, const People& say) {
       cell("bar torque [N*m]", k, fmt::format("{:.2f}", f.bar_torque + 0.0));
     if (model.spec.axle(axle_of(k)).actuation.torsion_bar)
       cell("torsion bar [N*m]", k, fmt::format("{:.2f}", f.torsion_bar_torque + 0.0));
+    if (model.spec.axle(axle_of(k)).third_spring.kind() == ThirdSpring::Rockers)
+      cell("third_spring", k, fmt::format("{:.1f}", f.third_spring + 0.0));
   }
   for (Corner k : kCorners)
     if (model.has(axle_of(k)))

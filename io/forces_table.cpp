@@ -31,6 +31,9 @@ void write_forces_csv(const Model& model, const std::vector<CaseForces>& cases, 
         out += fmt::format("{},{},bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.bar_torque);
       if (model.spec.axle(axle_of(k)).actuation.torsion_bar)
         out += fmt::format("{},{},torsion_bar,torque,,{:.6g},N*m,,,,\n", c.load.name, corner, f.torsion_bar_torque);
+      if (model.spec.axle(axle_of(k)).third_spring.kind() == ThirdSpring::Rockers)
+        out += fmt::format("{},{},third_spring,force,ROCK_3rdPnt-ROCK_3rdPnt,{:.6g},N,{},,,\n", c.load.name, corner,
+                           f.third_spring, sense(f.third_spring));
     }
     // A solid axle's members and pickups under their place: a side's corner, or the axle.
     for (const std::optional<SolidAxleForces>& f : c.solid) {
@@ -66,6 +69,7 @@ nlohmann::json forces_json(const Model& model, const MotionState& state, const s
                             {"pickups", pickups}};
       if (model.spec.axle(axle_of(k)).bar.type == BarSpec::Type::UBar) corner["bar_torque_Nm"] = f.bar_torque;
       if (model.spec.axle(axle_of(k)).actuation.torsion_bar) corner["torsion_bar_torque_Nm"] = f.torsion_bar_torque;
+      if (model.spec.axle(axle_of(k)).third_spring.kind() == ThirdSpring::Rockers) corner["third_spring_N"] = f.third_spring;
       corners[std::string(corner_name(k))] = corner;
     }
     nlohmann::json item{{"name", c.load.name}, {"corners", corners}};

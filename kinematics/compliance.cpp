@@ -91,7 +91,7 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
     const double turn = std::atan2(axis.dot(r0.cross(r)), r0.dot(r));
     torsion.push({k.arm_torsion[std::size_t(i)] * turn, ball, axis.cross(r) / r.squaredNorm()});
   }
-  if (k.spring > 0 || k.torsion_bar > 0 || arm || tbar || torsion.count) {
+  if (k.spring > 0 || k.torsion_bar > 0 || k.third > 0 || arm || tbar || torsion.count) {
     // The elements' energy gradient: their stretch times their rate per unit of each unknown.
     const std::pair<Point, Point>& s = m.layout.spring;
     const BodyPoint end = m.body_point(s.first), base = m.body_point(s.second);
@@ -101,12 +101,16 @@ Balance balance_at(const CornerModel& m, const CornerCompliance& k, const Corner
     const double twist = arm ? k.bar * (pose.angle[slot] - (other ? other->angle[slot] : 0)) : 0;
     // A torsion bar twists with the rocker from static: its energy k_t angle^2 / 2.
     const double wound = k.torsion_bar * pose.angle[std::size_t(kRocker - kMaxBodies)];
+    const Vec3 third = k.third > 0 ? Vec3(pose.apply(k.third_end) - (other ? other->apply(k.third_other) : k.third_other.p))
+                                   : Vec3::UnitX();
+    const double pull = k.third * (third.norm() - k.third_length);
     for (int i = 0; i < l.unknowns(); ++i) {
       const VecN unit = VecN::Unit(l.unknowns(), i);
       const PointVelocities v(l, m.stage_list(), pose, unit);
       if (k.spring > 0) q[i] -= stretch * e.normalized().dot(v(end) - v(base));
       if (arm) q[i] -= twist * v.angle_rate(kBarArm);
       if (k.torsion_bar > 0) q[i] -= wound * v.angle_rate(kRocker);
+      if (k.third > 0) q[i] -= pull * third.normalized().dot(v(k.third_end));
       if (tbar) q[i] -= tbar->moment * tbar->rate * tbar->u.dot(v(k.lower));
       for (const Torsion& t : torsion) q[i] -= t.moment * t.across.dot(v(t.ball));
     }
@@ -226,6 +230,12 @@ CornerCompliance corner_compliance(const Model& model, Corner c) {
   k.rigid = k.rows.isZero(0);
   if (spec.spring_rate) k.spring = 1 / (1 / *spec.spring_rate + spring_give);
   if (spec.torsion_bar_rate) k.torsion_bar = 1000 * *spec.torsion_bar_rate / rad(1);  // N mm/rad from N m/deg
+  if (spec.third_spring.kind() == ThirdSpring::Rockers && spec.third_spring.rate) {
+    k.third = *spec.third_spring.rate;
+    k.third_end = m.body_point(P::ROCK_3rdPnt);
+    k.third_other = model.corner(corner_of(axle_of(c), side_of(c) == Side::Left ? Side::Right : Side::Left)).body_point(P::ROCK_3rdPnt);
+    k.third_length = (k.third_end.p - k.third_other.p).norm();
+  }
   k.spring_length = (m[m.layout.spring.first] - m[m.layout.spring.second]).norm();
   // N mm per rad from N m per deg.
   if (spec.bar.type != BarSpec::Type::None) k.bar = 1000 * spec.bar.stiffness / rad(1);

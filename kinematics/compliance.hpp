@@ -37,6 +37,10 @@ struct CornerCompliance {
   double spring_length = 0; // mm, at the design position
   double torsion_bar = 0;   // N mm per rad of the rocker's turn, a torsion bar on its axis; 0: none
   double bar = 0;           // N mm per rad of the anti-roll bar's twist (0: none)
+  // A third spring between the rockers (N/mm, 0: none or no rate): this rocker's end and the
+  // other's (the other corner's body point), and its length at the design position.
+  double third = 0, third_length = 0;
+  BodyPoint third_end, third_other;
   // A T-bar (tbar.hpp; null: none, or a U-bar): this corner's side of it, and its drop links'
   // lower ends, this corner's and the other's (the other corner's body point, at its static).
   const TBar* tbar = nullptr;
@@ -70,7 +74,8 @@ struct CompliantSolve {
 
 // From `pose`, solved kinematically at `in` (`solved` its converged report), to the
 // equilibrium under `load`; `other` is the pose of the axle's other corner, which holds the
-// anti-roll bar (a U-bar's arm angle, a T-bar's drop-link end) while this one is solved;
+// anti-roll bar (a U-bar's arm angle, a T-bar's drop-link end) and the third spring's far end
+// while this one is solved;
 // nullptr: at its design position. `pose` (stages included) is updated.
 CompliantSolve solve_compliant(const CornerModel& m, const CornerCompliance& k, const CornerInput& in,
                                const BodyPose& body, const WheelLoad& load, const Pose* other, Pose& pose,

@@ -15,7 +15,7 @@ struct PointForce {
   int body = kChassis;
   Vec3 at = Vec3::Zero(), force = Vec3::Zero();
 };
-using Loads = FixedList<PointForce, 8>;
+using Loads = FixedList<PointForce, 10>;
 
 // The moment of `loads` on `body` about the axis through `pivot`.
 double axial_moment(const Loads& loads, int body, const Vec3& pivot, const Vec3& axis) {
@@ -95,17 +95,22 @@ VecN upright_load(const Linkage& l, const Pose& pose, const Wrench& w) {
 }
 
 std::string forces_refusal(const AxleLayout& layout, Axle a) {
-  if (layout.third_spring == ThirdSpring::None) return {};
-  return fmt::format("{} axle: its {}, which the member forces and the K&C rig do not carry yet", axle_name(a),
-                     layout.third_spring == ThirdSpring::Rockers ? "third spring couples the two rockers"
-                                                                 : "third spring on the T-bar couples the two sides");
+  if (layout.third_spring != ThirdSpring::TBar) return {};
+  return fmt::format("{} axle: its third spring on the T-bar, which the member forces and the K&C rig do not "
+                     "carry yet", axle_name(a));
 }
 
 void require_forces(const Model& model) {
-  for (Axle a : kAxles)
-    if (model.has(a))
-      if (const std::string why = forces_refusal(model.corner(corner_of(a, Side::Left)).layout, a); !why.empty())
-        throw ModelError(why);
+  for (Axle a : kAxles) {
+    if (!model.has(a)) continue;
+    if (const std::string why = forces_refusal(model.corner(corner_of(a, Side::Left)).layout, a); !why.empty())
+      throw ModelError(why);
+    const AxleSpec& spec = model.spec.axle(a);
+    if (spec.third_spring.rate && !spec.spring_rate && !spec.torsion_bar_rate)
+      throw ModelError(fmt::format("{} axle: its third spring's rate needs the springs' own (spring_rate or "
+                                   "torsion_bar_rate): the member forces share the load between them by their rates",
+                                   axle_name(a)));
+  }
 }
 
 CornerStatics corner_statics(const CornerModel& m) {
@@ -142,6 +147,8 @@ CornerStatics corner_statics(const CornerModel& m) {
   if (!s.torsion_bar) element(s.spring, "spring", layout.spring.first, layout.spring.second);
   if (s.torsion_bar || layout.damper != layout.spring) element(s.damper, "damper", layout.damper.first, layout.damper.second);
   s.arm_carries = {stage_of(m, kLowerArm) != nullptr, stage_of(m, kUpperArm) != nullptr};
+  s.third_spring = layout.third_spring == ThirdSpring::Rockers;
+  if (s.third_spring) s.third_end = m.body_point(P::ROCK_3rdPnt);
   return s;
 }
 
@@ -158,7 +165,8 @@ const PickupForce* CornerForces::pickup(Point p) const {
 }
 
 CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const CornerInput& in, const Pose& pose,
-                           const BodyPose& body, const SolveReport& solved, const Wrench& load, const BarLoad& bar) {
+                           const BodyPose& body, const SolveReport& solved, const Wrench& load, const BarLoad& bar,
+                           const ThirdSpringLoad& third) {
   CornerForces out;
   const Linkage& l = m.linkage;
   const VecN& rate = solved.bump_rate();
@@ -209,10 +217,20 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   // The spring from the power of every load along bump: the loads' power and the spring's,
   // -tension times its length rate (a torsion bar's: its torque on the rocker times the rocker's
   // turn rate), add to zero. The damper carries nothing quasi-statically.
-  const double power = load.force.dot(omega.cross(load.point - centre) + v0) + load.moment.dot(omega) + bar_power;
+  double power = load.force.dot(omega.cross(load.point - centre) + v0) + load.moment.dot(omega) + bar_power;
+  out.bump_power = power;
+  if (s.third_spring) {
+    // The third spring's tension pulls this rocker's end towards the other one's.
+    const Vec3 end = pose.apply(s.third_end), e = (end - third.other_end).normalized();
+    out.third_rate = e.dot(velocity(s.third_end));
+    out.third_spring = third.tension;
+    loads.push({kRocker, end, -third.tension * e});
+    power -= third.tension * out.third_rate;
+  }
   double torsion = 0;  // N mm, the torsion bar's on the rocker about its axis
   if (s.torsion_bar) {
     const double turn_rate = velocity.angle_rate(kRocker);
+    out.spring_rate = turn_rate;
     if (!(std::abs(turn_rate) > kDeadPoint)) { fail("the torsion bar cannot hold the corner in bump (twist rate 0)"); return out; }
     torsion = -power / turn_rate;
     out.torsion_bar_torque = m.side * torsion / 1000;  // signed as rocker_angle: mirrored loads, equal values
@@ -220,6 +238,7 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
     const CornerStatics::Member& spring = s.members.item[std::size_t(s.spring)];
     const Vec3& e_spring = along[std::size_t(s.spring)];
     const double length_rate = e_spring.dot(velocity(spring.pa) - velocity(spring.pb));
+    out.spring_rate = length_rate;
     if (!(std::abs(length_rate) > kDeadPoint)) { fail("the spring cannot hold the corner in bump (motion ratio 0)"); return out; }
     const double spring_force = power / length_rate;
     tension[std::size_t(s.spring)] = spring_force;
@@ -356,12 +375,49 @@ void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::ar
     out[l].problem = "the T-bar cannot be assembled on the solved corners";
     return;
   }
+  const std::array<int, 2> side{l, r};
+  std::array<CornerStatics, 2> statics;
+  std::array<Wrench, 2> wrench;
+  std::array<ThirdSpringLoad, 2> third{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CornerModel& m = model.corner(Corner(side[k]));
+    statics[k] = corner_statics(m);
+    wrench[k] = wheel_wrench(m, input[side[k]], pose[side[k]], body, loads[side[k]]);
+  }
+  auto solve = [&] {
+    for (std::size_t k = 0; k < 2; ++k) {
+      const int i = side[k];
+      out[i] = corner_forces(model.corner(Corner(i)), statics[k], input[i], pose[i], body, report[i], wrench[k],
+                             (*bar)[k], third[k]);
+    }
+  };
+  const AxleSpec& spec = model.spec.axle(a);
+  const bool third_spring = statics[0].third_spring && spec.third_spring.rate;
+  if (third_spring)
+    for (std::size_t k = 0; k < 2; ++k) third[k].other_end = pose[side[1 - k]].apply(statics[1 - k].third_end);
+  solve();
+  if (third_spring && out[l].problem.empty() && out[r].problem.empty()) {
+    // The axle's two bump freedoms z share the loads' powers Q with the springs: each corner's
+    // own stiffness c (k s^2, a torsion bar's k_t w^2) and the third spring's k3 along its
+    // length rates a: (diag(c) + k3 a a^T) z = Q, and the third spring's tension is k3 a.z.
+    const double k3 = *spec.third_spring.rate;
+    std::array<double, 2> c{}, q{}, rate{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const CornerForces& f = out[side[k]];
+      const double stiffness = spec.spring_rate ? *spec.spring_rate : 1000 * *spec.torsion_bar_rate / rad(1);
+      c[k] = stiffness * f.spring_rate * f.spring_rate;
+      q[k] = f.bump_power;
+      rate[k] = f.third_rate;
+    }
+    const double tension = k3 * (rate[0] * c[1] * q[0] + rate[1] * c[0] * q[1]) /
+                           (c[0] * c[1] + k3 * (c[0] * rate[1] * rate[1] + c[1] * rate[0] * rate[0]));
+    third = {ThirdSpringLoad{third[0].other_end, tension}, ThirdSpringLoad{third[1].other_end, tension}};
+    solve();
+  }
   Loads tube;  // a U-bar's drop links on its arms, which turn with the tube in its two bearings
-  for (int i : {l, r}) {
-    const CornerModel& m = model.corner(Corner(i));
-    const CornerStatics s = corner_statics(m);
-    const Wrench w = wheel_wrench(m, input[i], pose[i], body, loads[i]);
-    out[i] = corner_forces(m, s, input[i], pose[i], body, report[i], w, (*bar)[std::size_t(i - l)]);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const int i = side[k];
+    const CornerStatics& s = statics[k];
     if (s.drop_link < 0 || s.members.item[std::size_t(s.drop_link)].pb.body != kBarArm || !out[i].problem.empty())
       continue;
     const CornerStatics::Member& d = s.members.item[std::size_t(s.drop_link)];

@@ -62,16 +62,26 @@ struct CornerStatics {
   int pivot_row = -1;
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
   bool torsion_bar = false;  // the spring is a torsion bar on the rocker axis: a torque, no member
+  bool third_spring = false; // a third spring between the rockers ends at this rocker's ROCK_3rdPnt
+  BodyPoint third_end;
 };
 // Of any layout: a sweep's failure names a linkage row by it (sweep.cpp), also where the forces
 // refuse the layout.
 CornerStatics corner_statics(const CornerModel& m);
 // Empty if the member forces (and so the K&C rig) carry every element of the axle's layout,
-// else why not, naming the axle: a third spring couples the corners that are solved one by one.
+// else why not, naming the axle: a third spring on a T-bar is not carried yet.
 std::string forces_refusal(const AxleLayout& layout, Axle a);
-// Throws ModelError with the first axle's forces_refusal: where the forces and the rig start
-// (car_forces, a sweep's layout under a load, corner_compliance).
+// Throws ModelError with the first axle's forces_refusal, or for a third spring with a rate on an
+// axle whose own springs have none (the two share the load by their rates): where the forces and
+// the rig start (car_forces, a sweep's layout under a load, corner_compliance).
 void require_forces(const Model& model);
+
+// A third spring between the rockers on this corner: its other end (the other rocker's
+// ROCK_3rdPnt, body frame) and its tension (N).
+struct ThirdSpringLoad {
+  Vec3 other_end = Vec3::Zero();
+  double tension = 0;
+};
 
 struct MemberForce {
   std::string_view name;  // docs/forces.md lists them
@@ -92,6 +102,12 @@ struct CornerForces {
   // N m, a torsion-bar rocker: the bar's torque on the rocker about CHAS_RocAx1->CHAS_RocAx2,
   // flipped on the right as rocker_angle is (the chassis takes the opposite at the bar's anchor).
   double torsion_bar_torque = 0;
+  // N, tension +: the axle's third spring between the rockers (the same in both corners).
+  double third_spring = 0;
+  // Along bump, the loads' power before the third spring (N per mm of bump), the spring's length
+  // rate (a torsion bar's: the rocker's turn rate, rad/mm) and the third spring's length rate at
+  // this corner's end: axle_forces shares the power between the springs by their rates.
+  double bump_power = 0, spring_rate = 0, third_rate = 0;
   // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
   // carry along bump; rounding only (tests read it).
   double unbalanced = 0;
@@ -105,7 +121,7 @@ struct CornerForces {
 // `solved` is the converged report at `pose`; the load is on this corner's upright.
 CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const CornerInput& in, const Pose& pose,
                            const BodyPose& body, const SolveReport& solved, const Wrench& load,
-                           const BarLoad& bar = {});
+                           const BarLoad& bar = {}, const ThirdSpringLoad& third = {});
 
 // The anti-roll bar's load on both corners of an axle (left, right) at their solved poses:
 // a U-bar's tube torque from its twist, a T-bar's drop-link tensions from its twist with its

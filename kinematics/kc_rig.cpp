@@ -15,7 +15,8 @@ constexpr std::array<std::string_view, 8> kInputs{"pad_travel_mm", "roll_deg", "
                                                   "fx_contact_N",  "fx_centre_N", "mz_Nm",    "steer_deg"};
 
 // An axle's anti-roll bar settles when a U-bar's arms turn less than the first (rad), a
-// T-bar's drop links' lower ends move less than the second (mm), between passes.
+// T-bar's drop links' lower ends (and a third spring's ends) move less than the second (mm),
+// between passes.
 constexpr double kBarSettled = 1e-13, kTBarSettled = 1e-11;
 constexpr int kBarPasses = 30;
 
@@ -152,8 +153,8 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
               return out;
             }
           }
-          // The compliant corners; the anti-roll bar couples them through its twist, each solved
-          // with the other's bar end held until neither moves.
+          // The compliant corners; the anti-roll bar couples them through its twist and a third
+          // spring through its length, each solved with the other's end held until neither moves.
           std::array<Pose, 2> pose = walk.pose;
           std::array<CompliantSolve, 2> solved;
           for (int pass = 0; pass < kBarPasses; ++pass) {
@@ -169,9 +170,11 @@ KcResult kc_rig(const Model& model, const KcOptions& opt) {
               }
               moved = std::max(moved, k.tbar ? (p.apply(k.lower) - pose[s].apply(k.lower)).norm() / kTBarSettled
                                              : std::abs(p.angle[arm] - pose[s].angle[arm]) / kBarSettled);
+              if (k.third > 0) moved = std::max(moved, (p.apply(k.third_end) - pose[s].apply(k.third_end)).norm() / kTBarSettled);
               pose[s] = p;
             }
-            if (compliance[std::size_t(corners[0])].bar == 0 || moved < 1) break;
+            const CornerCompliance& k = compliance[std::size_t(corners[0])];
+            if ((k.bar == 0 && k.third == 0) || moved < 1) break;
           }
           for (int s = 0; s < 2; ++s) {
             const CornerModel& m = model.corner(corners[s]);

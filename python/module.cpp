@@ -301,6 +301,7 @@ class PyModel {
       corner["pickups"] = pickups;
       if (model->spec.axle(axle_of(c)).bar.type == BarSpec::Type::UBar) corner["bar_torque"] = k.bar_torque;
       if (model->spec.axle(axle_of(c)).actuation.torsion_bar) corner["torsion_bar_torque"] = k.torsion_bar_torque;
+      if (model->spec.axle(axle_of(c)).third_spring.kind() == ThirdSpring::Rockers) corner["third_spring"] = k.third_spring;
       out[py::str(std::string(corner_name(c)))] = corner;
     }
     return out;

@@ -71,6 +71,7 @@ std::string corner_tables(const CaseForces& c, Corner k) {
                        fmt::format("{} {} {}", number(w.centre_force.x()), number(w.centre_force.y()), number(w.centre_force.z()))}});
   if (f.bar_torque != 0) out += html::facts({{"anti-roll bar torque [N·m]", number(f.bar_torque)}});
   if (f.torsion_bar_torque != 0) out += html::facts({{"torsion bar torque on the rocker [N·m]", number(f.torsion_bar_torque)}});
+  if (f.third_spring != 0) out += html::facts({{"third spring between the rockers [N, tension +]", number(f.third_spring)}});
   out += html::table({"member", "ends", "force [N]", ""}, members);
   out += html::table({"chassis pickup", "Fx [N]", "Fy [N]", "Fz [N]", "|F| [N]"}, pickups);
   return out;

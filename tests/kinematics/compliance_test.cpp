@@ -300,9 +300,11 @@ TEST(KcRig, RigidBumpSteerIsTheKinematicSweepsAndNothingGives) {
 // (both tyres at half the track). `rise` from a heave sweep: the wheel centre's travel relative
 // to the body per mm of the ground's. FSAE, whose K includes its U-bars (docs/channels.md),
 // FSAE with T-bars, whose K includes the T's twist (its heave is free: nothing in heave), and
-// FSAE with torsion bars on the rockers, whose W is 1000 k_t (pi/180) (d rocker/d wheel)^2.
+// FSAE with torsion bars on the rockers, whose W is 1000 k_t (pi/180) (d rocker/d wheel)^2, and
+// FSAE with third springs between the rockers (and torsion bars at the front), whose W in heave
+// has the third spring's share k3 a (a_l + a_r) and whose K in roll none (symmetric car).
 TEST(KcRig, RideAndRollRatesAreTheKinematicRatesInSeriesWithTheTyres) {
-  for (const Model& base : {test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(20, 25)}) {
+  for (const Model& base : {test::fsae(), test::fsae_tbar(), test::fsae_torsion_bars(20, 25), test::fsae_third_spring()}) {
     ModelSpec spec = rigid(base.spec);
     const double k_tyre = 110;
     for (Axle a : kAxles) spec.axle(a).tire.vertical = k_tyre;

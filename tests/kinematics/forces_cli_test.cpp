@@ -105,11 +105,20 @@ TEST(ForcesCommand, BadCompliance) {
 
 // The K&C rig: a load the compliant linkage cannot hold names the event, the load and the
 // corner; the summary's JSON alone on standard output is the mirror image side to side.
-TEST(ForcesCommand, TorsionBarsAndThirdSpringsAreRefusedNamingTheFileAndAxle) {
-  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml";
+// A third spring on a T-bar is refused naming the file and axle; between the rockers it is
+// carried: the table has its row.
+TEST(ForcesCommand, AThirdSpringOnATBarIsRefusedNamingTheFileAndAxle) {
+  std::string text = hardpoint::test::slurp(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-tbar.yaml");
+  text.replace(text.find("front:\n"), 7, "front:\n  third_spring: {on: t_bar, rate: 40, hardpoints: {TBAR_3rdPnt: "
+                                          "[-40, 0, 480], CHAS_3rdPnt: [-40, 0, 600]}}\n");
+  const std::string model = scratch("tbar-third.yaml").string();
+  hardpoint::test::spit(model, text);
   for (const std::string& command : {"forces " + model + " --case combined", "kc " + model})
-    expect_error(hardpoint(command), model + ": front axle: its third spring couples the two rockers, which the member "
-                                             "forces and the K&C rig do not carry yet");
+    expect_error(hardpoint(command), model + ": front axle: its third spring on the T-bar, which the member forces "
+                                             "and the K&C rig do not carry yet");
+  const Outcome r = hardpoint("forces " + std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml --case bump");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("third_spring "), std::string::npos) << r.out;
 }
 
 TEST(KcCommand, ALoadTooLargeIsNamedAndTheSummaryIsSymmetric) {

@@ -399,9 +399,91 @@ TEST(MemberForces, ATorsionBarHoldsTheCornerByATorqueOnTheRocker) {
   }
 }
 
+// A third spring between the rockers (examples/fsae/model-third-spring.yaml: torsion bars at the
+// front, coil-overs at the rear). By hand, symmetric vertical loads F at both contact patches of
+// an axle, from poses solved 0.01 mm up and down: each corner's bump freedom z takes the power F
+// per mm (the patch rises with the pad), its own spring's stiffness along it is c = k s^2 (s the
+// spring's length change per mm; a torsion bar's k_t w^2, w the rocker's turn per mm) and the
+// third spring's length changes by a per mm of each side's bump (the other side held). With
+// U = c z_l^2 / 2 + c z_r^2 / 2 + k3 (a z_l + a z_r)^2 / 2 the balance per side is
+// F = (c + k3 a^2) z + k3 a^2 z, so z = F / (c + 2 k3 a^2), the third spring's tension
+// T3 = 2 k3 a z and each corner's spring holds the rest, F - T3 a: a coil's force (F - T3 a) / s,
+// a torsion bar's torque -(F - T3 a) / w.
+TEST(MemberForces, AThirdSpringSharesAHeaveLoadWithTheSpringsByTheirRates) {
+  const Model model = test::fsae_third_spring();
+  const SolvedCar car = solved(model);
+  const double F = 1000;
+  const std::array<CornerForces, 4> f = car_forces(model, car, {WheelLoad{{0, 0, F}}, WheelLoad{{0, 0, F}},
+                                                                WheelLoad{{0, 0, F}}, WheelLoad{{0, 0, F}}});
+  for (Axle a : kAxles) {
+    const AxleSpec& spec = model.spec.axle(a);
+    const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
+    const CornerModel& m = model.corner(l);
+    const BumpStep b = bump_step(m, car, int(l));
+    const BodyPoint end = m.body_point(Point::ROCK_3rdPnt);
+    const Vec3 other = car.pose[int(r)].apply(model.corner(r).body_point(Point::ROCK_3rdPnt));
+    const double ratio = ((b.pose[0].apply(end) - other).norm() - (b.pose[1].apply(end) - other).norm()) / (2 * b.h);
+    double c = 0, s = 0, w = 0;
+    if (spec.torsion_bar_rate) {
+      w = b.angle_rate(kRocker);
+      c = 1000 * *spec.torsion_bar_rate / (kPi / 180) * w * w;
+    } else {
+      const CornerStatics st = corner_statics(m);
+      const CornerStatics::Member& sp = st.members.item[std::size_t(st.spring)];
+      auto length = [&](const Pose& q) { return (q.apply(sp.pa) - q.apply(sp.pb)).norm(); };
+      s = (length(b.pose[0]) - length(b.pose[1])) / (2 * b.h);
+      c = *spec.spring_rate * s * s;
+    }
+    const double k3 = *spec.third_spring.rate, z = F / (c + 2 * k3 * ratio * ratio), third = 2 * k3 * ratio * z;
+    EXPECT_LT(third, -0.2 * F) << axle_name(a) << ": it shortens in bump, so pushes";
+    for (Corner k : {l, r}) {
+      ASSERT_TRUE(f[int(k)].problem.empty()) << f[int(k)].problem;
+      EXPECT_NEAR(f[int(k)].third_spring, third, 1e-6 * F) << corner_name(k);
+      if (spec.torsion_bar_rate)
+        EXPECT_NEAR(f[int(k)].torsion_bar_torque, -(F - third * ratio) / w / 1000, 1e-6 * F) << corner_name(k);
+      else
+        EXPECT_NEAR(member(f[int(k)], "spring"), (F - third * ratio) / s, 1e-6 * F) << corner_name(k);
+    }
+  }
+}
+
+// Virtual work over a small heave of each axle (both pads 0.01 mm up and down) under unequal
+// loads: the loads' work on both corners equals the members' forces times their length changes,
+// the third spring's between the two rockers included, less the torsion bars' torques times
+// their turns.
+TEST(MemberForces, VirtualWorkOverAHeaveOfTheAxleWithTheThirdSpring) {
+  const Model model = test::fsae_third_spring();
+  const SolvedCar car = solved(model);
+  const std::array<WheelLoad, 4> loads{WheelLoad{{-300, 900, 1200}, {5, 0, 8}}, WheelLoad{{200, -700, 1500}, {-3, 2, 0}},
+                                       WheelLoad{{100, 600, 1700}, {0, 4, -6}}, WheelLoad{{-50, -400, 900}, {2, 0, 3}}};
+  const std::array<CornerForces, 4> f = car_forces(model, car, loads);
+  for (Axle a : kAxles) {
+    const Corner l = corner_of(a, Side::Left), r = corner_of(a, Side::Right);
+    std::array<BumpStep, 2> b{bump_step(model.corner(l), car, int(l)), bump_step(model.corner(r), car, int(r))};
+    double load_work = 0, member_work = 0, scale = 0;
+    std::array<Vec3, 2> end_up, end_down;
+    for (int k = 0; k < 2; ++k) {
+      const Corner c = k == 0 ? l : r;
+      const CornerModel& m = model.corner(c);
+      ASSERT_TRUE(f[int(c)].problem.empty()) << f[int(c)].problem;
+      const Wrench w = wheel_wrench(m, car.input[int(c)], car.pose[int(c)], car.body, loads[int(c)]);
+      load_work += b[k].load_work(car.pose[int(c)], w);
+      scale += w.force.norm();
+      member_work += b[k].member_work(corner_statics(m), f[int(c)]) -
+                     1000 * m.side * f[int(c)].torsion_bar_torque * b[k].angle_rate(kRocker);
+      end_up[k] = b[k].pose[0].apply(m.body_point(Point::ROCK_3rdPnt));
+      end_down[k] = b[k].pose[1].apply(m.body_point(Point::ROCK_3rdPnt));
+    }
+    const double h = b[0].h;
+    member_work += f[int(l)].third_spring * ((end_up[0] - end_up[1]).norm() - (end_down[0] - end_down[1]).norm()) / (2 * h);
+    EXPECT_NE(f[int(l)].third_spring, 0.0) << axle_name(a);
+    EXPECT_NEAR(member_work, load_work, 1e-6 * scale) << axle_name(a);
+  }
+}
+
 // A torsion bar's torque is signed as rocker_angle, flipped on the right: equal on both sides.
 TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
-  for (const Model& model : {test::gt3(), test::fsae(), test::fsae_torsion_bars(20, 25),
+  for (const Model& model : {test::gt3(), test::fsae(), test::fsae_torsion_bars(20, 25), test::fsae_third_spring(),
                              io::load_model(std::string(HARDPOINT_SOURCE_DIR) + "/examples/semi-trailing/model.yaml")}) {
     const SolvedCar car = solved(model);
     const WheelLoad left{{-900, 2600, 3900}, {12, -30, 45}};
@@ -416,6 +498,7 @@ TEST(MemberForces, MirroredLoadsGiveMirroredForces) {
       for (const PickupForce& p : l.pickups)
         EXPECT_LT((mirror(p.force) - r.pickup(p.point)->force).norm(), 1e-9 * 3900) << p.name;
       EXPECT_NEAR(l.torsion_bar_torque, r.torsion_bar_torque, 1e-12 * 3900);
+      EXPECT_NEAR(l.third_spring, r.third_spring, 1e-9 * 3900);
     }
   }
 }

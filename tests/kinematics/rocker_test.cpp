@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "kinematics/drawing.hpp"
+#include "kinematics/forces.hpp"
 #include "kinematics/rocker.hpp"
 #include "kinematics/tbar.hpp"
 #include "test_models.hpp"
@@ -593,12 +594,17 @@ TEST(ThirdSpring, InRollOfTheSymmetricCarItsLengthIsStationaryAndInHeaveItsRatio
 }
 
 // A step that does not converge (one Newton iteration allowed) on an axle the member forces
-// refuse is reported, naming the step, the corner and the row furthest off, not thrown (the
-// row's name comes from the member list, which the forces' refusal must not guard).
+// refuse (a third spring on the T-bar) is reported, naming the step, the corner and the row
+// furthest off, not thrown (the row's name comes from the member list, which the forces' refusal
+// must not guard).
 TEST(ThirdSpring, AStepThatDoesNotConvergeIsReportedNamingTheCornerAndStep) {
+  ModelSpec spec = test::fsae_tbar().spec;
+  spec.axle(Axle::Front).third_spring = {true, ThirdSpring::TBar, 40, {Vec3(-40, 0, 480), Vec3(-40, 0, 600)}};
+  const Model model = build_model(spec);
+  EXPECT_THROW(require_forces(model), ModelError);
   SweepOptions opt;
   opt.solver.max_iterations = 1;
-  const SweepResult r = run_sweep(test::fsae_third_spring(), {Motion::Heave, 0, 20, 10, {}, {}, {}}, opt);
+  const SweepResult r = run_sweep(model, {Motion::Heave, 0, 20, 10, {}, {}, {}}, opt);
   ASSERT_FALSE(r.complete());
   EXPECT_THAT(r.failures[0].message(),
               ::testing::MatchesRegex("heave \\+10 mm: corner fl could not be assembled: .*worst at the .*"));
