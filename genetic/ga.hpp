@@ -71,6 +71,23 @@ enum class Action { proceed, stop };
 // Called after every generation (the initial population is generation 0).
 using GenerationCallback = std::function<Action(const GenerationLog&)>;
 
+// One of the independent starts of a run with restarts (Options::restarts): its seed, length,
+// and its best by the constrained order (the best feasible overall fitness ever evaluated;
+// without a feasible design the least violation of its final population).
+struct Restart {
+  std::uint64_t seed = 0;
+  std::size_t generations = 0, evaluations = 0, failed_evaluations = 0;
+  double best_fitness = infinity;  // infinity when none is feasible
+  double violation = infinity;     // 0 when one is feasible
+  double wall_seconds = 0.0;
+  bool kept = false;
+};
+
+// Start k's seed: a stream of the run's seed (the continuation's generations draw from the run's).
+inline std::uint64_t restart_seed(std::uint64_t seed, std::size_t k) {
+  return Random(seed, 0, k, Stream::restart).next();
+}
+
 // How a run begins: fresh, optionally with some given genomes (e.g. a baseline design) in the
 // initial population, or from a checkpoint written with the same seed and problem.
 template <std::size_t D>
@@ -79,6 +96,10 @@ struct Start {
   std::filesystem::path resume_from;
   std::uint64_t fingerprint = 0;  // the caller's identity of its problem, kept in checkpoints
   FileWriter write_checkpoint;    // how checkpoints are written (default: temporary and rename)
+  // With restarts: called once the starts have run, before the kept one continues (e.g. for
+  // the caller to drop what it recorded per generation of the others: each start evaluated
+  // generations + 1 batches, in start order).
+  std::function<void(std::span<const Restart>)> on_restarts;
 };
 
 struct Summary {
@@ -99,6 +120,7 @@ struct Result {
   std::size_t best_generation = 0;
   Population<D> archive;
   std::vector<GenerationLog> log;
+  std::vector<Restart> restarts;        // the starts of a run with restarts (this call's; none resumed)
   std::size_t first_generation = 0;     // where this call began: 0, or the checkpoint's generation
   std::size_t convergence_generation = 0;
   double convergence_seconds = 0.0;
@@ -321,6 +343,58 @@ class Engine {
   double elapsed_before_ = 0.0;  // elapsed seconds of the run before a resume
 };
 
+// The starts of a run with restarts, each run to its budget in turn; returns the kept one's
+// state (the best by the constrained order, the first among equals) with its log's evaluations
+// and seconds counting every start's (as if the others ran first), or, when the callback
+// stopped a start, nothing (that start's state in `stopped`).
+template <Problem P>
+std::optional<State<P::dimension>> restart(const P& problem, const Options& options,
+                                           const GenerationCallback& on_generation, const Start<P::dimension>& start,
+                                           Evaluator<P>* evaluator, std::vector<Restart>& starts,
+                                           State<P::dimension>& stopped) {
+  std::optional<State<P::dimension>> kept;
+  std::size_t k_kept = 0;
+  const auto order = [](const Restart& r) { return std::pair{r.violation, r.best_fitness}; };
+  for (std::size_t k = 0; k < options.restarts.count; ++k) {
+    Options o = options;
+    o.seed = restart_seed(options.seed, k);
+    o.max_evaluations = options.restarts.evaluations;
+    o.max_generations = o.stall_generations = o.checkpoint_every = 0;
+    o.max_seconds = 0.0;
+    o.checkpoint_path.clear();
+    o.restarts = {};
+    Engine<P> engine(problem, o, evaluator);
+    State<P::dimension> state = engine.initial(start.initial_genomes);
+    while (!engine.stop_reason(state)) {
+      if (on_generation && on_generation(state.log.back()) == Action::stop) {
+        stopped = std::move(state);
+        return std::nullopt;
+      }
+      engine.step(state);
+    }
+    const GenerationLog& last = state.log.back();
+    Restart& r = starts.emplace_back();
+    r.seed = o.seed, r.generations = last.generation, r.evaluations = last.evaluations;
+    r.failed_evaluations = last.failed_evaluations, r.wall_seconds = last.elapsed_seconds;
+    if (state.best.size()) r.best_fitness = state.best.fitness[0], r.violation = 0.0;
+    else
+      for (double v : state.population.violation) r.violation = std::min(r.violation, v);
+    if (!kept || order(r) < order(starts[k_kept])) k_kept = k, kept = std::move(state);
+  }
+  starts[k_kept].kept = true;
+  std::size_t evaluations = 0, failed = 0;
+  double seconds = 0.0;
+  for (const Restart& r : starts)
+    if (!r.kept) evaluations += r.evaluations, failed += r.failed_evaluations, seconds += r.wall_seconds;
+  for (GenerationLog& row : kept->log) {
+    row.evaluations += evaluations;
+    row.failed_evaluations += failed;
+    row.elapsed_seconds += seconds;
+  }
+  if (start.on_restarts) start.on_restarts(starts);
+  return kept;
+}
+
 }  // namespace detail
 
 // The result of a finished run from its last state (ranked), where the call began, its wall
@@ -347,16 +421,32 @@ Result<D> result_of(State<D> state, std::size_t first_generation, double wall_se
 // Runs the genetic algorithm until a stop rule of `options` (or the callback) ends it.
 // One seed fixes the run: any thread count or evaluator, and any checkpoint/resume, give
 // identical populations and logs (elapsed seconds aside). Evaluations go to `evaluator` when
-// given (genetic/evaluator.hpp), else to options.threads threads.
+// given (genetic/evaluator.hpp), else to options.threads threads. With options.restarts the
+// starts run first (detail::restart; the callback sees each start's generations in turn and
+// checkpoints begin with the kept one's continuation), and the result lists them.
 template <Problem P>
 Result<P::dimension> optimize(const P& problem, const Options& options,
                               const GenerationCallback& on_generation = {},
                               const Start<P::dimension>& start = {}, Evaluator<P>* evaluator = nullptr) {
-  detail::Engine<P> engine(problem, options, evaluator);
   const bool resumed = !start.resume_from.empty();
-  State<P::dimension> state =
-      resumed ? engine.resume(start.resume_from, start.fingerprint) : engine.initial(start.initial_genomes);
-  const std::size_t first_generation = state.log.back().generation;
+  std::vector<Restart> restarts;
+  std::optional<State<P::dimension>> kept;
+  if (!resumed && options.restarts.count > 1) {
+    options.validate();
+    State<P::dimension> stopped;  // a start the callback stopped: written without a checkpoint
+    kept = detail::restart(problem, options, on_generation, start, evaluator, restarts, stopped);
+    if (!kept) {
+      const double seconds = stopped.log.back().elapsed_seconds;
+      Result<P::dimension> result = result_of(std::move(stopped), 0, seconds, StopReason::callback);
+      result.restarts = std::move(restarts);
+      return result;
+    }
+  }
+  detail::Engine<P> engine(problem, options, evaluator);
+  State<P::dimension> state = resumed ? engine.resume(start.resume_from, start.fingerprint)
+                              : kept  ? engine.resume(std::move(*kept))
+                                      : engine.initial(start.initial_genomes);
+  const std::size_t first_generation = kept ? 0 : state.log.back().generation;
   const auto checkpoint = [&] {
     save_checkpoint(options.checkpoint_path, options.seed, start.fingerprint, state, start.write_checkpoint);
   };
@@ -373,7 +463,9 @@ Result<P::dimension> optimize(const P& problem, const Options& options,
     reason = after_generation();
   }
   if (!options.checkpoint_path.empty()) checkpoint();
-  return result_of(std::move(state), first_generation, engine.elapsed(), *reason);
+  Result<P::dimension> result = result_of(std::move(state), first_generation, engine.elapsed(), *reason);
+  result.restarts = std::move(restarts);
+  return result;
 }
 
 }  // namespace genetic

@@ -35,6 +35,14 @@ struct Islands {
   Topology topology = Topology::ring;
 };
 
+// Independent starts before the run (genetic/ga.hpp, "Restarts"): `count` short runs of
+// `evaluations` each, from seeds derived from the run's; the best of them by the constrained
+// order is continued with the rest of max_evaluations. count 1 is the plain run.
+struct Restarts {
+  std::size_t count = 1;
+  std::size_t evaluations = 0;
+};
+
 struct Options {
   std::size_t population_size = 100;
   std::uint64_t seed = 1;
@@ -63,6 +71,7 @@ struct Options {
   std::size_t checkpoint_every = 0;
 
   Islands islands;  // genetic::optimize_islands() only
+  Restarts restarts;  // genetic::optimize() only
 
   // Throws std::invalid_argument naming the first bad field (an operator's as family.key,
   // e.g. selection.tournament).
@@ -92,6 +101,16 @@ struct Options {
     require(islands.migration_interval >= 1, "islands.migration_interval", "at least 1", islands.migration_interval);
     require(islands.migrants >= 1 && islands.migrants < n, "islands.migrants",
             "at least 1 and below population_size (" + std::to_string(n) + ")", islands.migrants);
+    require(restarts.count >= 1 && restarts.count <= 1000, "restarts.count", "1 to 1000", restarts.count);
+    if (restarts.count > 1) {
+      require(islands.count == 1, "restarts.count", "1 with islands (restarts are for one population)", restarts.count);
+      require(restarts.evaluations >= n, "restarts.evaluations",
+              "at least population_size (" + std::to_string(n) + ") with restarts", restarts.evaluations);
+      require(max_evaluations > restarts.count * restarts.evaluations, "max_evaluations",
+              "above restarts.count x restarts.evaluations (" + std::to_string(restarts.count * restarts.evaluations) +
+                  ") with restarts",
+              max_evaluations);
+    }
   }
 };
 

@@ -9,7 +9,7 @@
 namespace genetic {
 
 // What a stream is used for, so two operators of one generation never share numbers.
-enum class Stream : std::uint64_t { initialization = 1, selection = 2, variation = 3, replacement = 4, island = 5 };
+enum class Stream : std::uint64_t { initialization = 1, selection = 2, variation = 3, replacement = 4, island = 5, restart = 6 };
 
 // xoshiro256** seeded through splitmix64: cheap to construct (one per individual and
 // generation), good statistical quality, identical on every platform.

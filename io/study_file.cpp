@@ -539,7 +539,7 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
   genetic::Options o;
   ctx.check_keys(n, "ga", {"population", "generations", "evaluations", "time_limit", "stall_generations",
                            "seed", "threads", "ordering", "selection", "replacement", "crossover", "mutation",
-                           "archive", "islands"});
+                           "archive", "islands", "restarts"});
   o.archive_size = n["archive"] ? count(ctx, n, "archive", "ga") : 100;
   if (n["population"]) o.population_size = count(ctx, n, "population", "ga");
   o.max_generations = n["generations"] ? count(ctx, n, "generations", "ga") : 0;
@@ -571,6 +571,11 @@ genetic::Options ga_options(const YamlContext& ctx, const YAML::Node& n) {
         ctx.fail(i["topology"], e.what());
       }
     }
+  }
+  if (const YAML::Node r = n["restarts"]) {
+    ctx.check_keys(r, "ga.restarts", {"count", "evaluations"});
+    if (r["count"]) o.restarts.count = count(ctx, r, "count", "ga.restarts");
+    if (r["evaluations"]) o.restarts.evaluations = count(ctx, r, "evaluations", "ga.restarts");
   }
   try {
     o.validate();

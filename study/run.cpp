@@ -296,6 +296,21 @@ RunSummary run(const RunOptions& options, const RunCallbacks& cb) {
       if (!evaluation.evaluator)
         evaluation.evaluator = std::make_unique<genetic::ThreadEvaluator<StudyProblem>>(*problem, ga.threads);
       FailureCounter counter(*problem, *evaluation.evaluator, failures);
+      start.on_restarts = [&](std::span<const genetic::Restart> starts) {
+        // The counts of the starts not kept belong to no generation of the run's log.
+        std::vector<FailureCounts> kept;
+        std::string list;
+        for (std::size_t k = 0, at = 0; k < starts.size(); at += starts[k++].generations + 1) {
+          const genetic::Restart& r = starts[k];
+          if (r.kept) kept.assign(failures.begin() + at, failures.begin() + at + r.generations + 1);
+          list += fmt::format("{}{}{}", k ? ", " : "", r.violation > 0 ? fmt::format("violation {:.4g}", r.violation)
+                                                                       : fmt::format("{:.4g}", r.best_fitness),
+                              r.kept ? " (kept)" : "");
+        }
+        failures = std::move(kept);
+        note(fmt::format("restarts: {} starts of {} evaluations, best of each: {}; the kept one continues", starts.size(),
+                         ga.restarts.evaluations, list));
+      };
       start.write_checkpoint = [&](const fs::path& file, const std::string& text) {
         io::write_failures(dir, problem->study(), failures);  // first: a crash between leaves it ahead, never behind
         io::write_file(file, text);

@@ -105,8 +105,11 @@ ga:   # the fast set-up of bench/study/time-to-fitness (80,000 evaluations with 
   # for the selection: binary tournaments by Deb's rules, the pairing his rules were made for.
   # The ranked selection's rank 1 is the least infeasible design alone while no design is
   # feasible (docs/study.md), and 4 seeds of 5 found none.
+  # Four independent starts of 4,000 evaluations, the best continued to the 30,000: the seeds
+  # end in separate basins, and the best of four starts picks the better one (docs/study.md).
   population: 100
   evaluations: 30000
+  restarts: {count: 4, evaluations: 4000}
   selection: {type: tournament, size: 50, tournament: 2}
   replacement: {type: steady_state, size: 50}
   crossover: {type: blx_voluminal, alpha: 2}

@@ -184,7 +184,7 @@ TEST(Overall, MeanMaxAndAugmentedChebyshevByHand) {
 }
 
 // Two objectives on one 2-D gene, x in [0, 4]^2: f = (x0, x1), feasible where
-// x0 + x1 >= 2 (g = 2 - x0 - x1); designs with x0 > 3.5 cannot be evaluated. Every evaluation
+// x0 + x1 >= 2 (g = 2 - x0 - x1; `need` other than 2); designs with x0 > 3.5 cannot be evaluated. Every evaluation
 // is recorded (a mutex: the runs below check what the archive and the best were chosen from).
 struct Constrained {
   static constexpr std::size_t dimension = 2;
@@ -194,6 +194,7 @@ struct Constrained {
   mutable std::mutex mutex;
   mutable std::vector<std::vector<double>> seen;  // feasible evaluations: f0, f1
   bool record = false;
+  double need = 2;  // feasible where x0 + x1 >= need
 
   std::size_t objective_count() const { return 2; }
   std::size_t constraint_count() const { return 1; }
@@ -202,7 +203,7 @@ struct Constrained {
   void evaluate(std::span<const Gene<2>> g, Workspace&, std::span<double> f, std::span<double> c) const {
     if (g[0][0] > 3.5) throw EvaluationError{};
     f[0] = g[0][0], f[1] = g[0][1];
-    c[0] = 2 - g[0][0] - g[0][1];
+    c[0] = need - g[0][0] - g[0][1];
     if (record && c[0] <= 0) {
       std::lock_guard lock(mutex);
       seen.push_back({f[0], f[1]});
@@ -249,6 +250,60 @@ TEST(BestEver, AGenerationalRunReportsTheBestDesignEverEvaluated) {
   }
   EXPECT_TRUE(result.best.feasible[0]);
   EXPECT_LE(result.best.constraint_values[0], 0.0);
+}
+
+// Restarts: each start is the plain run of its own seed and budget; the kept one is the best by
+// Deb's order (a start with a feasible design before any without, those by their least
+// violation, the feasible ones by their best overall fitness), and the run continues it.
+TEST(Restarts, TheKeptStartIsTheBestByTheConstrainedOrder) {
+  Constrained problem;
+  // Feasible (x0 + x1 >= 6.5, x0 <= 3.5 evaluable) on 0.5 of the 16 of the box, with an overall
+  // fitness (x0 + x1) / 2 of at least 3.25; an infeasible design may have 0.
+  problem.need = 6.5;
+  Options o = constrained_options(1);
+  o.population_size = 8;
+  o.replacement = genetic::SteadyState{.size = 4};
+  o.max_generations = 0;
+  o.max_evaluations = 120;
+  o.restarts = {.count = 5, .evaluations = 16};
+  const auto run = genetic::optimize(problem, o);
+  ASSERT_EQ(run.restarts.size(), 5u);
+  std::vector<genetic::Result<2>> alone;
+  std::vector<std::pair<double, double>> order;  // each start's (least violation, best feasible fitness)
+  std::size_t feasible = 0, least_fitness = 0;   // starts with a feasible design; the one with the lowest fitness of any design
+  double lowest = genetic::infinity;
+  for (std::size_t k = 0; k < 5; ++k) {
+    Options one = o;
+    one.restarts = {};
+    one.seed = genetic::restart_seed(o.seed, k);
+    one.max_evaluations = 16;
+    const auto& r = alone.emplace_back(genetic::optimize(problem, one));
+    const auto& v = r.population.violation;
+    order.emplace_back(r.best.size() ? 0.0 : *std::min_element(v.begin(), v.end()),
+                       r.best.size() ? r.best.fitness[0] : genetic::infinity);
+    feasible += r.best.size();
+    for (double f : r.population.fitness)
+      if (f < lowest) lowest = f, least_fitness = k;
+  }
+  const auto kept = static_cast<std::size_t>(std::min_element(order.begin(), order.end()) - order.begin());
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(run.restarts[k].kept, k == kept) << k;
+  // The order matters on this seed: some starts have a feasible design and some none, and by
+  // overall fitness alone another start would be kept.
+  ASSERT_GT(feasible, 0u);
+  ASSERT_LT(feasible, 5u);
+  ASSERT_NE(least_fitness, kept);
+  // The run continues the kept start: its first rows are that start's, with the evaluations of
+  // the others before them; then it goes on within the budget.
+  std::size_t others = 0;
+  for (std::size_t k = 0; k < 5; ++k)
+    if (k != kept) others += alone[k].summary.evaluations;
+  for (std::size_t g = 0; g < alone[kept].log.size(); ++g) {
+    EXPECT_EQ(run.log[g].best_ever_fitness, alone[kept].log[g].best_ever_fitness) << g;
+    EXPECT_EQ(run.log[g].evaluations, alone[kept].log[g].evaluations + others) << g;
+  }
+  EXPECT_GT(run.summary.generations, alone[kept].summary.generations);
+  EXPECT_LE(run.summary.evaluations, 120u);
+  EXPECT_GT(run.summary.evaluations, 120u - 4u);
 }
 
 TEST(Archive, HoldsNonDominatedFeasibleDesignsOfAllEvaluatedAndIsReproducible) {

@@ -123,6 +123,14 @@ Options de_options(std::size_t threads) {
   return o;
 }
 
+// Three starts of two generations each, then the kept one continued to generation 15.
+Options restart_options(std::size_t threads) {
+  Options o = zdt_options(threads);
+  o.max_evaluations = 100 * o.population_size;
+  o.restarts = {.count = 3, .evaluations = 3 * o.population_size};
+  return o;
+}
+
 TEST(Run, OneAndThreeThreadsAreBitIdentical) {
   const genetic::problems::Benchmark zdt1("zdt1");
   expect_same_run(genetic::optimize(zdt1, zdt_options(1)), genetic::optimize(zdt1, zdt_options(3)));
@@ -130,6 +138,7 @@ TEST(Run, OneAndThreeThreadsAreBitIdentical) {
   expect_same_run(genetic::optimize(dtlz2, nsga3_options(dtlz2, 1)),
                   genetic::optimize(dtlz2, nsga3_options(dtlz2, 3)));
   expect_same_run(genetic::optimize(zdt1, de_options(1)), genetic::optimize(zdt1, de_options(3)));
+  expect_same_run(genetic::optimize(zdt1, restart_options(1)), genetic::optimize(zdt1, restart_options(3)));
 }
 
 TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
@@ -202,6 +211,7 @@ TEST(Run, ResumedRunEqualsUninterrupted) {
   expect_resume_equals_uninterrupted(dtlz2, [&](std::size_t threads) { return nsga3_options(dtlz2, threads); });
   expect_resume_equals_uninterrupted(ShapesProblem{}, shapes_options);
   expect_resume_equals_uninterrupted(genetic::problems::Benchmark("zdt1"), de_options);
+  expect_resume_equals_uninterrupted(genetic::problems::Benchmark("zdt1"), restart_options);  // stopped in the continuation
 }
 
 TEST(Run, CheckpointErrorsNameFileLineAndExpectation) {
@@ -387,6 +397,12 @@ TEST(Options, ValidateNamesTheBadField) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o.crossover = genetic::DifferentialEvolution{};
   o.population_size = 3;  // a target and three other members
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = Options{};
+  o.max_evaluations = 1000;
+  o.restarts = {.count = 4, .evaluations = 250};  // no evaluations left to continue
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o.restarts.evaluations = 50;  // below the population
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o = Options{};
   o.mutation_rate = NAN;
