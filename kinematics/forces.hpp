@@ -8,6 +8,7 @@
 // kept factors (solver.hpp). Nothing is allocated.
 #include <string_view>
 
+#include "kinematics/solid_axle_forces.hpp"
 #include "kinematics/sweep.hpp"
 
 namespace hardpoint {
@@ -26,6 +27,9 @@ struct Wrench {
 // contact patch.
 Wrench wheel_wrench(const CornerModel& m, const CornerInput& in, const Pose& pose, const BodyPose& body,
                     const WheelLoad& load);
+// The same for a wheel (centre, spin axis and radius at static) on a body at pose `carrier`.
+Wrench wheel_wrench(const RigidPose& carrier, const Vec3& wheel_centre, const Vec3& spin_axis, double radius,
+                    const CornerInput& in, const BodyPose& body, const WheelLoad& load);
 
 // The stage (rocker.hpp) that solves `body`, or nullptr.
 const Stage* stage_of(const CornerModel& m, int body);
@@ -57,12 +61,12 @@ struct CornerStatics {
   // holding its point at the second on the axis.
   int pivot_row = -1;
   std::array<bool, 2> arm_carries{};  // lower, upper A-arm carrying a rod or drop link
+  bool torsion_bar = false;  // the spring is a torsion bar on the rocker axis: a torque, no member
 };
 // Throws ModelError for an element the member forces do not carry (forces_refusal).
 CornerStatics corner_statics(const CornerModel& m);
 // Empty if the member forces (and so the K&C rig) carry every element of the axle's layout,
-// else why not, naming the axle: a torsion bar acts as a torque on the rocker, a third spring
-// couples the corners that are solved one by one.
+// else why not, naming the axle: a third spring couples the corners that are solved one by one.
 std::string forces_refusal(const AxleLayout& layout, Axle a);
 
 struct MemberForce {
@@ -81,6 +85,9 @@ struct CornerForces {
   FixedList<MemberForce, kMaxMembers> members;  // in the order of CornerStatics::members
   FixedList<PickupForce, 14> pickups;  // every chassis point that carries a load
   double bar_torque = 0;               // N m, U-bar: the tube on this side's arm
+  // N m, a torsion-bar rocker: the bar's torque on the rocker about CHAS_RocAx1->CHAS_RocAx2,
+  // flipped on the right as rocker_angle is (the chassis takes the opposite at the bar's anchor).
+  double torsion_bar_torque = 0;
   // N: the ground row's multiplier left by the solve, the part of the loads the spring does not
   // carry along bump; rounding only (tests read it).
   double unbalanced = 0;
@@ -118,6 +125,7 @@ void axle_forces(const Model& model, Axle a, const BodyPose& body, const std::ar
 struct CaseForces {
   LoadCase load;
   std::array<CornerForces, 4> corner;
+  std::array<std::optional<SolidAxleForces>, 2> solid;  // by axle: a solid axle's (solid_axle_forces.hpp)
 };
 
 }  // namespace hardpoint
