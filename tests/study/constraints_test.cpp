@@ -122,6 +122,7 @@ TEST(Constraints, TheConstrainedCaseStudyFindsAFeasibleDesignOnHardSeeds) {
     genetic::Options o = p.study().ga;
     o.seed = seed;
     o.max_evaluations = 6000;  // seed 4's first feasible design came at 4,200
+    o.restarts = {};           // one start: the study's operators, not its restarts
     genetic::Start<3> start;
     start.initial_genomes.push_back(p.baseline_genome());
     const auto first = [](const genetic::GenerationLog& row) {
