@@ -213,6 +213,12 @@ void read_subsystem(const TeimOrbit& t, ExchangeAxle& axle, std::vector<std::str
         if (name.starts_with(prefix)) name = name.substr(4), side = s;
     const Vec3 p = mm * iso({t.number(l, xyz[0], name + " x"), t.number(l, xyz[1], name + " y"),
                              t.number(l, xyz[2], name + " z")});
+    // A Pitman arm's points are the axle's own: single.
+    if (const auto pitman = std::ranges::find(kPitmanPointNames, own_name(name), own_name);
+        side == "single" && pitman != kPitmanPointNames.end()) {
+      if (!axle.single.emplace(std::string(*pitman), p).second) t.fail(l.number, fmt::format("{} (single) is given twice", name));
+      continue;
+    }
     const std::optional<std::string> mapped = model_point(name);
     if (!mapped || side == "single") {
       unknown.push_back(fmt::format("{}:{}: {} ({})", t.file, l.number, name, side.empty() ? "no side" : side));
@@ -267,11 +273,12 @@ std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file, std:
     for (auto [adams, point] : kNames)
       if (x.left.count(std::string(point))) names.emplace_back(point, adams);
     std::vector<std::string> own;
-    for (const auto& kv : x.left)
-      if (!has_template_name(kv.first)) {
-        names.emplace_back(kv.first, own_name(kv.first));
-        own.push_back(own_name(kv.first));
-      }
+    for (const auto* points : {&x.left, &x.single})
+      for (const auto& kv : *points)
+        if (!has_template_name(kv.first)) {
+          names.emplace_back(kv.first, own_name(kv.first));
+          own.push_back(own_name(kv.first));
+        }
     if (!own.empty())
       notes.push_back(fmt::format("{} axle: {} have no hardpoint in Adams/Car's {} template: written by hardpoint's own "
                                   "names, for a template of your own",
@@ -293,7 +300,8 @@ std::vector<fs::path> write_adams(const Exchange& ex, const fs::path& file, std:
       os << " LENGTH  =  'mm'\n ANGLE  =  'deg'\n FORCE  =  'newton'\n MASS  =  'kg'\n TIME  =  'sec'\n";
       title("HARDPOINT");
       os << "{hardpoint_name  symmetry  x_value  y_value  z_value}\n";
-      for (const auto& [sides, side] : {std::pair{&x.left, x.right.empty() ? "left/right" : "left"}, {&x.right, "right"}})
+      for (const auto& [sides, side] :
+           {std::pair{&x.left, x.right.empty() ? "left/right" : "left"}, {&x.right, "right"}, {&x.single, "single"}})
         for (const auto& [point, adams] : names)
           if (const auto it = sides->find(point); it != sides->end()) {
             const Vec3 p = iso(it->second);  // its own inverse

@@ -313,6 +313,9 @@ std::vector<fs::path> write_chrono(const Exchange& ex, const fs::path& vehicle) 
       throw InputError(fmt::format("{} axle: Chrono's templates mirror the left side; this model gives the right side "
                                    "explicitly", axle_name(a)));
     const std::string name(axle_name(a));
+    if (!x.single.empty())
+      throw InputError(fmt::format("{} axle: a Pitman-arm steering: the Chrono export writes a RackPinion steering only; "
+                                   "export it with --format csv or adams", name));
     const ExchangeLayout layout = x.layout.value_or(ExchangeLayout{});
     const auto tmpl = std::ranges::find(kTemplates, layout.type, &Template::type);
     if (tmpl == std::end(kTemplates) || layout.actuation.rocker() || layout.actuation.spring_on ||

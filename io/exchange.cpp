@@ -104,6 +104,26 @@ Hardpoints points_of(const std::map<std::string, Vec3>& given, const ExchangeLay
   return h;
 }
 
+// A Pitman arm's linkage from the axle's single points: each of them once, nothing else.
+PitmanPoints pitman_points_of(const std::map<std::string, Vec3>& given, const std::string& source, Axle a) {
+  PitmanPoints out{};
+  std::vector<std::string> missing, extra;
+  for (std::size_t i = 0; i < kPitmanPointCount; ++i) {
+    const auto it = given.find(std::string(kPitmanPointNames[i]));
+    if (it == given.end()) missing.emplace_back(kPitmanPointNames[i]);
+    else out[i] = it->second;
+  }
+  for (const auto& kv : given)
+    if (std::ranges::find(kPitmanPointNames, kv.first) == kPitmanPointNames.end()) extra.push_back(kv.first);
+  if (!missing.empty() || !extra.empty())
+    throw InputError(fmt::format("{}: {} axle, its steering's single points: {}{}{} (a pitman_arm steering has {})", source,
+                                 axle_name(a), missing.empty() ? "" : fmt::format("missing {}", fmt::join(missing, ", ")),
+                                 missing.empty() || extra.empty() ? "" : "; ",
+                                 extra.empty() ? "" : fmt::format("not points of it: {}", fmt::join(extra, ", ")),
+                                 fmt::join(kPitmanPointNames, ", ")));
+  return out;
+}
+
 bool mirrors(const std::map<std::string, Vec3>& left, const std::map<std::string, Vec3>& right) {
   if (left.size() != right.size()) return false;
   for (const auto& [name, p] : left) {
@@ -201,6 +221,9 @@ std::vector<std::string> not_carried_by_points(const Exchange& ex) {
                                 layout(*x.layout).what(), read_back ? layout(*read_back).what() : "nothing"));
     if (x.layout->bar.type != BarSpec::Type::None && x.layout->bar.stiffness != 0)
       out.push_back(fmt::format("{} axle: the anti-roll bar's stiffness, {} N m/deg", axle_name(a), x.layout->bar.stiffness));
+    if (x.box_ratio)
+      out.push_back(fmt::format("{} axle: the Pitman arm's box_ratio, {} (steering-wheel deg per arm deg)", axle_name(a),
+                                *x.box_ratio));
   }
   return out;
 }
@@ -289,6 +312,17 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
     w.static_toe = value(&ExchangeAxle::static_toe, &WheelSpec::static_toe, "static_toe", 0.0, "");
     if (asymmetric) ax.wheel_right = w;
 
+    if (!x.single.empty()) {
+      // A Pitman arm: its linkage from the file, its box ratio from the file or the base.
+      ax.steering.type = SteeringSpec::Type::PitmanArm;
+      ax.steering.points = pitman_points_of(x.single, source, a);
+      if (x.box_ratio) ax.steering.box_ratio = *x.box_ratio;
+      else if (b && b->steering.type == SteeringSpec::Type::PitmanArm) ax.steering.box_ratio = b->steering.box_ratio;
+      else
+        notes.push_back(fmt::format("{} axle: the Pitman arm's box_ratio is not in the file: 1 assumed (the steering "
+                                    "input is the arm's angle; give it in the model file or with --template)", name));
+      continue;
+    }
     const bool rack = o.rack   ? *o.rack
                       : x.rack ? *x.rack
                       : b      ? b->steering.type == SteeringSpec::Type::Rack
@@ -347,6 +381,8 @@ ModelSpec to_model_spec(const Exchange& ex, const ImportOptions& opt, const std:
       at(ax.left, t.name) -= shift;
       if (ax.right) at(*ax.right, t.name) -= shift;
     }
+    if (ax.steering.type == SteeringSpec::Type::PitmanArm)
+      for (Vec3& q : ax.steering.points) q -= shift;
     for (Side s : {Side::Left, Side::Right}) {
       if (s == Side::Right && !ax.wheel_right) continue;
       WheelSpec& w = s == Side::Left ? ax.wheel_left : *ax.wheel_right;
@@ -374,8 +410,6 @@ Exchange from_model_spec(const ModelSpec& spec) {
       throw ModelError(fmt::format("{} axle: a {}; exchange files do not carry a third spring or a direct spring "
                                    "apart from its damper yet",
                                    axle_name(a), ax.layout().what()));
-    if (ax.steering.type == SteeringSpec::Type::PitmanArm)
-      throw ModelError(fmt::format("{} axle: a Pitman-arm steering; exchange files do not carry it yet", axle_name(a)));
     ExchangeAxle& x = ex.axle(a);
     x.layout = ExchangeLayout{ax.type, ax.actuation, ax.bar};
     const bool asymmetric = ax.right || ax.wheel_right;
@@ -399,6 +433,10 @@ Exchange from_model_spec(const ModelSpec& spec) {
     x.static_toe = w.static_toe;
     x.rack = ax.steering.type == SteeringSpec::Type::Rack;
     if (*x.rack) x.c_factor = ax.steering.c_factor;
+    if (ax.steering.type == SteeringSpec::Type::PitmanArm) {
+      for (std::size_t i = 0; i < kPitmanPointCount; ++i) x.single[std::string(kPitmanPointNames[i])] = ax.steering.points[i];
+      x.box_ratio = ax.steering.box_ratio;
+    }
   }
   return ex;
 }

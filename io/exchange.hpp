@@ -35,6 +35,10 @@ struct ExchangeAxle {
   std::optional<double> tire_diameter, rim_diameter, tire_width, static_camber, static_toe;
   std::optional<bool> rack;         // steered by a rack; unset: the format does not say
   std::optional<double> c_factor;   // mm of rack travel per steering-wheel revolution
+  // The axle's own points, of neither side and not mirrored: a Pitman-arm steering's linkage
+  // (kPitmanPointNames; Adams' `single` symmetry, a table's side `single`). Given: it steers so.
+  std::map<std::string, Vec3> single;
+  std::optional<double> box_ratio;  // the Pitman arm's: steering-wheel deg per arm deg
 };
 
 struct Exchange {

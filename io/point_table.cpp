@@ -79,35 +79,42 @@ Exchange read_point_table(const std::filesystem::path& file, Axle axle) {
       else if (v == "rear" || v == "r") a = Axle::Rear;
       else throw InputError(fmt::format("{}:{}: axle '{}': expected front or rear", f, n, c[*axle_col]));
     }
-    bool right = false;
+    // A Pitman arm's points are the axle's own (side `single`, or none given).
+    const bool pitman = std::ranges::find(kPitmanPointNames, c[*name]) != kPitmanPointNames.end();
+    std::string where = pitman ? "single" : "left";
     if (side) {
       const std::string v = lower(c[*side]);
-      if (v == "right" || v == "r") right = true;
+      if (v == "right" || v == "r") where = "right";
+      else if (v == "single" || v == "s") where = "single";
       else if (v != "left" && v != "l")
-        throw InputError(fmt::format("{}:{}: side '{}': expected left or right", f, n, c[*side]));
+        throw InputError(fmt::format("{}:{}: side '{}': expected left, right or single", f, n, c[*side]));
     }
-    if (std::ranges::find(known, c[*name]) == known.end()) {
+    if (pitman != (where == "single"))
+      throw InputError(fmt::format("{}:{}: {}: side '{}': {}", f, n, c[*name], where,
+                                   pitman ? "a Pitman arm's point is the axle's own: single"
+                                          : fmt::format("single is for an axle's own points ({})", fmt::join(kPitmanPointNames, ", "))));
+    if (!pitman && std::ranges::find(known, c[*name]) == known.end()) {
       ex.unknown.push_back(fmt::format("{}:{}: {}", f, n, c[*name]));
       continue;
     }
-    auto& points = right ? ex.axle(a).right : ex.axle(a).left;
+    auto& points = where == "single" ? ex.axle(a).single : where == "right" ? ex.axle(a).right : ex.axle(a).left;
     if (!points.emplace(c[*name], p).second)
-      throw InputError(fmt::format("{}:{}: {} ({} axle, {}) is given twice", f, n, c[*name], axle_name(a),
-                                   right ? "right" : "left"));
+      throw InputError(fmt::format("{}:{}: {} ({} axle, {}) is given twice", f, n, c[*name], axle_name(a), where));
   }
   return ex;
 }
 
 void write_point_table(const Exchange& ex, const std::filesystem::path& file) {
-  const std::vector<std::string> names = exchange_point_names();
+  std::vector<std::string> names = exchange_point_names();  // then the axle's own points
+  names.insert(names.end(), kPitmanPointNames.begin(), kPitmanPointNames.end());
   write_atomically(file, [&](std::ostream& os) {
     os << "name,axle,side,x,y,z\n";
     for (Axle a : kAxles)
-      for (const auto& [points, side] : {std::pair{&ex.axle(a).left, "left"}, {&ex.axle(a).right, "right"}})
-        for (const auto& name : names)
-          if (const auto it = points->find(name); it != points->end())
-            os << fmt::format("{},{},{},{},{},{}\n", name, axle_name(a), side, it->second.x(),
-                              it->second.y(), it->second.z());
+      for (const auto& [points, side] :
+           {std::pair{&ex.axle(a).left, "left"}, {&ex.axle(a).right, "right"}, {&ex.axle(a).single, "single"}})
+        for (const auto& [name, p] : *points)
+          if (side == std::string_view("single") || std::ranges::find(names, name) != names.end())
+            os << fmt::format("{},{},{},{},{},{}\n", name, axle_name(a), side, p.x(), p.y(), p.z());
   });
 }
 

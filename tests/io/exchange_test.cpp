@@ -75,6 +75,10 @@ void expect_same(const ModelSpec& a, const ModelSpec& b, double tol = 1e-9) {
     }
     EXPECT_EQ(a.axle(ax).steering.type, b.axle(ax).steering.type);
     EXPECT_NEAR(a.axle(ax).steering.c_factor, b.axle(ax).steering.c_factor, tol);
+    if (a.axle(ax).steering.type == SteeringSpec::Type::PitmanArm) {
+      for (std::size_t i = 0; i < kPitmanPointCount; ++i)
+        EXPECT_LT((a.axle(ax).steering.points[i] - b.axle(ax).steering.points[i]).norm(), tol) << kPitmanPointNames[i];
+    }
   }
 }
 
@@ -536,11 +540,32 @@ ImportOptions wheels_of(const ModelSpec& m) {
 // 1e-9 mm for rockers with push and pull rods, a separate damper, U-bars and T-bars on rockers
 // and lower arms and MacPherson struts; with the model as --template the same layout, bar
 // stiffness included; without it the layout from the points alone (the stiffness 0).
-TEST(RoundTrip, RockersRodsBarsAndStrutsThroughCsvAndAdams) {
-  for (const char* name : {"fsae/model.yaml", "fsae/model-tbar.yaml", "macpherson/model.yaml", "five-link/model.yaml",
-                           "semi-trailing/model.yaml"}) {
-    SCOPED_TRACE(name);
-    const ModelSpec a = read_model_spec(kExamples / name);
+// examples/pitman's front (a single-axle model) with its double A-arms behind it too, 3300 mm
+// back, steered by a fixed toe link; in the import's frame (the origin on the ground under the
+// front contact patches: every point moved by minus the front wheel's offsets), or in the file's.
+ModelSpec pitman_car(bool ground_frame = true) {
+  ModelSpec spec = read_model_spec(kExamples / "pitman/model.yaml");
+  AxleSpec& front = spec.axle(Axle::Front);
+  const Vec3 to_ground = ground_frame ? Vec3(-front.wheel_left.longitudinal_offset, 0, -front.wheel_left.vertical_offset)
+                                      : Vec3::Zero();
+  for (const TypePoint& t : front.layout().points) at(front.left, t.name) += to_ground;
+  for (Vec3& p : front.steering.points) p += to_ground;
+  if (ground_frame) front.wheel_left.longitudinal_offset = front.wheel_left.vertical_offset = 0;
+  AxleSpec rear = front;
+  rear.steering = {};
+  for (const TypePoint& t : rear.layout().points) at(rear.left, t.name) += Vec3(-3300, 0, 0);
+  rear.wheel_left.longitudinal_offset -= 3300;
+  spec.axle(Axle::Rear) = rear;
+  spec.present[int(Axle::Rear)] = true;
+  return spec;
+}
+
+TEST(RoundTrip, RockersRodsBarsStrutsAndEveryTypeThroughCsvAndAdams) {
+  for (const ModelSpec& a : {read_model_spec(kExamples / "fsae/model.yaml"), read_model_spec(kExamples / "fsae/model-tbar.yaml"),
+                             read_model_spec(kExamples / "macpherson/model.yaml"),
+                             read_model_spec(kExamples / "five-link/model.yaml"),
+                             read_model_spec(kExamples / "semi-trailing/model.yaml"), pitman_car()}) {
+    SCOPED_TRACE(a.name);
     const Exchange ex = from_model_spec(a);
     write_point_table(ex, temp("every.csv"));
     std::vector<std::string> notes;
@@ -555,6 +580,8 @@ TEST(RoundTrip, RockersRodsBarsAndStrutsThroughCsvAndAdams) {
       const ModelSpec b = import(read(), with), c = import(read(), bare);
       expect_same(a, b);
       expect_same(a, c);
+      // The Pitman arm's box ratio is in no table: the base model's, or 1.
+      EXPECT_EQ(b.axle(Axle::Front).steering.box_ratio, a.axle(Axle::Front).steering.box_ratio);
       for (Axle ax : kAxles) {
         EXPECT_TRUE(layout_of_axle(b.axle(ax)) == layout_of_axle(a.axle(ax))) << axle_name(ax);
         ExchangeLayout labels = layout_of_axle(a.axle(ax));
@@ -584,6 +611,27 @@ TEST(RoundTrip, ChronoStrutsMultiLinksSemiTrailingArmsAndAntirollBar) {
     expect_same(a, b);
     for (Axle ax : kAxles) EXPECT_TRUE(layout_of_axle(b.axle(ax)) == layout_of_axle(a.axle(ax))) << a.name << " " << axle_name(ax);
   }
+}
+
+// A Pitman arm's box ratio is said as not carried by a table; Chrono's export, which writes a
+// RackPinion only, refuses it.
+TEST(ExportCommand, APitmanArmsBoxRatioIsSaidAndChronoRefusesIt) {
+  const Exchange ex = from_model_spec(pitman_car());
+  EXPECT_THAT(not_carried_by_points(ex),
+              ::testing::Contains("front axle: the Pitman arm's box_ratio, 16 (steering-wheel deg per arm deg)"));
+  EXPECT_EQ(error_of([&] { write_chrono(ex, temp("pitman_car.json")); }),
+            "front axle: a Pitman-arm steering: the Chrono export writes a RackPinion steering only; export it with "
+            "--format csv or adams");
+  // In the file's own frame (the ground 493 mm below its origin) the import moves the linkage
+  // with the corners: each point keeps its place relative to CHAS_LowFor.
+  const ModelSpec a = pitman_car(false);
+  write_point_table(from_model_spec(a), temp("pitman_car.csv"));
+  const ModelSpec b = import(read_point_table(temp("pitman_car.csv")), wheels_of(a));
+  const Vec3 shift = at(b.axle(Axle::Front).left, "CHAS_LowFor") - at(a.axle(Axle::Front).left, "CHAS_LowFor");
+  EXPECT_GT(shift.norm(), 400);
+  for (std::size_t i = 0; i < kPitmanPointCount; ++i)
+    EXPECT_LT((b.axle(Axle::Front).steering.points[i] - a.axle(Axle::Front).steering.points[i] - shift).norm(), 1e-9)
+        << kPitmanPointNames[i];
 }
 
 // Chrono's MultiLink has an upper A-arm: one point on the upright for both upper links. A
