@@ -45,15 +45,17 @@ std::pair<Vec3, Vec3> bearings(const Loads& loads, int body, const Vec3& p1, con
   return {radial1 + thrust, radial2 + thrust};
 }
 
-// Adds a force (body frame) on the chassis at p to the pickups, in the ground frame.
-void add_pickup(CornerForces& out, const AxleLayout& layout, const BodyPose& body, Point p, const Vec3& force_body) {
+// Adds a force (body frame) on the chassis at p to the pickups, in the ground frame; `name` is
+// p's if known (else the layout's lookup, a scan of its points, finds it).
+void add_pickup(CornerForces& out, const AxleLayout& layout, const BodyPose& body, Point p, const Vec3& force_body,
+                std::string_view name = {}) {
   const Vec3 f = body.rotation * force_body;
   for (std::size_t i = 0; i < out.pickups.count; ++i)
     if (out.pickups.item[i].point == p) {
       out.pickups.item[i].force += f;
       return;
     }
-  out.pickups.push({p, f, layout.name(p)});
+  out.pickups.push({p, f, name.empty() ? layout.name(p) : name});
 }
 
 // Of a lever's rotation about `axis`: a link's force along e at q has moment arm
@@ -127,14 +129,14 @@ CornerStatics corner_statics(const CornerModel& m) {
       const TypeLink t = link < links.size() ? links[link++]
                                              : TypeLink{P::UPRI_TiePnt, P::CHAS_TiePnt,
                                                         c.steered ? "tie_rod" : "toe_link"};
-      s.members.push({t.name, t.upright, t.chassis, c.a, c.b, row});
+      s.members.push({t.name, t.upright, t.chassis, c.a, c.b, row, {m.layout.name(t.upright), m.layout.name(t.chassis)}});
     }
     row += c.rows();
   }
   const AxleLayout& layout = m.layout;
   auto element = [&](int& index, std::string_view name, Point a, Point b) {
     index = int(s.members.count);
-    s.members.push({name, a, b, m.body_point(a), m.body_point(b), -1});
+    s.members.push({name, a, b, m.body_point(a), m.body_point(b), -1, {layout.name(a), layout.name(b)}});
   };
   if (layout.actuation.rocker()) element(s.rod, actuation_name(layout.actuation.type), mount_point(layout.actuation.rod_on, true).point, P::ROCK_RodPnt);
   if (layout.bar.type != BarSpec::Type::None) {
@@ -290,13 +292,15 @@ CornerForces corner_forces(const CornerModel& m, const CornerStatics& s, const C
   out.unbalanced = out.row[l.ground_row];
 
   // Members, and the chassis' side of every joint.
-  auto on_chassis = [&](Point p, const Vec3& force_body) { add_pickup(out, m.layout, body, p, force_body); };
+  auto on_chassis = [&](Point p, const Vec3& force_body, std::string_view name = {}) {
+    add_pickup(out, m.layout, body, p, force_body, name);
+  };
   for (std::size_t i = 0; i < s.members.count; ++i) {
     const CornerStatics::Member& mb = s.members.item[i];
     const double t = mb.row >= 0 ? out.row[mb.row] : tension[i];
-    out.members.push({mb.name, mb.a, mb.b, t, {m.layout.name(mb.a), m.layout.name(mb.b)}});
+    out.members.push({mb.name, mb.a, mb.b, t, mb.ends});
     // A tension pulls the chassis end towards the other.
-    if (mb.pb.body == kChassis) on_chassis(mb.b, t * along[i]);
+    if (mb.pb.body == kChassis) on_chassis(mb.b, t * along[i], mb.ends[1]);
   }
   // The one point-on-line joint (a strut's top mount, an arm's second pivot) and its rows' force
   // across its line, its normals turning with the body carrying the line.

@@ -53,6 +53,7 @@ struct CornerStatics {
     Point a = Point::CHAS_LowFor, b = Point::CHAS_LowFor;  // the outer (or lower) end, the inner
     BodyPoint pa, pb;
     int row = -1;  // the upright's constraint row it is, or -1 (rod, drop link, spring, damper)
+    std::array<std::string_view, 2> ends{};  // a's and b's names, looked up once here
   };
   FixedList<Member, kMaxMembers> members;
   int spring = -1, damper = -1, rod = -1, drop_link = -1;  // indices into members
