@@ -346,7 +346,7 @@ class Engine {
 // The starts of a run with restarts, each run to its budget in turn; returns the kept one's
 // state (the best by the constrained order, the first among equals) with its log's evaluations
 // and seconds counting every start's (as if the others ran first), or, when the callback
-// stopped a start, nothing (that start's state in `stopped`).
+// stopped a start, nothing (that start's state in `stopped`, listed as kept).
 template <Problem P>
 std::optional<State<P::dimension>> restart(const P& problem, const Options& options,
                                            const GenerationCallback& on_generation, const Start<P::dimension>& start,
@@ -365,12 +365,10 @@ std::optional<State<P::dimension>> restart(const P& problem, const Options& opti
     o.restarts = {};
     Engine<P> engine(problem, o, evaluator);
     State<P::dimension> state = engine.initial(start.initial_genomes);
-    while (!engine.stop_reason(state)) {
-      if (on_generation && on_generation(state.log.back()) == Action::stop) {
-        stopped = std::move(state);
-        return std::nullopt;
-      }
-      engine.step(state);
+    bool halted = false;
+    while (!halted && !engine.stop_reason(state)) {
+      halted = on_generation && on_generation(state.log.back()) == Action::stop;
+      if (!halted) engine.step(state);
     }
     const GenerationLog& last = state.log.back();
     Restart& r = starts.emplace_back();
@@ -379,6 +377,12 @@ std::optional<State<P::dimension>> restart(const P& problem, const Options& opti
     if (state.best.size()) r.best_fitness = state.best.fitness[0], r.violation = 0.0;
     else
       for (double v : state.population.violation) r.violation = std::min(r.violation, v);
+    if (halted) {  // the run ends with this start, as it is
+      r.kept = true;
+      if (start.on_restarts) start.on_restarts(starts);
+      stopped = std::move(state);
+      return std::nullopt;
+    }
     if (!kept || order(r) < order(starts[k_kept])) k_kept = k, kept = std::move(state);
   }
   starts[k_kept].kept = true;

@@ -158,6 +158,24 @@ TEST(Run, ThesisOperatorsOnThreeDimensionalGenesAreBitIdenticalAcrossThreads) {
   EXPECT_EQ(shapes.outside.load(), 0);
 }
 
+// Stopped by the callback in the second start (each start: generations 0, 1 and 2, the callback
+// after 0 and 1): the run ends with that start as it is, listed as kept.
+TEST(Run, RestartsStoppedDuringAStartEndWithIt) {
+  const genetic::problems::Benchmark zdt1("zdt1");
+  int calls = 0;
+  const auto r = genetic::optimize(zdt1, restart_options(1), [&](const genetic::GenerationLog&) {
+    return ++calls == 3 ? genetic::Action::stop : genetic::Action::proceed;
+  });
+  EXPECT_EQ(r.summary.stop_reason, genetic::StopReason::callback);
+  ASSERT_EQ(r.restarts.size(), 2u);
+  EXPECT_FALSE(r.restarts[0].kept);
+  EXPECT_TRUE(r.restarts[1].kept);
+  EXPECT_EQ(r.restarts[0].generations, 2u);
+  EXPECT_EQ(r.restarts[1].generations, 0u);
+  EXPECT_EQ(r.log.size(), 1u);
+  EXPECT_EQ(r.restarts[1].seed, genetic::restart_seed(restart_options(1).seed, 1));
+}
+
 // A batch evaluator that splits each generation as processes would (uneven slices, the last
 // first, each on its own ThreadEvaluator) changes nothing, and sees every evaluation.
 TEST(Run, BatchEvaluatorSplittingTheBatchIsBitIdentical) {
