@@ -105,11 +105,20 @@ TEST(ForcesCommand, BadCompliance) {
 
 // The K&C rig: a load the compliant linkage cannot hold names the event, the load and the
 // corner; the summary's JSON alone on standard output is the mirror image side to side.
-TEST(ForcesCommand, TorsionBarsAndThirdSpringsAreRefusedNamingTheFileAndAxle) {
-  const std::string model = std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml";
+// A third spring on a T-bar is refused naming the file and axle; between the rockers it is
+// carried: the table has its row.
+TEST(ForcesCommand, AThirdSpringOnATBarIsRefusedNamingTheFileAndAxle) {
+  std::string text = hardpoint::test::slurp(std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-tbar.yaml");
+  text.replace(text.find("front:\n"), 7, "front:\n  third_spring: {on: t_bar, rate: 40, hardpoints: {TBAR_3rdPnt: "
+                                          "[-40, 0, 480], CHAS_3rdPnt: [-40, 0, 600]}}\n");
+  const std::string model = scratch("tbar-third.yaml").string();
+  hardpoint::test::spit(model, text);
   for (const std::string& command : {"forces " + model + " --case combined", "kc " + model})
-    expect_error(hardpoint(command), model + ": front axle: its third spring couples the two rockers, which the member "
-                                             "forces and the K&C rig do not carry yet");
+    expect_error(hardpoint(command), model + ": front axle: its third spring on the T-bar, which the member forces "
+                                             "and the K&C rig do not carry yet");
+  const Outcome r = hardpoint("forces " + std::string(HARDPOINT_SOURCE_DIR) + "/examples/fsae/model-third-spring.yaml --case bump");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("third_spring "), std::string::npos) << r.out;
 }
 
 TEST(KcCommand, ALoadTooLargeIsNamedAndTheSummaryIsSymmetric) {
@@ -162,44 +171,37 @@ TEST(ForcesCommand, MirroredLoadsFromAFileGiveEqualMembersOnBothSides) {
   }
 }
 
-// The truck's solid rear axle: its members under rl, rr and rear; what reaches the chassis at
-// its pickups is, in every case of the shipped file, what the road puts on its wheels (the
-// file's rl and rr, summed by hand here: braking 2 x (-3600, 0, 4500), the left turn (0, 1900 +
-// 5900, 3300 + 8100), traction 2 x (5100, 0, 6500)).
-TEST(ForcesCommand, ASolidAxlesPickupsTakeItsWheelsLoads) {
+// Where a solid axle is not taken yet, the command says so, naming the axle: the K&C rig (a
+// warning; the corners' values are still given), packaging (refused).
+TEST(ForcesCommand, WhatASolidAxleIsNotTakenByIsNamed) {
   const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
-  const fs::path csv = scratch("truck.csv");
-  const Outcome r = hardpoint("forces " + truck + " --case " + std::string(HARDPOINT_SOURCE_DIR) +
-                              "/examples/truck/load-cases.yaml --csv " + csv.string());
+  const Outcome kc = hardpoint("kc " + truck + " --quiet");
+  EXPECT_EQ(kc.status, 0) << kc.err;
+  EXPECT_NE(kc.err.find("warning: " + truck + ": the rear axle, a four_link solid axle with a Panhard rod, is not on the K&C rig yet"),
+            std::string::npos)
+      << kc.err;
+  const std::string packed = case_file("truck_packaging", hardpoint::test::slurp(truck) + "packaging: {rim_clearance: 5}\n");
+  expect_error(hardpoint("simulate " + packed + " --motion heave --range -10:10:10"),
+               "packaging: the rear axle is a four_link solid axle with a Panhard rod, whose wheels and links packaging "
+               "does not check yet");
+}
+
+// The static table lists each channel once: a solid axle's wheels in the corners' rows (camber
+// of all four wheels on one line), its track beside the front's.
+TEST(SimulateCommand, ASolidAxlesStaticValuesJoinTheCornersRows) {
+  const Outcome r = hardpoint("simulate " + std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml --motion heave --range 0:0:1");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("rear axle, four_link solid axle with a Panhard rod"), std::string::npos) << r.out;
-  const std::map<std::string, std::array<double, 3>> expected{
-      {"braking", {-7200, 0, 9000}}, {"left_turn", {0, 7800, 11400}}, {"traction", {10200, 0, 13000}}};
-  std::map<std::string, std::array<double, 3>> sum;
-  std::map<std::string, int> members;
-  std::istringstream lines(hardpoint::test::slurp(csv));
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<std::string> cell;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
-    if (cell[1] != "rl" && cell[1] != "rr" && cell[1] != "rear") continue;
-    if (cell[2] == "member") ++members[cell[0] + " " + cell[1]];
-    if (cell[2] != "pickup") continue;
-    for (int k = 0; k < 3; ++k) sum[cell[0]][std::size_t(k)] += std::stod(cell[std::size_t(8 + k)]);
+  for (const std::string row : {"camber [deg]", "track [mm]", "toe [deg]"}) {
+    std::size_t count = 0;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      if (line.starts_with(row + " ")) {
+        ++count;
+        std::istringstream cells(line.substr(row.size()));
+        for (std::string c; cells >> c;) EXPECT_NE(c, "-") << line;  // every wheel (or both axles) has a value
+      }
+    EXPECT_EQ(count, 1u) << row << "\n" << r.out;
   }
-  for (const auto& [name, load] : expected) {
-    EXPECT_EQ(members[name + " rl"], 3) << name;  // lower and upper link, spring
-    EXPECT_EQ(members[name + " rr"], 3) << name;
-    EXPECT_EQ(members[name + " rear"], 1) << name;  // the Panhard rod
-    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(sum[name][k], load[k], 0.01) << name << " " << k;
-  }
-  // Not yet in a sweep: said so, not left out.
-  const Outcome sweep = hardpoint("simulate " + truck + " --motion heave --range -10:10:10 --case " +
-                                  std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/load-cases.yaml --case-name braking");
-  EXPECT_NE(sweep.status, 0);
-  EXPECT_NE(sweep.err.find("the rear solid axle's member forces are not columns of a sweep yet"), std::string::npos) << sweep.err;
 }
 
 // The CSV's rows as maps from column to value.
@@ -218,6 +220,63 @@ std::vector<std::map<std::string, double>> csv_rows(const fs::path& file) {
     for (std::string c; std::getline(s, c, ',') && k < header.size(); ++k) row[header[k]] = std::stod(c);
   }
   return rows;
+}
+
+// The truck's solid rear axle: its members under rl, rr and rear; what reaches the chassis at
+// its pickups is, in every case of the shipped file, what the road puts on its wheels (the
+// file's rl and rr, summed by hand here: braking 2 x (-3600, 0, 4500), the left turn (0, 1900 +
+// 5900, 3300 + 8100), traction 2 x (5100, 0, 6500)).
+TEST(ForcesCommand, ASolidAxlesPickupsTakeItsWheelsLoads) {
+  const std::string truck = std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/model.yaml";
+  const fs::path csv = scratch("truck.csv");
+  const Outcome r = hardpoint("forces " + truck + " --case " + std::string(HARDPOINT_SOURCE_DIR) +
+                              "/examples/truck/load-cases.yaml --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("rear axle, four_link solid axle with a Panhard rod"), std::string::npos) << r.out;
+  const std::map<std::string, std::array<double, 3>> expected{
+      {"braking", {-7200, 0, 9000}}, {"left_turn", {0, 7800, 11400}}, {"traction", {10200, 0, 13000}}};
+  std::map<std::string, std::array<double, 3>> sum;
+  std::map<std::string, int> members;
+  std::map<std::string, double> braking;  // "member_where" -> N
+  std::istringstream lines(hardpoint::test::slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cell;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
+    if (cell[1] != "rl" && cell[1] != "rr" && cell[1] != "rear") continue;
+    if (cell[2] == "member") ++members[cell[0] + " " + cell[1]];
+    if (cell[2] == "member" && cell[0] == "braking") braking[cell[3] + "_" + cell[1]] = std::stod(cell[5]);
+    if (cell[2] != "pickup") continue;
+    for (int k = 0; k < 3; ++k) sum[cell[0]][std::size_t(k)] += std::stod(cell[std::size_t(8 + k)]);
+  }
+  for (const auto& [name, load] : expected) {
+    EXPECT_EQ(members[name + " rl"], 3) << name;  // lower and upper link, spring
+    EXPECT_EQ(members[name + " rr"], 3) << name;
+    EXPECT_EQ(members[name + " rear"], 1) << name;  // the Panhard rod
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(sum[name][k], load[k], 0.01) << name << " " << k;
+  }
+  // A sweep under the braking case has them as columns: at its static step the same as here,
+  // and link_force_max of a wheel the largest of its side's and the Panhard rod's.
+  const fs::path swept = scratch("truck-sweep.csv");
+  const Outcome sweep = hardpoint("simulate " + truck + " --motion heave --range -10:10:10 --case " +
+                                  std::string(HARDPOINT_SOURCE_DIR) + "/examples/truck/load-cases.yaml --case-name braking --csv " +
+                                  swept.string());
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const std::map<std::string, double> row = csv_rows(swept).at(1);
+  ASSERT_EQ(row.at("heave_mm"), 0);
+  for (const auto& [member, force] : braking) {
+    const std::string column = "force_" + member;
+    ASSERT_TRUE(row.count(column)) << column;
+    EXPECT_NEAR(row.at(column), force, 1e-3 * std::abs(force) + 1e-3) << column;
+  }
+  for (const std::string wheel : {"rl", "rr"})
+    EXPECT_NEAR(row.at("link_force_max_" + wheel),
+                std::max({std::abs(braking["lower_link_" + wheel]), std::abs(braking["upper_link_" + wheel]),
+                          std::abs(braking["panhard_rod_rear"])}),
+                1e-3 * std::abs(braking["lower_link_" + wheel]))
+        << wheel;
 }
 
 // `simulate --case`: a heave sweep under one case of a file has, at each step, the members'
